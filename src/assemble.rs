@@ -3,9 +3,14 @@
 //! The sparsity pattern of the free–free block is analysed once (faer's argsort of the triplet
 //! indices); each evaluation fills the values in triplet order and lets faer sum duplicates. The
 //! element loop runs in parallel (rayon) for meshes large enough to pay for it.
+//!
+//! History: the assembler numbers the quadrature-point records of every element once
+//! (`history_offsets`); a model's history is a plain `Vec` of records that the time solvers own
+//! and pass in ([`crate::solve::Evolution`]). [`Equilibrium::evaluate`] is the instantaneous
+//! response of the virgin history.
 use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
-use crate::solve::{Equilibrium, Evaluation};
+use crate::solve::{Equilibrium, Evaluation, Evolution};
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
@@ -14,7 +19,7 @@ use rayon::prelude::*;
 const PARALLEL_THRESHOLD: usize = 512;
 
 /// A model with its dof numbering and tangent pattern: the [`Equilibrium`] the solvers see.
-pub struct Assembler<'m, F: Float, E, M, const N: usize> {
+pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     /// The model.
     pub model: &'m Model<F, E, M, N>,
     /// Equation numbering.
@@ -32,6 +37,10 @@ pub struct Assembler<'m, F: Float, E, M, const N: usize> {
     rotations: Vec<(usize, usize, F, F)>,
     /// The same pairs per element, as local indices.
     element_rotations: Vec<Vec<(usize, usize, F, F)>>,
+    /// First history record of each element (and the total at the end).
+    history_offsets: Vec<usize>,
+    /// The virgin history of the model.
+    virgin: Vec<E::State>,
 }
 
 impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F, E, M, N> {
@@ -77,7 +86,17 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         let (symbolic, argsort) =
             SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).expect("indices in range");
         let ntriplets = pairs.len();
+        let mut history_offsets = Vec::with_capacity(model.elements.len() + 1);
+        let mut virgin = Vec::new();
+        history_offsets.push(0);
+        for e in &model.elements {
+            let len = e.history_len(&model.material);
+            virgin.extend(std::iter::repeat_n(e.initial_state(&model.material), len));
+            history_offsets.push(virgin.len());
+        }
         let mut this = Self {
+            history_offsets,
+            virgin,
             model,
             dofs,
             metric: None,
@@ -185,7 +204,76 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             .collect()
     }
 
-    /// Nodal forces f_int − λ p Q at every dof (reactions at constrained dofs).
+    /// The virgin history (every record in its initial state).
+    pub fn initial_history(&self) -> Vec<E::State> {
+        self.virgin.clone()
+    }
+
+    /// The history records of element `idx`.
+    fn element_history<'h>(&self, history: &'h [E::State], idx: usize) -> &'h [E::State] {
+        &history[self.history_offsets[idx]..self.history_offsets[idx + 1]]
+    }
+
+    /// Check that a history belongs to this model.
+    fn check_history(&self, history: &[E::State]) -> Result<(), ElementError> {
+        let expected = self.virgin.len();
+        if history.len() == expected {
+            Ok(())
+        } else {
+            Err(ElementError::History {
+                expected,
+                got: history.len(),
+            })
+        }
+    }
+
+    /// The history at the end of a converged step of length `dt` that ends at (u, λ), from the
+    /// committed `history` (which is left untouched).
+    pub fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &[E::State],
+        dt: F,
+    ) -> Result<Vec<E::State>, ElementError> {
+        self.check_history(history)?;
+        let full = self.full_displacement(u, lambda);
+        let mut next = history.to_vec();
+        let model = self.model;
+        let mut rest = next.as_mut_slice();
+        let mut chunks = Vec::with_capacity(model.elements.len());
+        for idx in 0..model.elements.len() {
+            let len = self.history_offsets[idx + 1] - self.history_offsets[idx];
+            let (head, tail) = rest.split_at_mut(len);
+            chunks.push(head);
+            rest = tail;
+        }
+        let work = |(idx, out): (usize, &mut [E::State])| -> Result<(), ElementError> {
+            if out.is_empty() {
+                return Ok(());
+            }
+            let conn = &model.connectivity[idx];
+            let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
+            let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
+            model.elements[idx].advance(
+                idx,
+                &model.material,
+                &xr,
+                &ue,
+                self.element_history(history, idx),
+                dt,
+                out,
+            )
+        };
+        if model.elements.len() >= PARALLEL_THRESHOLD {
+            chunks.into_par_iter().enumerate().try_for_each(work)?;
+        } else {
+            chunks.into_iter().enumerate().try_for_each(work)?;
+        }
+        Ok(next)
+    }
+
+    /// Nodal forces f_int − λ p Q at every dof (reactions at constrained dofs), virgin history.
     pub fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, ElementError> {
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = self
@@ -207,7 +295,14 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
             let xr = SVector::<F, N>::from_fn(|i, _| self.model.x_ref[conn[i]]);
             let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-            let (_, mut f, _) = e.internal_displacement(idx, &self.model.material, &xr, &ue)?;
+            let (_, mut f, _) = e.internal(
+                idx,
+                &self.model.material,
+                &xr,
+                &ue,
+                self.element_history(&self.virgin, idx),
+                F::zero(),
+            )?;
             let mut q = if p != F::zero() {
                 e.pressure_load(&xe).0
             } else {
@@ -289,6 +384,55 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Equilibrium<F>
     }
 
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, ElementError> {
+        self.evaluate_step(u, lambda, &self.virgin, F::zero())
+    }
+
+    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+        self.metric.as_ref()
+    }
+}
+
+impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Evolution<F>
+    for Assembler<'_, F, E, M, N>
+{
+    type History = Vec<E::State>;
+
+    fn initial_history(&self) -> Vec<E::State> {
+        self.virgin.clone()
+    }
+
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<E::State>,
+        dt: F,
+    ) -> Result<Evaluation<F>, ElementError> {
+        Assembler::evaluate_step(self, u, lambda, history, dt)
+    }
+
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<E::State>,
+        dt: F,
+    ) -> Result<Vec<E::State>, ElementError> {
+        Assembler::advance(self, u, lambda, history, dt)
+    }
+}
+
+impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E, M, N> {
+    /// R, K and q at the end of a step of length `dt` from the committed `history` (the
+    /// instantaneous response for `dt = 0`).
+    pub fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &[E::State],
+        dt: F,
+    ) -> Result<Evaluation<F>, ElementError> {
+        self.check_history(history)?;
         let model = self.model;
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = self
@@ -304,7 +448,14 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Equilibrium<F>
                 let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
                 let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
                 let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-                let (w, mut f, mut k) = e.internal_displacement(idx, &model.material, &xr, &ue)?;
+                let (w, mut f, mut k) = e.internal(
+                    idx,
+                    &model.material,
+                    &xr,
+                    &ue,
+                    self.element_history(history, idx),
+                    dt,
+                )?;
                 let (mut q, mut l) = if pressurised {
                     e.pressure_load(&xe)
                 } else {
@@ -376,9 +527,5 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Equilibrium<F>
             internal_magnitude: internal.iter().map(|m| m * m).sum::<f64>().sqrt(),
             symmetric: std::cell::OnceCell::new(),
         })
-    }
-
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
-        self.metric.as_ref()
     }
 }

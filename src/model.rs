@@ -3,11 +3,12 @@
 //! The unknowns are nodal displacements u; element kernels see current positions x = X + u of
 //! their own dofs only. Constraints fix a dof's displacement to λ·ū (ū = 0 for a support); the load
 //! factor λ also multiplies the reference follower pressure.
+use crate::material::ConstitutiveLaw;
 use crate::material::MembraneEnergy;
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::membrane::{Axisym2, Axisym2Error, Tri3, Tri3Error};
 use crate::scalar::Float;
-use crate::shell::{LinearElastic, PressureKind, Shell4};
+use crate::shell::{PressureKind, Shell4};
 use nalgebra::{SMatrix, SVector};
 
 /// Failure of one element, named by its index in the model.
@@ -16,6 +17,9 @@ pub enum ElementError {
     /// A shell element's state is not finite (the shell kernel has no other failure).
     #[error("element {element}: non-finite shell state")]
     Shell { element: usize },
+    /// A history of the wrong length was passed for this model.
+    #[error("history has {got} records, the model {expected}")]
+    History { expected: usize, got: usize },
     /// A triangle failed (degenerate or collapsed).
     #[error("element {element}: {source}")]
     Tri3 { element: usize, source: Tri3Error },
@@ -29,27 +33,46 @@ pub enum ElementError {
 
 /// What assembly needs of an element with `N` dofs and a material of type `M`.
 ///
-/// The element sees its current "positions" x = X + u (for rotational dofs X = 0, so x is the
-/// rotation itself).
+/// The element sees its reference positions X and displacements u (for rotational dofs X = 0).
+/// A law with history keeps one [`Element::State`] record per quadrature point; assembly stores
+/// them for the whole model (see `assemble`), and every call reads a committed history and
+/// returns values — nothing here mutates the committed state.
 pub trait Element<F: Float, M, const N: usize>: Sync + Send {
-    /// Π_e, ∂Π_e/∂x, ∂²Π_e/∂x² at the current element positions x.
+    /// History record of one quadrature point (`()` for laws without history).
+    type State: Copy + Send + Sync + std::fmt::Debug + PartialEq;
+    /// Number of history records the element keeps (0 for laws without history).
+    fn history_len(&self, m: &M) -> usize {
+        let _ = m;
+        0
+    }
+    /// The virgin record (no strain history).
+    fn initial_state(&self, m: &M) -> Self::State;
+    /// Π_e (or the step's incremental potential), the internal force and its (algorithmic)
+    /// tangent at the end of a step of length `dt` from the committed `history` of the element,
+    /// for reference positions `x_ref` and displacements `u`. Elements that can evaluate strains
+    /// from u without forming x (losing no digits to |X| ≫ |u| in f32) do so.
     fn internal(
-        &self,
-        index: usize,
-        m: &M,
-        x: &SVector<F, N>,
-    ) -> Result<(F, SVector<F, N>, SMatrix<F, N, N>), ElementError>;
-    /// As [`Element::internal`], from the reference positions and the displacements separately;
-    /// elements that can evaluate strains from u without forming x (losing no digits to
-    /// |X| ≫ |u| in f32) override it.
-    fn internal_displacement(
         &self,
         index: usize,
         m: &M,
         x_ref: &SVector<F, N>,
         u: &SVector<F, N>,
-    ) -> Result<(F, SVector<F, N>, SMatrix<F, N, N>), ElementError> {
-        self.internal(index, m, &(x_ref + u))
+        history: &[Self::State],
+        dt: F,
+    ) -> Result<(F, SVector<F, N>, SMatrix<F, N, N>), ElementError>;
+    /// The history at the end of a converged step, into `out` (`history_len` records).
+    fn advance(
+        &self,
+        index: usize,
+        m: &M,
+        x_ref: &SVector<F, N>,
+        u: &SVector<F, N>,
+        history: &[Self::State],
+        dt: F,
+        out: &mut [Self::State],
+    ) -> Result<(), ElementError> {
+        let _ = (index, m, x_ref, u, history, dt, out);
+        Ok(())
     }
     /// Pressure load for unit pressure and its load stiffness ∂Q/∂x (zero for a dead load).
     fn pressure_load(&self, x: &SVector<F, N>) -> (SVector<F, N>, SMatrix<F, N, N>);
@@ -71,13 +94,18 @@ impl<F: Float> MembraneEnergy<F> for UnitTension {
 }
 
 impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 9> for Tri3<F> {
+    type State = ();
+    fn initial_state(&self, _m: &M) {}
     fn internal(
         &self,
         index: usize,
         m: &M,
-        x: &SVector<F, 9>,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+        _history: &[()],
+        _dt: F,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), ElementError> {
-        self.force_and_stiffness(m, x)
+        self.force_and_stiffness(m, &(x_ref + u))
             .map_err(|source| ElementError::Tri3 {
                 element: index,
                 source,
@@ -93,13 +121,18 @@ impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 9> for Tri3<F> {
 }
 
 impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 4> for Axisym2<F> {
+    type State = ();
+    fn initial_state(&self, _m: &M) {}
     fn internal(
         &self,
         index: usize,
         m: &M,
-        x: &SVector<F, 4>,
+        x_ref: &SVector<F, 4>,
+        u: &SVector<F, 4>,
+        _history: &[()],
+        _dt: F,
     ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), ElementError> {
-        self.force_and_stiffness(m, x)
+        self.force_and_stiffness(m, &(x_ref + u))
             .map_err(|source| ElementError::Axisym2 {
                 element: index,
                 source,
@@ -166,29 +199,47 @@ impl DofMap {
     }
 }
 
-impl<F: Float> Element<F, LinearElastic<F>, 12> for Shell4<F> {
+impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 12> for Shell4<F> {
+    type State = M::State;
+    fn history_len(&self, _m: &M) -> usize {
+        if std::mem::size_of::<M::State>() == 0 {
+            0
+        } else {
+            self.n_points()
+        }
+    }
+    fn initial_state(&self, m: &M) -> M::State {
+        m.initial_state()
+    }
     fn internal(
         &self,
         index: usize,
-        m: &LinearElastic<F>,
-        x: &SVector<F, 12>,
-    ) -> Result<(F, SVector<F, 12>, SMatrix<F, 12, 12>), ElementError> {
-        if !x.iter().all(|v| v.is_finite()) {
-            return Err(ElementError::Shell { element: index });
-        }
-        Ok(self.force_and_stiffness(m, x))
-    }
-    fn internal_displacement(
-        &self,
-        index: usize,
-        m: &LinearElastic<F>,
+        m: &M,
         _x_ref: &SVector<F, 12>,
         u: &SVector<F, 12>,
+        history: &[M::State],
+        dt: F,
     ) -> Result<(F, SVector<F, 12>, SMatrix<F, 12, 12>), ElementError> {
         if !u.iter().all(|v| v.is_finite()) {
             return Err(ElementError::Shell { element: index });
         }
-        Ok(self.force_and_stiffness_displacement(m, u))
+        Ok(self.force_and_stiffness_step(m, u, history, dt))
+    }
+    fn advance(
+        &self,
+        index: usize,
+        m: &M,
+        _x_ref: &SVector<F, 12>,
+        u: &SVector<F, 12>,
+        history: &[M::State],
+        dt: F,
+        out: &mut [M::State],
+    ) -> Result<(), ElementError> {
+        if !u.iter().all(|v| v.is_finite()) {
+            return Err(ElementError::Shell { element: index });
+        }
+        self.advance_history(m, u, history, dt, out);
+        Ok(())
     }
     fn pressure_load(&self, x: &SVector<F, 12>) -> (SVector<F, 12>, SMatrix<F, 12, 12>) {
         match self.pressure {

@@ -1,4 +1,7 @@
-//! Strain-energy functions of incompressible rubber membranes, generic over the scalar.
+//! Constitutive laws, generic over the scalar: the one [`ConstitutiveLaw`] design for elastic
+//! and history-dependent laws ([`law`]), the shell's plane-stress Lagrangian elasticity
+//! ([`LinearElastic`], Larsen & Popov Eq. 7) and Prony viscoelasticity ([`Prony`], Eqs. 12–17),
+//! and the strain-energy functions of incompressible rubber membranes.
 //!
 //! Oden & Kubitza §4.1.1: an isotropic incompressible membrane has W = W(I₁, I₂) with I₃ = 1
 //! (Eq. 37); for a thin sheet in plane stress the through-thickness stretch follows from
@@ -10,10 +13,17 @@
 use crate::scalar::{det2, Float, Scalar};
 use nalgebra::Matrix2;
 
+pub mod law;
+mod linear_elastic;
 mod mooney;
 mod neo_hookean;
+pub mod prony;
+pub mod prony_hand;
+pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
+pub use linear_elastic::{ElasticError, LinearElastic};
 pub use mooney::Mooney;
 pub use neo_hookean::NeoHookean;
+pub use prony::{Prony, PronyState};
 
 /// Bad material constants, reported by the constructors.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -21,6 +31,16 @@ pub enum MaterialError {
     /// A constant that must be positive is not (or is not finite).
     #[error("material constant {name} = {value} must be positive and finite")]
     NonPositive { name: &'static str, value: f64 },
+    /// A constant of the `index`-th term of a series (1-based) that must be positive is not.
+    #[error("material constant {name} of term {index} = {value} must be positive and finite")]
+    NonPositiveTerm {
+        name: &'static str,
+        index: usize,
+        value: f64,
+    },
+    /// Elastic constants out of range (ν ∉ (−1, ½), say).
+    #[error(transparent)]
+    Elastic(#[from] ElasticError),
 }
 
 /// Strain energy per unit reference volume W(C) of a membrane, C the 2×2 in-plane right
@@ -45,5 +65,17 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), MaterialErr
         Ok(())
     } else {
         Err(MaterialError::NonPositive { name, value })
+    }
+}
+
+pub(crate) fn positive_term(
+    name: &'static str,
+    index: usize,
+    value: f64,
+) -> Result<(), MaterialError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(MaterialError::NonPositiveTerm { name, index, value })
     }
 }

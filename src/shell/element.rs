@@ -22,8 +22,8 @@
 //!   both are chained with the exact map g(q), linear in the translations and trigonometric in the
 //!   rotations: K = Σ Gᵀ ∂²W/∂g² G + Σ_k ∂W/∂g_k ∂²g_k/∂q² (the last term only on the α_i α_i
 //!   diagonal). No strain or material formula is differentiated by hand.
-use super::material::LinearElastic;
 use crate::ad;
+use crate::material::{ConstitutiveLaw, StrainEnergy};
 use crate::scalar::{inv2, Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use num_dual::Dual2SVec;
@@ -281,19 +281,24 @@ impl<F: Float> Shell4<F> {
 
     /// Strain energy density W at a point as a function of g.
     #[inline]
-    fn point_energy<T: Scalar<F>>(
+    fn point_energy<W: StrainEnergy<F, 3>, T: Scalar<F>>(
         &self,
         p: &Point<F>,
-        m: &LinearElastic<F>,
+        m: &W,
         g: &SVector<T, 5>,
     ) -> T {
         let [e_ss, e_tt, e_st] = Self::point_strains(p, g);
-        m.energy(e_ss, e_tt, e_st)
+        m.energy(&SVector::from([e_ss, e_tt, e_st]))
     }
 
-    /// Element energy Π_e (Eqs. 28–30 integrated), generic over the scalar; x holds the current
-    /// nodal (r, z, α).
-    pub fn energy<T: Scalar<F>>(&self, m: &LinearElastic<F>, x: &SVector<T, 12>) -> T {
+    /// Number of quadrature points: the history records a law with internal variables keeps.
+    pub fn n_points(&self) -> usize {
+        self.points.len()
+    }
+
+    /// Element energy Π_e (Eqs. 28–30 integrated) of a hyperelastic law, generic over the scalar;
+    /// x holds the current nodal (r, z, α).
+    pub fn energy<W: StrainEnergy<F, 3>, T: Scalar<F>>(&self, m: &W, x: &SVector<T, 12>) -> T {
         let mut e = T::zero();
         for p in &self.points {
             e += self.point_energy(p, m, &self.kinematics(p, x)) * p.weight;
@@ -301,37 +306,85 @@ impl<F: Float> Shell4<F> {
         e
     }
 
-    /// Energy, internal force and tangent by AD of the whole element energy (`Dual2SVec<F, 12>`).
-    pub fn force_and_stiffness_ad(
+    /// Energy, internal force and tangent by AD of the whole element energy (`Dual2SVec<F, 12>`):
+    /// the all-AD reference of a hyperelastic law.
+    pub fn force_and_stiffness_ad<W: StrainEnergy<F, 3>>(
         &self,
-        m: &LinearElastic<F>,
+        m: &W,
         x: &SVector<F, 12>,
     ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
         ad::energy_hessian(|x| self.energy(m, &x), x)
     }
 
-    /// Energy, internal force and tangent: point-level AD in g chained with the exact g(q).
-    pub fn force_and_stiffness(
+    /// The all-AD reference route for any law, with history: the strains e(x) of every point and
+    /// their first and second derivatives in the 12 element dofs by AD (`Dual2SVec<F, 12>` through
+    /// the kinematics of Eq. 18 and the strains of Eq. 20), the law's σ and algorithmic tangent by
+    /// its own AD, composed by the chain rule only:
+    /// f = Σ w (∂e/∂x)ᵀ σ, K = Σ w [(∂e/∂x)ᵀ (∂σ/∂e) (∂e/∂x) + Σ_k σ_k ∂²e_k/∂x²].
+    /// An empty `history` is the virgin state.
+    pub fn force_and_stiffness_reference<M: ConstitutiveLaw<F, 3>>(
         &self,
-        m: &LinearElastic<F>,
+        m: &M,
         x: &SVector<F, 12>,
-    ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
-        self.force_and_stiffness_displacement(m, &(x - self.x_ref()))
-    }
-
-    /// As [`Self::force_and_stiffness`], from the nodal displacements and rotations q = x − X
-    /// directly: the strains are evaluated from Δg(q) without forming x, so no digit is lost to
-    /// |X| ≫ |u| (what lets thin shells run in f32).
-    pub fn force_and_stiffness_displacement(
-        &self,
-        m: &LinearElastic<F>,
-        q: &SVector<F, 12>,
+        history: &[M::State],
+        dt: F,
     ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
         let mut energy = F::zero();
         let mut force = SVector::<F, 12>::zeros();
         let mut k = SMatrix::<F, 12, 12>::zeros();
-        // trigonometry of the current directors, once per element: cos, sin of θ + α and the
-        // director change d(θ + α) − d(θ) = 2 sin(α/2) (−sin(θ + α/2), cos(θ + α/2))
+        let virgin = m.initial_state();
+        for (ip, p) in self.points.iter().enumerate() {
+            let mut e = SVector::<F, 3>::zeros();
+            let mut de = SMatrix::<F, 3, 12>::zeros();
+            let mut d2e = [SMatrix::<F, 12, 12>::zeros(); 3];
+            for c in 0..3 {
+                let (v, g, h) = ad::energy_hessian(
+                    |x: SVector<Dual2SVec<F, 12>, 12>| {
+                        Self::point_strains(p, &self.kinematics(p, &x))[c]
+                    },
+                    x,
+                );
+                e[c] = v;
+                de.set_row(c, &g.transpose());
+                d2e[c] = h;
+            }
+            let state = history.get(ip).unwrap_or(&virgin);
+            let (w, sigma, c_alg) = m.response(&e, state, dt);
+            energy += w * p.weight;
+            force += de.transpose() * sigma * p.weight;
+            k += de.transpose() * c_alg * de * p.weight;
+            for c in 0..3 {
+                k += d2e[c] * (sigma[c] * p.weight);
+            }
+        }
+        (energy, force, k)
+    }
+
+    /// Energy, internal force and tangent of a law's virgin state with an instantaneous step
+    /// (the elastic response; for a viscoelastic law, that of E(0)): point-level AD in g chained
+    /// with the exact g(q).
+    pub fn force_and_stiffness<M: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &M,
+        x: &SVector<F, 12>,
+    ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
+        self.force_and_stiffness_step(m, &(x - self.x_ref()), &[], F::zero())
+    }
+
+    /// As [`Self::force_and_stiffness`], from the nodal displacements and rotations q = x − X
+    /// directly.
+    pub fn force_and_stiffness_displacement<M: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &M,
+        q: &SVector<F, 12>,
+    ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
+        self.force_and_stiffness_step(m, q, &[], F::zero())
+    }
+
+    /// Cosines and sines of the current directors θ + α and the director changes
+    /// d(θ + α) − d(θ) = 2 sin(α/2) (−sin(θ + α/2), cos(θ + α/2)), once per element.
+    #[inline]
+    fn director_trig(&self, q: &SVector<F, 12>) -> ([(F, F); 4], [(F, F); 4]) {
         let mut cs = [(F::zero(), F::zero()); 4];
         let mut dd = [(F::zero(), F::zero()); 4];
         for i in 0..4 {
@@ -342,32 +395,88 @@ impl<F: Float> Shell4<F> {
             let two_sin = F::TWO * (alpha * F::HALF).sin();
             dd[i] = (-two_sin * half.sin(), two_sin * half.cos());
         }
-        for p in &self.points {
-            // Δg = g − g_ref from the displacements
-            let mut dg = SVector::<F, 5>::zeros();
-            for i in 0..4 {
-                let a = self.nodes[i].h * F::HALF;
-                let (u, w) = (q[3 * i], q[3 * i + 1]);
-                let (ddr, ddz) = dd[i];
-                dg[0] += (u + ddr * (p.eta * a)) * p.dphi[i];
-                dg[1] += (w + ddz * (p.eta * a)) * p.dphi[i];
-                dg[2] += ddr * (a * p.phi[i]);
-                dg[3] += ddz * (a * p.phi[i]);
-                dg[4] += (u + ddr * (p.eta * a)) * p.phi[i];
-            }
+        (cs, dd)
+    }
+
+    /// Strains e at a point and their g-derivatives ∂e/∂g, from the displacements: Δg = g − g_ref
+    /// formed from q without x, then the quadratic Taylor data at g_ref.
+    #[inline]
+    fn strains_from_displacement(
+        &self,
+        p: &Point<F>,
+        q: &SVector<F, 12>,
+        dd: &[(F, F); 4],
+    ) -> (SVector<F, 3>, SMatrix<F, 3, 5>) {
+        let mut dg = SVector::<F, 5>::zeros();
+        for i in 0..4 {
+            let a = self.nodes[i].h * F::HALF;
+            let (u, w) = (q[3 * i], q[3 * i + 1]);
+            let (ddr, ddz) = dd[i];
+            dg[0] += (u + ddr * (p.eta * a)) * p.dphi[i];
+            dg[1] += (w + ddz * (p.eta * a)) * p.dphi[i];
+            dg[2] += ddr * (a * p.phi[i]);
+            dg[3] += ddz * (a * p.phi[i]);
+            dg[4] += (u + ddr * (p.eta * a)) * p.phi[i];
+        }
+        let mut e = SVector::<F, 3>::zeros();
+        let mut de = SMatrix::<F, 3, 5>::zeros();
+        for (k, (c, b, mk)) in p.strain_quadratic.iter().enumerate() {
+            let mg = mk * dg;
+            e[k] = *c + b.dot(&dg) + dg.dot(&mg) * F::HALF;
+            de.set_row(k, &(b + mg).transpose());
+        }
+        (e, de)
+    }
+
+    /// Strains (E_ss, E_θθ, E_st) at every quadrature point, from the displacements q.
+    pub fn point_strain_vectors(&self, q: &SVector<F, 12>) -> Vec<SVector<F, 3>> {
+        let (_, dd) = self.director_trig(q);
+        self.points
+            .iter()
+            .map(|p| self.strains_from_displacement(p, q, &dd).0)
+            .collect()
+    }
+
+    /// The internal variables at every point at the end of a converged step of length `dt` from
+    /// `history` (empty: the virgin state), written into `out` (one record per point).
+    pub fn advance_history<M: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &M,
+        q: &SVector<F, 12>,
+        history: &[M::State],
+        dt: F,
+        out: &mut [M::State],
+    ) {
+        let (_, dd) = self.director_trig(q);
+        let virgin = m.initial_state();
+        for (ip, p) in self.points.iter().enumerate() {
+            let (e, _) = self.strains_from_displacement(p, q, &dd);
+            out[ip] = m.advance(&e, history.get(ip).unwrap_or(&virgin), dt);
+        }
+    }
+
+    /// Energy, internal force and algorithmic tangent at the end of a step of length `dt` from the
+    /// committed `history` (one record per point; empty: the virgin state), from the displacements
+    /// and rotations q = x − X directly: the strains are evaluated from Δg(q) without forming x, so
+    /// no digit is lost to |X| ≫ |u| (what lets thin shells run in f32). The law's response
+    /// (σ, ∂σ/∂e) is its own material-level AD.
+    pub fn force_and_stiffness_step<M: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &M,
+        q: &SVector<F, 12>,
+        history: &[M::State],
+        dt: F,
+    ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>) {
+        let mut energy = F::zero();
+        let mut force = SVector::<F, 12>::zeros();
+        let mut k = SMatrix::<F, 12, 12>::zeros();
+        let (cs, dd) = self.director_trig(q);
+        let virgin = m.initial_state();
+        for (ip, p) in self.points.iter().enumerate() {
             // strains and their exact g-derivatives from the quadratic Taylor data at g_ref
-            let mut e = SVector::<F, 3>::zeros();
-            let mut de = SMatrix::<F, 3, 5>::zeros();
-            for (k, (c, b, mk)) in p.strain_quadratic.iter().enumerate() {
-                let mg = mk * dg;
-                e[k] = *c + b.dot(&dg) + dg.dot(&mg) * F::HALF;
-                de.set_row(k, &(b + mg).transpose());
-            }
-            // material-level AD: W(e) with Dual2SVec<F, 3>
-            let (w, dw_de, d2w_de) = ad::material_hessian(
-                |e: SVector<Dual2SVec<F, 3>, 3>| m.energy(e[0], e[1], e[2]),
-                &e,
-            );
+            let (e, de) = self.strains_from_displacement(p, q, &dd);
+            // the law at the point: material-level AD (energy Hessian or stress Jacobian)
+            let (w, dw_de, d2w_de) = m.response(&e, history.get(ip).unwrap_or(&virgin), dt);
             let dw = de.transpose() * dw_de;
             let mut d2w = de.transpose() * d2w_de * de;
             for k in 0..3 {

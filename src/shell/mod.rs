@@ -4,8 +4,7 @@
 pub mod element;
 pub mod geometry;
 pub mod hand;
-pub mod material;
 pub mod pressure;
+pub use crate::material::{ElasticError, LinearElastic};
 pub use element::{PressureKind, Shell4, ShellError, ShellNode};
 pub use geometry::{CapMesh, Edge};
-pub use material::{ElasticError, LinearElastic};

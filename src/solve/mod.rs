@@ -4,6 +4,7 @@ pub mod error;
 pub mod linear;
 pub mod newton;
 pub mod path;
+pub mod time;
 
 pub use error::SolveError;
 pub use linear::{Inertia, LinearSolver};
@@ -12,6 +13,7 @@ pub use path::{
     arc_length, load_control, load_reversal, locate_where, ArcLengthOptions, CriticalKind,
     CriticalPoint, Path, PathError, Step,
 };
+pub use time::{Evolution, StepProblem};
 
 use crate::scalar::Float;
 use faer::sparse::SparseColMat;

@@ -1,6 +1,9 @@
 //! Linear elasticity in Lagrangian form, S = C E (Larsen & Popov Eq. 7), in plane stress
-//! through the thickness: the Hookean material of the elastic shell examples.
+//! through the thickness: the Hookean material of the elastic shell examples, a
+//! [`StrainEnergy`] on the shell's strain vector e = (E_ss, E_θθ, E_st).
+use super::law::{hyperelastic_response, ConstitutiveLaw, Response, StrainEnergy};
 use crate::scalar::{Float, Scalar};
+use nalgebra::{SMatrix, SVector};
 
 /// Bad elastic constants.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -51,6 +54,13 @@ impl<F: Float> LinearElastic<F> {
         }
     }
 
+    /// The plane-stress operator D̂ of unit Young's modulus, ∂²W/∂e² for E = 1 (by AD of
+    /// [`Self::energy`]): the elasticity that a viscoelastic law with constant ν scales by E(t).
+    pub fn unit_operator(nu: F, shear_factor: F) -> Result<SMatrix<F, 3, 3>, ElasticError> {
+        let unit = Self::with_shear_factor(F::one(), nu, shear_factor)?;
+        Ok(hyperelastic_response(&unit, &SVector::zeros()).2)
+    }
+
     /// Energy density W = ½ S : E for the strains (E_ss, E_θθ, E_st):
     /// S_ss = E/(1−ν²)(E_ss + νE_θθ), S_θθ = E/(1−ν²)(E_θθ + νE_ss), S_st = 2κG E_st.
     #[inline]
@@ -61,4 +71,22 @@ impl<F: Float> LinearElastic<F> {
         let s_tt = (e_tt + e_ss * self.nu) * d;
         (s_ss * e_ss + s_tt * e_tt) * F::HALF + e_st * e_st * g2
     }
+}
+
+impl<F: Float> StrainEnergy<F, 3> for LinearElastic<F> {
+    #[inline]
+    fn energy<T: Scalar<F>>(&self, e: &SVector<T, 3>) -> T {
+        LinearElastic::energy(self, e[0], e[1], e[2])
+    }
+}
+
+impl<F: Float> ConstitutiveLaw<F, 3> for LinearElastic<F> {
+    type State = ();
+    fn initial_state(&self) {}
+    /// W, S and C by material-level AD of [`LinearElastic::energy`].
+    #[inline]
+    fn response(&self, e: &SVector<F, 3>, _state: &(), _dt: F) -> Response<F, 3> {
+        hyperelastic_response(self, e)
+    }
+    fn advance(&self, _e: &SVector<F, 3>, _state: &(), _dt: F) {}
 }

@@ -1,0 +1,86 @@
+//! Constitutive laws at a quadrature point, with or without history — one design for every law.
+//!
+//! A law maps a strain vector e (K components; for the shell of revolution e = (E_ss, E_θθ, E_st),
+//! Larsen & Popov Eq. 20) to the generalised stress σ = ∂ψ/∂e conjugate to it (so σ₃ = 2 S_st for
+//! the tensor shear strain E_st). A history-dependent law carries internal variables per
+//! quadrature point (its [`ConstitutiveLaw::State`], stored in `F`) and is an update over one time
+//! step, σ_{n+1} = σ(e_{n+1}; state_n, Δt) (the design of DESIGN.md, "Growing the spine"):
+//! - [`ConstitutiveLaw::response`] gives σ_{n+1} and the algorithmic (consistent) tangent
+//!   ∂σ_{n+1}/∂e_{n+1} of the step, taken by forward AD of the update written once over the scalar;
+//! - [`ConstitutiveLaw::advance`] gives the internal variables at the end of a converged step.
+//!
+//! Neither mutates anything: the committed state is an input, so a failed step (a Newton that does
+//! not converge, a cut time step) leaves it bit-for-bit unchanged, and the solver decides what to
+//! commit. An elastic law has `State = ()` and ignores Δt.
+//!
+//! Hyperelastic laws are written as an energy ψ(e) ([`StrainEnergy`]); σ and the tangent are its AD
+//! gradient and Hessian ([`hyperelastic_response`]). History laws write σ(e; state, Δt) over the
+//! scalar and take the tangent as its AD Jacobian ([`history_response`]). A user's strain energy
+//! becomes a law by [`Hyperelastic`].
+use crate::ad;
+use crate::scalar::{Float, Scalar};
+use nalgebra::{SMatrix, SVector};
+use num_dual::{Dual2SVec, DualSVec};
+
+/// ψ, σ = ∂ψ/∂e and the algorithmic tangent ∂σ/∂e at a point.
+pub type Response<F, const K: usize> = (F, SVector<F, K>, SMatrix<F, K, K>);
+
+/// A constitutive law on strain vectors of `K` components, generic over the stored precision `F`.
+pub trait ConstitutiveLaw<F: Float, const K: usize>: Sync + Send {
+    /// Internal variables at one quadrature point (`()` for an elastic law).
+    type State: Copy + Send + Sync + std::fmt::Debug + PartialEq;
+
+    /// The virgin state (no strain history).
+    fn initial_state(&self) -> Self::State;
+
+    /// Work density ψ (the strain energy for elastic laws, the step's incremental potential where
+    /// one exists), stress σ and algorithmic tangent ∂σ/∂e at the end of a step of length `dt`
+    /// from the committed `state`, for the strain `e` at the end of the step. `dt = 0` is an
+    /// instantaneous (elastic) step.
+    fn response(&self, e: &SVector<F, K>, state: &Self::State, dt: F) -> Response<F, K>;
+
+    /// The internal variables at the end of a converged step that ends at strain `e`.
+    fn advance(&self, e: &SVector<F, K>, state: &Self::State, dt: F) -> Self::State;
+}
+
+/// A hyperelastic law: one strain-energy density ψ(e), written once for every scalar.
+pub trait StrainEnergy<F: Float, const K: usize>: Sync + Send {
+    /// ψ(e) over f32, f64 or any dual number.
+    fn energy<T: Scalar<F>>(&self, e: &SVector<T, K>) -> T;
+}
+
+/// ψ, ∂ψ/∂e and ∂²ψ/∂e² of a strain energy by second-order forward AD (`Dual2SVec<F, K>`).
+#[inline]
+pub fn hyperelastic_response<F: Float, W: StrainEnergy<F, K>, const K: usize>(
+    w: &W,
+    e: &SVector<F, K>,
+) -> Response<F, K> {
+    ad::material_hessian(|e: SVector<Dual2SVec<F, K>, K>| w.energy(&e), e)
+}
+
+/// σ and ∂σ/∂e of a stress update written over the scalar, by first-order forward AD
+/// (`DualSVec<F, K>`), with the work density ψ supplied by the caller.
+#[inline]
+pub fn history_response<F: Float, const K: usize>(
+    psi: F,
+    stress: impl FnOnce(SVector<DualSVec<F, K>, K>) -> SVector<DualSVec<F, K>, K>,
+    e: &SVector<F, K>,
+) -> Response<F, K> {
+    let (sigma, tangent) = ad::residual_jacobian(stress, e);
+    (psi, sigma, tangent)
+}
+
+/// Any strain energy as a law without history: wrap a user's own ψ(e) in `Hyperelastic(..)`
+/// and every element that takes a [`ConstitutiveLaw`] accepts it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Hyperelastic<W>(pub W);
+
+impl<F: Float, W: StrainEnergy<F, K>, const K: usize> ConstitutiveLaw<F, K> for Hyperelastic<W> {
+    type State = ();
+    fn initial_state(&self) {}
+    #[inline]
+    fn response(&self, e: &SVector<F, K>, _state: &(), _dt: F) -> Response<F, K> {
+        hyperelastic_response(&self.0, e)
+    }
+    fn advance(&self, _e: &SVector<F, K>, _state: &(), _dt: F) {}
+}
