@@ -3,8 +3,10 @@
 use dualfem::exact;
 use dualfem::figures_shell::{lambdas, GAUSS};
 use dualfem::scenes::cap::{self, Method};
+use dualfem::scenes::creep::{self as creep_scene, CreepRun, Outcome, PAPER_PRESSURES};
 use dualfem::scenes::{balloon, disk, sheet};
 use dualfem::shell::Edge;
+use dualfem::solve::Scheme;
 use std::time::Instant;
 
 fn time<T>(f: impl Fn() -> T) -> (T, f64) {
@@ -146,5 +148,67 @@ fn main() {
         ms,
         "-",
         100.0 * worst
+    );
+    // creep buckling (Fig. 5): the paper's three histories, full Newton, default steps
+    let (snaps, ms) = time(|| {
+        PAPER_PRESSURES.map(|p| {
+            let c = creep_scene::creep::<f64>(p, Scheme::Newton, &CreepRun::default()).unwrap();
+            (c.outcome, c.steps + c.rejected)
+        })
+    });
+    let fine: Vec<f64> = PAPER_PRESSURES
+        .iter()
+        .map(|&p| {
+            let run = CreepRun {
+                steps_per_decade: 160.0,
+                max_increment: 0.25,
+                ..CreepRun::default()
+            };
+            match creep_scene::creep::<f64>(p, Scheme::Newton, &run)
+                .unwrap()
+                .outcome
+            {
+                Outcome::Snap(t) | Outcome::Gradual(t) => t,
+                Outcome::Neither => f64::NAN,
+            }
+        })
+        .collect();
+    let worst = snaps
+        .iter()
+        .zip(&fine)
+        .map(|((o, _), f)| match o {
+            Outcome::Snap(t) | Outcome::Gradual(t) => ((t - f) / f).abs(),
+            Outcome::Neither => f64::NAN,
+        })
+        .fold(0.0, f64::max);
+    println!(
+        "{:<40} {:>10.2} {:>8} {:>13.4}%",
+        "creep_buckling 3 histories (newton)",
+        ms,
+        snaps.iter().map(|s| s.1).sum::<usize>(),
+        100.0 * worst
+    );
+    for scheme in [Scheme::Paper, Scheme::PaperFix] {
+        let (n, ms) = time(|| {
+            PAPER_PRESSURES.map(|p| {
+                creep_scene::creep::<f64>(p, scheme, &CreepRun::default())
+                    .unwrap()
+                    .steps
+            })
+        });
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>14}",
+            format!("creep_buckling 3 histories ({})", scheme.name()),
+            ms,
+            n.iter().sum::<usize>(),
+            "-"
+        );
+    }
+    let (_, ms) = time(|| {
+        dualfem::figures_creep::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
+    });
+    println!(
+        "{:<40} {:>10.2} {:>8} {:>14}",
+        "creep_life (9 fractions + quasi-elastic)", ms, "-", "-"
     );
 }

@@ -17,6 +17,9 @@ pub enum FigureError {
     Report(#[from] ReportError),
 }
 
+/// A scene that writes its figures into a directory and returns its comparison rows.
+pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
+
 /// One line of the comparison table (`Comparison::new(scene, quantity, reference, ours)`).
 #[derive(Debug, Clone)]
 pub struct Comparison {

@@ -61,6 +61,7 @@ pub trait Element<F: Float, M, const N: usize>: Sync + Send {
         dt: F,
     ) -> Result<(F, SVector<F, N>, SMatrix<F, N, N>), ElementError>;
     /// The history at the end of a converged step, into `out` (`history_len` records).
+    #[allow(clippy::too_many_arguments)]
     fn advance(
         &self,
         index: usize,

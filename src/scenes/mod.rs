@@ -2,6 +2,7 @@
 //! returns plain tables. Examples and tests both call these; a scene knows no linear algebra.
 pub mod balloon;
 pub mod cap;
+pub mod creep;
 
 /// Why a scene could not run.
 #[derive(Debug, thiserror::Error)]

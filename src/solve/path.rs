@@ -286,7 +286,7 @@ pub fn arc_length<F: Float, S: Equilibrium<F>>(
     } else {
         F::one()
     };
-    let Some((mut t, neg)) = path_tangent(&mut lin, &first.evaluation, psi, None) else {
+    let Some((t, neg)) = path_tangent(&mut lin, &first.evaluation, psi, None) else {
         let source = SolveError::Linear(super::linear::LinearError::Singular { n });
         return Err(PathError {
             converged: path,
@@ -301,37 +301,93 @@ pub fn arc_length<F: Float, S: Equilibrium<F>>(
         dlambda_ds: t.dl.as_f64(),
     });
     let ds0 = (unorm * unorm + psi * psi * lambda1 * lambda1).sqrt();
+    continue_path(sys, &mut lin, path, t, psi, ds0, opts)
+}
+
+/// Arc-length continuation from a converged state (u₀, λ₀) — for instance a state on a creep
+/// history, where the load is then varied at frozen history — with the displacement–load metric
+/// ψ and first step ds₀; the path starts along increasing λ.
+pub fn arc_length_from<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    u0: Vec<F>,
+    lambda0: F,
+    psi: F,
+    ds0: F,
+    opts: &ArcLengthOptions<'_, F>,
+) -> Result<Path<F>, PathError<F, S::Error>> {
+    let mut lin = LinearSolver::new();
+    let path = Path {
+        steps: Vec::new(),
+        critical: Vec::new(),
+    };
+    let ev = match sys.evaluate(&u0, lambda0) {
+        Ok(ev) => ev,
+        Err(e) => {
+            return Err(PathError {
+                converged: path,
+                source: SolveError::Model(e),
+            })
+        }
+    };
+    let Some((t, neg)) = path_tangent(&mut lin, &ev, psi, None) else {
+        let source = SolveError::Linear(super::linear::LinearError::Singular { n: sys.n() });
+        return Err(PathError {
+            converged: path,
+            source,
+        });
+    };
+    let mut path = path;
+    path.steps.push(Step {
+        u: u0,
+        lambda: lambda0,
+        iterations: 0,
+        negative_eigenvalues: neg,
+        dlambda_ds: t.dl.as_f64(),
+    });
+    continue_path(sys, &mut lin, path, t, psi, ds0, opts)
+}
+
+/// The continuation loop from the last step of `path` with tangent `t`.
+fn continue_path<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    mut path: Path<F>,
+    mut t: Tangent<F>,
+    psi: F,
+    ds0: F,
+    opts: &ArcLengthOptions<'_, F>,
+) -> Result<Path<F>, PathError<F, S::Error>> {
     let mut ds = ds0;
-    let (mut u, mut lambda) = (first.u, lambda1);
+    let last = path.steps.last().expect("a start state");
+    let (mut u, mut lambda) = (last.u.clone(), last.lambda);
     while path.steps.len() < opts.max_steps {
         let prev = path.steps.last().expect("non-empty").clone();
         if (opts.stop)(&prev) || lambda > opts.max_load_factor {
             break;
         }
-        let (un, ln, iters, ev) =
-            match corrector(sys, &mut lin, &u, lambda, &t, ds, psi, &opts.newton) {
-                Ok(ok) => ok,
-                Err(e) => {
-                    ds *= F::HALF;
-                    if ds < ds0 * F::of(opts.min_step_ratio) {
-                        let source = match e {
-                            SolveError::NotConverged { .. } | SolveError::Diverged { .. } => {
-                                SolveError::StepTooSmall {
-                                    ds_min: (ds0 * F::of(opts.min_step_ratio)).as_f64(),
-                                    lambda: lambda.as_f64(),
-                                }
+        let (un, ln, iters, ev) = match corrector(sys, lin, &u, lambda, &t, ds, psi, &opts.newton) {
+            Ok(ok) => ok,
+            Err(e) => {
+                ds *= F::HALF;
+                if ds < ds0 * F::of(opts.min_step_ratio) {
+                    let source = match e {
+                        SolveError::NotConverged { .. } | SolveError::Diverged { .. } => {
+                            SolveError::StepTooSmall {
+                                ds_min: (ds0 * F::of(opts.min_step_ratio)).as_f64(),
+                                lambda: lambda.as_f64(),
                             }
-                            other => other,
-                        };
-                        return Err(PathError {
-                            converged: path,
-                            source,
-                        });
-                    }
-                    continue;
+                        }
+                        other => other,
+                    };
+                    return Err(PathError {
+                        converged: path,
+                        source,
+                    });
                 }
-            };
-        let Some((tn, neg)) = path_tangent(&mut lin, &ev, psi, Some(&t)) else {
+                continue;
+            }
+        };
+        let Some((tn, neg)) = path_tangent(lin, &ev, psi, Some(&t)) else {
             // exactly singular at the new point: step a little less
             ds *= F::of(0.9);
             continue;
@@ -351,7 +407,7 @@ pub fn arc_length<F: Float, S: Equilibrium<F>>(
             } else {
                 CriticalKind::LimitMinimum
             };
-            if let Some(cp) = locate_limit(sys, &mut lin, &prev, &t, ds, psi, opts) {
+            if let Some(cp) = locate_limit(sys, lin, &prev, &t, ds, psi, opts) {
                 path.critical.push(CriticalPoint {
                     kind,
                     step: cp,

@@ -1,0 +1,281 @@
+//! Larsen & Popov example 2: creep buckling of the PMMA window (Fig. 5), its convergence in Δt,
+//! and the life expectancy against the load fraction.
+use crate::exact::viscoelastic::PronySeries;
+use crate::figures::{Comparison, FigureError};
+use crate::report::{write_csv, write_png, write_png_grid, Chart, Series, Style, Table};
+use crate::scenes::creep::{self, CreepCurve, CreepRun, Outcome, E_INF, PAPER_PRESSURES, TERMS};
+use crate::scenes::SceneError;
+use crate::solve::Scheme;
+use std::path::Path;
+
+/// The three schemes of the issue, in plotting order.
+pub const SCHEMES: [Scheme; 3] = [Scheme::Newton, Scheme::Paper, Scheme::PaperFix];
+/// Load fractions of our instantaneous upper critical pressure in Fig. 5.
+pub const FRACTIONS: [f64; 3] = [0.6, 0.7, 0.8];
+/// Steps per decade of the Δt-convergence study (geometric grid; increments above 25 % of |u|
+/// are still cut, which only guards against a jump to the far branch within one step).
+pub const DT_STUDY: [f64; 7] = [2.5, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0];
+
+fn outcome_time(o: Outcome) -> Option<f64> {
+    match o {
+        Outcome::Snap(t) | Outcome::Gradual(t) => Some(t),
+        Outcome::Neither => None,
+    }
+}
+
+fn outcome_kind(o: Outcome) -> &'static str {
+    match o {
+        Outcome::Snap(_) => "snap",
+        Outcome::Gradual(_) => "gradual",
+        Outcome::Neither => "neither",
+    }
+}
+
+/// First time after loading at which the apex deflection decreases: the onset of the
+/// oscillation of the paper's scheme.
+pub fn oscillation_onset(c: &CreepCurve) -> Option<f64> {
+    c.points
+        .windows(2)
+        .find(|w| w[0].0 > 0.0 && w[1].0 > w[0].0 && w[1].1 < w[0].1 - 1e-9)
+        .map(|w| w[0].0)
+}
+
+/// The instantaneous upper critical pressure of the 6-element window, psi.
+pub fn p_critical() -> Result<f64, SceneError> {
+    creep::instantaneous_upper_critical::<f64>(6, (4, 3))
+}
+
+/// Fig. 5: apex displacement against time for the paper's three pressures and 60/70/80 % of ours,
+/// by each scheme; the Δt convergence of the snap time.
+pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    let pcr = p_critical()?;
+    let run = CreepRun::default();
+    let mut t = Table::new(&[
+        "scheme",
+        "pressure_psi",
+        "load_fraction",
+        "time_h",
+        "apex_w_in",
+    ]);
+    let mut out = vec![Comparison::new(
+        "creep_buckling",
+        "instantaneous upper critical pressure, psi (E(0) = 4.5082e5)",
+        Some(1885.0),
+        pcr,
+    )];
+    let cases: Vec<(f64, &str)> = PAPER_PRESSURES
+        .iter()
+        .map(|&p| (p, "paper"))
+        .chain(FRACTIONS.iter().map(|&f| (f * pcr, "ours")))
+        .collect();
+    let mut charts = Vec::new();
+    for (set, title) in [
+        ("paper", "the paper's pressures"),
+        ("ours", "60/70/80 % of our p_cr"),
+    ] {
+        for scheme in SCHEMES {
+            let mut series = Vec::new();
+            for &(p, which) in cases.iter().filter(|c| c.1 == set) {
+                let c = creep::creep::<f64>(p, scheme, &run)?;
+                let frac = p / pcr;
+                for &(time, w) in &c.points {
+                    t.push(vec![
+                        scheme.name().into(),
+                        p.into(),
+                        frac.into(),
+                        time.into(),
+                        w.into(),
+                    ])?;
+                }
+                let label = match c.outcome {
+                    Outcome::Snap(ts) => {
+                        format!("{p:.0} psi ({:.0} %): snap {ts:.1} h", frac * 100.0)
+                    }
+                    Outcome::Gradual(ts) => {
+                        format!("{p:.0} psi ({:.0} %): gradual, {ts:.0} h", frac * 100.0)
+                    }
+                    Outcome::Neither => format!("{p:.0} psi ({:.0} %)", frac * 100.0),
+                };
+                if let Some(ts) = outcome_time(c.outcome) {
+                    out.push(Comparison::new(
+                        "creep_buckling",
+                        format!(
+                            "{} {which} {p:.0} psi: {} time, h",
+                            scheme.name(),
+                            outcome_kind(c.outcome)
+                        ),
+                        None,
+                        ts,
+                    ));
+                }
+                if scheme == Scheme::Paper && set == "paper" && p == PAPER_PRESSURES[2] {
+                    if let Some(t0) = oscillation_onset(&c) {
+                        out.push(Comparison::new(
+                            "creep_buckling",
+                            "paper scheme, 1510 psi: onset of oscillation, h",
+                            Some(60.0),
+                            t0,
+                        ));
+                    }
+                }
+                series.push(Series::new(label, c.points.clone(), Style::Line));
+            }
+            let mut ch = Chart::with_series(
+                format!("{}: {title}", scheme.name()),
+                "time t (h)",
+                "apex displacement w (in)",
+                series,
+            );
+            ch.log_x = true;
+            ch.x_range = Some((1e-2, 1e5));
+            ch.y_range = Some((-2.0, 12.0));
+            charts.push(ch);
+        }
+    }
+    write_csv(&dir.join("creep_buckling.csv"), &t)?;
+    // Δt convergence of the snap time on a fixed geometric grid
+    let mut conv = Table::new(&[
+        "case",
+        "pressure_psi",
+        "steps_per_decade",
+        "snap_time_h",
+        "kind",
+    ]);
+    let mut series = Vec::new();
+    for (name, p) in [
+        ("80% of ours", 0.8 * pcr),
+        ("70% of ours", 0.7 * pcr),
+        ("paper 1510 psi", PAPER_PRESSURES[2]),
+        ("paper 1320 psi", PAPER_PRESSURES[1]),
+    ] {
+        let mut pts = Vec::new();
+        for spd in DT_STUDY {
+            let r = CreepRun {
+                steps_per_decade: spd,
+                max_increment: 0.25,
+                ..run
+            };
+            let c = creep::creep::<f64>(p, Scheme::Newton, &r)?;
+            if let Some(ts) = outcome_time(c.outcome) {
+                conv.push(vec![
+                    name.into(),
+                    p.into(),
+                    spd.into(),
+                    ts.into(),
+                    outcome_kind(c.outcome).into(),
+                ])?;
+                pts.push((spd, ts));
+            }
+        }
+        if let (Some(&(spd, fine)), true) = (pts.last(), pts.len() > 1) {
+            out.push(Comparison::new(
+                "creep_buckling",
+                format!("newton {name}: snap time at {spd} steps/decade, h"),
+                None,
+                fine,
+            ));
+            let rel: Vec<(f64, f64)> = pts
+                .iter()
+                .map(|&(s, v)| (s, 100.0 * (v - fine) / fine))
+                .collect();
+            series.push(Series::new(name, rel, Style::LineMarkers));
+        }
+    }
+    write_csv(&dir.join("creep_dt_convergence.csv"), &conv)?;
+    let mut ch = Chart::with_series(
+        "newton on a geometric grid: snap time against Δt",
+        "steps per decade of time (Δt = t(10^(1/n) − 1))",
+        "snap time − finest (% of finest)",
+        series,
+    );
+    ch.log_x = true;
+    charts.push(ch);
+    write_png_grid(&dir.join("creep_buckling.png"), &charts, 3)?;
+    Ok(out)
+}
+
+/// Life expectancy: time to snap (or of the gradual passage) against the load fraction, full
+/// Newton against the quasi-elastic estimate (E replaced by 1/J(t)).
+pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    let pcr = p_critical()?;
+    let run = CreepRun::default();
+    let prony =
+        PronySeries::new(E_INF, TERMS.to_vec()).map_err(|e| SceneError::Path(e.to_string()))?;
+    let mut t = Table::new(&[
+        "method",
+        "load_fraction",
+        "pressure_psi",
+        "snap_time_h",
+        "kind",
+    ]);
+    let mut newton_pts = Vec::new();
+    let mut gradual_pts = Vec::new();
+    let mut quasi_pts = Vec::new();
+    let mut out = Vec::new();
+    for k in 0..9 {
+        let f = 0.55 + 0.05 * k as f64;
+        let p = f * pcr;
+        let c = creep::creep::<f64>(p, Scheme::Newton, &run)?;
+        if let Some(ts) = outcome_time(c.outcome) {
+            t.push(vec![
+                "newton".into(),
+                f.into(),
+                p.into(),
+                ts.into(),
+                outcome_kind(c.outcome).into(),
+            ])?;
+            match c.outcome {
+                Outcome::Snap(_) => newton_pts.push((f, ts)),
+                _ => gradual_pts.push((f, ts)),
+            }
+        }
+        if let Some(tq) = prony
+            .quasi_elastic_life(f)
+            .map_err(|e| SceneError::Path(e.to_string()))?
+        {
+            t.push(vec![
+                "quasi-elastic".into(),
+                f.into(),
+                p.into(),
+                tq.into(),
+                "snap".into(),
+            ])?;
+            quasi_pts.push((f, tq));
+            if let Some(ts) = outcome_time(c.outcome) {
+                out.push(Comparison::new(
+                    "creep_life",
+                    format!("load fraction {f:.2}: newton life, h (reference: quasi-elastic)"),
+                    Some(tq),
+                    ts,
+                ));
+            }
+        }
+    }
+    write_csv(&dir.join("creep_life.csv"), &t)?;
+    // time on the x axis (log), load fraction on y: the usual creep-rupture chart
+    let flip = |v: &[(f64, f64)]| v.iter().map(|&(f, ts)| (ts, f)).collect::<Vec<_>>();
+    let mut series = vec![
+        Series::new("full Newton: snap", flip(&newton_pts), Style::LineMarkers),
+        Series::new("quasi-elastic: E → 1/J(t)", flip(&quasi_pts), Style::Dashed),
+    ];
+    if !gradual_pts.is_empty() {
+        series.insert(
+            1,
+            Series::new(
+                "full Newton: gradual (largest dw/dt)",
+                flip(&gradual_pts),
+                Style::Markers,
+            ),
+        );
+    }
+    let mut ch = Chart::with_series(
+        "PMMA window: life against load (p / p_cr, p_cr = instantaneous upper critical)",
+        "time to snap t (h)",
+        "load fraction p / p_cr",
+        series,
+    );
+    ch.log_x = true;
+    ch.y_range = Some((0.5, 1.0));
+    write_png(&dir.join("creep_life.png"), &ch)?;
+    Ok(out)
+}
