@@ -210,6 +210,9 @@ pub struct TimeOptions<'a, F: Float> {
     pub continue_after_snap: bool,
     /// Newton controls of every solve.
     pub newton: NewtonOptions,
+    /// Newton scheme: iteration limit of a creep step (from the extrapolated predictor a step
+    /// converges in a few iterations; one that does not is cut at once rather than iterated on).
+    pub step_iterations: usize,
     /// Stop early when this returns true for a converged point.
     pub stop: Option<&'a dyn Fn(&TimePoint<F>) -> bool>,
 }
@@ -228,6 +231,7 @@ impl<'a, F: Float> TimeOptions<'a, F> {
             min_step_ratio: 1e-6,
             continue_after_snap: true,
             newton: NewtonOptions::for_precision::<F>(),
+            step_iterations: 6,
             stop: None,
         }
     }
@@ -432,6 +436,8 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
         let load_at = |t: f64| la + (lb - la) * (t - ta) / (tb_piece - ta);
         let tb = tb_piece.min(self.opts.t_end);
         let mut dt = self.opts.first_step.min(tb - ta);
+        // no growth in the step right after a cut (near a snap, growth would alternate with cuts)
+        let mut cut = false;
         while self.last().t < tb * (1.0 - 1e-14) {
             if self.stopped() {
                 return Ok(());
@@ -455,8 +461,9 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
                         Ok((u, it, neg, hist)) => {
                             self.accept(t1, lambda, u, it, neg, hist);
                             // grow when easy
-                            let grow = if it <= 3 { 2.0 } else { 1.0 };
+                            let grow = if it <= 3 && !cut { 2.0 } else { 1.0 };
                             dt = dt_step * grow;
+                            cut = false;
                         }
                         Err(_)
                             if dt_step
@@ -464,6 +471,7 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
                         {
                             self.out.rejected += 1;
                             dt = dt_step * 0.5;
+                            cut = true;
                         }
                         Err(e) => {
                             // no equilibrium on the near branch just after t0: a snap
@@ -543,13 +551,11 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
             _ => last.u.clone(),
         };
         let lam = F::of(lambda);
-        let rep = match newton(&step, &mut self.lin, guess, lam, &self.opts.newton) {
-            Ok(r) => r,
-            Err(_) if dt > 0.0 => {
-                newton(&step, &mut self.lin, last.u.clone(), lam, &self.opts.newton)?
-            }
-            Err(e) => return Err(e),
-        };
+        let mut nopts = self.opts.newton;
+        if dt > 0.0 {
+            nopts.max_iterations = nopts.max_iterations.min(self.opts.step_iterations);
+        }
+        let rep = newton(&step, &mut self.lin, guess, lam, &nopts)?;
         let neg = inertia(&mut self.lin, &rep.evaluation).map(|i| i.negative);
         if let Some(limit) = max_increment {
             let du: Vec<F> = rep.u.iter().zip(&last.u).map(|(a, b)| *a - *b).collect();
