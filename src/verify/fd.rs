@@ -1,5 +1,5 @@
-//! Tools for verifying a stiffness matrix: central finite differences of an energy or a residual,
-//! and the relative difference of two matrices — the third leg of AD = hand = FD.
+//! Central finite differences of an energy or a residual, and the relative difference of two
+//! matrices: the primitives under the harness (and the third leg of AD = hand = FD).
 use nalgebra::{SMatrix, SVector};
 
 /// Central-difference gradient of a scalar function: g_j = (f(x + h e_j) − f(x − h e_j)) / 2h.
