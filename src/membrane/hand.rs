@@ -118,6 +118,21 @@ fn triangle_kernel<F: Float>(
     x: &SVector<F, 9>,
     material: impl FnOnce(F, F, F) -> Voigt<F>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>) {
+    let (w, force, k, _) = triangle_kernel_parts(scale, g, x, material, true);
+    (w, force, k)
+}
+
+/// [`triangle_kernel`] with the geometric part returned apart: (Π, f, K, geo) where
+/// geo[n][m] = scale·g_nᵀ S g_m (upper triangle, n ≤ m) and K includes it only if `with_geo`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the B-matrix formulas
+fn triangle_kernel_parts<F: Float>(
+    scale: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+    material: impl FnOnce(F, F, F) -> Voigt<F>,
+    with_geo: bool,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, [[F; 3]; 3]) {
     let f = deformation_gradient(g, x);
     let dot = |a: usize, b: usize| f[0][a] * f[0][b] + f[1][a] * f[1][b] + f[2][a] * f[2][b];
     let (w, s, d) = material(dot(0, 0), dot(1, 1), dot(0, 1));
@@ -164,14 +179,68 @@ fn triangle_kernel<F: Float>(
     for i in 0..9 {
         for j in i..9 {
             let mut v = b[0][i] * db[0][j] + b[1][i] * db[1][j] + b[2][i] * db[2][j];
-            if i % 3 == j % 3 {
+            if with_geo && i % 3 == j % 3 {
                 v += geo[i / 3][j / 3];
             }
             k[(i, j)] = v;
             k[(j, i)] = v;
         }
     }
-    (scale * w, force, k)
+    (scale * w, force, k, geo)
+}
+
+/// The geometric (initial-stress) stiffness K_G = A0 h0 [g_nᵀ S g_m] δ_ij as a 9×9 matrix from
+/// the upper-triangle node blocks of [`triangle_kernel_parts`].
+fn geometric_matrix<F: Float>(geo: &[[F; 3]; 3]) -> SMatrix<F, 9, 9> {
+    let mut k = SMatrix::<F, 9, 9>::zeros();
+    for n in 0..3 {
+        for m in 0..3 {
+            let v = geo[n.min(m)][n.max(m)];
+            for i in 0..3 {
+                k[(3 * n + i, 3 * m + i)] = v;
+            }
+        }
+    }
+    k
+}
+
+/// [`mooney_triangle_hand`] with its stiffness split into the material part K_M = A0 h0 BᵀDB
+/// and the geometric part K_G = A0 h0 [g_nᵀ S g_m] δ_ij (K = K_M + K_G): returns
+/// (Π, f, K_M, K_G). For verification of each part (the mutation tests drop or flip K_G).
+pub fn mooney_triangle_parts_hand<F: Float>(
+    c1: F,
+    c2: F,
+    h0: F,
+    area0: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
+    let (w, f, k_m, geo) = triangle_kernel_parts(
+        area0 * h0,
+        g,
+        x,
+        |c11, c22, c12| mooney_voigt(c1, c2, c11, c22, c12),
+        false,
+    );
+    (w, f, k_m, geometric_matrix(&geo))
+}
+
+/// [`neo_hookean_triangle_hand`] split as in [`mooney_triangle_parts_hand`]: (Π, f, K_M, K_G).
+pub fn neo_hookean_triangle_parts_hand<F: Float>(
+    c: F,
+    h0: F,
+    area0: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
+    let (w, f, k_m, geo) = triangle_kernel_parts(
+        area0 * h0,
+        g,
+        x,
+        |c11, c22, c12| neo_hookean_voigt(c, c11, c22, c12),
+        false,
+    );
+    (w, f, k_m, geometric_matrix(&geo))
 }
 
 /// Second Piola–Kirchhoff stress S = 2 ∂W/∂C of an incompressible Mooney membrane in plane stress.

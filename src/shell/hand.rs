@@ -534,6 +534,47 @@ pub fn shell_stiffness_hand<F: Float>(
     (k_i, k_g)
 }
 
+/// The finite-rotation part of K_G alone: the diagonal α_i–α_i terms
+/// K_rot[α_i, α_i] = −2π ∫∫ σ̂ · (d_r ∇ψ_i, d_z ∇ψ_i, ψ_i d_r / R) R det J0 dη dξ, σ̂ = Aᵀ S, that
+/// [`shell_stiffness_hand`] adds to the paper's Eq. (29) (see its derivation); arguments as for
+/// [`shell_energy_hand`]. K_G − K_rot is the K_G of the paper's linearised director. For
+/// verification (the mutation tests drop this term, the slip of keeping Eq. 29 unchanged).
+#[allow(clippy::too_many_arguments)]
+pub fn shell_finite_rotation_stiffness_hand<F: Float>(
+    nodes: &[ShellNodeHand<F>; 4],
+    young: F,
+    nu: F,
+    kappa: F,
+    n_xi: usize,
+    n_eta: usize,
+    q: &SVector<F, 12>,
+) -> SMatrix<F, 12, 12> {
+    let gx = gauss_legendre::<F>(n_xi);
+    let ge = gauss_legendre::<F>(n_eta);
+    let trig = node_trig(nodes, q);
+    let two_pi = F::of(2.0 * std::f64::consts::PI);
+    let mut k_rot = SMatrix::<F, 12, 12>::zeros();
+    for a in 0..gx.n {
+        for b in 0..ge.n {
+            let pt = point(nodes, &trig, q, gx.x[a], ge.x[b], true);
+            let c = two_pi * gx.w[a] * ge.w[b] * pt.r_det;
+            let (e, am) = strains(&pt);
+            let (s, _) = material(young, nu, kappa, &e);
+            let sig = am.tr_mul(&SVector::<F, 3>::new(s[0], s[1], s[2]));
+            for i in 0..4 {
+                let (d, gs) = (trig[i].d, pt.gpsi[i]);
+                let v = sig[0] * d[0] * gs[0]
+                    + sig[1] * d[0] * gs[1]
+                    + sig[2] * d[1] * gs[0]
+                    + sig[3] * d[1] * gs[1]
+                    + sig[4] * pt.psi[i] * d[0] * pt.inv_r;
+                k_rot[(3 * i + 2, 3 * i + 2)] -= c * v;
+            }
+        }
+    }
+    k_rot
+}
+
 /// Energy, R_E, K_I and K_G in one pass (same formulas as the three separate functions); useful
 /// for benchmarks.
 #[allow(clippy::too_many_arguments)]
