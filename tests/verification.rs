@@ -1,88 +1,75 @@
-//! Verification: AD tangents = hand-derived matrices (Oden & Kubitza Eqs. 48, 50, 87–96) = central
-//! finite differences, on random deformed states from a fixed seed.
+//! Verification: AD tangents = hand-derived matrices (Oden & Kubitza Eqs. 48, 50, 87–96; Larsen &
+//! Popov Eqs. 28–32) = central finite differences, on random deformed states from a fixed seed —
+//! every kernel through the public harness [`dualfem::verify::Check`].
 use dualfem::material::{MembraneEnergy, Mooney, NeoHookean};
 use dualfem::membrane::hand::*;
 use dualfem::membrane::pressure::{
     axisym_load, axisym_load_and_stiffness, triangle_load, triangle_load_and_stiffness,
 };
 use dualfem::membrane::{Axisym2, Tri3};
-use nalgebra::{SMatrix, SVector, Vector3};
+use dualfem::scalar::Scalar;
+use dualfem::verify::{self, relative_difference as rel, Check, Report, States};
+use nalgebra::{Matrix2, SVector, Vector3};
+use rand::Rng;
 
-/// Tiny deterministic generator (no dependency): uniform in [−1, 1).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+/// A random reference triangle in 3-D (stretched and sheared, not equilateral).
+fn reference_triangle(rng: &mut verify::Rng) -> [Vector3<f64>; 3] {
+    let mut u = || rng.random_range(-1.0..1.0);
+    [
+        Vector3::new(u(), u(), u()),
+        Vector3::new(2.0 + u(), u(), 0.3 * u()),
+        Vector3::new(u(), 2.0 + u(), 0.3 * u()),
+    ]
 }
 
-use dualfem::verify::relative_difference as rel;
-
-/// A random reference triangle in 3-D and a random finite deformation of it (stretches up to ~3).
-fn random_triangle(rng: &mut Lcg) -> (Tri3<f64>, SVector<f64, 9>) {
-    let x0 = [
-        Vector3::new(rng.next(), rng.next(), rng.next()),
-        Vector3::new(2.0 + rng.next(), rng.next(), 0.3 * rng.next()),
-        Vector3::new(rng.next(), 2.0 + rng.next(), 0.3 * rng.next()),
-    ];
-    let tri = Tri3::new(x0, 0.127).unwrap();
-    // x = A X + b with a random, well-conditioned A, plus a random nodal perturbation
-    let a = nalgebra::Matrix3::from_fn(|i, j| if i == j { 1.5 } else { 0.0 } + 0.6 * rng.next());
-    let x = SVector::<f64, 9>::from_fn(|i, _| (a * x0[i / 3])[i % 3] + 0.2 * rng.next());
-    (tri, x)
+fn flat(x0: &[Vector3<f64>; 3]) -> SVector<f64, 9> {
+    SVector::from_iterator(x0.iter().flat_map(|v| v.iter().copied()))
 }
 
-use dualfem::verify::{fd_gradient, fd_jacobian};
+fn show(report: &Report) {
+    println!("{report}");
+    report.assert_passed();
+}
 
+/// Π by AD (reference), the production route (material AD + exact kinematics), the element-AD
+/// method and the hand kernel: residual, tangent and energy.
 fn check_triangle<M: MembraneEnergy<f64>>(
+    name: &str,
     m: &M,
-    hand: impl Fn(&Tri3<f64>, &SVector<f64, 9>) -> (f64, SVector<f64, 9>, SMatrix<f64, 9, 9>),
+    hand: impl Fn(&Tri3<f64>, &SVector<f64, 9>) -> (f64, SVector<f64, 9>, nalgebra::SMatrix<f64, 9, 9>),
 ) {
-    let mut rng = Lcg(2024);
-    for _ in 0..20 {
-        let (tri, x) = random_triangle(&mut rng);
-        let (w_fast, f_fast, k_fast) = tri.force_and_stiffness(m, &x).unwrap();
-        let (w_ad, f_ad, k_ad) = tri.force_and_stiffness_ad(m, &x).unwrap();
-        let (w_h, f_h, k_h) = hand(&tri, &x);
-        // the two AD routes and the hand kernel agree to round-off
-        assert!((w_fast - w_ad).abs() <= 1e-12 * w_ad.abs());
-        assert!((w_h - w_ad).abs() <= 1e-12 * w_ad.abs());
-        assert!(
-            rel(&f_fast, &f_ad) < 1e-10,
-            "fast vs element AD force {}",
-            rel(&f_fast, &f_ad)
-        );
-        assert!(
-            rel(&k_fast, &k_ad) < 1e-10,
-            "fast vs element AD tangent {}",
-            rel(&k_fast, &k_ad)
-        );
-        assert!(
-            rel(&f_h, &f_ad) < 1e-10,
-            "hand vs AD force {}",
-            rel(&f_h, &f_ad)
-        );
-        assert!(
-            rel(&k_h, &k_ad) < 1e-10,
-            "hand vs AD tangent {}",
-            rel(&k_h, &k_ad)
-        );
-        // both = central differences
-        let f_fd = fd_gradient(|x| tri.energy(m, x), &x, 1e-6);
-        let k_fd = fd_jacobian(|x| tri.force_and_stiffness(m, x).unwrap().1, &x, 1e-6);
-        assert!(rel(&f_fd, &f_ad) < 1e-6, "FD force {}", rel(&f_fd, &f_ad));
-        assert!(rel(&k_fd, &k_ad) < 1e-6, "FD tangent {}", rel(&k_fd, &k_ad));
+    let mut rng = verify::rng(2024);
+    for k in 0..3 {
+        let x0 = reference_triangle(&mut rng);
+        let tri = Tri3::new(x0, 0.127).unwrap();
+        let report = Check::energy(|x| tri.energy(m, &x))
+            .name(format!("{name} triangle, reference {k}"))
+            .candidate("fast AD", |x| {
+                let (_, f, k) = tri.force_and_stiffness(m, x).unwrap();
+                (f, k)
+            })
+            .candidate("element AD", |x| {
+                let (_, f, k) = tri.force_and_stiffness_ad(m, x).unwrap();
+                (f, k)
+            })
+            .candidate("hand", |x| {
+                let (_, f, k) = hand(&tri, x);
+                (f, k)
+            })
+            .candidate_energy("hand", |x| hand(&tri, x).0)
+            .states(States::positions(flat(&x0), 3))
+            .accept(|x| dualfem::scalar::det2(&tri.right_cauchy_green(x)) > 0.0)
+            .seed(100 + k)
+            .count(8)
+            .run();
+        show(&report);
     }
 }
 
 #[test]
 fn mooney_triangle_ad_equals_hand_equals_fd() {
     let m = Mooney::new(1.75, 0.15).unwrap();
-    check_triangle(&m, |t, x| {
+    check_triangle("Mooney", &m, |t, x| {
         mooney_triangle_hand(1.75, 0.15, t.thickness, t.area, &t.g, x)
     });
 }
@@ -90,99 +77,204 @@ fn mooney_triangle_ad_equals_hand_equals_fd() {
 #[test]
 fn neo_hookean_triangle_ad_equals_hand_equals_fd() {
     let m = NeoHookean::new(1.14).unwrap();
-    check_triangle(&m, |t, x| {
+    check_triangle("neo-Hookean", &m, |t, x| {
         neo_hookean_triangle_hand(1.14, t.thickness, t.area, &t.g, x)
     });
 }
 
+/// C(e) from the Voigt strain e = (E11, E22, 2E12): C = I + 2E.
+fn c_of<T: Scalar<f64>>(e: &SVector<T, 3>) -> Matrix2<T> {
+    let one = T::one();
+    Matrix2::new(one + e[0] * 2.0, e[2], e[2], one + e[1] * 2.0)
+}
+
 #[test]
-fn mooney_stress_ad_equals_hand() {
-    // S = 2 ∂W/∂C (Eq. 40) by AD of the material energy vs the hand formula
+fn mooney_stress_and_material_tangent_ad_equal_hand() {
+    // S = 2 ∂W/∂C (Eq. 40) = ∂W/∂e and D = ∂S/∂e: the hand formulas against AD of W(C(e))
     let m = Mooney::new(1.75, 0.15).unwrap();
-    let mut rng = Lcg(7);
-    for _ in 0..20 {
-        let f =
-            nalgebra::Matrix3x2::from_fn(|i, j| if i == j { 1.4 } else { 0.0 } + 0.5 * rng.next());
-        let c = f.transpose() * f;
-        let v = SVector::<f64, 3>::new(c[(0, 0)], c[(1, 1)], c[(0, 1)]);
-        let (_, dw, _) = dualfem::ad::material_hessian(
-            |v: SVector<num_dual::Dual2SVec<f64, 3>, 3>| {
-                m.energy(&nalgebra::Matrix2::new(v[0], v[2], v[2], v[1]))
-            },
-            &v,
-        );
-        // v₂ = C₁₂ enters both off-diagonal entries: S₁₂ = 2 ∂W/∂C₁₂ = ∂W/∂v₂
-        let s_ad = nalgebra::Matrix2::new(2.0 * dw[0], dw[2], dw[2], 2.0 * dw[1]);
-        let s_h = mooney_stress_hand(1.75, 0.15, &c);
-        assert!(rel(&s_ad, &s_h) < 1e-12);
-    }
+    let s_voigt = |e: &SVector<f64, 3>| {
+        let s = mooney_stress_hand(1.75, 0.15, &c_of(e));
+        SVector::<f64, 3>::new(s[(0, 0)], s[(1, 1)], s[(0, 1)])
+    };
+    let report = Check::energy(|e| m.energy(&c_of(&e)))
+        .name("Mooney W(E) (Eqs. 40, 42)")
+        .hand(s_voigt, |e| {
+            mooney_material_tangent_hand(1.75, 0.15, &c_of(e))
+        })
+        .states(States::perturb(
+            SVector::from([0.3, 0.2, 0.1]),
+            SVector::from([0.35, 0.35, 0.3]),
+        ))
+        .accept(|e| dualfem::scalar::det2(&c_of(e)) > 0.1)
+        .seed(7)
+        .run();
+    show(&report);
 }
 
 #[test]
 fn triangle_pressure_ad_equals_hand_equals_fd() {
-    let mut rng = Lcg(99);
-    for _ in 0..20 {
-        let x = SVector::<f64, 9>::from_fn(|_, _| 2.0 * rng.next());
-        let (q, l) = triangle_load_and_stiffness(0.097, &x);
-        let (qh, lh) = pressure_triangle_hand(0.097, &x);
-        assert!(rel(&q, &qh) < 1e-12);
-        assert!(rel(&l, &lh) < 1e-10);
-        let lfd = fd_jacobian(|x| triangle_load(0.097, x), &x, 1e-6);
-        // the reduced (edge-vector) AD route = AD of the whole 9-dof load
-        let (_, l9) = dualfem::ad::residual_jacobian(|x| triangle_load(0.097, &x), &x);
-        assert!(rel(&l, &l9) < 1e-12);
-        assert!(rel(&l, &lfd) < 1e-6);
-        // a single element's load stiffness is not symmetric
-        assert!((l - l.transpose()).amax() > 1e-3 * l.amax());
-    }
+    let x0 = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.3, 0.1, 0.2),
+        Vector3::new(0.2, 0.9, -0.1),
+    ];
+    let report = Check::residual(|x| triangle_load(0.097, &x))
+        .name("triangle follower pressure (Eqs. 87–96)")
+        .candidate("edge AD", |x| triangle_load_and_stiffness(0.097, x))
+        .candidate("hand", |x| pressure_triangle_hand(0.097, x))
+        .states(States::positions(flat(&x0), 3))
+        .seed(99)
+        .run();
+    show(&report);
+    // a single element's load stiffness is not symmetric
+    assert!(report.ad_asymmetry.unwrap() > 1e-3);
+}
+
+/// Reference frusta (every other one with a pole node at r = 0) and states around them.
+fn frusta() -> Vec<(Axisym2<f64>, SVector<f64, 4>)> {
+    let mut rng = verify::rng(5);
+    (0..4)
+        .map(|k| {
+            let r0 = if k % 2 == 0 {
+                0.0
+            } else {
+                1.0 + rng.random_range(0.0..1.0)
+            };
+            let x_ref = SVector::<f64, 4>::new(
+                r0,
+                0.2 * rng.random_range(-1.0..1.0),
+                r0 + 1.0 + 0.3 * rng.random_range(-1.0..1.0),
+                0.3 * rng.random_range(-1.0..1.0),
+            );
+            (Axisym2::new(x_ref, 0.02).unwrap(), x_ref)
+        })
+        .collect()
+}
+
+/// x = 1.8 X + δ, |δ_k| ≤ 0.2, a pole node staying on the axis.
+fn frustum_states<'a>(x_ref: SVector<f64, 4>) -> States<'a, 4> {
+    States::custom(move |rng| {
+        let mut x =
+            x_ref * 1.8 + SVector::<f64, 4>::from_fn(|_, _| 0.2 * rng.random_range(-1.0..1.0));
+        if x_ref[0] == 0.0 {
+            x[0] = 0.0;
+        }
+        x
+    })
 }
 
 #[test]
 fn axisym_pressure_and_mooney_ad_equal_hand_equal_fd() {
-    let mut rng = Lcg(5);
-    let m = Mooney::new(1.75, 1.75 / 9.5).unwrap();
-    for k in 0..20 {
-        let r0 = if k % 4 == 0 {
-            0.0
-        } else {
-            1.0 + rng.next().abs()
-        };
-        let x_ref = SVector::<f64, 4>::new(
-            r0,
-            0.2 * rng.next(),
-            r0 + 1.0 + 0.3 * rng.next(),
-            0.3 * rng.next(),
-        );
-        let el = Axisym2::new(x_ref, 0.02).unwrap();
-        let mut x = x_ref * 1.8 + SVector::<f64, 4>::from_fn(|_, _| 0.2 * rng.next());
-        if r0 == 0.0 {
-            x[0] = 0.0;
-        }
-        let (w, f, kk) = el.force_and_stiffness(&m, &x).unwrap();
-        let (wh, fh, kh) = mooney_axisym_hand(1.75, 1.75 / 9.5, 0.02, &x_ref, &x);
-        assert!((w - wh).abs() <= 1e-12 * w.abs());
-        assert!(
-            rel(&f, &fh) < 1e-10 && rel(&kk, &kh) < 1e-10,
-            "{} {}",
-            rel(&f, &fh),
-            rel(&kk, &kh)
-        );
-        let kfd = fd_jacobian(|x| el.force_and_stiffness(&m, x).unwrap().1, &x, 1e-6);
-        assert!(rel(&kk, &kfd) < 1e-6);
-        let (q, l) = axisym_load_and_stiffness(0.05, &x);
-        let (qh, lh) = pressure_axisym_hand(0.05, &x);
-        assert!(rel(&q, &qh) < 1e-12 && rel(&l, &lh) < 1e-10);
-        let lfd = fd_jacobian(|x| axisym_load(0.05, x), &x, 1e-6);
-        assert!(rel(&l, &lfd) < 1e-6);
+    let (c1, c2) = (1.75, 1.75 / 9.5);
+    let m = Mooney::new(c1, c2).unwrap();
+    for (k, (el, x_ref)) in frusta().into_iter().enumerate() {
+        let report = Check::energy(|x| el.energy(&m, &x))
+            .name(format!("Mooney frustum {k}"))
+            .candidate("fast AD", |x| {
+                let (_, f, k) = el.force_and_stiffness(&m, x).unwrap();
+                (f, k)
+            })
+            .candidate("hand", |x| {
+                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &x_ref, x);
+                (f, k)
+            })
+            .candidate_energy("hand", |x| mooney_axisym_hand(c1, c2, 0.02, &x_ref, x).0)
+            .states(frustum_states(x_ref))
+            .seed(50 + k as u64)
+            .count(5)
+            .run();
+        show(&report);
+        let report = Check::residual(|x| axisym_load(0.05, &x))
+            .name(format!("frustum follower pressure {k}"))
+            .candidate("AD", |x| axisym_load_and_stiffness(0.05, x))
+            .candidate("hand", |x| pressure_axisym_hand(0.05, x))
+            .states(frustum_states(x_ref))
+            .seed(60 + k as u64)
+            .count(5)
+            .run();
+        show(&report);
     }
+}
+
+/// One step of a one-term Prony (standard linear solid) law on the Voigt strain e, by the
+/// recursive convolution of Taylor, Pister & Goudreau: with the instantaneous nonlinear stress
+/// S⁰(e) = D e + β (e·e) e, γ the relaxing fraction, a = exp(−Δt/τ), g = (1 − a)/(Δt/τ), the
+/// relaxing part q_{n+1} = a q_n + γ g (S⁰(e_{n+1}) − S⁰(e_n)) and
+/// S_{n+1} = (1 − γ) S⁰(e_{n+1}) + q_{n+1}; q_n and S⁰(e_n) are the committed state.
+struct Prony {
+    d: nalgebra::Matrix3<f64>,
+    beta: f64,
+    gamma: f64,
+    a: f64,
+    g: f64,
+}
+
+impl Prony {
+    fn s0<T: Scalar<f64>>(&self, e: &SVector<T, 3>) -> SVector<T, 3> {
+        let ee = e.dot(e);
+        let de = SVector::<T, 3>::from_fn(|i, _| {
+            e[0] * self.d[(i, 0)] + e[1] * self.d[(i, 1)] + e[2] * self.d[(i, 2)]
+        });
+        de + e * (ee * self.beta)
+    }
+    /// S_{n+1}(e_{n+1}; q_n, S⁰_n): the step, written once over the scalar.
+    fn step<T: Scalar<f64>>(
+        &self,
+        e: &SVector<T, 3>,
+        q_n: &SVector<f64, 3>,
+        s0_n: &SVector<f64, 3>,
+    ) -> SVector<T, 3> {
+        let s0 = self.s0(e);
+        let (c, a) = (self.gamma * self.g, self.a);
+        let q = (s0 - s0_n.map(T::from)).map(|v| v * c) + q_n.map(|v| T::from(v * a));
+        s0.map(|v| v * (1.0 - self.gamma)) + q
+    }
+    /// Hand-derived consistent tangent of the step: (1 − γ + γ g)(D + β(2 e eᵀ + (e·e) I)).
+    fn tangent_hand(&self, e: &SVector<f64, 3>) -> nalgebra::Matrix3<f64> {
+        let ds0 = self.d
+            + (e * e.transpose() * 2.0 + nalgebra::Matrix3::identity() * e.dot(e)) * self.beta;
+        ds0 * (1.0 - self.gamma + self.gamma * self.g)
+    }
+}
+
+#[test]
+fn history_dependent_step_consistent_tangent() {
+    let (dt, tau): (f64, f64) = (1.0, 1.0);
+    let a = (-dt / tau).exp();
+    let law = Prony {
+        d: nalgebra::Matrix3::new(4.0, 1.0, 0.0, 1.0, 4.0, 0.0, 0.0, 0.0, 1.5),
+        beta: 20.0,
+        gamma: 0.6,
+        a,
+        g: (1.0 - a) / (dt / tau),
+    };
+    // committed state after a first step from zero to e₁
+    let e1 = SVector::<f64, 3>::new(0.05, -0.02, 0.03);
+    let zero = SVector::<f64, 3>::zeros();
+    let s0_1 = law.s0(&e1);
+    let q_1 = law.step(&e1, &zero, &zero) - s0_1 * (1.0 - law.gamma);
+    let report = Check::residual(|e| law.step(&e, &q_1, &s0_1))
+        .name("Prony step, committed state captured")
+        .hand(|e| law.step(e, &q_1, &s0_1), |e| law.tangent_hand(e))
+        .states(States::perturb(e1, SVector::from([0.05, 0.05, 0.05])))
+        .seed(3)
+        .run();
+    show(&report);
+    // the consistent tangent differs from the instantaneous one by the factor 1 − γ + γ g
+    let e = SVector::<f64, 3>::new(0.08, 0.0, 0.01);
+    let (_, k) = dualfem::ad::residual_jacobian(|e| law.step(&e, &q_1, &s0_1), &e);
+    let k0 = law.tangent_hand(&e) / (1.0 - law.gamma + law.gamma * law.g);
+    assert!(rel(&k, &k0) > 0.1);
 }
 
 #[test]
 fn f32_kernels_agree_with_f64() {
     let m64 = Mooney::new(1.75, 0.15).unwrap();
     let m32 = Mooney::new(1.75f32, 0.15f32).unwrap();
-    let mut rng = Lcg(11);
-    let (tri, x) = random_triangle(&mut rng);
+    let mut rng = verify::rng(11);
+    let x0 = reference_triangle(&mut rng);
+    let tri = Tri3::new(x0, 0.127).unwrap();
+    let x = flat(&x0) * 1.3 + SVector::<f64, 9>::from_fn(|_, _| 0.1 * rng.random_range(-1.0..1.0));
     let tri32 = Tri3 {
         g: tri.g.cast::<f32>(),
         area: tri.area as f32,
@@ -196,6 +288,7 @@ fn f32_kernels_agree_with_f64() {
 
 mod shell {
     use super::*;
+    use dualfem::shell::hand::*;
     use dualfem::shell::pressure::{shell_load, shell_load_and_stiffness};
     use dualfem::shell::{LinearElastic, Shell4, ShellNode};
 
@@ -213,82 +306,61 @@ mod shell {
         Shell4::new(nodes, 4, 3).unwrap()
     }
 
-    pub fn random_state(el: &Shell4<f64>, rng: &mut Lcg) -> SVector<f64, 12> {
-        SVector::from_fn(|k, _| {
-            let nd = &el.nodes[k / 3];
-            match k % 3 {
-                0 => nd.r + 0.2 * rng.next(),
-                1 => nd.z + 0.2 * rng.next(),
-                _ => 0.3 * rng.next(),
-            }
-        })
+    /// x = X + δ: translations up to 0.2, rotations up to 0.3 rad.
+    pub fn states<'a>(el: &Shell4<f64>) -> States<'a, 12> {
+        let amp = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.3 } else { 0.2 });
+        States::perturb(el.x_ref(), amp)
     }
 
     #[test]
-    fn shell_tangent_both_ad_routes_and_fd_agree() {
-        let m = LinearElastic::new(1e6, 1.0 / 3.0).unwrap();
-        let mut rng = Lcg(31);
-        for k in 0..10 {
-            let el = cap_element(0.02 + 0.01 * k as f64, 0.1 + 0.3 * k as f64);
-            let x = random_state(&el, &mut rng);
-            let (w, f, kk) = el.force_and_stiffness(&m, &x);
-            let (wa, fa, ka) = el.force_and_stiffness_ad(&m, &x);
-            assert!((w - wa).abs() <= 1e-12 * wa.abs());
-            assert!(
-                rel(&f, &fa) < 1e-10 && rel(&kk, &ka) < 1e-10,
-                "{} {}",
-                rel(&f, &fa),
-                rel(&kk, &ka)
-            );
-            let ffd = fd_gradient(|x| el.energy(&m, x), &x, 1e-6);
-            assert!(rel(&f, &ffd) < 1e-6, "FD force {}", rel(&f, &ffd));
-            let kfd = fd_jacobian(|x| el.force_and_stiffness(&m, x).1, &x, 1e-6);
-            assert!(rel(&kk, &kfd) < 1e-6, "FD tangent {}", rel(&kk, &kfd));
-            let (_, l) = shell_load_and_stiffness(-30.0, &x);
-            let lfd = fd_jacobian(|x| shell_load(-30.0, x), &x, 1e-6);
-            assert!(rel(&l, &lfd) < 1e-6);
-        }
-    }
-}
-
-mod shell_hand {
-    use super::shell::{cap_element, random_state};
-    use super::*;
-    use dualfem::shell::hand::*;
-    use dualfem::shell::pressure::shell_load_and_stiffness;
-    use dualfem::shell::LinearElastic;
-
-    #[test]
-    fn shell_ad_equals_hand_k_i_plus_k_g_and_r_e() {
+    fn shell_ad_equals_hand_k_i_plus_k_g_equals_fd() {
         // Larsen & Popov Eqs. (28)–(30) by hand (with the finite-rotation α–α term) against AD
         let (e, nu, kappa) = (1e6, 1.0 / 3.0, 5.0 / 6.0);
         let m = LinearElastic::with_shear_factor(e, nu, kappa).unwrap();
-        let mut rng = Lcg(77);
-        for k in 0..10 {
-            let el = cap_element(0.01 + 0.02 * k as f64, 0.1 + 0.25 * k as f64);
-            let x = random_state(&el, &mut rng);
+        for k in 0..3u32 {
+            let el = cap_element(0.01 + 0.05 * k as f64, 0.1 + 0.9 * k as f64);
             let nodes = el.nodes.map(|n| ShellNodeHand {
                 r: n.r,
                 z: n.z,
                 theta: n.theta,
                 h: n.h,
             });
-            // the hand kernels take displacements q = x − X
-            let q = SVector::<f64, 12>::from_fn(|i, _| {
-                x[i] - [nodes[i / 3].r, nodes[i / 3].z, 0.0][i % 3]
-            });
-            let (w, f, kk) = el.force_and_stiffness(&m, &x);
-            let wh = shell_energy_hand(&nodes, e, nu, kappa, 4, 3, &q);
-            let rh = shell_equilibrating_load_hand(&nodes, e, nu, kappa, 4, 3, &q);
-            let (ki, kg) = shell_stiffness_hand(&nodes, e, nu, kappa, 4, 3, &q);
-            assert!((w - wh).abs() <= 1e-11 * w.abs(), "{w} {wh}");
-            assert!(rel(&f, &rh) < 1e-10, "R_E {}", rel(&f, &rh));
-            assert!(rel(&kk, &(ki + kg)) < 1e-10, "K {}", rel(&kk, &(ki + kg)));
-            let (qa, la) = shell_load_and_stiffness(-30.0, &x);
-            let (qh, lh) = shell_pressure_hand(&nodes, -30.0, &q);
-            assert!(rel(&qa, &qh) < 1e-12 && rel(&la, &lh) < 1e-10);
+            let x_ref = el.x_ref();
+            let report = Check::energy(|x| el.energy(&m, &x))
+                .name(format!("shell element {k}"))
+                .candidate("fast AD", |x| {
+                    let (_, f, k) = el.force_and_stiffness(&m, x);
+                    (f, k)
+                })
+                .candidate("element AD", |x| {
+                    let (_, f, k) = el.force_and_stiffness_ad(&m, x);
+                    (f, k)
+                })
+                .candidate("hand", |x| {
+                    // the hand kernels take displacements q = x − X
+                    let (_, f, ki, kg) =
+                        shell_kernel_hand(&nodes, e, nu, kappa, 4, 3, &(x - x_ref));
+                    (f, ki + kg)
+                })
+                .candidate_energy("hand", |x| {
+                    shell_energy_hand(&nodes, e, nu, kappa, 4, 3, &(x - x_ref))
+                })
+                .states(states(&el))
+                .seed(77 + k as u64)
+                .count(4)
+                .run();
+            show(&report);
+            let report = Check::residual(|x| shell_load(-30.0, &x))
+                .name(format!("shell follower pressure {k} (Eq. 32)"))
+                .candidate("AD", |x| shell_load_and_stiffness(-30.0, x))
+                .candidate("hand", |x| shell_pressure_hand(&nodes, -30.0, &(x - x_ref)))
+                .states(states(&el))
+                .seed(31 + k as u64)
+                .count(4)
+                .run();
+            show(&report);
             // the follower load stiffness of one element is not symmetric
-            assert!((la - la.transpose()).amax() > 1e-3 * la.amax());
+            assert!(report.ad_asymmetry.unwrap() > 1e-3);
         }
     }
 }
