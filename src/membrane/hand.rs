@@ -521,6 +521,58 @@ pub fn mooney_axisym_hand<F: Float>(
     (energy, force, k)
 }
 
+/// The geometric (initial-stress) part of [`mooney_axisym_hand`]'s stiffness alone:
+/// K_G = Σ_gp c (W_a ∂²a + W_b ∂²b), with ∂²a = (2/L0²)[[I, −I], [−I, I]] and
+/// ∂²b = (2/R²) ν νᵀ (see the derivation there); K − K_G is the material part. For verification
+/// (the mutation tests drop it).
+pub fn mooney_axisym_geometric_hand<F: Float>(
+    c1: F,
+    c2: F,
+    h0: F,
+    x_ref: &SVector<F, 4>,
+    x: &SVector<F, 4>,
+) -> SMatrix<F, 4, 4> {
+    let one = F::one();
+    let two = F::of(2.0);
+    let half = F::of(0.5);
+    let (dr_ref, dz_ref) = (x_ref[2] - x_ref[0], x_ref[3] - x_ref[1]);
+    let l0sq = dr_ref * dr_ref + dz_ref * dz_ref;
+    let l0 = num_traits::Float::sqrt(l0sq);
+    let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
+    let a = (dr * dr + dz * dz) / l0sq;
+    let ia = one / a;
+    let gp_off = half / num_traits::Float::sqrt(F::of(3.0));
+    let mut k = SMatrix::<F, 4, 4>::zeros();
+    let mut coef_aa = F::zero();
+    for xi in [half - gp_off, half + gp_off] {
+        let n0 = one - xi;
+        let rr = n0 * x_ref[0] + xi * x_ref[2];
+        let r = n0 * x[0] + xi * x[2];
+        let ir2 = one / (rr * rr);
+        let b = r * r * ir2;
+        let ib = one / b;
+        let iab = ia * ib;
+        let wa = c1 * (one - ia * iab) + c2 * (b - ia * ia);
+        let wb = c1 * (one - ib * iab) + c2 * (a - ib * ib);
+        let c = two * F::PI() * h0 * half * rr * l0;
+        let nu = [n0, F::zero(), xi, F::zero()];
+        let cwb2 = c * wb * two * ir2;
+        for i in 0..4 {
+            for j in 0..4 {
+                k[(i, j)] += cwb2 * nu[i] * nu[j];
+            }
+        }
+        coef_aa += c * wa * two / l0sq;
+    }
+    for i in 0..2 {
+        k[(i, i)] += coef_aa;
+        k[(i + 2, i + 2)] += coef_aa;
+        k[(i, i + 2)] -= coef_aa;
+        k[(i + 2, i)] -= coef_aa;
+    }
+    k
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

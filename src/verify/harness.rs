@@ -350,6 +350,7 @@ impl<'a, const M: usize, const N: usize> Check<'a, M, N> {
             rows: M,
             cols: N,
             states: xs.len(),
+            sampled: xs.iter().map(|x| x.as_slice().to_vec()).collect(),
             options: o,
             fd_error,
             ad_asymmetry: (M == N).then_some(ad_asym),
@@ -631,6 +632,8 @@ pub struct Report {
     pub cols: usize,
     /// Number of states.
     pub states: usize,
+    /// The states themselves, in sampling order (the `state` of a [`Worst`] indexes them).
+    pub sampled: Vec<Vec<f64>>,
     /// The options used.
     pub options: Options,
     /// Largest FD error estimate ε_FD = max|K^h − K^{2h}| / max|K| over the states.
