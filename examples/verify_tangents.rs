@@ -1,95 +1,194 @@
-//! AD = hand = finite differences, printed: for each kernel, on random deformed states, the
-//! largest relative differences between the AD tangent, the hand-derived matrix of the papers and
-//! central finite differences. `cargo run --release --example verify_tangents`
-use dualfem::material::Mooney;
-use dualfem::membrane::hand::{mooney_triangle_hand, pressure_triangle_hand};
-use dualfem::membrane::pressure::{triangle_load, triangle_load_and_stiffness};
-use dualfem::membrane::Tri3;
-use dualfem::shell::hand::{shell_kernel_hand, ShellNodeHand};
+//! AD = hand = finite differences, printed: every hand-derived kernel of the crate through the
+//! public harness [`dualfem::verify::Check`], on 50 random deformed states each, then a summary
+//! of the largest relative differences AD vs hand, AD vs FD and the FD error estimate.
+//! `cargo run --release --example verify_tangents` (`-- --quiet` for the summary only)
+use dualfem::material::{MembraneEnergy, Mooney, NeoHookean};
+use dualfem::membrane::hand::*;
+use dualfem::membrane::pressure::{axisym_load, triangle_load};
+use dualfem::membrane::{Axisym2, Tri3};
+use dualfem::scalar::Scalar;
+use dualfem::shell::hand::{shell_kernel_hand, shell_pressure_hand, ShellNodeHand};
+use dualfem::shell::pressure::shell_load;
 use dualfem::shell::{LinearElastic, Shell4, ShellNode};
-use dualfem::verify::{fd_jacobian, relative_difference as rel};
-use nalgebra::{SVector, Vector3};
+use dualfem::verify::{Check, Report, States};
+use nalgebra::{Matrix2, SVector, Vector3};
 
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+const STATES: usize = 50;
+
+fn c_of<T: Scalar<f64>>(e: &SVector<T, 3>) -> Matrix2<T> {
+    Matrix2::new(T::one() + e[0] * 2.0, e[2], e[2], T::one() + e[1] * 2.0)
 }
 
 fn main() {
-    let mut rng = Lcg(1);
-    let (mut t_hand, mut t_fd, mut p_hand, mut p_fd, mut s_hand, mut s_fd) =
-        (0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    let m = Mooney::new(1.75, 0.15).unwrap();
-    let states = 50;
-    for _ in 0..states {
-        // membrane triangle, stretches up to ~2.5
-        let x0 = [
-            Vector3::new(0.0, 0.0, 0.0),
-            Vector3::new(1.0 + 0.3 * rng.next(), 0.2 * rng.next(), 0.0),
-            Vector3::new(0.2 * rng.next(), 1.0 + 0.3 * rng.next(), 0.0),
-        ];
-        let tri = Tri3::new(x0, 0.127).unwrap();
-        let x = SVector::<f64, 9>::from_fn(|i, _| x0[i / 3][i % 3] * 1.8 + 0.3 * rng.next());
-        let (_, _, k) = tri.force_and_stiffness(&m, &x).unwrap();
-        let (_, _, kh) = mooney_triangle_hand(1.75, 0.15, tri.thickness, tri.area, &tri.g, &x);
-        let kfd = fd_jacobian(|x| tri.force_and_stiffness(&m, x).unwrap().1, &x, 1e-6);
-        t_hand = t_hand.max(rel(&k, &kh));
-        t_fd = t_fd.max(rel(&k, &kfd));
-        let (_, l) = triangle_load_and_stiffness(0.1, &x);
-        let (_, lh) = pressure_triangle_hand(0.1, &x);
-        p_hand = p_hand.max(rel(&l, &lh));
-        p_fd = p_fd.max(rel(&l, &fd_jacobian(|x| triangle_load(0.1, x), &x, 1e-6)));
-        // shell element on a spherical arc, rotations up to 0.3 rad
-        let nodes: [ShellNode<f64>; 4] = std::array::from_fn(|i| {
-            let phi = 0.2 + 0.1 * i as f64 / 3.0;
-            ShellNode {
-                r: 30.0 * phi.sin(),
-                z: 30.0 * phi.cos(),
-                theta: std::f64::consts::FRAC_PI_2 - phi,
-                h: 1.0,
-            }
-        });
-        let el = Shell4::new(nodes, 4, 3).unwrap();
-        let q = SVector::<f64, 12>::from_fn(|k, _| {
-            if k % 3 == 2 {
-                0.3 * rng.next()
-            } else {
-                0.2 * rng.next()
-            }
-        });
-        let mat = LinearElastic::new(1e6, 0.3).unwrap();
-        let (_, _, ks) = el.force_and_stiffness_displacement(&mat, &q);
-        let hn = nodes.map(|n| ShellNodeHand {
-            r: n.r,
-            z: n.z,
-            theta: n.theta,
-            h: n.h,
-        });
-        let (_, _, ki, kg) = shell_kernel_hand(&hn, 1e6, 0.3, 5.0 / 6.0, 4, 3, &q);
-        s_hand = s_hand.max(rel(&ks, &(ki + kg)));
-        s_fd = s_fd.max(rel(
-            &ks,
-            &fd_jacobian(|q| el.force_and_stiffness_displacement(&mat, q).1, &q, 1e-6),
-        ));
+    let quiet = std::env::args().any(|a| a == "--quiet");
+    let mut reports: Vec<(&str, Report)> = Vec::new();
+
+    // membrane triangle, stretches 0.7 … 1.6, rotations up to 1 rad
+    let x_ref = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.2, 0.1, 0.0),
+        Vector3::new(0.2, 0.9, 0.1),
+    ];
+    let tri = Tri3::new(x_ref, 0.127).unwrap();
+    let x0 = SVector::<f64, 9>::from_iterator(x_ref.iter().flatten().copied());
+    let (c1, c2) = (1.75, 0.15);
+    let mooney = Mooney::new(c1, c2).unwrap();
+    let neo = NeoHookean::new(1.14).unwrap();
+    let positive = |x: &SVector<f64, 9>| dualfem::scalar::det2(&tri.right_cauchy_green(x)) > 0.0;
+    reports.push((
+        "Mooney triangle (O&K Eq. 48)",
+        Check::energy(|x| tri.energy(&mooney, &x))
+            .name("Mooney triangle")
+            .candidate("hand", |x| {
+                let (_, f, k) = mooney_triangle_hand(c1, c2, tri.thickness, tri.area, &tri.g, x);
+                (f, k)
+            })
+            .states(States::positions(x0, 3))
+            .accept(positive)
+            .count(STATES)
+            .run(),
+    ));
+    reports.push((
+        "neo-Hookean triangle (O&K Eq. 50)",
+        Check::energy(|x| tri.energy(&neo, &x))
+            .name("neo-Hookean triangle")
+            .candidate("hand", |x| {
+                let (_, f, k) = neo_hookean_triangle_hand(1.14, tri.thickness, tri.area, &tri.g, x);
+                (f, k)
+            })
+            .states(States::positions(x0, 3))
+            .accept(positive)
+            .count(STATES)
+            .run(),
+    ));
+    reports.push((
+        "Mooney S, D (O&K Eqs. 40, 42)",
+        Check::energy(|e| mooney.energy(&c_of(&e)))
+            .name("Mooney S and D")
+            .hand(
+                |e| {
+                    let s = mooney_stress_hand(c1, c2, &c_of(e));
+                    SVector::from([s[(0, 0)], s[(1, 1)], s[(0, 1)]])
+                },
+                |e| mooney_material_tangent_hand(c1, c2, &c_of(e)),
+            )
+            .states(States::perturb(
+                SVector::from([0.3, 0.2, 0.1]),
+                SVector::from([0.35, 0.35, 0.3]),
+            ))
+            .accept(|e| dualfem::scalar::det2(&c_of(e)) > 0.1)
+            .count(STATES)
+            .run(),
+    ));
+    reports.push((
+        "triangle follower pressure (O&K 87-96)",
+        Check::residual(|x| triangle_load(0.1, &x))
+            .name("triangle follower pressure")
+            .candidate("hand", |x| pressure_triangle_hand(0.1, x))
+            .states(States::positions(x0, 3))
+            .count(STATES)
+            .run(),
+    ));
+
+    // frustum
+    let xf = SVector::<f64, 4>::new(1.2, 0.1, 2.3, -0.2);
+    let frustum = Axisym2::new(xf, 0.02).unwrap();
+    let frustum_states = || States::perturb(xf * 1.6, SVector::from_element(0.2));
+    reports.push((
+        "Mooney frustum",
+        Check::energy(|x| frustum.energy(&mooney, &x))
+            .name("Mooney frustum")
+            .candidate("hand", |x| {
+                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &xf, x);
+                (f, k)
+            })
+            .states(frustum_states())
+            .count(STATES)
+            .run(),
+    ));
+    reports.push((
+        "frustum follower pressure",
+        Check::residual(|x| axisym_load(0.05, &x))
+            .name("frustum follower pressure")
+            .candidate("hand", |x| pressure_axisym_hand(0.05, x))
+            .states(frustum_states())
+            .count(STATES)
+            .run(),
+    ));
+
+    // shell element on a spherical arc, translations up to 0.2, rotations up to 0.3 rad
+    let nodes: [ShellNode<f64>; 4] = std::array::from_fn(|i| {
+        let phi = 0.2 + 0.1 * i as f64 / 3.0;
+        ShellNode {
+            r: 30.0 * phi.sin(),
+            z: 30.0 * phi.cos(),
+            theta: std::f64::consts::FRAC_PI_2 - phi,
+            h: 1.0,
+        }
+    });
+    let el = Shell4::new(nodes, 4, 3).unwrap();
+    let hn = nodes.map(|n| ShellNodeHand {
+        r: n.r,
+        z: n.z,
+        theta: n.theta,
+        h: n.h,
+    });
+    let mat = LinearElastic::new(1e6, 0.3).unwrap();
+    let xs = el.x_ref();
+    let amp = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.3 } else { 0.2 });
+    reports.push((
+        "shell K_I + K_G (L&P Eqs. 28-30)",
+        Check::energy(|x| el.energy(&mat, &x))
+            .name("shell element")
+            .candidate("hand", |x| {
+                let (_, f, ki, kg) = shell_kernel_hand(&hn, 1e6, 0.3, 5.0 / 6.0, 4, 3, &(x - xs));
+                (f, ki + kg)
+            })
+            .states(States::perturb(xs, amp))
+            .count(STATES)
+            .run(),
+    ));
+    reports.push((
+        "shell follower pressure (L&P Eq. 32)",
+        Check::residual(|x| shell_load(-30.0, &x))
+            .name("shell follower pressure")
+            .candidate("hand", |x| shell_pressure_hand(&hn, -30.0, &(x - xs)))
+            .states(States::perturb(xs, amp))
+            .count(STATES)
+            .run(),
+    ));
+
+    if !quiet {
+        for (_, r) in &reports {
+            println!("{r}");
+        }
     }
-    println!("largest relative difference over {states} random deformed states (f64)");
-    println!("{:<44} {:>12} {:>12}", "kernel", "AD vs hand", "AD vs FD");
+    println!("largest relative difference over {STATES} random deformed states (f64)");
     println!(
-        "{:<44} {:>12.2e} {:>12.2e}",
-        "Mooney triangle tangent (O&K Eq. 48)", t_hand, t_fd
+        "{:<40} {:>11} {:>11} {:>11} {:>11} {:>11}",
+        "kernel", "AD vs hand", "AD vs FD", "hand vs FD", "FD error", "K asymmetry"
     );
-    println!(
-        "{:<44} {:>12.2e} {:>12.2e}",
-        "triangle follower-pressure stiffness", p_hand, p_fd
-    );
-    println!(
-        "{:<44} {:>12.2e} {:>12.2e}",
-        "shell K_I + K_G (L&P Eqs. 28-29)", s_hand, s_fd
-    );
+    for (label, r) in &reports {
+        let hand = r.candidate("hand").unwrap();
+        println!(
+            "{:<40} {:>11.2e} {:>11.2e} {:>11.2e} {:>11.2e} {:>11.2e}",
+            label,
+            hand.tangent_vs_ad.max_rel,
+            r.tangent_ad_vs_fd.max_rel,
+            hand.tangent_vs_fd.max_rel,
+            r.fd_error,
+            r.ad_asymmetry.unwrap_or(f64::NAN),
+        );
+    }
+    let failed: Vec<&str> = reports
+        .iter()
+        .filter(|(_, r)| !r.passed())
+        .map(|(l, _)| *l)
+        .collect();
+    if failed.is_empty() {
+        println!("all kernels: AD = hand (tol 1e-10) = FD (tol 1e-6)");
+    } else {
+        println!("FAILED: {failed:?}");
+        std::process::exit(1);
+    }
 }
