@@ -578,15 +578,14 @@ mod tests {
     use super::*;
     use crate::material::{MembraneEnergy, Mooney, NeoHookean};
 
-    /// Fixed-seed linear congruential generator (Knuth's MMIX constants).
-    struct Lcg(u64);
-    impl Lcg {
+    /// The crate's one seeded generator (`verify::rng`, PCG64) wrapped for these tests.
+    struct TestRng(crate::verify::Rng);
+    impl TestRng {
+        fn new(seed: u64) -> Self {
+            Self(crate::verify::rng(seed))
+        }
         fn unit(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+            rand::Rng::random::<f64>(&mut self.0)
         }
         /// uniform in [lo, hi)
         fn range(&mut self, lo: f64, hi: f64) -> f64 {
@@ -595,7 +594,7 @@ mod tests {
     }
 
     /// Random reference triangle in 2-D: (g, A0) and its nodes.
-    fn reference_triangle(rng: &mut Lcg) -> (SMatrix<f64, 3, 2>, f64, [[f64; 2]; 3]) {
+    fn reference_triangle(rng: &mut TestRng) -> (SMatrix<f64, 3, 2>, f64, [[f64; 2]; 3]) {
         let xr = [
             [rng.range(-0.1, 0.1), rng.range(-0.1, 0.1)],
             [1.0 + rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)],
@@ -621,7 +620,7 @@ mod tests {
     }
 
     /// Deformed state: stretched, rotated, translated and perturbed reference triangle.
-    fn deformed_triangle(rng: &mut Lcg, xr: &[[f64; 2]; 3], noise: f64) -> SVector<f64, 9> {
+    fn deformed_triangle(rng: &mut TestRng, xr: &[[f64; 2]; 3], noise: f64) -> SVector<f64, 9> {
         let rot = rotation([
             rng.range(-2.0, 2.0),
             rng.range(-2.0, 2.0),
@@ -665,7 +664,7 @@ mod tests {
 
     #[test]
     fn hand_stress_zero_at_identity_and_matches_energy() {
-        let mut rng = Lcg(7);
+        let mut rng = TestRng::new(7);
         for _ in 0..10 {
             let (c1, c2) = (rng.range(0.5, 10.0), rng.range(0.0, 3.0));
             let s = mooney_stress_hand(c1, c2, &Matrix2::identity());
@@ -719,7 +718,7 @@ mod tests {
 
     #[test]
     fn hand_triangle_fd_mooney_and_neo_hookean() {
-        let mut rng = Lcg(12345);
+        let mut rng = TestRng::new(12345);
         for case in 0..8 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.1);
@@ -781,7 +780,7 @@ mod tests {
 
     #[test]
     fn hand_triangle_rigid_motion_is_stress_free() {
-        let mut rng = Lcg(99);
+        let mut rng = TestRng::new(99);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let rot = rotation([
@@ -804,7 +803,7 @@ mod tests {
 
     #[test]
     fn hand_pressure_triangle() {
-        let mut rng = Lcg(2024);
+        let mut rng = TestRng::new(2024);
         for _ in 0..8 {
             let (_, _, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.2);
@@ -845,7 +844,7 @@ mod tests {
 
     #[test]
     fn hand_pressure_axisym() {
-        let mut rng = Lcg(31);
+        let mut rng = TestRng::new(31);
         for _ in 0..8 {
             let x = SVector::<f64, 4>::new(
                 rng.range(0.0, 2.0),
@@ -885,7 +884,7 @@ mod tests {
         assert!(q[0].abs() < 1e-15 && q[2].abs() < 1e-15);
     }
 
-    fn random_axisym(rng: &mut Lcg, pole: bool) -> (SVector<f64, 4>, SVector<f64, 4>) {
+    fn random_axisym(rng: &mut TestRng, pole: bool) -> (SVector<f64, 4>, SVector<f64, 4>) {
         let r0 = if pole { 0.0 } else { rng.range(0.3, 2.0) };
         let xr = SVector::<f64, 4>::new(
             r0,
@@ -910,7 +909,7 @@ mod tests {
 
     #[test]
     fn hand_axisym_mooney_fd() {
-        let mut rng = Lcg(4711);
+        let mut rng = TestRng::new(4711);
         for case in 0..10 {
             let (xr, x) = random_axisym(&mut rng, case % 3 == 0);
             let (c1, c2, h0) = (
@@ -972,7 +971,7 @@ mod tests {
 
     #[test]
     fn hand_f32_agrees_with_f64() {
-        let mut rng = Lcg(5);
+        let mut rng = TestRng::new(5);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.1);

@@ -671,15 +671,14 @@ mod tests {
     use super::*;
     use nalgebra::Vector2;
 
-    /// Fixed-seed linear congruential generator (Knuth's MMIX constants).
-    struct Lcg(u64);
-    impl Lcg {
+    /// The crate's one seeded generator (`verify::rng`, PCG64) wrapped for these tests.
+    struct TestRng(crate::verify::Rng);
+    impl TestRng {
+        fn new(seed: u64) -> Self {
+            Self(crate::verify::rng(seed))
+        }
         fn unit(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+            rand::Rng::random::<f64>(&mut self.0)
         }
         /// uniform in [lo, hi)
         fn range(&mut self, lo: f64, hi: f64) -> f64 {
@@ -694,7 +693,7 @@ mod tests {
 
     /// Spherical-cap-like element: nodes equally spaced on an arc of radius 50 about the origin,
     /// polar angle φ ∈ [φ0, φ0 + 0.05], radial normal θ_i = π/2 − φ_i, thickness 0.1..2.5.
-    fn cap_element(rng: &mut Lcg) -> [ShellNodeHand<f64>; 4] {
+    fn cap_element(rng: &mut TestRng) -> [ShellNodeHand<f64>; 4] {
         let phi0 = rng.range(0.1, 1.2);
         core::array::from_fn(|i| {
             let phi = phi0 + SPAN * i as f64 / 3.0;
@@ -708,7 +707,7 @@ mod tests {
     }
 
     /// Random state: translations up to 0.1·LEN, rotations up to 0.3 rad.
-    fn random_q(rng: &mut Lcg) -> SVector<f64, 12> {
+    fn random_q(rng: &mut TestRng) -> SVector<f64, 12> {
         SVector::<f64, 12>::from_fn(|j, _| {
             if j % 3 == 2 {
                 rng.range(-0.3, 0.3)
@@ -846,7 +845,7 @@ mod tests {
 
     #[test]
     fn energy_matches_literal_specification() {
-        let mut rng = Lcg(17);
+        let mut rng = TestRng::new(17);
         for case in 0..10 {
             let nodes = cap_element(&mut rng);
             let q = random_q(&mut rng);
@@ -877,7 +876,7 @@ mod tests {
 
     #[test]
     fn force_and_stiffness_match_finite_differences() {
-        let mut rng = Lcg(2718);
+        let mut rng = TestRng::new(2718);
         for case in 0..12 {
             let nodes = cap_element(&mut rng);
             let q = random_q(&mut rng);
@@ -940,7 +939,7 @@ mod tests {
 
     #[test]
     fn undeformed_and_rigid_z_translation_are_stress_free() {
-        let mut rng = Lcg(5);
+        let mut rng = TestRng::new(5);
         for _ in 0..4 {
             let nodes = cap_element(&mut rng);
             let dz = rng.range(-3.0, 3.0);
@@ -965,7 +964,7 @@ mod tests {
 
     #[test]
     fn rigid_rotation_has_no_meridional_strain() {
-        let mut rng = Lcg(777);
+        let mut rng = TestRng::new(777);
         for case in 0..6 {
             let nodes = cap_element(&mut rng);
             let beta = if case % 2 == 0 { 0.7 } else { -0.7 };
@@ -994,7 +993,7 @@ mod tests {
 
     #[test]
     fn pressure_load_and_load_stiffness() {
-        let mut rng = Lcg(31);
+        let mut rng = TestRng::new(31);
         for _ in 0..8 {
             let nodes = cap_element(&mut rng);
             let q = random_q(&mut rng);
@@ -1058,7 +1057,7 @@ mod tests {
 
     #[test]
     fn f32_agrees_with_f64() {
-        let mut rng = Lcg(99);
+        let mut rng = TestRng::new(99);
         for _ in 0..4 {
             let nodes = cap_element(&mut rng);
             let q = random_q(&mut rng);
