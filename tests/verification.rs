@@ -364,3 +364,56 @@ mod shell {
         }
     }
 }
+
+#[test]
+fn position_sampler_keeps_stretches_in_bounds_and_elements_upright() {
+    // noise-free: every in-plane principal stretch of the triangle lies in the stretch range of
+    // U (the Rayleigh quotient of UᵀU), and no state inverts (det C > 0)
+    let x0 = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.3, 0.1, 0.2),
+        Vector3::new(0.2, 0.9, -0.1),
+    ];
+    let tri = Tri3::new(x0, 0.1).unwrap();
+    let deform = verify::Deform {
+        noise: 0.0,
+        ..Default::default()
+    };
+    let mut states = States::positions_with(flat(&x0), 3, deform);
+    let mut rng = verify::rng(1);
+    let (lo, hi) = deform.stretch;
+    for k in 0..200 {
+        let x = states.sample(&mut rng, k);
+        let c = tri.right_cauchy_green(&x);
+        let eig = c.symmetric_eigenvalues();
+        for l in eig.iter() {
+            let l = l.sqrt();
+            assert!(l >= lo - 1e-12 && l <= hi + 1e-12, "stretch {l}");
+        }
+    }
+}
+
+#[test]
+fn fd_noise_is_told_apart_from_a_real_disagreement() {
+    // a far too small FD step: round-off ε‖r‖/h dominates; the two-step estimate sees it and the
+    // verdict against FD is "inconclusive", while the exact AD leg still passes
+    let m = Mooney::new(1.75, 0.15).unwrap();
+    let x0 = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.3, 0.1, 0.2),
+        Vector3::new(0.2, 0.9, -0.1),
+    ];
+    let tri = Tri3::new(x0, 0.127).unwrap();
+    let report = Check::energy(|x| tri.energy(&m, &x))
+        .hand_tangent(|x| mooney_triangle_hand(1.75, 0.15, tri.thickness, tri.area, &tri.g, x).2)
+        .states(States::positions(flat(&x0), 3))
+        .fd_step(1e-13)
+        .count(5)
+        .run();
+    println!("{report}");
+    let hand = report.candidate("hand").unwrap();
+    assert!(hand.tangent_vs_ad.passed());
+    assert!(report.fd_error > report.options.fd_tol);
+    assert_eq!(hand.tangent_vs_fd.verdict(), verify::Verdict::Inconclusive);
+    assert!(!report.passed());
+}

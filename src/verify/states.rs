@@ -95,8 +95,8 @@ impl<'a, const N: usize> States<'a, N> {
         Self::Custom(Box::new(f))
     }
 
-    /// One sample (`List` states are taken by the harness directly).
-    pub(crate) fn sample(&mut self, rng: &mut Rng, k: usize) -> SVector<f64, N> {
+    /// The k-th sample, drawn from `rng` (a `List` returns its k-th entry, cyclically).
+    pub fn sample(&mut self, rng: &mut Rng, k: usize) -> SVector<f64, N> {
         match self {
             Self::Positions {
                 reference,
