@@ -18,6 +18,7 @@
 //! - T lies inside the structural mask that the mutation's name describes (a check of the test);
 //! - a gross mutation (> 100 × fd_tol) is also a DISAGREE against FD, with flagged ⊆ T; a
 //!   residual-only mutation leaves both tangent legs passing.
+//!
 //! The unmutated kernel ("hand") passes in the same run.
 use dualfem::material::{MembraneEnergy, Mooney, NeoHookean};
 use dualfem::membrane::hand::*;
@@ -31,6 +32,9 @@ use dualfem::verify::{Check, Comparison, Report, States, Verdict};
 use nalgebra::{DMatrix, Matrix2, SMatrix, SVector, Vector3};
 use std::rc::Rc;
 
+/// (f, K_M, K_G) of a triangle kernel.
+type TriParts<'a> =
+    Rc<dyn Fn(&SVector<f64, 9>) -> (SVector<f64, 9>, SMatrix<f64, 9, 9>, SMatrix<f64, 9, 9>) + 'a>;
 type Pair<const M: usize, const N: usize> = (SVector<f64, M>, SMatrix<f64, M, N>);
 type Kernel<'a, const M: usize, const N: usize> = Rc<dyn Fn(&SVector<f64, N>) -> Pair<M, N> + 'a>;
 
@@ -242,12 +246,7 @@ fn same_direction(i: usize, j: usize) -> bool {
 }
 
 /// Mutants of a triangle kernel split as (f, K_M, K_G).
-fn triangle_mutants<'a>(
-    parts: Rc<
-        dyn Fn(&SVector<f64, 9>) -> (SVector<f64, 9>, SMatrix<f64, 9, 9>, SMatrix<f64, 9, 9>) + 'a,
-    >,
-    subtle: bool,
-) -> Vec<Mutant<'a, 9, 9>> {
+fn triangle_mutants<'a>(parts: TriParts<'a>, subtle: bool) -> Vec<Mutant<'a, 9, 9>> {
     let p = |f: fn(SVector<f64, 9>, SMatrix<f64, 9, 9>, SMatrix<f64, 9, 9>) -> Pair<9, 9>| {
         let parts = parts.clone();
         move |x: &SVector<f64, 9>| {
@@ -330,9 +329,7 @@ fn check_triangle<'a, M: MembraneEnergy<f64>>(
     m: &'a M,
     tri: &'a Tri3<f64>,
     x_ref: SVector<f64, 9>,
-    parts: Rc<
-        dyn Fn(&SVector<f64, 9>) -> (SVector<f64, 9>, SMatrix<f64, 9, 9>, SMatrix<f64, 9, 9>) + 'a,
-    >,
+    parts: TriParts<'a>,
     subtle: bool,
 ) -> Report {
     let pp = parts.clone();
