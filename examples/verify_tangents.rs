@@ -134,7 +134,7 @@ fn main() {
         h: n.h,
     });
     let mat = LinearElastic::new(1e6, 0.3).unwrap();
-    let xs = el.x_ref();
+    let xs = SVector::<f64, 12>::from_fn(|k, _| [hn[k / 3].r, hn[k / 3].z, 0.0][k % 3]);
     let amp = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.3 } else { 0.2 });
     reports.push((
         "shell K_I + K_G (L&P Eqs. 28-30)",

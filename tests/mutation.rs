@@ -622,9 +622,14 @@ fn shell() -> (Shell4<f64>, [ShellNodeHand<f64>; 4]) {
     (Shell4::new(nodes, 4, 3).unwrap(), hand)
 }
 
-fn shell_states<'a>(el: &Shell4<f64>) -> States<'a, 12> {
+/// The reference dofs X = (R_i, Z_i, 0) of the nodes.
+fn reference_dofs(nodes: &[ShellNodeHand<f64>; 4]) -> SVector<f64, 12> {
+    SVector::from_fn(|k, _| [nodes[k / 3].r, nodes[k / 3].z, 0.0][k % 3])
+}
+
+fn shell_states<'a>(nodes: &[ShellNodeHand<f64>; 4]) -> States<'a, 12> {
     let amp = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.3 } else { 0.2 });
-    States::perturb(el.x_ref(), amp)
+    States::perturb(reference_dofs(nodes), amp)
 }
 
 type ShellParts = (
@@ -639,7 +644,7 @@ fn shell_mutants_are_caught() {
     let (el, nodes) = shell();
     let (e, nu, kappa) = (1e6, 0.3, 5.0 / 6.0);
     let mat = LinearElastic::with_shear_factor(e, nu, kappa).unwrap();
-    let x_ref = el.x_ref();
+    let x_ref = reference_dofs(&nodes);
     // (R_E, K_I, K_G, K_rot) of q = x − X
     let parts = Rc::new(move |x: &SVector<f64, 12>| -> ShellParts {
         let q = x - x_ref;
@@ -708,7 +713,7 @@ fn shell_mutants_are_caught() {
     ];
     let check = Check::energy(|x| el.energy(&mat, &x))
         .name("shell element K_I + K_G")
-        .states(shell_states(&el))
+        .states(shell_states(&nodes))
         .count(4);
     catch_all(check, original, mutants);
 
@@ -768,7 +773,7 @@ fn shell_mutants_are_caught() {
     ];
     let check = Check::residual(|x| shell_load(-30.0, &x))
         .name("shell follower pressure")
-        .states(shell_states(&el))
+        .states(shell_states(&nodes))
         .count(4);
     let report = catch_all(check, original, mutants);
     let t = &report.candidate("transposed L").unwrap().tangent_vs_ad;

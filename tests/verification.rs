@@ -293,8 +293,9 @@ mod shell {
     use dualfem::shell::{LinearElastic, Shell4, ShellNode};
 
     /// A cubic element on a spherical arc of radius 50 (φ from φ0 to φ0 + 0.05), radial normals.
-    pub fn cap_element(phi0: f64, h: f64) -> Shell4<f64> {
-        let nodes = std::array::from_fn(|i| {
+    /// Returns the element and its nodes for the hand kernels.
+    pub fn cap_element(phi0: f64, h: f64) -> (Shell4<f64>, [ShellNodeHand<f64>; 4]) {
+        let nodes: [ShellNode<f64>; 4] = std::array::from_fn(|i| {
             let phi = phi0 + 0.05 * i as f64 / 3.0;
             ShellNode {
                 r: 50.0 * phi.sin(),
@@ -303,13 +304,24 @@ mod shell {
                 h,
             }
         });
-        Shell4::new(nodes, 4, 3).unwrap()
+        let hand = nodes.map(|n| ShellNodeHand {
+            r: n.r,
+            z: n.z,
+            theta: n.theta,
+            h: n.h,
+        });
+        (Shell4::new(nodes, 4, 3).unwrap(), hand)
+    }
+
+    /// The reference dofs X = (R_i, Z_i, 0) of the nodes.
+    pub fn reference_dofs(nodes: &[ShellNodeHand<f64>; 4]) -> SVector<f64, 12> {
+        SVector::from_fn(|k, _| [nodes[k / 3].r, nodes[k / 3].z, 0.0][k % 3])
     }
 
     /// x = X + δ: translations up to 0.2, rotations up to 0.3 rad.
-    pub fn states<'a>(el: &Shell4<f64>) -> States<'a, 12> {
+    pub fn states<'a>(nodes: &[ShellNodeHand<f64>; 4]) -> States<'a, 12> {
         let amp = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.3 } else { 0.2 });
-        States::perturb(el.x_ref(), amp)
+        States::perturb(reference_dofs(nodes), amp)
     }
 
     #[test]
@@ -318,14 +330,8 @@ mod shell {
         let (e, nu, kappa) = (1e6, 1.0 / 3.0, 5.0 / 6.0);
         let m = LinearElastic::with_shear_factor(e, nu, kappa).unwrap();
         for k in 0..3u32 {
-            let el = cap_element(0.01 + 0.05 * k as f64, 0.1 + 0.9 * k as f64);
-            let nodes = el.nodes.map(|n| ShellNodeHand {
-                r: n.r,
-                z: n.z,
-                theta: n.theta,
-                h: n.h,
-            });
-            let x_ref = el.x_ref();
+            let (el, nodes) = cap_element(0.01 + 0.05 * k as f64, 0.1 + 0.9 * k as f64);
+            let x_ref = reference_dofs(&nodes);
             let report = Check::energy(|x| el.energy(&m, &x))
                 .name(format!("shell element {k}"))
                 .candidate("fast AD", |x| {
@@ -345,7 +351,7 @@ mod shell {
                 .candidate_energy("hand", |x| {
                     shell_energy_hand(&nodes, e, nu, kappa, 4, 3, &(x - x_ref))
                 })
-                .states(states(&el))
+                .states(states(&nodes))
                 .seed(77 + k as u64)
                 .count(4)
                 .run();
@@ -354,7 +360,7 @@ mod shell {
                 .name(format!("shell follower pressure {k} (Eq. 32)"))
                 .candidate("AD", |x| shell_load_and_stiffness(-30.0, x))
                 .candidate("hand", |x| shell_pressure_hand(&nodes, -30.0, &(x - x_ref)))
-                .states(states(&el))
+                .states(states(&nodes))
                 .seed(31 + k as u64)
                 .count(4)
                 .run();
