@@ -25,8 +25,9 @@
 //! - finite differences: with h = `fd_step`·max(1, ‖x‖∞), the central difference
 //!   K^h_{:j} = (r(x + h e_j) − r(x − h e_j)) / 2h has truncation error O(h²) and round-off
 //!   O(ε‖r‖/h); the estimate of its error is ε_FD = max_ij |K^h_ij − K^{2h}_ij| / max_ij |K_ij|
-//!   (the difference of two step sizes: 3/4 of it is the O(h²) truncation of K^{2h}, the rest is
-//!   round-off). A candidate that differs from FD by far more than ε_FD disagrees for real; one
+//!   (the difference of two step sizes: where truncation dominates, K^h − K^{2h} = c h² − 4c h²
+//!   is 3× the error of K^h, a conservative estimate; where round-off dominates, it is of the
+//!   size of the round-off). A candidate that differs from FD by far more than ε_FD disagrees for real; one
 //!   whose difference is of the size of ε_FD is "inconclusive" (change the step, or trust the AD
 //!   leg, which has no truncation error).
 //!
