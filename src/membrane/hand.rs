@@ -118,6 +118,21 @@ fn triangle_kernel<F: Float>(
     x: &SVector<F, 9>,
     material: impl FnOnce(F, F, F) -> Voigt<F>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>) {
+    let (w, force, k, _) = triangle_kernel_parts(scale, g, x, material, true);
+    (w, force, k)
+}
+
+/// [`triangle_kernel`] with the geometric part returned apart: (Π, f, K, geo) where
+/// geo[n][m] = scale·g_nᵀ S g_m (upper triangle, n ≤ m) and K includes it only if `with_geo`.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)] // index loops mirror the B-matrix formulas
+fn triangle_kernel_parts<F: Float>(
+    scale: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+    material: impl FnOnce(F, F, F) -> Voigt<F>,
+    with_geo: bool,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, [[F; 3]; 3]) {
     let f = deformation_gradient(g, x);
     let dot = |a: usize, b: usize| f[0][a] * f[0][b] + f[1][a] * f[1][b] + f[2][a] * f[2][b];
     let (w, s, d) = material(dot(0, 0), dot(1, 1), dot(0, 1));
@@ -164,14 +179,68 @@ fn triangle_kernel<F: Float>(
     for i in 0..9 {
         for j in i..9 {
             let mut v = b[0][i] * db[0][j] + b[1][i] * db[1][j] + b[2][i] * db[2][j];
-            if i % 3 == j % 3 {
+            if with_geo && i % 3 == j % 3 {
                 v += geo[i / 3][j / 3];
             }
             k[(i, j)] = v;
             k[(j, i)] = v;
         }
     }
-    (scale * w, force, k)
+    (scale * w, force, k, geo)
+}
+
+/// The geometric (initial-stress) stiffness K_G = A0 h0 [g_nᵀ S g_m] δ_ij as a 9×9 matrix from
+/// the upper-triangle node blocks of [`triangle_kernel_parts`].
+fn geometric_matrix<F: Float>(geo: &[[F; 3]; 3]) -> SMatrix<F, 9, 9> {
+    let mut k = SMatrix::<F, 9, 9>::zeros();
+    for n in 0..3 {
+        for m in 0..3 {
+            let v = geo[n.min(m)][n.max(m)];
+            for i in 0..3 {
+                k[(3 * n + i, 3 * m + i)] = v;
+            }
+        }
+    }
+    k
+}
+
+/// [`mooney_triangle_hand`] with its stiffness split into the material part K_M = A0 h0 BᵀDB
+/// and the geometric part K_G = A0 h0 [g_nᵀ S g_m] δ_ij (K = K_M + K_G): returns
+/// (Π, f, K_M, K_G). For verification of each part (the mutation tests drop or flip K_G).
+pub fn mooney_triangle_parts_hand<F: Float>(
+    c1: F,
+    c2: F,
+    h0: F,
+    area0: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
+    let (w, f, k_m, geo) = triangle_kernel_parts(
+        area0 * h0,
+        g,
+        x,
+        |c11, c22, c12| mooney_voigt(c1, c2, c11, c22, c12),
+        false,
+    );
+    (w, f, k_m, geometric_matrix(&geo))
+}
+
+/// [`neo_hookean_triangle_hand`] split as in [`mooney_triangle_parts_hand`]: (Π, f, K_M, K_G).
+pub fn neo_hookean_triangle_parts_hand<F: Float>(
+    c: F,
+    h0: F,
+    area0: F,
+    g: &SMatrix<F, 3, 2>,
+    x: &SVector<F, 9>,
+) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
+    let (w, f, k_m, geo) = triangle_kernel_parts(
+        area0 * h0,
+        g,
+        x,
+        |c11, c22, c12| neo_hookean_voigt(c, c11, c22, c12),
+        false,
+    );
+    (w, f, k_m, geometric_matrix(&geo))
 }
 
 /// Second Piola–Kirchhoff stress S = 2 ∂W/∂C of an incompressible Mooney membrane in plane stress.
@@ -452,20 +521,71 @@ pub fn mooney_axisym_hand<F: Float>(
     (energy, force, k)
 }
 
+/// The geometric (initial-stress) part of [`mooney_axisym_hand`]'s stiffness alone:
+/// K_G = Σ_gp c (W_a ∂²a + W_b ∂²b), with ∂²a = (2/L0²)[[I, −I], [−I, I]] and
+/// ∂²b = (2/R²) ν νᵀ (see the derivation there); K − K_G is the material part. For verification
+/// (the mutation tests drop it).
+pub fn mooney_axisym_geometric_hand<F: Float>(
+    c1: F,
+    c2: F,
+    h0: F,
+    x_ref: &SVector<F, 4>,
+    x: &SVector<F, 4>,
+) -> SMatrix<F, 4, 4> {
+    let one = F::one();
+    let two = F::of(2.0);
+    let half = F::of(0.5);
+    let (dr_ref, dz_ref) = (x_ref[2] - x_ref[0], x_ref[3] - x_ref[1]);
+    let l0sq = dr_ref * dr_ref + dz_ref * dz_ref;
+    let l0 = num_traits::Float::sqrt(l0sq);
+    let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
+    let a = (dr * dr + dz * dz) / l0sq;
+    let ia = one / a;
+    let gp_off = half / num_traits::Float::sqrt(F::of(3.0));
+    let mut k = SMatrix::<F, 4, 4>::zeros();
+    let mut coef_aa = F::zero();
+    for xi in [half - gp_off, half + gp_off] {
+        let n0 = one - xi;
+        let rr = n0 * x_ref[0] + xi * x_ref[2];
+        let r = n0 * x[0] + xi * x[2];
+        let ir2 = one / (rr * rr);
+        let b = r * r * ir2;
+        let ib = one / b;
+        let iab = ia * ib;
+        let wa = c1 * (one - ia * iab) + c2 * (b - ia * ia);
+        let wb = c1 * (one - ib * iab) + c2 * (a - ib * ib);
+        let c = two * F::PI() * h0 * half * rr * l0;
+        let nu = [n0, F::zero(), xi, F::zero()];
+        let cwb2 = c * wb * two * ir2;
+        for i in 0..4 {
+            for j in 0..4 {
+                k[(i, j)] += cwb2 * nu[i] * nu[j];
+            }
+        }
+        coef_aa += c * wa * two / l0sq;
+    }
+    for i in 0..2 {
+        k[(i, i)] += coef_aa;
+        k[(i + 2, i + 2)] += coef_aa;
+        k[(i, i + 2)] -= coef_aa;
+        k[(i + 2, i)] -= coef_aa;
+    }
+    k
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
     use crate::material::{MembraneEnergy, Mooney, NeoHookean};
 
-    /// Fixed-seed linear congruential generator (Knuth's MMIX constants).
-    struct Lcg(u64);
-    impl Lcg {
+    /// The crate's one seeded generator (`verify::rng`, PCG64) wrapped for these tests.
+    struct TestRng(crate::verify::Rng);
+    impl TestRng {
+        fn new(seed: u64) -> Self {
+            Self(crate::verify::rng(seed))
+        }
         fn unit(&mut self) -> f64 {
-            self.0 = self
-                .0
-                .wrapping_mul(6364136223846793005)
-                .wrapping_add(1442695040888963407);
-            (self.0 >> 11) as f64 / (1u64 << 53) as f64
+            rand::Rng::random::<f64>(&mut self.0)
         }
         /// uniform in [lo, hi)
         fn range(&mut self, lo: f64, hi: f64) -> f64 {
@@ -474,7 +594,7 @@ mod tests {
     }
 
     /// Random reference triangle in 2-D: (g, A0) and its nodes.
-    fn reference_triangle(rng: &mut Lcg) -> (SMatrix<f64, 3, 2>, f64, [[f64; 2]; 3]) {
+    fn reference_triangle(rng: &mut TestRng) -> (SMatrix<f64, 3, 2>, f64, [[f64; 2]; 3]) {
         let xr = [
             [rng.range(-0.1, 0.1), rng.range(-0.1, 0.1)],
             [1.0 + rng.range(-0.2, 0.2), rng.range(-0.2, 0.2)],
@@ -500,7 +620,7 @@ mod tests {
     }
 
     /// Deformed state: stretched, rotated, translated and perturbed reference triangle.
-    fn deformed_triangle(rng: &mut Lcg, xr: &[[f64; 2]; 3], noise: f64) -> SVector<f64, 9> {
+    fn deformed_triangle(rng: &mut TestRng, xr: &[[f64; 2]; 3], noise: f64) -> SVector<f64, 9> {
         let rot = rotation([
             rng.range(-2.0, 2.0),
             rng.range(-2.0, 2.0),
@@ -544,7 +664,7 @@ mod tests {
 
     #[test]
     fn hand_stress_zero_at_identity_and_matches_energy() {
-        let mut rng = Lcg(7);
+        let mut rng = TestRng::new(7);
         for _ in 0..10 {
             let (c1, c2) = (rng.range(0.5, 10.0), rng.range(0.0, 3.0));
             let s = mooney_stress_hand(c1, c2, &Matrix2::identity());
@@ -598,7 +718,7 @@ mod tests {
 
     #[test]
     fn hand_triangle_fd_mooney_and_neo_hookean() {
-        let mut rng = Lcg(12345);
+        let mut rng = TestRng::new(12345);
         for case in 0..8 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.1);
@@ -660,7 +780,7 @@ mod tests {
 
     #[test]
     fn hand_triangle_rigid_motion_is_stress_free() {
-        let mut rng = Lcg(99);
+        let mut rng = TestRng::new(99);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let rot = rotation([
@@ -683,7 +803,7 @@ mod tests {
 
     #[test]
     fn hand_pressure_triangle() {
-        let mut rng = Lcg(2024);
+        let mut rng = TestRng::new(2024);
         for _ in 0..8 {
             let (_, _, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.2);
@@ -724,7 +844,7 @@ mod tests {
 
     #[test]
     fn hand_pressure_axisym() {
-        let mut rng = Lcg(31);
+        let mut rng = TestRng::new(31);
         for _ in 0..8 {
             let x = SVector::<f64, 4>::new(
                 rng.range(0.0, 2.0),
@@ -764,7 +884,7 @@ mod tests {
         assert!(q[0].abs() < 1e-15 && q[2].abs() < 1e-15);
     }
 
-    fn random_axisym(rng: &mut Lcg, pole: bool) -> (SVector<f64, 4>, SVector<f64, 4>) {
+    fn random_axisym(rng: &mut TestRng, pole: bool) -> (SVector<f64, 4>, SVector<f64, 4>) {
         let r0 = if pole { 0.0 } else { rng.range(0.3, 2.0) };
         let xr = SVector::<f64, 4>::new(
             r0,
@@ -789,7 +909,7 @@ mod tests {
 
     #[test]
     fn hand_axisym_mooney_fd() {
-        let mut rng = Lcg(4711);
+        let mut rng = TestRng::new(4711);
         for case in 0..10 {
             let (xr, x) = random_axisym(&mut rng, case % 3 == 0);
             let (c1, c2, h0) = (
@@ -851,7 +971,7 @@ mod tests {
 
     #[test]
     fn hand_f32_agrees_with_f64() {
-        let mut rng = Lcg(5);
+        let mut rng = TestRng::new(5);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.1);
