@@ -9,20 +9,21 @@ use dualfem::scenes::creep::{self, CreepRun, Outcome, E_INF, TERMS};
 use dualfem::solve::{
     integrate, Evolution, IntegrateError, LoadHistory, Scheme, TimeInputError, TimeOptions,
 };
-use dualfem::verify::{fd_jacobian, relative_difference};
+use dualfem::verify::{self, fd_jacobian, relative_difference, Check, States};
 use nalgebra::{SMatrix, SVector, Vector3};
+use rand::Rng;
 
 fn pmma() -> Prony<f64, 4> {
     Prony::new(E_INF, TERMS, 0.35).unwrap()
 }
 
-/// Deterministic, well-spread sample states (strains ~1e-2, hereditary integrals of the same
-/// order, Δt from 0 to 10⁴ h).
-fn sample(k: usize) -> (PronyState<f64, 4>, SVector<f64, 3>, f64) {
-    let s = |i: usize| ((k * 7 + i * 13) as f64 * 0.6180339887).sin();
-    let strain = SVector::from([s(1), s(2), s(3)]) * 1e-2;
-    let hereditary = [0, 1, 2, 3].map(|j| SVector::from([s(4 + j), s(8 + j), s(12 + j)]) * 5e-3);
-    let e = SVector::from([s(20), s(21), s(22)]) * 2e-2;
+/// A random committed state (strains ~1e-2, hereditary integrals of the same order) and strain,
+/// from the crate's one seeded generator; Δt from 0 to 10⁴ h.
+fn sample(rng: &mut verify::Rng, k: usize) -> (PronyState<f64, 4>, SVector<f64, 3>, f64) {
+    let mut v = |scale: f64| SVector::<f64, 3>::from_fn(|_, _| scale * rng.random_range(-1.0..1.0));
+    let strain = v(1e-2);
+    let hereditary = [v(5e-3), v(5e-3), v(5e-3), v(5e-3)];
+    let e = v(2e-2);
     let dt = [0.0, 0.5, 20.0, 300.0, 1e4][k % 5];
     (PronyState { strain, hereditary }, e, dt)
 }
@@ -30,34 +31,44 @@ fn sample(k: usize) -> (PronyState<f64, 4>, SVector<f64, 3>, f64) {
 #[test]
 fn prony_ad_matches_hand_recursion_and_finite_differences() {
     let m = pmma();
-    for k in 0..40 {
-        let (state, e, dt) = sample(k);
-        let (_, sigma, c) = m.response(&e, &state, dt);
+    let mut rng = verify::rng(6);
+    for k in 0..10 {
+        let (state, e, dt) = sample(&mut rng, k);
         let h_prev: Vec<Vector3<f64>> = state.hereditary.to_vec();
-        let (s_hand, c_hand, h_hand) = prony_step_hand(
-            E_INF,
-            &TERMS,
-            0.35,
-            5.0 / 6.0,
-            &state.strain,
-            &h_prev,
-            &e,
-            dt,
-        );
-        let rel_s = (sigma - s_hand).amax() / s_hand.amax();
-        assert!(rel_s < 1e-12, "stress AD vs hand {rel_s:e} at sample {k}");
-        assert!(relative_difference(&c, &c_hand) < 1e-12);
+        let hand = |x: &SVector<f64, 3>| {
+            prony_step_hand(
+                E_INF,
+                &TERMS,
+                0.35,
+                5.0 / 6.0,
+                &state.strain,
+                &h_prev,
+                x,
+                dt,
+            )
+        };
+        // the step's stress written once over duals (AD tangent) against the hand recursion and
+        // its hand tangent, and both against central differences, around e
+        let report = Check::residual(|x| m.stress(&x, &state, dt))
+            .name(format!("Prony step, Δt = {dt} h, committed state {k}"))
+            .hand(|x| hand(x).0, |x| hand(x).1)
+            .states(States::perturb(e, SVector::repeat(1e-2)))
+            .count(4)
+            .seed(k as u64)
+            .run();
+        assert!(report.passed(), "{report}");
+        // the production response (ψ, σ, ∂σ/∂e) is that AD route, and advance is the recursion
+        // (to 1e-10: the hand formula's 1 − e^{−Δt/τ} cancels for Δt ≪ τ, ε τ/Δt ≈ 4e-12 at
+        // Δt = 0.5 h, τ = 2·10⁴ h, where the production code uses expm1)
+        let (_, sigma, c) = m.response(&e, &state, dt);
+        let (s_hand, c_hand, h_hand) = hand(&e);
+        assert!((sigma - s_hand).amax() < 1e-10 * s_hand.amax());
+        assert!(relative_difference(&c, &c_hand) < 1e-10);
         let next = m.advance(&e, &state, dt);
         for j in 0..4 {
-            assert!((next.hereditary[j] - h_hand[j]).amax() <= 1e-15 + 1e-12 * h_hand[j].amax());
+            assert!((next.hereditary[j] - h_hand[j]).amax() <= 1e-10 * h_hand[j].amax());
         }
         assert_eq!(next.strain, e);
-        // the algorithmic tangent is the derivative of the update: central differences
-        let fd: SMatrix<f64, 3, 3> = fd_jacobian(|x| m.response(x, &state, dt).1, &e, 1e-6);
-        assert!(
-            relative_difference(&c, &fd) < 1e-6,
-            "tangent vs FD at sample {k}"
-        );
     }
     // D̂ by AD equals the hand-typed operator
     assert!(relative_difference(m.unit_operator(), &unit_operator_hand(0.35, 5.0 / 6.0)) < 1e-14);
@@ -153,9 +164,10 @@ fn shell_production_tangent_with_history_matches_reference_route_and_fd() {
     });
     // nodes run toward larger φ: the normal (−z′, r′) points outward
     let el = Shell4::new(nodes, 4, 3).unwrap();
+    let mut rng = verify::rng(7);
     for k in 0..6 {
         let q = SVector::<f64, 12>::from_fn(|i, _| {
-            let s = ((k * 12 + i) as f64 * 0.7548776662).sin();
+            let s = rng.random_range(-1.0..1.0);
             if i % 3 == 2 {
                 0.05 * s
             } else {
@@ -163,7 +175,7 @@ fn shell_production_tangent_with_history_matches_reference_route_and_fd() {
             }
         });
         let history: Vec<PronyState<f64, 4>> =
-            (0..el.n_points()).map(|p| sample(k + p).0).collect();
+            (0..el.n_points()).map(|p| sample(&mut rng, p).0).collect();
         let dt = [0.0, 5.0, 500.0][k % 3];
         let x = el.x_ref() + q;
         let (_, f, kt) = el.force_and_stiffness_step(&m, &q, &history, dt);
