@@ -6,7 +6,7 @@ use dualfem::membrane::hand::{mooney_triangle_hand, pressure_triangle_hand};
 use dualfem::membrane::pressure::triangle_load_and_stiffness;
 use dualfem::membrane::Tri3;
 use dualfem::scalar::Float;
-use dualfem::shell::hand::{shell_kernel_hand, ShellNodeHand};
+use dualfem::shell::hand::{shell_kernel_hand, ShellHandElement, ShellNodeHand};
 use dualfem::shell::{LinearElastic, Shell4, ShellNode};
 use nalgebra::{SVector, Vector3};
 use std::hint::black_box;
@@ -39,11 +39,13 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
                 .unwrap()
         })
     });
+    // the constants go through black_box for both routes alike
+    let (c1, c2) = (F::of(1.75), F::of(0.15));
     g.bench_function("hand", |b| {
         b.iter(|| {
             mooney_triangle_hand(
-                F::of(1.75),
-                F::of(0.15),
+                black_box(c1),
+                black_box(c2),
                 tri.thickness,
                 tri.area,
                 black_box(&tri.g),
@@ -91,7 +93,7 @@ fn shell_group<F: Float>(c: &mut Criterion, name: &str) {
     let (el, x, hand) = shell_setup::<F>();
     let q = x - el.x_ref();
     let m = LinearElastic::new(F::of(4.5e5), F::of(0.35)).unwrap();
-    let (e, nu, k) = (m.young, m.nu, m.shear_factor);
+    let (e, nu, k) = (m.young(), m.nu(), m.shear_factor());
     let mut g = c.benchmark_group(format!("shell_element_{name}"));
     g.bench_function("ad_point_level", |b| {
         b.iter(|| el.force_and_stiffness(black_box(&m), black_box(&x)))
@@ -99,8 +101,22 @@ fn shell_group<F: Float>(c: &mut Criterion, name: &str) {
     g.bench_function("ad_element_level", |b| {
         b.iter(|| el.force_and_stiffness_ad(black_box(&m), black_box(&x)))
     });
+    // both routes with their per-element data (Gauss rule, reference kinematics) built once,
+    // outside the timed loop; construction is timed separately below
+    let hand_el = ShellHandElement::new(hand, 4, 3);
     g.bench_function("hand_k_i_plus_k_g", |b| {
+        b.iter(|| hand_el.kernel(black_box(e), black_box(nu), black_box(k), black_box(&q)))
+    });
+    g.bench_function("hand_k_i_plus_k_g_with_setup", |b| {
         b.iter(|| shell_kernel_hand(black_box(&hand), e, nu, k, 4, 3, black_box(&q)))
+    });
+    g.finish();
+    let mut g = c.benchmark_group(format!("shell_construction_{name}"));
+    g.bench_function("ad_element_new", |b| {
+        b.iter(|| Shell4::new(black_box(el.nodes), 4, 3).unwrap())
+    });
+    g.bench_function("hand_element_new", |b| {
+        b.iter(|| ShellHandElement::new(black_box(hand), 4, 3))
     });
     g.finish();
 }

@@ -18,15 +18,16 @@ pub enum ElasticError {
 }
 
 /// Isotropic linear elasticity between the Green–Lagrange strain and the 2nd Piola–Kirchhoff
-/// stress, plane stress (S_tt = 0) with transverse shear S_st = 2κG E_st.
+/// stress, plane stress (S_tt = 0) with transverse shear S_st = 2κG E_st. The fields are private:
+/// the constants are validated once, by the constructors.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct LinearElastic<F> {
     /// Young's modulus, psi.
-    pub young: F,
+    young: F,
     /// Poisson's ratio.
-    pub nu: F,
+    nu: F,
     /// Transverse shear factor κ (5/6 for a homogeneous section; 1 uses the 3-D shear modulus).
-    pub shear_factor: F,
+    shear_factor: F,
 }
 
 impl<F: Float> LinearElastic<F> {
@@ -52,6 +53,19 @@ impl<F: Float> LinearElastic<F> {
                 shear_factor: k,
             })
         }
+    }
+
+    /// Young's modulus E.
+    pub fn young(&self) -> F {
+        self.young
+    }
+    /// Poisson's ratio ν.
+    pub fn nu(&self) -> F {
+        self.nu
+    }
+    /// Transverse shear factor κ.
+    pub fn shear_factor(&self) -> F {
+        self.shear_factor
     }
 
     /// The plane-stress operator D̂ of unit Young's modulus, ∂²W/∂e² for E = 1 (by AD of

@@ -186,6 +186,70 @@ struct Point<F> {
     phi: [F; 4],
 }
 
+/// Reference data of one point (ξ, η): everything of [`Point`] that does not depend on q.
+#[derive(Clone, Copy)]
+struct RefPoint<F> {
+    r_det: F,
+    inv_r: F,
+    s: [F; 2],
+    t: [F; 2],
+    gpsi: [[F; 2]; 4],
+    psi: [F; 4],
+    gphi: [[F; 2]; 4],
+    phi: [F; 4],
+}
+
+/// Reference kinematics of the point (ξ, η) (see [`point`] for the derivation).
+#[inline(always)]
+fn ref_point<F: Float>(nodes: &[ShellNodeHand<F>; 4], xi: F, eta: F, hoop: bool) -> RefPoint<F> {
+    let z = F::zero();
+    let half = F::of(0.5);
+    let (phi, dphi) = cubic(xi);
+    // reference point and Jacobian J0 = [X_ξ | X_η]
+    let (mut xr, mut xxi, mut xeta) = ([z; 2], [z; 2], [z; 2]);
+    for i in 0..4 {
+        let hh = half * nodes[i].h;
+        let (s0, c0) = NumFloat::sin_cos(nodes[i].theta);
+        let d0 = [c0, s0];
+        let p = [nodes[i].r + eta * hh * d0[0], nodes[i].z + eta * hh * d0[1]];
+        for a in 0..2 {
+            xr[a] += phi[i] * p[a];
+            xxi[a] += dphi[i] * p[a];
+            xeta[a] += phi[i] * hh * d0[a];
+        }
+    }
+    let det0 = xxi[0] * xeta[1] - xeta[0] * xxi[1];
+    let idet = F::one() / det0;
+    // J0⁻¹ rows: (j00, j01), (j10, j11)
+    let (j00, j01) = (xeta[1] * idet, -xeta[0] * idet);
+    let (j10, j11) = (-xxi[1] * idet, xxi[0] * idet);
+    let rr = xr[0];
+    let inv_r = if hoop { F::one() / rr } else { z };
+    let ilen = F::one() / NumFloat::sqrt(xxi[0] * xxi[0] + xxi[1] * xxi[1]);
+    let s = [xxi[0] * ilen, xxi[1] * ilen];
+    let t = [-s[1], s[0]];
+    let mut gphi = [[z; 2]; 4];
+    let mut gpsi = [[z; 2]; 4];
+    let mut psi = [z; 4];
+    for i in 0..4 {
+        let hh = half * nodes[i].h;
+        gphi[i] = [dphi[i] * j00, dphi[i] * j01];
+        let (a, b) = (eta * hh * dphi[i], hh * phi[i]);
+        gpsi[i] = [a * j00 + b * j10, a * j01 + b * j11];
+        psi[i] = eta * hh * phi[i];
+    }
+    RefPoint {
+        r_det: rr * det0,
+        inv_r,
+        s,
+        t,
+        gpsi,
+        psi,
+        gphi,
+        phi,
+    }
+}
+
 /// Kinematics of the point (ξ, η) of the deformed element.
 ///
 /// # Derivation
@@ -205,68 +269,90 @@ fn point<F: Float>(
     eta: F,
     hoop: bool,
 ) -> Point<F> {
-    let z = F::zero();
-    let half = F::of(0.5);
-    let (phi, dphi) = cubic(xi);
-    // reference point and Jacobian J0 = [X_ξ | X_η]
-    let (mut xr, mut xxi, mut xeta) = ([z; 2], [z; 2], [z; 2]);
-    for i in 0..4 {
-        let hh = half * nodes[i].h;
-        let d0 = trig[i].d0;
-        let p = [nodes[i].r + eta * hh * d0[0], nodes[i].z + eta * hh * d0[1]];
-        for a in 0..2 {
-            xr[a] += phi[i] * p[a];
-            xxi[a] += dphi[i] * p[a];
-            xeta[a] += phi[i] * hh * d0[a];
-        }
-    }
-    let det0 = xxi[0] * xeta[1] - xeta[0] * xxi[1];
-    let idet = F::one() / det0;
-    // J0⁻¹ rows: (j00, j01), (j10, j11)
-    let (j00, j01) = (xeta[1] * idet, -xeta[0] * idet);
-    let (j10, j11) = (-xxi[1] * idet, xxi[0] * idet);
-    let rr = xr[0];
-    let inv_r = if hoop { F::one() / rr } else { z };
-    let ilen = F::one() / NumFloat::sqrt(xxi[0] * xxi[0] + xxi[1] * xxi[1]);
-    let s = [xxi[0] * ilen, xxi[1] * ilen];
-    let t = [-s[1], s[0]];
+    current_point(&ref_point(nodes, xi, eta, hoop), trig, q)
+}
 
+/// The current kinematics at a point from its reference data.
+#[inline(always)]
+fn current_point<F: Float>(
+    rp: &RefPoint<F>,
+    trig: &[NodeTrig<F>; 4],
+    q: &SVector<F, 12>,
+) -> Point<F> {
+    let z = F::zero();
     let mut theta = [[z; 2]; 2];
     let mut ur = z;
-    let mut gphi = [[z; 2]; 4];
-    let mut gpsi = [[z; 2]; 4];
-    let mut psi = [z; 4];
     for i in 0..4 {
-        let hh = half * nodes[i].h;
-        gphi[i] = [dphi[i] * j00, dphi[i] * j01];
-        let (a, b) = (eta * hh * dphi[i], hh * phi[i]);
-        gpsi[i] = [a * j00 + b * j10, a * j01 + b * j11];
-        psi[i] = eta * hh * phi[i];
         let uu = [q[3 * i], q[3 * i + 1]];
         let dd = [trig[i].d[0] - trig[i].d0[0], trig[i].d[1] - trig[i].d0[1]];
         for a in 0..2 {
             for b in 0..2 {
-                theta[a][b] += uu[a] * gphi[i][b] + dd[a] * gpsi[i][b];
+                theta[a][b] += uu[a] * rp.gphi[i][b] + dd[a] * rp.gpsi[i][b];
             }
         }
-        ur += phi[i] * uu[0] + psi[i] * dd[0];
+        ur += rp.phi[i] * uu[0] + rp.psi[i] * dd[0];
     }
     Point {
-        r_det: rr * det0,
-        inv_r,
-        s,
-        t,
+        r_det: rp.r_det,
+        inv_r: rp.inv_r,
+        s: rp.s,
+        t: rp.t,
         ug: [
             theta[0][0],
             theta[0][1],
             theta[1][0],
             theta[1][1],
-            ur * inv_r,
+            ur * rp.inv_r,
         ],
-        gpsi,
-        psi,
-        gphi,
-        phi,
+        gpsi: rp.gpsi,
+        psi: rp.psi,
+        gphi: rp.gphi,
+        phi: rp.phi,
+    }
+}
+
+/// The hand kernel with its per-element data computed once (the Gauss rule, the reference
+/// kinematics of every point and 2π w_ξ w_η), as the AD element precomputes its own: what the
+/// benchmark compares against the AD route, so that neither pays for set-up on every call.
+pub struct ShellHandElement<F> {
+    nodes: [ShellNodeHand<F>; 4],
+    /// (2π w_ξ w_η, reference data) per Gauss point.
+    points: Vec<(F, RefPoint<F>)>,
+}
+
+impl<F: Float> ShellHandElement<F> {
+    /// Precompute the `n_xi` × `n_eta` points (1..=[`MAX_GAUSS`] each).
+    pub fn new(nodes: [ShellNodeHand<F>; 4], n_xi: usize, n_eta: usize) -> Self {
+        let gx = gauss_legendre::<F>(n_xi);
+        let ge = gauss_legendre::<F>(n_eta);
+        let two_pi = F::of(2.0 * std::f64::consts::PI);
+        let mut points = Vec::with_capacity(n_xi * n_eta);
+        for a in 0..gx.n {
+            for b in 0..ge.n {
+                points.push((
+                    two_pi * gx.w[a] * ge.w[b],
+                    ref_point(&nodes, gx.x[a], ge.x[b], true),
+                ));
+            }
+        }
+        Self { nodes, points }
+    }
+
+    /// Energy, R_E, K_I and K_G (the formulas of [`shell_kernel_hand`]).
+    pub fn kernel(
+        &self,
+        young: F,
+        nu: F,
+        kappa: F,
+        q: &SVector<F, 12>,
+    ) -> (F, SVector<F, 12>, SMatrix<F, 12, 12>, SMatrix<F, 12, 12>) {
+        let trig = node_trig(&self.nodes, q);
+        let mut acc = Acc::new();
+        for (w, rp) in &self.points {
+            let pt = current_point(rp, &trig, q);
+            acc.add(&pt, &trig, *w * pt.r_det, young, nu, kappa, Want::Stiffness);
+        }
+        (acc.energy, acc.force, acc.k_i, acc.k_g)
     }
 }
 
@@ -358,6 +444,86 @@ enum Want {
 
 type Kernel<F> = (F, SVector<F, 12>, SMatrix<F, 12, 12>, SMatrix<F, 12, 12>);
 
+/// Running sums of a kernel call.
+struct Acc<F> {
+    energy: F,
+    force: SVector<F, 12>,
+    k_i: SMatrix<F, 12, 12>,
+    k_g: SMatrix<F, 12, 12>,
+}
+
+impl<F: Float> Acc<F> {
+    fn new() -> Self {
+        Self {
+            energy: F::zero(),
+            force: SVector::zeros(),
+            k_i: SMatrix::zeros(),
+            k_g: SMatrix::zeros(),
+        }
+    }
+
+    /// Add one point with weight c = 2π w_ξ w_η R det J0.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn add(
+        &mut self,
+        pt: &Point<F>,
+        trig: &[NodeTrig<F>; 4],
+        c: F,
+        young: F,
+        nu: F,
+        kappa: F,
+        want: Want,
+    ) {
+        let half = F::of(0.5);
+        let (e, am) = strains(pt);
+        let (s, cm) = material(young, nu, kappa, &e);
+        self.energy += c * half * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]);
+        if want == Want::Energy {
+            return;
+        }
+        let g = dof_gradient(pt, trig);
+        let sv = SVector::<F, 3>::new(s[0], s[1], s[2]);
+        let ag = am * g; // e = A G δq (Eq. 23)
+        self.force += ag.tr_mul(&sv) * c;
+        if want == Want::Force {
+            return;
+        }
+        // K_I = (AG)ᵀ C (AG) dV (Eq. 28)
+        let cag = cm * ag;
+        self.k_i += ag.tr_mul(&cag) * c;
+        // K_G = Gᵀ H* G dV (Eq. 29), H* = S_ss H_ss + S_θθ H_θθ + S_st H_st:
+        // H_ss = diag(ssᵀ, ssᵀ, 0), H_st = diag(stᵀ + tsᵀ, stᵀ + tsᵀ, 0), H_θθ = e₅e₅ᵀ,
+        // so H* = diag(M, M, S_θθ) with M = S_ss ssᵀ + S_st (stᵀ + tsᵀ).
+        let (ps, pt2) = (pt.s, pt.t);
+        let m00 = s[0] * ps[0] * ps[0] + s[2] * (ps[0] * pt2[0] + pt2[0] * ps[0]);
+        let m11 = s[0] * ps[1] * ps[1] + s[2] * (ps[1] * pt2[1] + pt2[1] * ps[1]);
+        let m01 = s[0] * ps[0] * ps[1] + s[2] * (ps[0] * pt2[1] + pt2[0] * ps[1]);
+        let mut hg = SMatrix::<F, 5, 12>::zeros();
+        for j in 0..12 {
+            for blk in 0..2 {
+                let (g0, g1) = (g[(2 * blk, j)], g[(2 * blk + 1, j)]);
+                hg[(2 * blk, j)] = m00 * g0 + m01 * g1;
+                hg[(2 * blk + 1, j)] = m01 * g0 + m11 * g1;
+            }
+            hg[(4, j)] = s[1] * g[(4, j)];
+        }
+        self.k_g += g.tr_mul(&hg) * c;
+        // finite-rotation term: σ̂ · ∂²ug/∂α_i² with σ̂ = Aᵀ S = ∂W/∂ug and
+        // ∂²ug/∂α_i² = −(d_r ∇ψ_i, d_z ∇ψ_i, ψ_i d_r / R), d = d_i(α_i)
+        let sig = am.tr_mul(&sv);
+        for i in 0..4 {
+            let (d, gs) = (trig[i].d, pt.gpsi[i]);
+            let v = sig[0] * d[0] * gs[0]
+                + sig[1] * d[0] * gs[1]
+                + sig[2] * d[1] * gs[0]
+                + sig[3] * d[1] * gs[1]
+                + sig[4] * pt.psi[i] * d[0] * pt.inv_r;
+            self.k_g[(3 * i + 2, 3 * i + 2)] -= c * v;
+        }
+    }
+}
+
 /// The element kernel: energy, R_E (Eq. 30) and K_I, K_G (Eqs. 28–29 generalised to the exact
 /// director rotation) by the formulas documented on the public functions. `hoop = false` drops
 /// the hoop strain (E_θθ ≡ 0, the weight R det J0 is kept): only for the rigid-rotation test.
@@ -377,64 +543,16 @@ fn kernel<F: Float>(
     let ge = gauss_legendre::<F>(n_eta);
     let trig = node_trig(nodes, q);
     let two_pi = F::of(2.0 * std::f64::consts::PI);
-    let half = F::of(0.5);
-    let mut energy = F::zero();
-    let mut force = SVector::<F, 12>::zeros();
-    let mut k_i = SMatrix::<F, 12, 12>::zeros();
-    let mut k_g = SMatrix::<F, 12, 12>::zeros();
+    let mut acc = Acc::new();
     for a in 0..gx.n {
         for b in 0..ge.n {
             let pt = point(nodes, &trig, q, gx.x[a], ge.x[b], hoop);
             // dV = 2π R det J0 dξ dη
             let c = two_pi * gx.w[a] * ge.w[b] * pt.r_det;
-            let (e, am) = strains(&pt);
-            let (s, cm) = material(young, nu, kappa, &e);
-            energy += c * half * (s[0] * e[0] + s[1] * e[1] + s[2] * e[2]);
-            if want == Want::Energy {
-                continue;
-            }
-            let g = dof_gradient(&pt, &trig);
-            let sv = SVector::<F, 3>::new(s[0], s[1], s[2]);
-            let ag = am * g; // e = A G δq (Eq. 23)
-            force += ag.tr_mul(&sv) * c;
-            if want == Want::Force {
-                continue;
-            }
-            // K_I = (AG)ᵀ C (AG) dV (Eq. 28)
-            let cag = cm * ag;
-            k_i += ag.tr_mul(&cag) * c;
-            // K_G = Gᵀ H* G dV (Eq. 29), H* = S_ss H_ss + S_θθ H_θθ + S_st H_st:
-            // H_ss = diag(ssᵀ, ssᵀ, 0), H_st = diag(stᵀ + tsᵀ, stᵀ + tsᵀ, 0), H_θθ = e₅e₅ᵀ,
-            // so H* = diag(M, M, S_θθ) with M = S_ss ssᵀ + S_st (stᵀ + tsᵀ).
-            let (ps, pt2) = (pt.s, pt.t);
-            let m00 = s[0] * ps[0] * ps[0] + s[2] * (ps[0] * pt2[0] + pt2[0] * ps[0]);
-            let m11 = s[0] * ps[1] * ps[1] + s[2] * (ps[1] * pt2[1] + pt2[1] * ps[1]);
-            let m01 = s[0] * ps[0] * ps[1] + s[2] * (ps[0] * pt2[1] + pt2[0] * ps[1]);
-            let mut hg = SMatrix::<F, 5, 12>::zeros();
-            for j in 0..12 {
-                for blk in 0..2 {
-                    let (g0, g1) = (g[(2 * blk, j)], g[(2 * blk + 1, j)]);
-                    hg[(2 * blk, j)] = m00 * g0 + m01 * g1;
-                    hg[(2 * blk + 1, j)] = m01 * g0 + m11 * g1;
-                }
-                hg[(4, j)] = s[1] * g[(4, j)];
-            }
-            k_g += g.tr_mul(&hg) * c;
-            // finite-rotation term: σ̂ · ∂²ug/∂α_i² with σ̂ = Aᵀ S = ∂W/∂ug and
-            // ∂²ug/∂α_i² = −(d_r ∇ψ_i, d_z ∇ψ_i, ψ_i d_r / R), d = d_i(α_i)
-            let sig = am.tr_mul(&sv);
-            for i in 0..4 {
-                let (d, gs) = (trig[i].d, pt.gpsi[i]);
-                let v = sig[0] * d[0] * gs[0]
-                    + sig[1] * d[0] * gs[1]
-                    + sig[2] * d[1] * gs[0]
-                    + sig[3] * d[1] * gs[1]
-                    + sig[4] * pt.psi[i] * d[0] * pt.inv_r;
-                k_g[(3 * i + 2, 3 * i + 2)] -= c * v;
-            }
+            acc.add(&pt, &trig, c, young, nu, kappa, want);
         }
     }
-    (energy, force, k_i, k_g)
+    (acc.energy, acc.force, acc.k_i, acc.k_g)
 }
 
 /// Strain energy Π of the cubic shell element (Eqs. 18–20, 24, 7).
@@ -799,6 +917,21 @@ mod tests {
             }
         }
         pi
+    }
+
+    #[test]
+    fn precomputed_element_equals_the_one_call_kernel() {
+        let mut rng = TestRng::new(5);
+        for _ in 0..5 {
+            let nodes = cap_element(&mut rng);
+            let q = random_q(&mut rng);
+            let el = ShellHandElement::new(nodes, 4, 3);
+            let (e, nu, k) = (1e6, 0.3, 5.0 / 6.0);
+            assert_eq!(
+                el.kernel(e, nu, k, &q),
+                shell_kernel_hand(&nodes, e, nu, k, 4, 3, &q)
+            );
+        }
     }
 
     #[test]
