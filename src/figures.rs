@@ -107,7 +107,8 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         ));
         let c2 = if c.material == "mooney" { p.c2 } else { 0.0 };
         let (lm, pm) =
-            crate::exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness);
+            crate::exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness)
+                .map_err(|e| crate::scenes::SceneError::Path(e.to_string()))?;
         if let Some(&(_, l, pr)) = c.limits.first() {
             out.push(Comparison::new(
                 "balloon",

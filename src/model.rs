@@ -14,9 +14,15 @@ use nalgebra::{SMatrix, SVector};
 /// Failure of one element, named by its index in the model.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum ElementError {
-    /// A shell element's state is not finite (the shell kernel has no other failure).
+    /// A shell element's state is not finite.
     #[error("element {element}: non-finite shell state")]
     Shell { element: usize },
+    /// A shell element's state is inverted (det F ≤ 0) or across the axis (r < 0).
+    #[error("element {element}: {source}")]
+    ShellState {
+        element: usize,
+        source: crate::shell::ShellError,
+    },
     /// A history of the wrong length was passed for this model.
     #[error("history has {got} records, the model {expected}")]
     History { expected: usize, got: usize },
@@ -224,6 +230,11 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 12> for Shell4<F> {
         if !u.iter().all(|v| v.is_finite()) {
             return Err(ElementError::Shell { element: index });
         }
+        self.check_current(u)
+            .map_err(|source| ElementError::ShellState {
+                element: index,
+                source,
+            })?;
         Ok(self.force_and_stiffness_step(m, u, history, dt))
     }
     fn advance(

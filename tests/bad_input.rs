@@ -172,3 +172,85 @@ fn divergence_keeps_the_converged_part_of_the_path() {
     let path = arc_length(&asm, &ArcLengthOptions::new(0.1, 10.0, &stop)).unwrap();
     assert!(path.steps.iter().any(|s| s.lambda < 0.9) && path.critical.len() == 1);
 }
+
+#[test]
+fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
+    use dualfem::shell::{CapMesh, Edge, LinearElastic, Shell4, ShellError, ShellNode};
+    let node = |phi: f64| ShellNode {
+        r: 30.0 * phi.sin(),
+        z: 30.0 * phi.cos(),
+        theta: std::f64::consts::FRAC_PI_2 - phi,
+        h: 2.5,
+    };
+    let nodes = [0.30, 0.32, 0.34, 0.36].map(node);
+    // a Gauss rule outside 1 … 6 is refused, not silently replaced
+    for (a, b) in [(0, 3), (7, 3), (4, 0), (4, 9)] {
+        assert_eq!(
+            Shell4::new(nodes, a, b).err(),
+            Some(ShellError::GaussRule { n_xi: a, n_eta: b })
+        );
+    }
+    // meridians of no or the wrong number of points, a cap of no elements
+    for nn in [0, 1, 3, 5] {
+        let pts: Vec<ShellNode<f64>> = (0..nn).map(|k| node(0.3 + 0.01 * k as f64)).collect();
+        assert!(matches!(
+            CapMesh::meridian(pts, false, Edge::Clamped, 4, 3),
+            Err(ShellError::Meridian { nodes }) if nodes == nn
+        ));
+    }
+    assert!(matches!(
+        CapMesh::<f64>::spherical(31.57, 2.5, 0.6, 0, 1.0, Edge::Clamped, 4, 3),
+        Err(ShellError::Meridian { .. })
+    ));
+    // a current state that turns the element inside out or across the axis
+    let el = Shell4::new(nodes, 4, 3).unwrap();
+    let mut q = nalgebra::SVector::<f64, 12>::zeros();
+    assert!(el.check_current(&q).is_ok());
+    for i in 0..4 {
+        q[3 * i] = -2.0 * nodes[i].r; // mirrored through the axis: r < 0
+    }
+    assert!(matches!(
+        el.check_current(&q),
+        Err(ShellError::Inverted { .. })
+    ));
+    let mut q = nalgebra::SVector::<f64, 12>::zeros();
+    q[9] = -(nodes[3].r - nodes[0].r) * 2.0; // last node pulled back past the first
+    q[10] = -(nodes[3].z - nodes[0].z) * 2.0;
+    assert!(matches!(
+        el.check_current(&q),
+        Err(ShellError::Inverted { .. })
+    ));
+    // through assembly: a typed element error naming the element, no NaN
+    let mesh = CapMesh::<f64>::spherical(31.57, 2.5, 0.6, 2, 1.0, Edge::Clamped, 4, 3).unwrap();
+    let model = Model {
+        x_ref: mesh.x_ref.clone(),
+        elements: mesh.elements,
+        connectivity: mesh.connectivity,
+        material: LinearElastic::new(4.5e5, 0.35).unwrap(),
+        pressure: -1.0,
+        constraints: mesh.constraints,
+    };
+    let asm = Assembler::new(&model);
+    let mut u = vec![0.0; asm.n()];
+    for (i, &d) in asm.dofs.free.iter().enumerate() {
+        if d % 3 == 0 {
+            u[i] = -2.0 * mesh.x_ref[d] - 1.0;
+        }
+    }
+    assert!(matches!(
+        asm.evaluate(&u, 1.0),
+        Err(ElementError::ShellState { .. })
+    ));
+}
+
+#[test]
+fn exact_solutions_refuse_invalid_constants() {
+    use dualfem::exact::{balloon_pressure_maximum, ExactError};
+    for (c1, c2) in [(0.0, 0.1), (-1.0, 0.0), (1.0, -0.1), (f64::NAN, 0.0)] {
+        assert!(matches!(
+            balloon_pressure_maximum(c1, c2, 10.0, 0.1),
+            Err(ExactError::InvalidInput { .. })
+        ));
+    }
+    assert!(balloon_pressure_maximum(1.0, 0.1, 10.0, 0.1).is_ok());
+}

@@ -25,7 +25,8 @@ fn balloon_follows_the_closed_form_through_its_pressure_maximum() {
             );
         }
         let c2 = if c.material == "mooney" { p.c2 } else { 0.0 };
-        let (lm, pm) = exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness);
+        let (lm, pm) =
+            exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness).unwrap();
         let (_, l, pr) = c.limits[0];
         assert!(
             (pr - pm).abs() <= 1e-3 * pm && (l - lm).abs() <= 5e-4 * lm,

@@ -17,7 +17,7 @@
 //! G(u) = 7 − u³ + α(u⁴ + 5u) = 0 (multiply dp/dλ by λ⁸/C₁). Neo-Hookean: λ = 7^{1/6}. For
 //! 0 < α < α_c there is a maximum then a minimum; α_c ≈ 0.21446 solves G = G′ = 0, i.e.
 //! u_c³ = 19 + √396, α_c = 3u_c²/(4u_c³ + 5). For α ≥ α_c the pressure rises monotonically.
-use super::Mooney;
+use super::{check_positive, ExactError, Mooney};
 
 /// Inflation pressure of a thin spherical Mooney balloon at equibiaxial stretch λ:
 /// p(λ) = (4H/R)(1/λ − 1/λ⁷)(C₁ + λ²C₂)  (p = 2T/r with r = λR).
@@ -39,29 +39,44 @@ pub fn balloon_energy(c1: f64, c2: f64, radius: f64, thickness: f64, stretch: f6
 /// the minimiser of G (G′(u) = −3u² + α(4u³ + 5)).
 ///
 /// If C₂/C₁ ≥ α_c ≈ 0.21446 there is no maximum (p increases monotonically to ∞) and
-/// `(f64::INFINITY, f64::INFINITY)` is returned.
-pub fn balloon_pressure_maximum(c1: f64, c2: f64, radius: f64, thickness: f64) -> (f64, f64) {
+/// `(f64::INFINITY, f64::INFINITY)` is returned. C₁ ≤ 0, C₂ < 0, R ≤ 0, H ≤ 0 or a non-finite
+/// value: [`ExactError::InvalidInput`] naming it.
+pub fn balloon_pressure_maximum(
+    c1: f64,
+    c2: f64,
+    radius: f64,
+    thickness: f64,
+) -> Result<(f64, f64), ExactError> {
+    check_positive("C1", c1)?;
+    if !(c2.is_finite() && c2 >= 0.0) {
+        return Err(ExactError::InvalidInput {
+            name: "C2",
+            value: c2,
+        });
+    }
+    check_positive("radius", radius)?;
+    check_positive("thickness", thickness)?;
     let alpha = c2 / c1;
     let stretch = if alpha == 0.0 {
         7f64.powf(1.0 / 6.0)
     } else {
         // G(u) > 0 for all u ≥ 1 once α ≥ 1/4 (7 > u³(1 − αu) ≤ 27/(256α³)).
         if alpha >= 0.25 {
-            return (f64::INFINITY, f64::INFINITY);
+            return Ok((f64::INFINITY, f64::INFINITY));
         }
         let g = |u: f64| 7.0 - u.powi(3) + alpha * (u.powi(4) + 5.0 * u);
         let dg = |u: f64| -3.0 * u * u + alpha * (4.0 * u.powi(3) + 5.0);
         // dg(1) = 9α − 3 < 0, dg(1/α) > 0: a single sign change (α < 1/3).
         let u_min = bisect(dg, 1.0, 1.0 / alpha);
         if g(u_min) >= 0.0 {
-            return (f64::INFINITY, f64::INFINITY);
+            return Ok((f64::INFINITY, f64::INFINITY));
         }
         bisect(|u| -g(u), 1.0, u_min).sqrt()
     };
-    (
+    Ok((
         stretch,
         balloon_pressure(c1, c2, radius, thickness, stretch),
-    )
+    ))
 }
 
 /// Bisection for f(lo) < 0 < f(hi), to machine precision.
@@ -113,12 +128,12 @@ mod tests {
     fn exact_balloon_maximum() {
         let (r, h) = (1.0, 0.1);
         // neo-Hookean closed form
-        let (l, p) = balloon_pressure_maximum(1.0, 0.0, r, h);
+        let (l, p) = balloon_pressure_maximum(1.0, 0.0, r, h).unwrap();
         assert!((l - 7f64.powf(1.0 / 6.0)).abs() < 1e-15);
         assert!((p - 0.4 * 6.0 / 7.0 * 7f64.powf(-1.0 / 6.0)).abs() < 1e-15);
         // Mooney: a stationary point that is a local maximum, the first one
         for &alpha in &[1e-8, 0.01, 1.0 / 9.5, 0.2, 0.214] {
-            let (l, p) = balloon_pressure_maximum(1.0, alpha, r, h);
+            let (l, p) = balloon_pressure_maximum(1.0, alpha, r, h).unwrap();
             assert!(l.is_finite() && l > 1.0, "alpha {alpha}");
             let d = 1e-5;
             let pp = |x: f64| balloon_pressure(1.0, alpha, r, h, x);
@@ -139,14 +154,30 @@ mod tests {
         println!("critical C2/C1 = {ac:.10}");
         assert!((ac - 0.2144).abs() < 1e-4);
         assert!(balloon_pressure_maximum(1.0, ac * (1.0 - 1e-6), r, h)
+            .unwrap()
             .0
             .is_finite());
         assert_eq!(
             balloon_pressure_maximum(1.0, ac * (1.0 + 1e-6), r, h),
-            (f64::INFINITY, f64::INFINITY)
+            Ok((f64::INFINITY, f64::INFINITY))
         );
-        assert_eq!(balloon_pressure_maximum(1.0, 0.5, r, h).0, f64::INFINITY);
-        let (l, p) = balloon_pressure_maximum(1.75, 1.75 / 9.5, 2.54, 0.02);
+        assert_eq!(
+            balloon_pressure_maximum(1.0, 0.5, r, h).unwrap().0,
+            f64::INFINITY
+        );
+        let (l, p) = balloon_pressure_maximum(1.75, 1.75 / 9.5, 2.54, 0.02).unwrap();
+        // bad constants are typed errors naming the parameter
+        for (c1, c2, name) in [
+            (0.0, 0.1, "C1"),
+            (-1.0, 0.1, "C1"),
+            (1.0, -0.1, "C2"),
+            (1.0, f64::NAN, "C2"),
+        ] {
+            assert!(matches!(
+                balloon_pressure_maximum(c1, c2, r, h),
+                Err(ExactError::InvalidInput { name: n, .. }) if n == name
+            ));
+        }
         println!("balloon C2=C1/9.5: lambda_max = {l:.10}, p_max = {p:.10e}");
     }
 }

@@ -34,7 +34,21 @@ pub enum ShellError {
     /// The reference Jacobian is singular or inverted at a Gauss point, or a radius is negative.
     #[error("degenerate shell element geometry (det J₀ = {det:.3e}, R = {radius:.3e})")]
     Degenerate { det: f64, radius: f64 },
+    /// A Gauss rule outside the implemented 1 … 6 points per direction.
+    #[error(
+        "Gauss rule {n_xi} × {n_eta}: 1 … {MAX_GAUSS_POINTS} points per direction are implemented"
+    )]
+    GaussRule { n_xi: usize, n_eta: usize },
+    /// A meridian that is not 3n + 1 ≥ 4 nodes (or a cap of no elements).
+    #[error("a shell meridian needs 3n + 1 ≥ 4 nodes (n elements), got {nodes}")]
+    Meridian { nodes: usize },
+    /// The current state turned a point inside out (det F ≤ 0) or across the axis (r < 0).
+    #[error("shell state inverted at a Gauss point: det F = {det_f:.3e}, r = {radius:.3e}")]
+    Inverted { det_f: f64, radius: f64 },
 }
+
+/// Largest Gauss–Legendre rule per direction of [`gauss_legendre`].
+pub const MAX_GAUSS_POINTS: usize = 6;
 
 /// A node of the reference meridian.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -51,7 +65,8 @@ pub struct ShellNode<F> {
     pub h: F,
 }
 
-/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … 6.
+/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … 6 (n = 6 for anything above: callers
+/// validate n, as [`Shell4::new`] does).
 pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
     match n {
         1 => vec![(0.0, 2.0)],
@@ -163,6 +178,10 @@ pub struct Shell4<F: Float> {
 impl<F: Float> Shell4<F> {
     /// Element with `n_xi` × `n_eta` Gauss points.
     pub fn new(nodes: [ShellNode<F>; 4], n_xi: usize, n_eta: usize) -> Result<Self, ShellError> {
+        let rule_ok = |n: usize| (1..=MAX_GAUSS_POINTS).contains(&n);
+        if !(rule_ok(n_xi) && rule_ok(n_eta)) {
+            return Err(ShellError::GaussRule { n_xi, n_eta });
+        }
         let mut points = Vec::with_capacity(n_xi * n_eta);
         for (xi, wx) in gauss_legendre(n_xi) {
             for (eta, we) in gauss_legendre(n_eta) {
@@ -426,6 +445,36 @@ impl<F: Float> Shell4<F> {
             de.set_row(k, &(b + mg).transpose());
         }
         (e, de)
+    }
+
+    /// Check the current state: at every quadrature point the meridional deformation keeps its
+    /// orientation (det F = det(∂x/∂(ξ, η)) / det J₀ > 0) and the point stays off the far side of
+    /// the axis (r ≥ 0); the energy of an inverted state is finite but meaningless.
+    pub fn check_current(&self, q: &SVector<F, 12>) -> Result<(), ShellError> {
+        let (_, dd) = self.director_trig(q);
+        for p in &self.points {
+            let mut g = p.g_ref;
+            for i in 0..4 {
+                let a = self.nodes[i].h * F::HALF;
+                let (u, w) = (q[3 * i], q[3 * i + 1]);
+                let (ddr, ddz) = dd[i];
+                g[0] += (u + ddr * (p.eta * a)) * p.dphi[i];
+                g[1] += (w + ddz * (p.eta * a)) * p.dphi[i];
+                g[2] += ddr * (a * p.phi[i]);
+                g[3] += ddz * (a * p.phi[i]);
+                g[4] += (u + ddr * (p.eta * a)) * p.phi[i];
+            }
+            let det_c = g[0] * g[3] - g[1] * g[2];
+            let det_0 = p.g_ref[0] * p.g_ref[3] - p.g_ref[1] * p.g_ref[2];
+            let det_f = det_c / det_0;
+            if !(det_f.as_f64() > 0.0 && g[4].as_f64() >= 0.0) {
+                return Err(ShellError::Inverted {
+                    det_f: det_f.as_f64(),
+                    radius: g[4].as_f64(),
+                });
+            }
+        }
+        Ok(())
     }
 
     /// Strains (E_ss, E_θθ, E_st) at every quadrature point, from the displacements q.

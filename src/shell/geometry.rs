@@ -51,6 +51,9 @@ impl<F: Float> CapMesh<F> {
         n_xi: usize,
         n_eta: usize,
     ) -> Result<Self, ShellError> {
+        if n == 0 {
+            return Err(ShellError::Meridian { nodes: 1 });
+        }
         // element end angles, geometric grading
         let q = if n > 1 {
             grading.powf(-1.0 / (n as f64 - 1.0))
@@ -101,10 +104,7 @@ impl<F: Float> CapMesh<F> {
     ) -> Result<Self, ShellError> {
         let nn = nodes.len();
         if nn < 4 || (nn - 1) % 3 != 0 {
-            return Err(ShellError::Degenerate {
-                det: 0.0,
-                radius: f64::NAN,
-            });
+            return Err(ShellError::Meridian { nodes: nn });
         }
         let n = (nn - 1) / 3;
         let mut elements = Vec::with_capacity(n);
