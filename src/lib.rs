@@ -11,6 +11,7 @@ pub mod material;
 pub mod membrane;
 pub mod mesh;
 pub mod model;
+pub mod parts;
 pub mod report;
 pub mod scalar;
 pub mod scenes;

@@ -13,12 +13,14 @@
 use crate::scalar::{det2, Float, Scalar};
 use nalgebra::Matrix2;
 
+mod hookean;
 pub mod law;
 mod linear_elastic;
 mod mooney;
 mod neo_hookean;
 pub mod prony;
 pub mod prony_hand;
+pub use hookean::{AxialEnergy, Hookean};
 pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};
 pub use mooney::Mooney;
@@ -38,6 +40,9 @@ pub enum MaterialError {
         index: usize,
         value: f64,
     },
+    /// Poisson's ratio outside (−1, ½).
+    #[error("Poisson's ratio ν = {nu} must lie in (−1, ½)")]
+    Poisson { nu: f64 },
     /// Elastic constants out of range (ν ∉ (−1, ½), say).
     #[error(transparent)]
     Elastic(#[from] ElasticError),

@@ -27,4 +27,5 @@ pub enum SceneError {
     Path(String),
 }
 pub mod disk;
+pub mod panel;
 pub mod sheet;

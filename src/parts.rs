@@ -1,0 +1,576 @@
+//! Models of several parts: element sets of different kinds and materials (membrane triangles and
+//! bar stiffeners, regions of different rubbers) assembled together over one set of dofs.
+//!
+//! Every part is a [`Model`] (one element kind, one material, its own follower pressure) over the
+//! *same* global dofs and constraints, wrapped in its own [`Assembler`]; [`Parts`] is the
+//! [`Equilibrium`] (and [`Evolution`], for history) that sums the parts' residuals, loads,
+//! energies and tangents, adds nodal (dead) point loads, and hands the sum to the solvers
+//! unchanged. Built on the public `Assembler` API only.
+//!
+//! The union sparsity pattern of the tangent and each part's value positions in it are computed
+//! once, in [`PartsBuilder::build`], from the parts' connectivities (the pattern `Assembler`
+//! analyses); an evaluation then adds each part's tangent values at those positions — no sort,
+//! no search. A part whose assembled tangent does not have the pattern it was analysed with is a
+//! typed error ([`PartsError::Pattern`]), never a silent mismatch. A single part is passed
+//! through without copying its tangent.
+//!
+//! Rotated nodal frames ([`Assembler::with_frames`]) are the assemblers' own: give every part the
+//! same frames.
+use crate::assemble::Assembler;
+use crate::material::MaterialError;
+use crate::membrane::{Bar2, Bar2Error, Tri3Error};
+use crate::mesh::TriMesh;
+use crate::model::{DofMap, Element, ElementError, Model};
+use crate::scalar::Float;
+use crate::solve::{Equilibrium, Evaluation, Evolution};
+use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
+use nalgebra::Vector3;
+use std::any::Any;
+use std::sync::Arc;
+
+/// Why a multi-part model cannot be built or evaluated; every variant names the part.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum PartsError {
+    /// No parts at all.
+    #[error("a model needs at least one part")]
+    NoParts,
+    /// A part without elements.
+    #[error("part `{part}` has no elements")]
+    Empty { part: String },
+    /// A part over a different number of dofs than the first part.
+    #[error("part `{part}` has {got} dofs, part `{first}` has {expected}")]
+    DofCount {
+        part: String,
+        first: String,
+        expected: usize,
+        got: usize,
+    },
+    /// A part whose constraints differ from the first part's.
+    #[error("part `{part}`: constraints differ from those of part `{first}`")]
+    Constraints { part: String, first: String },
+    /// A nodal load on a dof that does not exist or is constrained.
+    #[error("nodal load on dof {dof}: {reason}")]
+    Load { dof: usize, reason: &'static str },
+    /// Bad material constants of a part.
+    #[error("part `{part}`: {source}")]
+    Material { part: String, source: MaterialError },
+    /// A bar of a part cannot be built.
+    #[error("part `{part}`, bar {element}: {source}")]
+    Bar {
+        part: String,
+        element: usize,
+        source: Bar2Error,
+    },
+    /// A triangle of a part cannot be built.
+    #[error("part `{part}`, triangle {element}: {source}")]
+    Tri {
+        part: String,
+        element: usize,
+        source: Tri3Error,
+    },
+    /// An element of a part failed during an evaluation (the source names the element).
+    #[error("part `{part}`, {source}")]
+    Element { part: String, source: ElementError },
+    /// A part's history is not a history of that part.
+    #[error("part `{part}`: history of another model")]
+    History { part: String },
+    /// A part's assembled tangent does not have the pattern analysed for it.
+    #[error("part `{part}`: the assembled tangent pattern differs from the analysed one")]
+    Pattern { part: String },
+}
+
+/// The committed history of one part (its assembler's `Vec` of records, type-erased).
+pub type PartHistory = Arc<dyn Any + Send + Sync>;
+
+/// What [`Parts`] needs of one part: an assembler seen through its public API, type-erased so
+/// that parts of different element kinds and materials sit in one list.
+pub trait Part<F: Float>: Sync {
+    /// The part's name (used in errors).
+    fn name(&self) -> &str;
+    /// Number of global dofs of the part's model.
+    fn ndof(&self) -> usize;
+    /// Number of elements.
+    fn n_elements(&self) -> usize;
+    /// The part's equation numbering.
+    fn dofs(&self) -> &DofMap;
+    /// The free–free tangent pattern, as the part's assembler analyses it (from connectivity).
+    fn pattern(&self) -> SymbolicSparseColMat<usize>;
+    /// The part's virgin history.
+    fn initial_history(&self) -> PartHistory;
+    /// R, K, q of the part at the end of a step.
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+    ) -> Result<Evaluation<F>, PartsError>;
+    /// The part's history at the end of a converged step.
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+    ) -> Result<PartHistory, PartsError>;
+    /// The part's unit-tension metric, if its elements define one.
+    fn metric(&self) -> Option<&SparseColMat<usize, F>>;
+    /// Internal minus pressure forces at every dof (virgin history).
+    fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError>;
+}
+
+/// One named part: an [`Assembler`] over a part's [`Model`].
+pub struct NamedPart<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
+    /// Name used in errors.
+    pub name: String,
+    /// The part's assembler.
+    pub assembler: Assembler<'m, F, E, M, N>,
+}
+
+impl<'m, F, E, M, const N: usize> Part<F> for NamedPart<'m, F, E, M, N>
+where
+    F: Float,
+    M: Sync,
+    E: Element<F, M, N>,
+    E::State: 'static,
+{
+    fn name(&self) -> &str {
+        &self.name
+    }
+    fn ndof(&self) -> usize {
+        self.assembler.model.x_ref.len()
+    }
+    fn n_elements(&self) -> usize {
+        self.assembler.model.elements.len()
+    }
+    fn dofs(&self) -> &DofMap {
+        &self.assembler.dofs
+    }
+    fn pattern(&self) -> SymbolicSparseColMat<usize> {
+        let eq = &self.assembler.dofs.equation;
+        let mut pairs = Vec::new();
+        for conn in &self.assembler.model.connectivity {
+            for &a in conn {
+                for &b in conn {
+                    if let (Some(i), Some(j)) = (eq[a], eq[b]) {
+                        pairs.push(Pair { row: i, col: j });
+                    }
+                }
+            }
+        }
+        let n = self.assembler.dofs.free.len();
+        SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
+            .expect("indices in range")
+            .0
+    }
+    fn initial_history(&self) -> PartHistory {
+        Arc::new(self.assembler.initial_history())
+    }
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+    ) -> Result<Evaluation<F>, PartsError> {
+        let h = self.history(history)?;
+        self.assembler
+            .evaluate_step(u, lambda, h, dt)
+            .map_err(|source| self.element_error(source))
+    }
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+    ) -> Result<PartHistory, PartsError> {
+        let h = self.history(history)?;
+        let next = self
+            .assembler
+            .advance(u, lambda, h, dt)
+            .map_err(|source| self.element_error(source))?;
+        Ok(Arc::new(next))
+    }
+    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+        Equilibrium::metric(&self.assembler)
+    }
+    fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
+        self.assembler
+            .nodal_forces(u, lambda)
+            .map_err(|source| self.element_error(source))
+    }
+}
+
+impl<F: Float, E: Element<F, M, N>, M, const N: usize> NamedPart<'_, F, E, M, N>
+where
+    E::State: 'static,
+{
+    fn history<'h>(&self, h: &'h PartHistory) -> Result<&'h Vec<E::State>, PartsError> {
+        h.downcast_ref::<Vec<E::State>>()
+            .ok_or_else(|| PartsError::History {
+                part: self.name.clone(),
+            })
+    }
+    fn element_error(&self, source: ElementError) -> PartsError {
+        PartsError::Element {
+            part: self.name.clone(),
+            source,
+        }
+    }
+}
+
+/// Collects parts and nodal loads; [`Self::build`] checks them and analyses the union pattern.
+pub struct PartsBuilder<'m, F: Float> {
+    parts: Vec<Box<dyn Part<F> + 'm>>,
+    nodal_loads: Vec<(usize, F)>,
+}
+
+impl<'m, F: Float> PartsBuilder<'m, F> {
+    /// Add a part: a model with its own element kind, material and pressure over the common dofs.
+    pub fn part<E, M, const N: usize>(self, name: &str, model: &'m Model<F, E, M, N>) -> Self
+    where
+        M: Sync + 'm,
+        E: Element<F, M, N> + 'm,
+        E::State: 'static,
+    {
+        self.assembled(name, Assembler::new(model))
+    }
+
+    /// Add a part from a ready assembler (e.g. one with rotated frames).
+    pub fn assembled<E, M, const N: usize>(
+        mut self,
+        name: &str,
+        assembler: Assembler<'m, F, E, M, N>,
+    ) -> Self
+    where
+        M: Sync + 'm,
+        E: Element<F, M, N> + 'm,
+        E::State: 'static,
+    {
+        self.parts.push(Box::new(NamedPart {
+            name: name.to_string(),
+            assembler,
+        }));
+        self
+    }
+
+    /// Dead point loads at load factor 1: (global dof, force), on free dofs.
+    pub fn nodal_loads(mut self, loads: Vec<(usize, F)>) -> Self {
+        self.nodal_loads.extend(loads);
+        self
+    }
+
+    /// Check the parts against each other and analyse the union tangent pattern.
+    pub fn build(self) -> Result<Parts<'m, F>, PartsError> {
+        let first = self.parts.first().ok_or(PartsError::NoParts)?;
+        let (ndof, dofs0, name0) = (first.ndof(), first.dofs().clone(), first.name().to_string());
+        for p in &self.parts {
+            if p.n_elements() == 0 {
+                return Err(PartsError::Empty {
+                    part: p.name().to_string(),
+                });
+            }
+            if p.ndof() != ndof {
+                return Err(PartsError::DofCount {
+                    part: p.name().to_string(),
+                    first: name0.clone(),
+                    expected: ndof,
+                    got: p.ndof(),
+                });
+            }
+            let d = p.dofs();
+            if d.equation != dofs0.equation || d.fixed != dofs0.fixed {
+                return Err(PartsError::Constraints {
+                    part: p.name().to_string(),
+                    first: name0.clone(),
+                });
+            }
+        }
+        let n = dofs0.free.len();
+        let mut loads = vec![F::zero(); n];
+        for &(dof, f) in &self.nodal_loads {
+            match dofs0.equation.get(dof) {
+                None => {
+                    return Err(PartsError::Load {
+                        dof,
+                        reason: "no such dof",
+                    })
+                }
+                Some(None) => {
+                    return Err(PartsError::Load {
+                        dof,
+                        reason: "the dof is constrained",
+                    })
+                }
+                Some(Some(i)) => loads[*i] += f,
+            }
+        }
+        // union pattern and each part's value positions in it, once
+        let patterns: Vec<SymbolicSparseColMat<usize>> =
+            self.parts.iter().map(|p| p.pattern()).collect();
+        let mut col_ptr = vec![0usize; n + 1];
+        let mut row_idx = Vec::new();
+        for j in 0..n {
+            let mut rows: Vec<usize> = patterns
+                .iter()
+                .flat_map(|s| {
+                    s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]]
+                        .iter()
+                        .copied()
+                })
+                .collect();
+            rows.sort_unstable();
+            rows.dedup();
+            row_idx.extend(rows);
+            col_ptr[j + 1] = row_idx.len();
+        }
+        let positions: Vec<Vec<usize>> = patterns
+            .iter()
+            .map(|s| {
+                let mut pos = Vec::with_capacity(s.row_idx().len());
+                for j in 0..n {
+                    let col = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+                    for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+                        pos.push(col_ptr[j] + col.binary_search(&i).expect("in the union"));
+                    }
+                }
+                pos
+            })
+            .collect();
+        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let mut this = Parts {
+            parts: self.parts,
+            dofs: dofs0,
+            loads,
+            symbolic,
+            patterns,
+            positions,
+            metric: None,
+        };
+        // the metric: the sum of the parts' metrics, on the union pattern
+        let mut any = false;
+        let mut vals = vec![F::zero(); this.symbolic.row_idx().len()];
+        for (k, p) in this.parts.iter().enumerate() {
+            if let Some(g) = p.metric() {
+                if this.same_pattern(k, g) {
+                    any = true;
+                    for (v, &q) in g.val().iter().zip(&this.positions[k]) {
+                        vals[q] += *v;
+                    }
+                }
+            }
+        }
+        if any {
+            this.metric = Some(SparseColMat::new(this.symbolic.clone(), vals));
+        }
+        Ok(this)
+    }
+}
+
+/// A model of several parts: the [`Equilibrium`] and [`Evolution`] the solvers see.
+pub struct Parts<'m, F: Float> {
+    parts: Vec<Box<dyn Part<F> + 'm>>,
+    /// The common equation numbering.
+    pub dofs: DofMap,
+    /// Nodal loads at load factor 1 on the free dofs.
+    loads: Vec<F>,
+    symbolic: SymbolicSparseColMat<usize>,
+    patterns: Vec<SymbolicSparseColMat<usize>>,
+    /// Position in the union values of each value of each part's tangent.
+    positions: Vec<Vec<usize>>,
+    metric: Option<SparseColMat<usize, F>>,
+}
+
+impl<'m, F: Float> Parts<'m, F> {
+    /// Start a model of parts.
+    pub fn builder() -> PartsBuilder<'m, F> {
+        PartsBuilder {
+            parts: Vec::new(),
+            nodal_loads: Vec::new(),
+        }
+    }
+
+    /// The parts, in the order they were added.
+    pub fn parts(&self) -> &[Box<dyn Part<F> + 'm>] {
+        &self.parts
+    }
+
+    /// Number of non-zeros of the union tangent pattern.
+    pub fn nnz(&self) -> usize {
+        self.symbolic.row_idx().len()
+    }
+
+    fn same_pattern(&self, k: usize, m: &SparseColMat<usize, F>) -> bool {
+        let s = &self.patterns[k];
+        m.symbolic().col_ptr() == s.col_ptr()
+            && m.symbolic().col_nnz().is_none()
+            && m.symbolic().row_idx() == s.row_idx()
+    }
+
+    /// Internal minus pressure forces of all parts minus λ times the nodal loads, at every dof
+    /// (reactions at constrained dofs), virgin history.
+    pub fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
+        let mut out = vec![F::zero(); self.parts[0].ndof()];
+        for p in &self.parts {
+            for (o, f) in out.iter_mut().zip(p.nodal_forces(u, lambda)?) {
+                *o += f;
+            }
+        }
+        for (i, &d) in self.dofs.free.iter().enumerate() {
+            out[d] -= self.loads[i] * lambda;
+        }
+        Ok(out)
+    }
+
+    fn add_loads(&self, ev: &mut Evaluation<F>, lambda: F) {
+        for (i, &f) in self.loads.iter().enumerate() {
+            if f != F::zero() {
+                ev.residual[i] -= f * lambda;
+                ev.load[i] += f;
+            }
+        }
+    }
+
+    fn sum(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &[PartHistory],
+        dt: F,
+    ) -> Result<Evaluation<F>, PartsError> {
+        if history.len() != self.parts.len() {
+            return Err(PartsError::History {
+                part: format!(
+                    "<{} histories for {} parts>",
+                    history.len(),
+                    self.parts.len()
+                ),
+            });
+        }
+        let mut evals = Vec::with_capacity(self.parts.len());
+        for (k, (p, h)) in self.parts.iter().zip(history).enumerate() {
+            let ev = p.evaluate_step(u, lambda, h, dt)?;
+            if !self.same_pattern(k, &ev.tangent) {
+                return Err(PartsError::Pattern {
+                    part: p.name().to_string(),
+                });
+            }
+            evals.push(ev);
+        }
+        if evals.len() == 1 {
+            let mut ev = evals.pop().expect("one part");
+            self.add_loads(&mut ev, lambda);
+            return Ok(ev);
+        }
+        let n = self.dofs.free.len();
+        let mut residual = vec![F::zero(); n];
+        let mut load = vec![F::zero(); n];
+        let mut vals = vec![F::zero(); self.nnz()];
+        let (mut energy, mut roundoff, mut internal) = (F::zero(), 0.0, 0.0);
+        for (ev, pos) in evals.iter().zip(&self.positions) {
+            for (r, x) in residual.iter_mut().zip(&ev.residual) {
+                *r += *x;
+            }
+            for (q, x) in load.iter_mut().zip(&ev.load) {
+                *q += *x;
+            }
+            for (v, &p) in ev.tangent.val().iter().zip(pos) {
+                vals[p] += *v;
+            }
+            energy += ev.energy;
+            // the floors are norms of sums of magnitudes: the sum of the norms bounds them
+            roundoff += ev.roundoff;
+            internal += ev.internal_magnitude;
+        }
+        let mut ev = Evaluation {
+            residual,
+            tangent: SparseColMat::new(self.symbolic.clone(), vals),
+            load,
+            energy,
+            roundoff,
+            internal_magnitude: internal,
+            symmetric: std::cell::OnceCell::new(),
+        };
+        self.add_loads(&mut ev, lambda);
+        Ok(ev)
+    }
+}
+
+impl<F: Float> Equilibrium<F> for Parts<'_, F> {
+    type Error = PartsError;
+    fn n(&self) -> usize {
+        self.dofs.free.len()
+    }
+    fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, PartsError> {
+        let h = Evolution::initial_history(self);
+        self.sum(u, lambda, &h, F::zero())
+    }
+    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+        self.metric.as_ref()
+    }
+}
+
+impl<F: Float> Evolution<F> for Parts<'_, F> {
+    type History = Vec<PartHistory>;
+    fn initial_history(&self) -> Vec<PartHistory> {
+        self.parts.iter().map(|p| p.initial_history()).collect()
+    }
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<PartHistory>,
+        dt: F,
+    ) -> Result<Evaluation<F>, PartsError> {
+        self.sum(u, lambda, history, dt)
+    }
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<PartHistory>,
+        dt: F,
+    ) -> Result<Vec<PartHistory>, PartsError> {
+        self.parts
+            .iter()
+            .zip(history)
+            .map(|(p, h)| p.advance(u, lambda, h, dt))
+            .collect()
+    }
+}
+
+/// Bars between node pairs of a node list (3 dofs per node), for a part named `part`.
+pub fn bar_elements<F: Float>(
+    part: &str,
+    nodes: &[Vector3<F>],
+    pairs: &[[usize; 2]],
+    area: F,
+) -> Result<(Vec<Bar2<F>>, Vec<[usize; 6]>), PartsError> {
+    let mut els = Vec::with_capacity(pairs.len());
+    let mut conn = Vec::with_capacity(pairs.len());
+    for (element, &[a, b]) in pairs.iter().enumerate() {
+        let bar = Bar2::new([nodes[a], nodes[b]], area).map_err(|source| PartsError::Bar {
+            part: part.to_string(),
+            element,
+            source,
+        })?;
+        els.push(bar);
+        conn.push([3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2]);
+    }
+    Ok((els, conn))
+}
+
+/// Triangles of a mesh, for a part named `part`.
+pub fn tri_elements<F: Float>(
+    part: &str,
+    mesh: &TriMesh<F>,
+    thickness: F,
+) -> Result<(Vec<crate::membrane::Tri3<F>>, Vec<[usize; 9]>), PartsError> {
+    mesh.elements(thickness)
+        .map_err(|(element, source)| PartsError::Tri {
+            part: part.to_string(),
+            element,
+            source,
+        })
+}

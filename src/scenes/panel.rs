@@ -1,0 +1,251 @@
+//! Stress diffusion in a stiffened panel — Oden & Kubitza §6.1, Fig. 5: membrane triangles and
+//! bar stiffeners in one model of three parts, a Hookean metal (Eqs. 53–56) at small strain,
+//! against Kuhn's shear-lag theory ([`crate::exact::shear_lag`]).
+//!
+//! **Data of the text.** A rectangular panel 0.127 thick (the OCR reads "0.127 m r p ~": cm
+//! — 0.127 m of aluminium sheet is absurd, 0.127 mm is thinner than foil and could not take
+//! 1587 kg; 0.127 cm = 0.050 in is a standard sheet gauge), longitudinal stiffeners of
+//! 1.613 cm² on the outside and 0.807 cm² on the centre line, E = 703 000 kg/cm², ν = 0.3,
+//! concentrated forces of 1587 kg (on the exterior stiffeners at the free end, pulling), the
+//! other end fixed. Every number is a round figure in inches and pounds: 0.050 in, 0.25 in²,
+//! 0.125 in², 10⁷ psi, 3500 lb — the panel is one of Kuhn's shear-lag test cases.
+//!
+//! **Geometry we take** (Fig. 5a's dimensions are not in the text): length L = 30 in = 76.2 cm
+//! from the fixed edge to the loads, stiffener spacing b = 5 in = 12.7 cm (panel 10 in wide).
+//! Round inches like the rest of the data, and the proportions of Kuhn's stress-diffusion
+//! examples: K L ≈ 5 (the load spreads over the loaded half and the root half is at the uniform
+//! stress) and K b ≈ 0.9 < 1, a bay narrow against the diffusion length 1/K — the premise of a
+//! substitute-stringer theory that lumps the sheet's normal-stress area into the stringers, and
+//! the case in which the paper reports close agreement. (With b = 10 in, K b = 1 and the
+//! one-bay theory is 10–20 % below the converged FE stress over the loaded half, though still
+//! within 4 % over the root half.)
+//!
+//! **Model.** Half the panel (0 ≤ y ≤ b, centre line y = 0 held in y, half the centre
+//! stiffener on it), in-plane (z held), root x = 0 clamped. Parts: `sheet` (triangles),
+//! `exterior stiffener`, `centre stiffener` (bars on the mesh lines), one nodal load P. The
+//! finite-strain equations are solved as they are (one load step; at strains ~10⁻³ they are the
+//! small-deformation equations of the paper to 0.1 %). The stiffener stress is the bar's
+//! S = E γ at each bar's midpoint.
+use crate::exact::shear_lag::{kuhn_shear_lag, ShearLag, ShearLagPanel};
+use crate::exact::ExactError;
+use crate::material::Hookean;
+use crate::mesh::TriMesh;
+use crate::model::Model;
+use crate::parts::{bar_elements, tri_elements, Parts, PartsError};
+use crate::scalar::Float;
+use crate::solve::{load_control, NewtonOptions};
+use nalgebra::SVector;
+
+/// Why the panel scene could not run.
+#[derive(Debug, thiserror::Error)]
+pub enum PanelError {
+    /// A part could not be built (bad material, degenerate bar or triangle), named.
+    #[error(transparent)]
+    Parts(#[from] PartsError),
+    /// The reference solution rejected its data.
+    #[error(transparent)]
+    Exact(#[from] ExactError),
+    /// A mesh with fewer than 1 × 1 cells.
+    #[error("mesh needs at least one cell each way (got {nx} × {ny})")]
+    Mesh { nx: usize, ny: usize },
+    /// The solve failed (message carries the solver's numbers).
+    #[error("{0}")]
+    Path(String),
+}
+
+/// Panel data (kg, cm).
+#[derive(Debug, Clone, Copy)]
+pub struct Params {
+    /// Length from the fixed edge to the loaded end, cm.
+    pub length: f64,
+    /// Distance from the exterior stiffener to the centre line, cm.
+    pub half_width: f64,
+    /// Sheet thickness, cm.
+    pub thickness: f64,
+    /// Area of each exterior stiffener, cm².
+    pub edge_area: f64,
+    /// Area of the centre stiffener, cm².
+    pub centre_area: f64,
+    /// Young's modulus, kg/cm².
+    pub young: f64,
+    /// Poisson's ratio.
+    pub nu: f64,
+    /// Concentrated force on each exterior stiffener, kg.
+    pub load: f64,
+}
+
+impl Params {
+    /// §6.1 with the geometry of the module doc.
+    pub fn paper() -> Self {
+        Self {
+            length: 76.2,
+            half_width: 12.7,
+            thickness: 0.127,
+            edge_area: 1.613,
+            centre_area: 0.807,
+            young: 703_000.0,
+            nu: 0.3,
+            load: 1587.0,
+        }
+    }
+
+    /// Kuhn's substitute two-stringer panel of these data (sheet lumped half and half).
+    pub fn kuhn(&self) -> Result<ShearLag, ExactError> {
+        kuhn_shear_lag(&ShearLagPanel {
+            young: self.young,
+            shear: self.young / (2.0 * (1.0 + self.nu)),
+            thickness: self.thickness,
+            width: self.half_width,
+            length: self.length,
+            edge_area: self.edge_area,
+            centre_area: self.centre_area / 2.0,
+            sheet_share: 0.5,
+            load: self.load,
+        })
+    }
+}
+
+/// Result for one mesh.
+#[derive(Debug, Clone)]
+pub struct PanelRun {
+    /// `tri-<elements of the whole panel>`.
+    pub model: String,
+    /// Triangles in the whole panel.
+    pub elements: usize,
+    /// (x at the bar's midpoint, cm; exterior stiffener stress S = Eγ, kg/cm²), root to load.
+    pub exterior: Vec<(f64, f64)>,
+    /// The same for the centre stiffener.
+    pub centre: Vec<(f64, f64)>,
+    /// Total reaction at the fixed edge in x (whole panel), kg.
+    pub reaction: f64,
+    /// Newton iterations.
+    pub iterations: usize,
+}
+
+/// Solve the half panel with nx × ny cells (4 nx ny triangles in the whole panel).
+pub fn run<F: Float>(p: &Params, nx: usize, ny: usize) -> Result<PanelRun, PanelError> {
+    if nx == 0 || ny == 0 {
+        return Err(PanelError::Mesh { nx, ny });
+    }
+    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny);
+    let node = |i: usize, j: usize| j * (nx + 1) + i;
+    let tol = 1e-9 * p.length;
+    let mut constraints = Vec::new();
+    for (k, x) in mesh.nodes.iter().enumerate() {
+        constraints.push((3 * k + 2, F::zero())); // plane stress in the panel's plane
+        if x.x.as_f64() <= tol {
+            constraints.push((3 * k, F::zero())); // fixed edge
+            constraints.push((3 * k + 1, F::zero()));
+        } else if x.y.as_f64() <= tol {
+            constraints.push((3 * k + 1, F::zero())); // centre line
+        }
+    }
+    let material = |part: &str| {
+        Hookean::new(F::of(p.young), F::of(p.nu)).map_err(|source| PartsError::Material {
+            part: part.to_string(),
+            source,
+        })
+    };
+    let (tris, tri_conn) = tri_elements("sheet", &mesh, F::of(p.thickness))?;
+    let line = |j: usize| {
+        (0..nx)
+            .map(|i| [node(i, j), node(i + 1, j)])
+            .collect::<Vec<_>>()
+    };
+    let (outer, outer_conn) = bar_elements(
+        "exterior stiffener",
+        &mesh.nodes,
+        &line(ny),
+        F::of(p.edge_area),
+    )?;
+    let (centre, centre_conn) = bar_elements(
+        "centre stiffener",
+        &mesh.nodes,
+        &line(0),
+        F::of(p.centre_area / 2.0),
+    )?;
+    let x_ref = mesh.x_ref();
+    let sheet = Model {
+        x_ref: x_ref.clone(),
+        elements: tris,
+        connectivity: tri_conn,
+        material: material("sheet")?,
+        pressure: F::zero(),
+        constraints: constraints.clone(),
+    };
+    let ext = Model {
+        x_ref: x_ref.clone(),
+        elements: outer,
+        connectivity: outer_conn,
+        material: material("exterior stiffener")?,
+        pressure: F::zero(),
+        constraints: constraints.clone(),
+    };
+    let cen = Model {
+        x_ref,
+        elements: centre,
+        connectivity: centre_conn,
+        material: material("centre stiffener")?,
+        pressure: F::zero(),
+        constraints,
+    };
+    let parts = Parts::builder()
+        .part("sheet", &sheet)
+        .part("exterior stiffener", &ext)
+        .part("centre stiffener", &cen)
+        .nodal_loads(vec![(3 * node(nx, ny), F::of(p.load))])
+        .build()?;
+    let path = load_control(&parts, &[F::one()], &NewtonOptions::for_precision::<F>())
+        .map_err(|e| PanelError::Path(e.to_string()))?;
+    let last = path.steps.last().expect("one step");
+    // positions of all dofs (no rotated frames here)
+    let mut x = sheet.x_ref.clone();
+    for (i, &d) in parts.dofs.free.iter().enumerate() {
+        x[d] += last.u[i];
+    }
+    let stresses = |m: &Model<F, crate::membrane::Bar2<F>, Hookean<F>, 6>| {
+        m.elements
+            .iter()
+            .zip(&m.connectivity)
+            .map(|(b, c)| {
+                let xe = SVector::<F, 6>::from_fn(|i, _| x[c[i]]);
+                let mid = (m.x_ref[c[0]] + m.x_ref[c[3]]).as_f64() / 2.0;
+                (mid, (m.material.young * b.green_strain(&xe)).as_f64())
+            })
+            .collect::<Vec<_>>()
+    };
+    let forces = parts
+        .nodal_forces(&last.u, last.lambda)
+        .map_err(|e| PanelError::Path(e.to_string()))?;
+    let reaction: f64 = (0..=ny)
+        .map(|j| forces[3 * node(0, j)].as_f64())
+        .sum::<f64>()
+        * 2.0;
+    Ok(PanelRun {
+        model: format!("tri-{}", 4 * nx * ny),
+        elements: 4 * nx * ny,
+        exterior: stresses(&ext),
+        centre: stresses(&cen),
+        reaction,
+        iterations: path.steps.iter().map(|s| s.iterations).sum(),
+    })
+}
+
+/// The mesh sequence of the figure and the tests: square cells of b/ny, nx = 6 ny.
+pub const MESHES: [(usize, usize); 5] = [(12, 2), (24, 4), (48, 8), (96, 16), (192, 32)];
+
+/// The exterior stiffener stress at x, linearly interpolated between bar midpoints (held
+/// constant beyond the first and last midpoints).
+pub fn stress_at(points: &[(f64, f64)], x: f64) -> f64 {
+    let first = points[0];
+    if x <= first.0 {
+        return first.1;
+    }
+    for w in points.windows(2) {
+        let ((x0, s0), (x1, s1)) = (w[0], w[1]);
+        if x <= x1 {
+            return s0 + (s1 - s0) * (x - x0) / (x1 - x0);
+        }
+    }
+    points[points.len() - 1].1
+}
