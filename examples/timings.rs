@@ -204,6 +204,23 @@ fn main() {
             "-"
         );
     }
+    // §6.1 stiffened panel: three parts (triangles + two bar sets), against Kuhn at x = L − 2b
+    let pp = dualfem::scenes::panel::Params::paper();
+    let kuhn = pp
+        .kuhn()
+        .unwrap()
+        .edge_stress(pp.length - 2.0 * pp.half_width);
+    for (nx, ny) in [(24, 4), (96, 16)] {
+        let (r, ms) = time(|| dualfem::scenes::panel::run::<f64>(&pp, nx, ny).unwrap());
+        let s = dualfem::scenes::panel::stress_at(&r.exterior, pp.length - 2.0 * pp.half_width);
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>13.4}%",
+            format!("stiffened_panel {} (vs Kuhn)", r.model),
+            ms,
+            r.iterations,
+            100.0 * (s - kuhn) / kuhn
+        );
+    }
     let (_, ms) = time(|| {
         dualfem::figures_creep::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
     });
