@@ -15,7 +15,12 @@
 //! through without copying its tangent.
 //!
 //! Rotated nodal frames ([`Assembler::with_frames`]) are the assemblers' own: give every part the
-//! same frames.
+//! same frames. The damping metric (see `solve::newton`) is the sum of the metrics of the parts
+//! that define one.
+//!
+//! Cost: each part's assembler makes its own full-length vectors (displacements, residual), and
+//! the sum adds O(n + nnz) per part; a single part is returned as it is (plus nodal loads).
+//! Scenes of one part use their `Assembler` directly and pay nothing.
 use crate::assemble::Assembler;
 use crate::material::MaterialError;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
@@ -74,6 +79,9 @@ pub enum PartsError {
     /// A part's history is not a history of that part.
     #[error("part `{part}`: history of another model")]
     History { part: String },
+    /// A history with a record set per part, for a different number of parts.
+    #[error("history of {got} parts for a model of {expected}")]
+    HistoryCount { expected: usize, got: usize },
     /// A part's assembled tangent does not have the pattern analysed for it.
     #[error("part `{part}`: the assembled tangent pattern differs from the analysed one")]
     Pattern { part: String },
@@ -339,7 +347,9 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
             })
             .collect();
         let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let virgin = self.parts.iter().map(|p| p.initial_history()).collect();
         let mut this = Parts {
+            virgin,
             parts: self.parts,
             dofs: dofs0,
             loads,
@@ -380,6 +390,8 @@ pub struct Parts<'m, F: Float> {
     /// Position in the union values of each value of each part's tangent.
     positions: Vec<Vec<usize>>,
     metric: Option<SparseColMat<usize, F>>,
+    /// The virgin history of every part (for [`Equilibrium::evaluate`]).
+    virgin: Vec<PartHistory>,
 }
 
 impl<'m, F: Float> Parts<'m, F> {
@@ -440,12 +452,9 @@ impl<'m, F: Float> Parts<'m, F> {
         dt: F,
     ) -> Result<Evaluation<F>, PartsError> {
         if history.len() != self.parts.len() {
-            return Err(PartsError::History {
-                part: format!(
-                    "<{} histories for {} parts>",
-                    history.len(),
-                    self.parts.len()
-                ),
+            return Err(PartsError::HistoryCount {
+                expected: self.parts.len(),
+                got: history.len(),
             });
         }
         let mut evals = Vec::with_capacity(self.parts.len());
@@ -503,8 +512,7 @@ impl<F: Float> Equilibrium<F> for Parts<'_, F> {
         self.dofs.free.len()
     }
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, PartsError> {
-        let h = Evolution::initial_history(self);
-        self.sum(u, lambda, &h, F::zero())
+        self.sum(u, lambda, &self.virgin, F::zero())
     }
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         self.metric.as_ref()
@@ -514,7 +522,7 @@ impl<F: Float> Equilibrium<F> for Parts<'_, F> {
 impl<F: Float> Evolution<F> for Parts<'_, F> {
     type History = Vec<PartHistory>;
     fn initial_history(&self) -> Vec<PartHistory> {
-        self.parts.iter().map(|p| p.initial_history()).collect()
+        self.virgin.clone()
     }
     fn evaluate_step(
         &self,

@@ -451,7 +451,10 @@ fn panel_and_parts_bad_input() {
     let u = vec![0.0; ok.n()];
     assert!(matches!(
         ok.evaluate_step(&u, 1.0, &vec![], 0.0),
-        Err(PartsError::History { .. })
+        Err(PartsError::HistoryCount {
+            expected: 1,
+            got: 0
+        })
     ));
     let wrong: dualfem::parts::PartHistory = std::sync::Arc::new(vec![1.0f64]);
     assert!(matches!(
