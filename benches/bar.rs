@@ -33,8 +33,7 @@ fn bar_group<F: Float>(c: &mut Criterion, name: &str) {
     g.finish();
 }
 
-fn assembly(c: &mut Criterion) {
-    let (nx, ny) = (48, 16);
+fn assembly(c: &mut Criterion, (nx, ny): (usize, usize)) {
     let mesh = TriMesh::<f64>::rectangle(76.2, 25.4, nx, ny);
     let (els, conn) = mesh.elements(0.127).unwrap();
     let mut constraints = Vec::new();
@@ -82,7 +81,8 @@ fn assembly(c: &mut Criterion) {
 fn benches(c: &mut Criterion) {
     bar_group::<f64>(c, "f64");
     bar_group::<f32>(c, "f32");
-    assembly(c);
+    assembly(c, (16, 15)); // 480 triangles: sequential element loop
+    assembly(c, (48, 16)); // 1536: parallel (rayon) element loop
 }
 
 criterion_group! {
