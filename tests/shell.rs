@@ -67,6 +67,10 @@ fn large_rigid_rotation_of_the_meridian_leaves_meridional_strains_zero() {
             assert!(e_ss.abs() < 1e-13 && e_st.abs() < 1e-13, "{e_ss} {e_st}");
         }
     }
+    // the production route: strains from the displacements through the Taylor data
+    for e in el.point_strain_vectors(&(x - el.x_ref())) {
+        assert!(e[0].abs() < 1e-13 && e[2].abs() < 1e-13, "{e}");
+    }
 }
 
 #[test]
@@ -85,6 +89,16 @@ fn constant_membrane_state_of_a_uniformly_expanded_sphere() {
         assert!(
             (a - e).abs() < 1e-12 && (b - e).abs() < 1e-12 && c.abs() < 1e-6,
             "{a} {b} {c}"
+        );
+    }
+    // the production route at the midsurface points (η = 0 is the middle of the 3-point rule)
+    let strains = el.point_strain_vectors(&(x - el.x_ref()));
+    for k in 0..4 {
+        let v = strains[3 * k + 1];
+        let e = eps + eps * eps / 2.0;
+        assert!(
+            (v[0] - e).abs() < 1e-12 && (v[1] - e).abs() < 1e-12 && v[2].abs() < 1e-6,
+            "{v}"
         );
     }
 }
@@ -128,6 +142,23 @@ fn constant_bending_state_of_a_plate() {
                 "{e_tt} vs {expect}"
             );
             assert!(e_st.abs() < 1e-3 * expect.abs());
+        }
+    }
+    // the production route at every Gauss point (ξ-major order of the 4 × 3 rule)
+    let strains = el.point_strain_vectors(&(x - el.x_ref()));
+    let rule = |n| dualfem::shell::element::gauss_legendre(n);
+    let mut k = 0;
+    for (xi, _) in rule(4) {
+        for (eta, _) in rule(3) {
+            let v = strains[k];
+            k += 1;
+            let expect = -eta * h / 2.0 * kappa;
+            let expect_ss = expect + (kappa * (5.5 + xi / 2.0)).powi(2) / 2.0;
+            // relative to the extreme-fibre bending strain κh/2 (η = 0 is a Gauss point)
+            let scale = kappa * h / 2.0;
+            assert!((v[0] - expect_ss).abs() < 1e-3 * scale, "{v}");
+            assert!((v[1] - expect).abs() < 1e-3 * scale, "{v}");
+            assert!(v[2].abs() < 1e-3 * scale, "{v}");
         }
     }
 }
@@ -274,7 +305,9 @@ fn pmma_cap_in_f32_matches_f64() {
         .unwrap()
         .limits[0]
         .2;
-    assert!((a - b).abs() < 2e-3 * a, "{a} {b}");
+    // the README's claim: f32 and f64 agree to 1e-4 (measured 4.8e-7: the displacement-form
+    // kernel loses no digits to |X| ≫ |u|)
+    assert!((a - b).abs() < 1e-4 * a, "{a} {b}");
 }
 
 #[test]
