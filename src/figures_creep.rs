@@ -213,7 +213,7 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let mut quasi_pts = Vec::new();
     let mut out = Vec::new();
     for k in 0..9 {
-        let f = 0.55 + 0.05 * k as f64;
+        let f = (55 + 5 * k) as f64 / 100.0;
         let p = f * pcr;
         let c = creep::creep::<f64>(p, Scheme::Newton, &run)?;
         if let Some(ts) = outcome_time(c.outcome) {
