@@ -94,23 +94,43 @@ impl<F: Float> MembraneEnergy<F> for UnitTension {
     }
 }
 
-impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 9> for Tri3<F> {
-    type State = ();
-    fn initial_state(&self, _m: &M) {}
+/// The triangle takes any law on the membrane strain vector (Mooney and neo-Hookean are laws;
+/// other energies through `material::Membrane`), one history record per triangle.
+impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 9> for Tri3<F> {
+    type State = M::State;
+    fn history_len(&self, _m: &M) -> usize {
+        usize::from(std::mem::size_of::<M::State>() != 0)
+    }
+    fn initial_state(&self, m: &M) -> M::State {
+        m.initial_state()
+    }
     fn internal(
         &self,
         index: usize,
         m: &M,
         x_ref: &SVector<F, 9>,
         u: &SVector<F, 9>,
-        _history: &[()],
-        _dt: F,
+        history: &[M::State],
+        dt: F,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), ElementError> {
-        self.force_and_stiffness(m, &(x_ref + u))
+        self.force_and_stiffness_step(m, x_ref, u, history, dt)
             .map_err(|source| ElementError::Tri3 {
                 element: index,
                 source,
             })
+    }
+    fn advance(
+        &self,
+        _index: usize,
+        m: &M,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+        history: &[M::State],
+        dt: F,
+        out: &mut [M::State],
+    ) -> Result<(), ElementError> {
+        self.advance_history(m, x_ref, u, history, dt, out);
+        Ok(())
     }
     fn pressure_load(&self, x: &SVector<F, 9>) -> (SVector<F, 9>, SMatrix<F, 9, 9>) {
         triangle_load_and_stiffness(F::one(), x)
@@ -121,23 +141,46 @@ impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 9> for Tri3<F> {
     }
 }
 
-impl<F: Float, M: MembraneEnergy<F>> Element<F, M, 4> for Axisym2<F> {
-    type State = ();
-    fn initial_state(&self, _m: &M) {}
+/// The frustum takes any law on the membrane strain vector, one history record per Gauss point.
+impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 4> for Axisym2<F> {
+    type State = M::State;
+    fn history_len(&self, _m: &M) -> usize {
+        if std::mem::size_of::<M::State>() == 0 {
+            0
+        } else {
+            2
+        }
+    }
+    fn initial_state(&self, m: &M) -> M::State {
+        m.initial_state()
+    }
     fn internal(
         &self,
         index: usize,
         m: &M,
-        x_ref: &SVector<F, 4>,
+        _x_ref: &SVector<F, 4>,
         u: &SVector<F, 4>,
-        _history: &[()],
-        _dt: F,
+        history: &[M::State],
+        dt: F,
     ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), ElementError> {
-        self.force_and_stiffness(m, &(x_ref + u))
+        self.force_and_stiffness_step(m, u, history, dt)
             .map_err(|source| ElementError::Axisym2 {
                 element: index,
                 source,
             })
+    }
+    fn advance(
+        &self,
+        _index: usize,
+        m: &M,
+        _x_ref: &SVector<F, 4>,
+        u: &SVector<F, 4>,
+        history: &[M::State],
+        dt: F,
+        out: &mut [M::State],
+    ) -> Result<(), ElementError> {
+        self.advance_history(m, u, history, dt, out);
+        Ok(())
     }
     fn pressure_load(&self, x: &SVector<F, 4>) -> (SVector<F, 4>, SMatrix<F, 4, 4>) {
         axisym_load_and_stiffness(F::one(), x)

@@ -15,15 +15,21 @@ use nalgebra::Matrix2;
 
 pub mod law;
 mod linear_elastic;
+pub mod membrane_law;
 mod mooney;
 mod neo_hookean;
+pub mod plastic;
 pub mod prony;
 pub mod prony_hand;
+pub mod voigt;
 pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};
+pub use membrane_law::Membrane;
 pub use mooney::Mooney;
 pub use neo_hookean::NeoHookean;
+pub use plastic::{J2Plastic, PlasticError, PlasticState};
 pub use prony::{Prony, PronyState};
+pub use voigt::{Voigt, VoigtState};
 
 /// Bad material constants, reported by the constructors.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -41,6 +47,9 @@ pub enum MaterialError {
     /// Elastic constants out of range (ν ∉ (−1, ½), say).
     #[error(transparent)]
     Elastic(#[from] ElasticError),
+    /// Elasto-plastic constants out of range.
+    #[error(transparent)]
+    Plastic(plastic::PlasticError),
 }
 
 /// Strain energy per unit reference volume W(C) of a membrane, C the 2×2 in-plane right

@@ -5,10 +5,19 @@
 //! interpolation along ξ ∈ [0, 1] the principal stretches are λ_s = ℓ/L (meridional, constant) and
 //! λ_θ = r(ξ)/R(ξ) (hoop); C = diag(λ_s², λ_θ²) and Π_e = 2π h₀ ∫ W(C) R dS, integrated with
 //! two Gauss points (exact for the pressure term; the energy converges at second order in h).
+//!
+//! Any [`ConstitutiveLaw`] on the membrane strain vector takes the same element, with one history
+//! record per Gauss point: e = (E_ss, E_θθ, 0), the Green–Lagrange strains in the principal
+//! (meridian, hoop) frame; the in-plane shear vanishes identically by symmetry, so the one
+//! 3-component law serves the triangle and the frustum unchanged (its third stress is simply not
+//! used). From the displacements, E_ss = (ΔX·Δu + ½|Δu|²)/L² and E_θθ = ρ + ½ρ², ρ = u_r/R.
+//! [`Axisym2::force_and_stiffness_step`] chains the law's AD with these exact kinematics;
+//! [`Axisym2::force_and_stiffness_reference`] takes e(u) and its derivatives by AD.
 use crate::ad;
-use crate::material::MembraneEnergy;
+use crate::material::{ConstitutiveLaw, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector};
+use num_dual::Dual2SVec;
 
 /// Why a frustum element cannot be built or evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -99,5 +108,131 @@ impl<F: Float> Axisym2<F> {
             }
         }
         Ok(ad::energy_hessian(|x| self.energy(m, &x), x))
+    }
+
+    /// Membrane strains e = (E_ss, E_θθ, 0) at ξ from the displacements u (any scalar).
+    #[inline]
+    pub fn strain<T: Scalar<F>>(&self, u: &SVector<T, 4>, xi: F) -> SVector<T, 3> {
+        let (dr0, dz0) = (self.x_ref[2] - self.x_ref[0], self.x_ref[3] - self.x_ref[1]);
+        let (du, dw) = (u[2] - u[0], u[3] - u[1]);
+        let l2 = self.length * self.length;
+        let e_ss = (du * dr0 + dw * dz0 + (du * du + dw * dw) * F::HALF) / l2;
+        let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
+        let rho = (u[0] * (F::one() - xi) + u[2] * xi) / big_r;
+        SVector::from([e_ss, rho + rho * rho * F::HALF, T::zero()])
+    }
+
+    fn check_law(&self, x: &SVector<F, 4>) -> Result<(), Axisym2Error> {
+        for (xi, _) in gauss2::<F>() {
+            let (ls, lt) = self.stretches(x, xi);
+            if !(ls.as_f64() > 0.0 && lt.as_f64() > 0.0) {
+                return Err(Axisym2Error::Collapsed {
+                    lambda_s: ls.as_f64(),
+                    lambda_theta: lt.as_f64(),
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Energy, internal force and algorithmic tangent of any law at the end of a step of length
+    /// `dt` from the committed `history` (one record per Gauss point; empty: virgin), the law's AD
+    /// chained with the exact strain derivatives: ∂E_ss/∂u = (ΔX + Δu)/L² (±), ∂²E_ss/∂u² constant,
+    /// ∂E_θθ/∂u = (1 + ρ) N/R, ∂²E_θθ/∂u² = N Nᵀ/R².
+    pub fn force_and_stiffness_step<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        u: &SVector<F, 4>,
+        history: &[L::State],
+        dt: F,
+    ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
+        self.check_law(&(self.x_ref + u))?;
+        let virgin = m.initial_state();
+        let l2 = self.length * self.length;
+        let (dr, dz) = (
+            self.x_ref[2] - self.x_ref[0] + u[2] - u[0],
+            self.x_ref[3] - self.x_ref[1] + u[3] - u[1],
+        );
+        let b0 = SVector::<F, 4>::new(-dr, -dz, dr, dz) / l2;
+        let scale = F::TWO * F::PI() * self.thickness * self.length;
+        let (mut energy, mut force, mut k) = (F::zero(), SVector::zeros(), SMatrix::zeros());
+        for (ip, (xi, w)) in gauss2::<F>().into_iter().enumerate() {
+            let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
+            let e = self.strain(u, xi);
+            let (psi, sig, dsig) = m.response(&e, history.get(ip).unwrap_or(&virgin), dt);
+            let n = SVector::<F, 4>::new((F::one() - xi) / big_r, F::zero(), xi / big_r, F::zero());
+            let rho = (u[0] * (F::one() - xi) + u[2] * xi) / big_r;
+            let b1 = n * (F::one() + rho);
+            let wt = w * big_r * scale;
+            energy += psi * wt;
+            force += (b0 * sig[0] + b1 * sig[1]) * wt;
+            let (d00, d01, d11) = (dsig[(0, 0)], dsig[(0, 1)], dsig[(1, 1)]);
+            k += (b0 * b0.transpose() * d00
+                + (b0 * b1.transpose() + b1 * b0.transpose()) * d01
+                + b1 * b1.transpose() * d11
+                + n * n.transpose() * sig[1])
+                * wt;
+            // ∂²E_ss/∂u² = [[I, −I], [−I, I]]/L²
+            let g = sig[0] / l2 * wt;
+            for a in 0..2 {
+                k[(a, a)] += g;
+                k[(2 + a, 2 + a)] += g;
+                k[(a, 2 + a)] -= g;
+                k[(2 + a, a)] -= g;
+            }
+        }
+        Ok((energy, force, k))
+    }
+
+    /// The all-AD reference route of the law path: e(u) and its derivatives by AD
+    /// (`Dual2SVec<F, 4>`), the law's own AD, the chain rule.
+    pub fn force_and_stiffness_reference<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        u: &SVector<F, 4>,
+        history: &[L::State],
+        dt: F,
+    ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
+        self.check_law(&(self.x_ref + u))?;
+        let virgin = m.initial_state();
+        let scale = F::TWO * F::PI() * self.thickness * self.length;
+        let (mut energy, mut force, mut k) = (F::zero(), SVector::zeros(), SMatrix::zeros());
+        for (ip, (xi, w)) in gauss2::<F>().into_iter().enumerate() {
+            let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
+            let mut e = SVector::<F, 3>::zeros();
+            let mut de = SMatrix::<F, 3, 4>::zeros();
+            let mut d2e = [SMatrix::<F, 4, 4>::zeros(); 3];
+            for c in 0..3 {
+                let (v, g, h) =
+                    ad::energy_hessian(|u: SVector<Dual2SVec<F, 4>, 4>| self.strain(&u, xi)[c], u);
+                e[c] = v;
+                de.set_row(c, &g.transpose());
+                d2e[c] = h;
+            }
+            let (psi, sig, dsig) = m.response(&e, history.get(ip).unwrap_or(&virgin), dt);
+            let wt = w * big_r * scale;
+            energy += psi * wt;
+            force += de.transpose() * sig * wt;
+            k += de.transpose() * dsig * de * wt;
+            for c in 0..3 {
+                k += d2e[c] * (sig[c] * wt);
+            }
+        }
+        Ok((energy, force, k))
+    }
+
+    /// The internal variables at both Gauss points at the end of a converged step, into `out`.
+    pub fn advance_history<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        u: &SVector<F, 4>,
+        history: &[L::State],
+        dt: F,
+        out: &mut [L::State],
+    ) {
+        let virgin = m.initial_state();
+        for (ip, (xi, _)) in gauss2::<F>().into_iter().enumerate() {
+            out[ip] = m.advance(&self.strain(u, xi), history.get(ip).unwrap_or(&virgin), dt);
+        }
     }
 }

@@ -11,8 +11,17 @@
 //!   (`Dual2SVec<F, 3>`, ~100× cheaper), chained with the exact quadratic kinematics C(x):
 //!   f = A₀h₀ Bᵀ∂W/∂v, K = A₀h₀ (Bᵀ ∂²W/∂v² B + Σ_k ∂W/∂v_k ∂²v_k/∂x²), v = (C₁₁, C₂₂, C₁₂).
 //!   The chain rule is generic in W (no material formula is written by hand), so any energy works.
+//!
+//! Any [`ConstitutiveLaw`] on the membrane strain vector e = (E₁₁, E₂₂, E₁₂) (Green–Lagrange, local
+//! frame, tensor shear; σ = (S₁₁, S₂₂, 2S₁₂)), with or without history, through two more routes
+//! (one quadrature point: the strain is constant, Eq. 10, so one history record per triangle):
+//! - [`Tri3::force_and_stiffness_step`]: the production route, the law's own AD of (σ, ∂σ/∂e)
+//!   chained with the exact kinematics, e from the displacements (E = ½(QᵀH + HᵀQ + HᵀH), Q the
+//!   reference frame, H = ∂u/∂y) so that no digit is lost to |X| ≫ |u|;
+//! - [`Tri3::force_and_stiffness_reference`]: e(u) and its derivatives by AD in the 9 dofs
+//!   (`Dual2SVec<F, 9>`), composed with the law's response by the chain rule only.
 use crate::ad;
-use crate::material::MembraneEnergy;
+use crate::material::{ConstitutiveLaw, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, Matrix3x2, SMatrix, SVector, Vector3};
 use num_dual::Dual2SVec;
@@ -165,5 +174,130 @@ impl<F: Float> Tri3<F> {
             }
         }
         Ok((w * scale, force, k * scale))
+    }
+
+    /// Green–Lagrange strain e = (E₁₁, E₂₂, E₁₂) in the local reference frame from the reference
+    /// positions and the displacements (any scalar in u): with Q = Σ X_N ⊗ g_N (orthonormal
+    /// columns) and H = Σ u_N ⊗ g_N, E = ½(QᵀH + HᵀQ + HᵀH).
+    #[inline]
+    pub fn strain<T: Scalar<F>>(&self, x_ref: &SVector<F, 9>, u: &SVector<T, 9>) -> SVector<T, 3> {
+        let q = self.deformation_gradient(x_ref);
+        let h = self.deformation_gradient(u);
+        let (h0, h1) = (h.column(0), h.column(1));
+        let qh = |a: usize, hc: &nalgebra::Matrix3x1<T>| {
+            hc[0] * q[(0, a)] + hc[1] * q[(1, a)] + hc[2] * q[(2, a)]
+        };
+        let (h0, h1) = (h0.into_owned(), h1.into_owned());
+        let e11 = qh(0, &h0) + h0.dot(&h0) * F::HALF;
+        let e22 = qh(1, &h1) + h1.dot(&h1) * F::HALF;
+        let e12 = (qh(0, &h1) + qh(1, &h0) + h0.dot(&h1)) * F::HALF;
+        SVector::from([e11, e22, e12])
+    }
+
+    /// Internal force and algorithmic tangent of any law at the end of a step of length `dt` from
+    /// the committed `history` (one record; empty: the virgin state): the law's material-level AD
+    /// chained with the exact kinematics, f = A₀h₀ Bᵀσ, K = A₀h₀ (Bᵀ ∂σ/∂e B + Σ_k σ_k ∂²e_k/∂x²),
+    /// B = ∂e/∂x (the production route of the law path).
+    pub fn force_and_stiffness_step<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+        history: &[L::State],
+        dt: F,
+    ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
+        let f = self.deformation_gradient(&(x_ref + u));
+        self.check(&(f.transpose() * f))?;
+        let e = self.strain(x_ref, u);
+        let virgin;
+        let state = match history.first() {
+            Some(s) => s,
+            None => {
+                virgin = m.initial_state();
+                &virgin
+            }
+        };
+        let (w, sig, dsig) = m.response(&e, state, dt);
+        let scale = self.area * self.thickness;
+        let (f0, f1) = (f.column(0).into_owned(), f.column(1).into_owned());
+        // B = ∂e/∂x: ∂E11/∂x_N = g_N0 F₀, ∂E22/∂x_N = g_N1 F₁, ∂E12/∂x_N = ½(g_N0 F₁ + g_N1 F₀)
+        let mut b = SMatrix::<F, 3, 9>::zeros();
+        for n in 0..3 {
+            let (ga, gb) = (self.g[(n, 0)], self.g[(n, 1)]);
+            for i in 0..3 {
+                b[(0, 3 * n + i)] = ga * f0[i];
+                b[(1, 3 * n + i)] = gb * f1[i];
+                b[(2, 3 * n + i)] = (ga * f1[i] + gb * f0[i]) * F::HALF;
+            }
+        }
+        let force = b.transpose() * sig * scale;
+        let mut k = b.transpose() * (dsig * b);
+        // geometric part: Σ_k σ_k ∂²e_k/∂x_N∂x_M, each a multiple of the 3×3 identity
+        for n in 0..3 {
+            for mm in 0..3 {
+                let (gn0, gn1, gm0, gm1) = (
+                    self.g[(n, 0)],
+                    self.g[(n, 1)],
+                    self.g[(mm, 0)],
+                    self.g[(mm, 1)],
+                );
+                let s = sig[0] * gn0 * gm0
+                    + sig[1] * gn1 * gm1
+                    + sig[2] * (gn0 * gm1 + gn1 * gm0) * F::HALF;
+                for i in 0..3 {
+                    k[(3 * n + i, 3 * mm + i)] += s;
+                }
+            }
+        }
+        Ok((w * scale, force, k * scale))
+    }
+
+    /// The all-AD reference route of the law path: e(u) with its gradient and Hessian in the nine
+    /// dofs by AD (`Dual2SVec<F, 9>`), the law's σ and algorithmic tangent by its own AD, composed
+    /// by the chain rule only.
+    pub fn force_and_stiffness_reference<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+        history: &[L::State],
+        dt: F,
+    ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
+        self.check(&self.right_cauchy_green(&(x_ref + u)))?;
+        let mut e = SVector::<F, 3>::zeros();
+        let mut de = SMatrix::<F, 3, 9>::zeros();
+        let mut d2e = [SMatrix::<F, 9, 9>::zeros(); 3];
+        for c in 0..3 {
+            let (v, g, h) = ad::energy_hessian(
+                |u: SVector<Dual2SVec<F, 9>, 9>| self.strain(x_ref, &u)[c],
+                u,
+            );
+            e[c] = v;
+            de.set_row(c, &g.transpose());
+            d2e[c] = h;
+        }
+        let virgin = m.initial_state();
+        let (w, sig, dsig) = m.response(&e, history.first().unwrap_or(&virgin), dt);
+        let scale = self.area * self.thickness;
+        let mut k = de.transpose() * dsig * de;
+        for c in 0..3 {
+            k += d2e[c] * sig[c];
+        }
+        Ok((w * scale, de.transpose() * sig * scale, k * scale))
+    }
+
+    /// The internal variables at the end of a converged step (one record) into `out`.
+    pub fn advance_history<L: ConstitutiveLaw<F, 3>>(
+        &self,
+        m: &L,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+        history: &[L::State],
+        dt: F,
+        out: &mut [L::State],
+    ) {
+        let e = self.strain(x_ref, u);
+        let virgin = m.initial_state();
+        out[0] = m.advance(&e, history.first().unwrap_or(&virgin), dt);
     }
 }

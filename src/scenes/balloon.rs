@@ -7,7 +7,7 @@
 //! passes it. Half the meridian is modelled (pole to equator), the equator held in its plane.
 use crate::assemble::Assembler;
 use crate::exact::balloon::balloon_pressure;
-use crate::material::{MembraneEnergy, Mooney, NeoHookean};
+use crate::material::{Mooney, NeoHookean};
 use crate::mesh::Meridian;
 use crate::model::Model;
 use crate::scalar::Float;
@@ -72,7 +72,7 @@ pub struct Curve {
 }
 
 /// Trace one balloon with material `m` (the exact curve uses c1, c2).
-pub fn trace<F: Float, M: MembraneEnergy<F>>(
+pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
     p: &Params,
     m: M,
     c2_exact: f64,

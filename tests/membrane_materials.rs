@@ -1,0 +1,321 @@
+//! History-dependent and further membrane materials on the triangle and the frustum: AD = hand =
+//! finite differences for each kernel, rollback, scene checks against closed forms, bad input.
+use dualfem::assemble::Assembler;
+use dualfem::material::{
+    ConstitutiveLaw, J2Plastic, LinearElastic, MaterialError, Membrane, Mooney, PlasticError,
+    PlasticState,
+};
+use dualfem::membrane::{Axisym2, Tri3};
+use dualfem::scenes::aluminium;
+use dualfem::solve::{newton, Equilibrium, Evolution, LinearSolver, NewtonOptions};
+use nalgebra::{SMatrix, SVector, Vector3};
+
+struct Lcg(u64);
+impl Lcg {
+    fn next(&mut self) -> f64 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn sym(&mut self) -> f64 {
+        2.0 * self.next() - 1.0
+    }
+}
+
+fn rel<const R: usize, const C: usize>(a: &SMatrix<f64, R, C>, b: &SMatrix<f64, R, C>) -> f64 {
+    (a - b).amax() / b.amax().max(1e-300)
+}
+
+fn aluminium_law() -> J2Plastic<f64> {
+    aluminium::Params::paper().plastic::<f64>().unwrap()
+}
+
+/// A committed plastic state reached by a random strain beyond yield.
+fn random_state(law: &J2Plastic<f64>, rng: &mut Lcg) -> PlasticState<f64> {
+    let e = SVector::<f64, 3>::from_fn(|_, _| 0.012 * rng.sym());
+    law.advance(&e, &law.initial_state(), 0.0)
+}
+
+#[test]
+fn j2_consistent_tangent_ad_equals_hand_and_fd() {
+    let law = aluminium_law();
+    let mut rng = Lcg(7);
+    let mut worst_hand: f64 = 0.0;
+    let mut worst_fd: f64 = 0.0;
+    let mut plastic = 0;
+    for _ in 0..40 {
+        let state = random_state(&law, &mut rng);
+        let e = state.plastic_strain + SVector::<f64, 3>::from_fn(|_, _| 0.01 * rng.sym());
+        let (_, sig, ad) = law.response(&e, &state, 0.0);
+        let up = law.update(&e, &state);
+        if up.dgamma > 0.0 {
+            plastic += 1;
+            // the yield condition holds to round-off at the end of the step
+            let vm = J2Plastic::von_mises(&up.stress);
+            assert!(
+                (vm - law.kappa(up.alpha)).abs() <= 1e-12 * law.kappa(up.alpha),
+                "yield condition: σ_vM = {vm}, κ = {}",
+                law.kappa(up.alpha)
+            );
+        }
+        let hand = law.hand_tangent(&e, &state);
+        worst_hand = worst_hand.max(rel(&ad, &hand));
+        let mut fd = SMatrix::<f64, 3, 3>::zeros();
+        for j in 0..3 {
+            let h = 1e-7;
+            let (mut ep, mut em) = (e, e);
+            ep[j] += h;
+            em[j] -= h;
+            let col =
+                (law.response(&ep, &state, 0.0).1 - law.response(&em, &state, 0.0).1) / (2.0 * h);
+            fd.set_column(j, &col);
+        }
+        worst_fd = worst_fd.max(rel(&fd, &ad));
+        assert!(sig.iter().all(|v| v.is_finite()));
+    }
+    eprintln!("J2: {plastic}/40 plastic, AD vs hand {worst_hand:.2e}, AD vs FD {worst_fd:.2e}");
+    assert!(plastic >= 20, "only {plastic} plastic samples");
+    assert!(
+        worst_hand < 1e-10,
+        "AD vs hand consistent tangent {worst_hand:e}"
+    );
+    assert!(worst_fd < 1e-6, "AD vs FD {worst_fd:e}");
+}
+
+#[test]
+fn j2_uniaxial_stress_is_bilinear() {
+    // uniaxial stress S11 = s: strains (s/E + plastic, −ν s/E − ½ plastic, 0) after yield; drive
+    // e11 and solve e22 for S22 = 0 by Newton with the consistent tangent, then compare with
+    // Fig. 6: s = σ_y + E_t (ε − ε_y).
+    let law = aluminium_law();
+    let (e_mod, sy, et) = (law.young(), law.yield_stress(), law.tangent_modulus());
+    for eps in [0.002, 0.005, 0.01, 0.02] {
+        let mut e = SVector::<f64, 3>::new(eps, -0.3 * eps, 0.0);
+        for _ in 0..30 {
+            let (_, s, c) = law.response(&e, &law.initial_state(), 0.0);
+            if s[1].abs() < 1e-10 * sy {
+                break;
+            }
+            e[1] -= s[1] / c[(1, 1)];
+        }
+        let s = law.response(&e, &law.initial_state(), 0.0).1;
+        let exact = if eps * e_mod <= sy {
+            eps * e_mod
+        } else {
+            sy + et * (eps - sy / e_mod)
+        };
+        assert!(
+            (s[0] - exact).abs() < 1e-9 * exact,
+            "ε = {eps}: S11 = {}, bilinear {exact}",
+            s[0]
+        );
+    }
+}
+
+fn random_triangle(rng: &mut Lcg) -> (Tri3<f64>, SVector<f64, 9>) {
+    let x_ref = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.0 + 0.2 * rng.sym(), 0.1 * rng.sym(), 0.0),
+        Vector3::new(0.3 * rng.sym(), 1.0 + 0.2 * rng.sym(), 0.1 * rng.sym()),
+    ];
+    let t = Tri3::new(x_ref, 0.1).unwrap();
+    let x = SVector::<f64, 9>::from_fn(|i, _| x_ref[i / 3][i % 3]);
+    (t, x)
+}
+
+#[test]
+fn triangle_law_route_equals_energy_route_and_reference() {
+    let mut rng = Lcg(11);
+    let mooney = Mooney::new(1.75, 0.15).unwrap();
+    for _ in 0..10 {
+        let (t, xr) = random_triangle(&mut rng);
+        let u = SVector::<f64, 9>::from_fn(|_, _| 0.3 * rng.sym());
+        let x = xr + u;
+        let (w0, f0, k0) = t.force_and_stiffness(&mooney, &x).unwrap();
+        let (w1, f1, k1) = t
+            .force_and_stiffness_step(&mooney, &xr, &u, &[], 0.0)
+            .unwrap();
+        let (w2, f2, k2) = t
+            .force_and_stiffness_reference(&Membrane(mooney), &xr, &u, &[], 0.0)
+            .unwrap();
+        assert!((w1 - w0).abs() < 1e-12 * w0.abs());
+        assert!((w2 - w0).abs() < 1e-12 * w0.abs());
+        assert!(rel(&f1, &f0) < 1e-12 && rel(&k1, &k0) < 1e-12);
+        assert!(rel(&f2, &f0) < 1e-12 && rel(&k2, &k0) < 1e-12);
+    }
+}
+
+#[test]
+fn triangle_plastic_production_equals_reference_and_fd() {
+    let law = aluminium_law();
+    let mut rng = Lcg(3);
+    let mut plastic = 0;
+    for _ in 0..10 {
+        let (t, xr) = random_triangle(&mut rng);
+        let u0 = SVector::<f64, 9>::from_fn(|_, _| 0.004 * rng.sym());
+        let mut hist = [law.initial_state()];
+        t.advance_history(&law, &xr, &u0, &[], 0.0, &mut hist);
+        let u = u0 + SVector::<f64, 9>::from_fn(|_, _| 0.006 * rng.sym());
+        let (_, f, k) = t
+            .force_and_stiffness_step(&law, &xr, &u, &hist, 0.0)
+            .unwrap();
+        let (_, fr, kr) = t
+            .force_and_stiffness_reference(&law, &xr, &u, &hist, 0.0)
+            .unwrap();
+        assert!(rel(&f, &fr) < 1e-11, "force {:e}", rel(&f, &fr));
+        assert!(rel(&k, &kr) < 1e-11, "tangent {:e}", rel(&k, &kr));
+        let mut fd = SMatrix::<f64, 9, 9>::zeros();
+        for j in 0..9 {
+            let h = 1e-8;
+            let (mut up, mut um) = (u, u);
+            up[j] += h;
+            um[j] -= h;
+            let a = t
+                .force_and_stiffness_step(&law, &xr, &up, &hist, 0.0)
+                .unwrap()
+                .1;
+            let b = t
+                .force_and_stiffness_step(&law, &xr, &um, &hist, 0.0)
+                .unwrap()
+                .1;
+            fd.set_column(j, &((a - b) / (2.0 * h)));
+        }
+        assert!(rel(&fd, &k) < 1e-6, "FD {:e}", rel(&fd, &k));
+        let e = t.strain(&xr, &u);
+        if law.update(&e, &hist[0]).dgamma > 0.0 {
+            plastic += 1;
+        }
+    }
+    assert!(plastic >= 3, "only {plastic} plastic triangles");
+}
+
+#[test]
+fn frustum_law_route_equals_energy_route_and_reference() {
+    let mut rng = Lcg(5);
+    let mooney = Mooney::new(1.75, 0.15).unwrap();
+    let law = aluminium_law();
+    for _ in 0..10 {
+        let xr = SVector::<f64, 4>::new(
+            1.0 + rng.next(),
+            rng.sym(),
+            2.0 + rng.next(),
+            1.0 + rng.sym(),
+        );
+        let a = Axisym2::new(xr, 0.1).unwrap();
+        let u = SVector::<f64, 4>::from_fn(|_, _| 0.2 * rng.sym());
+        let (w0, f0, k0) = a.force_and_stiffness(&mooney, &(xr + u)).unwrap();
+        let (w1, f1, k1) = a.force_and_stiffness_step(&mooney, &u, &[], 0.0).unwrap();
+        let (_, f2, k2) = a
+            .force_and_stiffness_reference(&mooney, &u, &[], 0.0)
+            .unwrap();
+        assert!((w1 - w0).abs() < 1e-12 * w0.abs());
+        assert!(rel(&f1, &f0) < 1e-11 && rel(&k1, &k0) < 1e-11);
+        assert!(rel(&f2, &f0) < 1e-11 && rel(&k2, &k0) < 1e-11);
+        // plastic, from a committed plastic state
+        let up = u * 0.03;
+        let mut hist = [law.initial_state(); 2];
+        a.advance_history(&law, &up, &[], 0.0, &mut hist);
+        let u2 = up * 1.3;
+        let (_, f, k) = a.force_and_stiffness_step(&law, &u2, &hist, 0.0).unwrap();
+        let (_, fr, kr) = a
+            .force_and_stiffness_reference(&law, &u2, &hist, 0.0)
+            .unwrap();
+        assert!(rel(&f, &fr) < 1e-11 && rel(&k, &kr) < 1e-11);
+    }
+}
+
+#[test]
+fn elastic_membrane_law_is_hooke() {
+    // the shell's plane-stress Hooke with shear factor 1 is the membrane Hooke on (E11, E22, E12)
+    let el = LinearElastic::with_shear_factor(740_000.0, 0.3, 1.0).unwrap();
+    let law = aluminium_law();
+    let e = SVector::<f64, 3>::new(1e-4, -2e-4, 3e-4);
+    let a = el.response(&e, &(), 0.0).1;
+    let b = law.response(&e, &law.initial_state(), 0.0).1;
+    assert!(rel(&SMatrix::from(a), &SMatrix::from(b)) < 1e-14);
+}
+
+#[test]
+fn plastic_step_rollback_leaves_committed_state_unchanged() {
+    let p = aluminium::Params::paper();
+    let m = aluminium::model(&p, 3, p.plastic::<f64>().unwrap(), 1.0).unwrap();
+    let asm = Assembler::new(&m);
+    let mut lin = LinearSolver::new();
+    let opts = NewtonOptions::for_precision::<f64>();
+    // load into the plastic range in a few converged steps, committing each
+    let mut hist = asm.initial_history();
+    let mut u = vec![0.0; asm.n()];
+    for lambda in [0.5, 1.0, 2.0, 4.0, 6.0] {
+        let step = dualfem::solve::StepProblem {
+            system: &asm,
+            history: &hist,
+            dt: 1.0,
+        };
+        u = newton(&step, &mut lin, u, lambda, &opts).unwrap().u;
+        hist = Evolution::advance(&asm, &u, lambda, &hist, 1.0).unwrap();
+    }
+    let virgin = asm.initial_history();
+    assert!(
+        hist.iter().zip(&virgin).any(|(a, b)| a != b),
+        "no plastic point"
+    );
+    let committed = hist.clone();
+    // a failing step: far too large a load for two iterations
+    let step = dualfem::solve::StepProblem {
+        system: &asm,
+        history: &hist,
+        dt: 1.0,
+    };
+    let tight = NewtonOptions {
+        max_iterations: 2,
+        ..opts
+    };
+    assert!(newton(&step, &mut lin, u.clone(), 60.0, &tight).is_err());
+    assert_eq!(
+        hist, committed,
+        "a failed step changed the committed history"
+    );
+    // and the next step from it is the same as from the saved copy, bit for bit
+    let a = asm.evaluate_step(&u, 6.0, &hist, 1.0).unwrap();
+    let b = asm.evaluate_step(&u, 6.0, &committed, 1.0).unwrap();
+    assert_eq!(a.residual, b.residual);
+}
+
+#[test]
+fn bad_plastic_constants_are_typed_errors() {
+    assert!(matches!(
+        J2Plastic::new(0.0, 0.3, 1.0, 0.1),
+        Err(PlasticError::NonPositive { name: "E", .. })
+    ));
+    assert!(matches!(
+        J2Plastic::new(1.0, 0.3, -1.0, 0.1),
+        Err(PlasticError::NonPositive {
+            name: "sigma_y",
+            ..
+        })
+    ));
+    assert!(matches!(
+        J2Plastic::new(1.0, 0.3, 1.0, 0.0),
+        Err(PlasticError::NonPositive { name: "E_t", .. })
+    ));
+    assert!(matches!(
+        J2Plastic::new(1.0, 0.5, 1.0, 0.1),
+        Err(PlasticError::Poisson(_))
+    ));
+    assert!(matches!(
+        J2Plastic::new(1.0, -1.0, 1.0, 0.1),
+        Err(PlasticError::Poisson(_))
+    ));
+    assert!(matches!(
+        J2Plastic::new(1.0, 0.3, 1.0, 1.0),
+        Err(PlasticError::Softening { .. })
+    ));
+    assert!(matches!(
+        J2Plastic::new(f64::NAN, 0.3, 1.0, 0.1),
+        Err(PlasticError::NonPositive { .. })
+    ));
+    let e: MaterialError = PlasticError::Poisson(0.7).into();
+    assert!(matches!(e, MaterialError::Plastic(_)));
+}
