@@ -211,4 +211,62 @@ fn main() {
         "{:<40} {:>10.2} {:>8} {:>14}",
         "creep_life (9 fractions + quasi-elastic)", ms, "-", "-"
     );
+    // aluminium membrane (§6.2): plastic path to 3× first yield, error vs the 32×32 quarter mesh
+    {
+        use dualfem::scenes::aluminium::{first_yield, path, Load, Params};
+        let ap = Params::paper();
+        let py = first_yield::<f64>(&ap, 32, 50.0).unwrap().pressure;
+        let w_ref = path(
+            &ap,
+            32,
+            ap.plastic::<f64>().unwrap(),
+            3.0 * py,
+            Load::Follower,
+        )
+        .unwrap()
+        .0
+        .points
+        .last()
+        .unwrap()
+        .1;
+        for n in [4, 8, 16] {
+            let ((w, it), ms) = time(|| {
+                let (d, _) = path(
+                    &ap,
+                    n,
+                    ap.plastic::<f64>().unwrap(),
+                    3.0 * py,
+                    Load::Follower,
+                )
+                .unwrap();
+                (d.points.last().unwrap().1, d.iterations)
+            });
+            println!(
+                "{:<40} {:>10.2} {:>8} {:>13.4}%",
+                format!("aluminium plastic to 3 p_y, {} el", 8 * n * n),
+                ms,
+                it,
+                100.0 * (w - w_ref) / w_ref
+            );
+        }
+    }
+    // Voigt creep (§4.2): the small-strain sheet against the Kelvin–Voigt closed form
+    {
+        use dualfem::scenes::voigt::{sheet_creep, SheetParams};
+        let sp = SheetParams::standard();
+        let stress = sp.young * 1e-4;
+        let (c, ms) = time(|| sheet_creep::<f64>(&sp, stress).unwrap());
+        let worst = c
+            .points
+            .iter()
+            .map(|&(t, e)| (e - sp.closed_form(stress, t)).abs() / (stress / sp.young))
+            .fold(0.0, f64::max);
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>13.4}%",
+            "voigt_creep sheet (small strain)",
+            ms,
+            c.iterations,
+            100.0 * worst
+        );
+    }
 }

@@ -29,6 +29,7 @@
 //! out in kg/cm and pressures in kg/cm².
 pub mod balloon;
 pub mod inflated_disk;
+pub mod pressurised_membrane;
 pub mod shallow_cap;
 pub mod viscoelastic;
 

@@ -26,5 +26,7 @@ pub enum SceneError {
     #[error("{0}")]
     Path(String),
 }
+pub mod aluminium;
 pub mod disk;
 pub mod sheet;
+pub mod voigt;

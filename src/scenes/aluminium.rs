@@ -1,0 +1,390 @@
+//! Elasto-plastic behaviour of a metallic membrane — Oden & Kubitza §6.2, Fig. 8.
+//!
+//! A square 2014-T3 aluminium sheet, 60 cm a side and 0.14 cm thick, all edges fixed, under a
+//! uniform follower pressure rising from zero well past first yield. The material is the bilinear
+//! law of Fig. 6 (σ_y = 2 514 kg/cm², ε_y = 0.0034, E = 740 000 kg/cm², slope after yield E/20,
+//! ν = 0.3) as plane-stress J2 plasticity with isotropic hardening ([`J2Plastic`], §4.3), and for
+//! comparison the same sheet elastic (plane-stress Hooke on the Green–Lagrange strain, Eq. 56).
+//!
+//! A quarter of the sheet is modelled by symmetry (x = 0: u_x = 0; y = 0: u_y = 0) with CST
+//! triangles (`TriMesh::rectangle`, n × n cells, 2n² triangles; element counts are those of the
+//! whole sheet, 8n²). The sheet starts flat, with no transverse stiffness, through the damped first
+//! Newton solve. The path is a time integration (`solve::integrate`, full Newton) in which time is
+//! the pressure in kg/cm² (λ = t, the model's reference pressure is 1 kg/cm²), so the plastic
+//! history is committed at every converged load step and never by a failed one.
+use crate::assemble::Assembler;
+use crate::material::{ConstitutiveLaw, J2Plastic, LinearElastic};
+use crate::membrane::Tri3;
+use crate::mesh::TriMesh;
+use crate::model::Model;
+use crate::scalar::Float;
+use crate::scenes::SceneError;
+use crate::solve::{
+    integrate, newton, Equilibrium, Evaluation, Evolution, LinearSolver, LoadHistory,
+    NewtonOptions, Scheme, TimeOptions,
+};
+use nalgebra::SVector;
+
+/// The sheet (kg, cm).
+#[derive(Debug, Clone)]
+pub struct Params {
+    /// Side of the square, cm.
+    pub side: f64,
+    /// Thickness, cm.
+    pub thickness: f64,
+    /// Young's modulus, kg/cm².
+    pub young: f64,
+    /// Poisson's ratio.
+    pub nu: f64,
+    /// Yield stress, kg/cm².
+    pub yield_stress: f64,
+    /// Slope of the stress–strain line after yield, kg/cm².
+    pub tangent: f64,
+    /// Load steps per decade of pressure (the time grid of the integration).
+    pub steps_per_decade: f64,
+    /// First pressure step, kg/cm².
+    pub first_step: f64,
+}
+
+impl Params {
+    /// §6.2: 2014-T3, E = σ_y/ε_y = 740 000 kg/cm², E_t = E/20, ν = 0.3.
+    pub fn paper() -> Self {
+        let young = 740_000.0;
+        Self {
+            side: 60.0,
+            thickness: 0.14,
+            young,
+            nu: 0.3,
+            yield_stress: 2514.0,
+            tangent: young / 20.0,
+            steps_per_decade: 12.0,
+            first_step: 0.02,
+        }
+    }
+
+    /// The elasto-plastic law.
+    pub fn plastic<F: Float>(&self) -> Result<J2Plastic<F>, SceneError> {
+        J2Plastic::new(
+            F::of(self.young),
+            F::of(self.nu),
+            F::of(self.yield_stress),
+            F::of(self.tangent),
+        )
+        .map_err(|e| SceneError::Material(e.into()))
+    }
+
+    /// The elastic law (membrane Hooke: shear factor 1).
+    pub fn elastic<F: Float>(&self) -> Result<LinearElastic<F>, SceneError> {
+        Ok(LinearElastic::with_shear_factor(
+            F::of(self.young),
+            F::of(self.nu),
+            F::one(),
+        )?)
+    }
+
+    /// The Föppl scale w₀ / (a (pa/Eh)^{1/3}) is the membrane coefficient: a (pa/Eh)^{1/3}, a the
+    /// half side, at pressure p.
+    pub fn deflection_scale(&self, pressure: f64) -> f64 {
+        let a = self.side / 2.0;
+        a * (pressure * a / (self.young * self.thickness)).cbrt()
+    }
+}
+
+/// How the pressure acts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Load {
+    /// Normal to the deformed sheet, on its current area (Eq. 9).
+    Follower,
+    /// The reference nodal forces, fixed (no load stiffness).
+    Dead,
+}
+
+/// A quarter-sheet model with n × n cells and a law.
+pub fn model<F: Float, L: ConstitutiveLaw<F, 3>>(
+    p: &Params,
+    n: usize,
+    law: L,
+    pressure: F,
+) -> Result<Model<F, Tri3<F>, L, 9>, SceneError> {
+    let half = p.side / 2.0;
+    let mesh = TriMesh::<F>::rectangle(F::of(half), F::of(half), n, n);
+    let (elements, connectivity) = mesh
+        .elements(F::of(p.thickness))
+        .map_err(|(e, err)| SceneError::Tri(e, err))?;
+    let tol = 1e-9 * p.side;
+    let mut constraints = Vec::new();
+    for (i, x) in mesh.nodes.iter().enumerate() {
+        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
+        if (xx - half).abs() <= tol || (yy - half).abs() <= tol {
+            for d in 0..3 {
+                constraints.push((3 * i + d, F::zero())); // fixed edge
+            }
+            continue;
+        }
+        if xx <= tol {
+            constraints.push((3 * i, F::zero())); // symmetry x = 0
+        }
+        if yy <= tol {
+            constraints.push((3 * i + 1, F::zero())); // symmetry y = 0
+        }
+    }
+    Ok(Model {
+        x_ref: mesh.x_ref(),
+        elements,
+        connectivity,
+        material: law,
+        pressure,
+        constraints,
+    })
+}
+
+/// A dead pressure: the model without pressure plus the fixed reference load λ q₀.
+pub struct DeadPressure<'a, F: Float, S> {
+    /// The model without pressure.
+    pub system: &'a S,
+    /// The reference load at the free dofs (the follower load of the flat sheet).
+    pub load: Vec<F>,
+}
+
+impl<F: Float, S: Equilibrium<F>> DeadPressure<'_, F, S> {
+    fn add(&self, mut ev: Evaluation<F>, lambda: F) -> Evaluation<F> {
+        for (i, q) in self.load.iter().enumerate() {
+            ev.residual[i] -= lambda * *q;
+            ev.load[i] += *q;
+        }
+        ev
+    }
+}
+
+impl<F: Float, S: Equilibrium<F>> Equilibrium<F> for DeadPressure<'_, F, S> {
+    type Error = S::Error;
+    fn n(&self) -> usize {
+        self.system.n()
+    }
+    fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, S::Error> {
+        Ok(self.add(self.system.evaluate(u, lambda)?, lambda))
+    }
+    fn metric(&self) -> Option<&faer::sparse::SparseColMat<usize, F>> {
+        self.system.metric()
+    }
+}
+
+impl<F: Float, S: Evolution<F>> Evolution<F> for DeadPressure<'_, F, S> {
+    type History = S::History;
+    fn initial_history(&self) -> S::History {
+        self.system.initial_history()
+    }
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &S::History,
+        dt: F,
+    ) -> Result<Evaluation<F>, S::Error> {
+        Ok(self.add(self.system.evaluate_step(u, lambda, history, dt)?, lambda))
+    }
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &S::History,
+        dt: F,
+    ) -> Result<S::History, S::Error> {
+        self.system.advance(u, lambda, history, dt)
+    }
+}
+
+/// A pressure–centre-deflection path.
+#[derive(Debug, Clone)]
+pub struct DeflectionPath {
+    /// Triangles in the whole sheet.
+    pub elements: usize,
+    /// (pressure kg/cm², centre deflection cm) at every converged step, from (0, 0).
+    pub points: Vec<(f64, f64)>,
+    /// Newton iterations over the path.
+    pub iterations: usize,
+    /// Quadrature points (triangles of the quarter) that have yielded at the end.
+    pub yielded: usize,
+}
+
+impl DeflectionPath {
+    /// Centre deflection at pressure `p` (linear interpolation; None outside the path).
+    pub fn deflection_at(&self, p: f64) -> Option<f64> {
+        self.points.windows(2).find_map(|w| {
+            let ((p0, w0), (p1, w1)) = (w[0], w[1]);
+            (p >= p0 && p <= p1 && p1 > p0).then(|| w0 + (w1 - w0) * (p - p0) / (p1 - p0))
+        })
+    }
+}
+
+/// The path to pressure `p_end` of a law on an n × n quarter mesh, follower or dead.
+pub fn path<F: Float, L: ConstitutiveLaw<F, 3> + Clone>(
+    p: &Params,
+    n: usize,
+    law: L,
+    p_end: f64,
+    load: Load,
+) -> Result<(DeflectionPath, Vec<L::State>), SceneError>
+where
+    L::State: std::fmt::Debug,
+{
+    let m = model(p, n, law, F::one())?;
+    let asm = Assembler::new(&m);
+    let centre = asm.dofs.equation[2].expect("centre deflection is free");
+    let history = LoadHistory::new(vec![(0.0, 0.0), (p_end, p_end)])
+        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let mut opts = TimeOptions::<F>::new(Scheme::Newton, p_end);
+    opts.first_step = p.first_step.min(p_end);
+    opts.steps_per_decade = p.steps_per_decade;
+    opts.max_increment = f64::INFINITY;
+    let run = match load {
+        Load::Follower => integrate(&asm, &history, &opts).map_err(|e| e.to_string()),
+        Load::Dead => {
+            let q0 = asm
+                .evaluate(&vec![F::zero(); asm.n()], F::zero())
+                .map_err(|e| SceneError::Path(e.to_string()))?
+                .load;
+            let unloaded = model(p, n, m.material.clone(), F::zero())?;
+            let asm0 = Assembler::new(&unloaded);
+            let dead = DeadPressure {
+                system: &asm0,
+                load: q0,
+            };
+            integrate(&dead, &history, &opts).map_err(|e| e.to_string())
+        }
+    }
+    .map_err(SceneError::Path)?;
+    let points = run
+        .points
+        .iter()
+        .map(|q| (q.lambda, q.u[centre].as_f64()))
+        .collect();
+    let virgin = m.material.initial_state();
+    let yielded = run.history.iter().filter(|s| **s != virgin).count();
+    Ok((
+        DeflectionPath {
+            elements: 8 * n * n,
+            points,
+            iterations: run.points.iter().map(|q| q.iterations).sum(),
+            yielded,
+        },
+        run.history,
+    ))
+}
+
+/// The first yield of the elastic sheet.
+#[derive(Debug, Clone, Copy)]
+pub struct FirstYield {
+    /// Triangles in the whole sheet.
+    pub elements: usize,
+    /// Pressure at which the largest von Mises stress first reaches σ_y, kg/cm².
+    pub pressure: f64,
+    /// Centre deflection there, cm.
+    pub deflection: f64,
+    /// Centroid (x, y) of the triangle that yields first, cm from the centre of the sheet.
+    pub location: (f64, f64),
+    /// σ_vM / σ_y of the triangle at the centre at that pressure.
+    pub centre_ratio: f64,
+}
+
+/// Von Mises stress of the 2nd Piola–Kirchhoff stress and the centroid of every triangle.
+fn von_mises<F: Float>(
+    asm: &Assembler<'_, F, Tri3<F>, LinearElastic<F>, 9>,
+    u: &[F],
+    lambda: F,
+) -> Vec<(f64, (f64, f64))> {
+    let m = asm.model;
+    let full = asm.full_displacement(u, lambda);
+    m.elements
+        .iter()
+        .zip(&m.connectivity)
+        .map(|(e, conn)| {
+            let xr = SVector::<F, 9>::from_fn(|i, _| m.x_ref[conn[i]]);
+            let ue = SVector::<F, 9>::from_fn(|i, _| full[conn[i]]);
+            let eps = e.strain(&xr, &ue);
+            let s = m.material.response(&eps, &(), F::zero()).1;
+            let st = [s[0], s[1], s[2] * F::HALF];
+            let vm = J2Plastic::<F>::von_mises(&st).as_f64();
+            let cx = (xr[0] + xr[3] + xr[6]).as_f64() / 3.0;
+            let cy = (xr[1] + xr[4] + xr[7]).as_f64() / 3.0;
+            (vm, (cx, cy))
+        })
+        .collect()
+}
+
+/// First yield of the elastic sheet on an n × n quarter mesh: the elastic path, the bracket in
+/// which max σ_vM crosses σ_y, then secant iterations on the pressure (Newton at fixed pressure)
+/// to |max σ_vM/σ_y − 1| < 1e-9.
+pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYield, SceneError> {
+    let m = model(p, n, p.elastic::<F>()?, F::one())?;
+    let asm = Assembler::new(&m);
+    let centre = asm.dofs.equation[2].expect("centre deflection is free");
+    let history = LoadHistory::new(vec![(0.0, 0.0), (p_max, p_max)])
+        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let sy = p.yield_stress;
+    let stop = |q: &crate::solve::TimePoint<F>| {
+        von_mises(&asm, &q.u, F::of(q.lambda))
+            .iter()
+            .any(|v| v.0 >= sy)
+    };
+    let mut opts = TimeOptions::<F>::new(Scheme::Newton, p_max);
+    opts.first_step = p.first_step.min(p_max);
+    opts.steps_per_decade = p.steps_per_decade;
+    opts.max_increment = f64::INFINITY;
+    opts.stop = Some(&stop);
+    let run = integrate(&asm, &history, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let k = run.points.len() - 1;
+    if k < 2 || !stop(&run.points[k]) {
+        return Err(SceneError::Path(format!(
+            "no yield up to {p_max} kg/cm² on the {n}×{n} quarter mesh"
+        )));
+    }
+    let peak = |u: &[F], l: f64| {
+        von_mises(&asm, u, F::of(l))
+            .into_iter()
+            .fold((0.0, (0.0, 0.0)), |a, b| if b.0 > a.0 { b } else { a })
+    };
+    let (mut l0, mut l1) = (run.points[k - 1].lambda, run.points[k].lambda);
+    let mut u = run.points[k].u.clone();
+    let (mut g0, mut g1) = (
+        peak(&run.points[k - 1].u, l0).0 / sy - 1.0,
+        peak(&u, l1).0 / sy - 1.0,
+    );
+    let mut lin = LinearSolver::new();
+    let opts_n = NewtonOptions {
+        tolerance: 1e-11,
+        ..NewtonOptions::for_precision::<F>()
+    };
+    for _ in 0..30 {
+        if g1.abs() < 1e-9 {
+            break;
+        }
+        let l2 = l1 - g1 * (l1 - l0) / (g1 - g0);
+        let r = newton(&asm, &mut lin, u.clone(), F::of(l2), &opts_n)
+            .map_err(|e| SceneError::Path(e.to_string()))?;
+        u = r.u;
+        (l0, g0) = (l1, g1);
+        l1 = l2;
+        g1 = peak(&u, l1).0 / sy - 1.0;
+    }
+    let (_, location) = peak(&u, l1);
+    let vm = von_mises(&asm, &u, F::of(l1));
+    let at_centre = vm
+        .iter()
+        .fold((f64::INFINITY, 0.0), |a, &(s, (x, y))| {
+            let r = x * x + y * y;
+            if r < a.0 {
+                (r, s)
+            } else {
+                a
+            }
+        })
+        .1;
+    Ok(FirstYield {
+        elements: 8 * n * n,
+        pressure: l1,
+        deflection: u[centre].as_f64(),
+        location,
+        centre_ratio: at_centre / sy,
+    })
+}
