@@ -319,3 +319,223 @@ fn bad_plastic_constants_are_typed_errors() {
     let e: MaterialError = PlasticError::Poisson(0.7).into();
     assert!(matches!(e, MaterialError::Plastic(_)));
 }
+
+// ---------------------------------------------------------------- aluminium membrane (§6.2)
+
+#[test]
+fn hencky_circle_against_axisymmetric_fe() {
+    // Hencky's clamped circular membrane (shooting) against the frustum model with the membrane
+    // Hooke law (the law route of Axisym2), small strain: coefficient of w0 = C a (pa/Eh)^(1/3).
+    use dualfem::mesh::Meridian;
+    use dualfem::model::Model;
+    use dualfem::solve::{integrate, LoadHistory, Scheme, TimeOptions};
+    let hc = dualfem::exact::pressurised_membrane::hencky_circle(0.3).unwrap();
+    let (a, h, e) = (30.0, 0.14, 740_000.0);
+    let n = 60;
+    let pts: Vec<(f64, f64)> = (0..=n).map(|i| (a * i as f64 / n as f64, 0.0)).collect();
+    let mer = Meridian::new(pts, h).unwrap();
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: LinearElastic::with_shear_factor(e, 0.3, 1.0).unwrap(),
+        pressure: 1.0,
+        constraints: vec![(0, 0.0), (2 * n, 0.0), (2 * n + 1, 0.0)],
+    };
+    let asm = Assembler::new(&model);
+    let p = 0.05;
+    let hist = LoadHistory::new(vec![(0.0, 0.0), (p, p)]).unwrap();
+    let mut opts = TimeOptions::<f64>::new(Scheme::Newton, p);
+    opts.first_step = p / 20.0;
+    opts.max_increment = f64::INFINITY;
+    let run = integrate(&asm, &hist, &opts).unwrap();
+    let w0 = run.points.last().unwrap().u[asm.dofs.equation[1].unwrap()].abs();
+    let c = w0 / (a * (p * a / (e * h)).cbrt());
+    eprintln!("Hencky: axisymmetric FE {c:.5}, shooting {:.5}", hc.deflection);
+    assert!(
+        (c - hc.deflection).abs() < 5e-3 * hc.deflection,
+        "axisymmetric FE {c} vs Hencky {}",
+        hc.deflection
+    );
+}
+
+#[test]
+fn square_membrane_elastic_coefficient_and_foppl() {
+    // converged CST (8 x 8 quarter, 512 triangles) elastic coefficient at small strain against the
+    // bulge-test value (0.8 + 0.062ν)(1 − ν)^(1/3) (Vlassak & Nix 1992, energy method fitted to FE,
+    // quoted to ~1 %); Föppl's one-term energy solution overestimates it.
+    let p = aluminium::Params::paper();
+    let pr = 1.0;
+    let (d, _) = aluminium::path(
+        &p,
+        8,
+        p.elastic::<f64>().unwrap(),
+        pr,
+        aluminium::Load::Follower,
+    )
+    .unwrap();
+    let c = d.points.last().unwrap().1 / p.deflection_scale(pr);
+    let vn = (0.8 + 0.062 * p.nu) * (1.0 - p.nu).cbrt();
+    eprintln!("square: FE 512 {c:.5}, Vlassak-Nix {vn:.5}");
+    assert!((c - vn).abs() < 0.01 * vn, "FE {c} vs Vlassak-Nix {vn}");
+    let cf = dualfem::exact::pressurised_membrane::foppl_square_coefficient(p.nu).unwrap();
+    assert!(
+        cf > 1.08 * c && cf < 1.15 * c,
+        "Föppl one-term {cf} vs FE {c}"
+    );
+}
+
+#[test]
+fn first_yield_at_edge_midpoint_on_converged_meshes() {
+    // 512 triangles: first yield at the middle of a fixed edge, not the centre, at a pressure
+    // within 3 % of the 8192-triangle value 2.262 kg/cm² (figures/aluminium_first_yield.csv);
+    // the centre triangle is then below yield.
+    let p = aluminium::Params::paper();
+    let y = aluminium::first_yield::<f64>(&p, 8, 50.0).unwrap();
+    assert!(
+        (y.pressure - 2.262).abs() < 0.03 * 2.262,
+        "p_y = {}",
+        y.pressure
+    );
+    let (x, yy) = y.location;
+    assert!(yy > 25.0 && x < 10.0, "location {x}, {yy}");
+    assert!(y.centre_ratio < 0.99 && y.centre_ratio > 0.9);
+}
+
+#[test]
+fn plastic_path_converges_and_softens() {
+    let p = aluminium::Params::paper();
+    let p_end = 3.0 * 2.262;
+    let w = |n: usize| {
+        let (d, h) = aluminium::path(
+            &p,
+            n,
+            p.plastic::<f64>().unwrap(),
+            p_end,
+            aluminium::Load::Follower,
+        )
+        .unwrap();
+        // every committed plastic state has a positive equivalent plastic strain
+        assert!(h.iter().all(|s| s.alpha >= 0.0));
+        (d.points.last().unwrap().1, d.yielded)
+    };
+    let ((w4, y4), (w8, _)) = (w(4), w(8));
+    eprintln!("plastic at 3 p_y: 128 el {w4:.5}, 512 el {w8:.5}");
+    assert!((w4 - w8).abs() < 0.01 * w8, "4x4 {w4} vs 8x8 {w8}");
+    assert!(y4 > 0);
+    let (de, _) = aluminium::path(
+        &p,
+        4,
+        p.elastic::<f64>().unwrap(),
+        p_end,
+        aluminium::Load::Follower,
+    )
+    .unwrap();
+    let we = de.points.last().unwrap().1;
+    assert!(w4 > 1.4 * we, "plastic {w4} vs elastic {we}");
+    // dead pressure: the same below yield to 0.1 %, within 3 % at 3 p_y
+    let (dd, _) = aluminium::path(
+        &p,
+        4,
+        p.plastic::<f64>().unwrap(),
+        p_end,
+        aluminium::Load::Dead,
+    )
+    .unwrap();
+    let (df, _) = aluminium::path(
+        &p,
+        4,
+        p.plastic::<f64>().unwrap(),
+        p_end,
+        aluminium::Load::Follower,
+    )
+    .unwrap();
+    let (a, b) = (
+        dd.deflection_at(0.5).unwrap(),
+        df.deflection_at(0.5).unwrap(),
+    );
+    assert!(
+        (a - b).abs() < 1e-3 * b,
+        "dead {a} vs follower {b} at 0.5 kg/cm²"
+    );
+    let (a, b) = (dd.points.last().unwrap().1, df.points.last().unwrap().1);
+    assert!((a - b).abs() < 0.03 * b && a != b);
+}
+
+// ---------------------------------------------------------------- Voigt (§4.2)
+
+#[test]
+fn voigt_tangent_ad_equals_hand_and_fd() {
+    use dualfem::material::Voigt;
+    let el = LinearElastic::with_shear_factor(21.0, 0.3, 1.0).unwrap();
+    let v = Voigt::new(el, 210.0, 0.3).unwrap();
+    let mut rng = Lcg(9);
+    for _ in 0..10 {
+        let en = SVector::<f64, 3>::from_fn(|_, _| 0.1 * rng.sym());
+        let st = v.advance(&en, &v.initial_state(), 1.0);
+        let e = SVector::<f64, 3>::from_fn(|_, _| 0.1 * rng.sym());
+        let dt = 0.05 + rng.next();
+        let (_, s, c) = v.response(&e, &st, dt);
+        let d = LinearElastic::unit_operator(0.3, 1.0).unwrap() * 21.0;
+        let hand_c = d + v.viscous_operator() / dt;
+        let hand_s = d * e + v.viscous_operator() * (e - en) / dt;
+        assert!(rel(&c, &hand_c) < 1e-13 && rel(&s, &hand_s) < 1e-13);
+        let mut fd = SMatrix::<f64, 3, 3>::zeros();
+        for j in 0..3 {
+            let (mut ep, mut em) = (e, e);
+            ep[j] += 1e-6;
+            em[j] -= 1e-6;
+            fd.set_column(
+                j,
+                &((v.response(&ep, &st, dt).1 - v.response(&em, &st, dt).1) / 2e-6),
+            );
+        }
+        assert!(rel(&fd, &c) < 1e-6);
+    }
+    assert!(Voigt::new(el, 0.0, 0.3).is_err());
+    assert!(Voigt::new(el, 1.0, 0.5).is_err());
+}
+
+#[test]
+fn voigt_sheet_creep_against_closed_forms() {
+    use dualfem::scenes::voigt::{sheet_creep, SheetParams};
+    let sp = SheetParams::standard();
+    // small strain: the backward-Euler recurrence of the Kelvin–Voigt ODE on the FE's own steps to
+    // 2e-4 (the geometric nonlinearity at E = 1e-4), the closed form to 1 % (O(Δt), 60 steps/decade)
+    let s = sp.young * 1e-4;
+    let c = sheet_creep::<f64>(&sp, s).unwrap();
+    let inf = s / sp.young;
+    let mut be = 0.0;
+    for w in c.points.windows(2) {
+        let r = (w[1].0 - w[0].0) / sp.tau;
+        be = (be + r * inf) / (1.0 + r);
+        assert!(
+            (w[1].1 - be).abs() < 2e-4 * inf,
+            "t = {}: {} vs {be}",
+            w[1].0,
+            w[1].1
+        );
+        assert!((w[1].1 - sp.closed_form(s, w[1].0)).abs() < 0.01 * inf);
+    }
+    // large strain: the ODE τĖ = P/(E√(1+2E)) − E to 1 % of the final strain
+    let s = sp.young * 0.3;
+    let c = sheet_creep::<f64>(&sp, s).unwrap();
+    let times: Vec<f64> = c.points.iter().map(|p| p.0).collect();
+    let ode = sp.large_strain(s, &times);
+    let fin = *ode.last().unwrap();
+    for (p, r) in c.points.iter().zip(&ode) {
+        assert!((p.1 - r).abs() < 0.01 * fin, "t = {}: {} vs {r}", p.0, p.1);
+    }
+    // and not the small-strain closed form (which overshoots by > 15 %)
+    assert!(sp.closed_form(s, sp.t_end) > 1.15 * fin);
+}
+
+#[test]
+fn voigt_balloon_creeps_to_inflated_equilibrium() {
+    let bp = dualfem::scenes::balloon::Params::standard();
+    let (c, e_star) = dualfem::scenes::voigt::balloon_creep::<f64>(&bp, 10.0, 0.7, 200.0).unwrap();
+    let last = c.points.last().unwrap().1;
+    assert!((last - e_star).abs() < 3e-3 * e_star, "{last} vs {e_star}");
+    // monotone creep
+    assert!(c.points.windows(2).all(|w| w[1].1 >= w[0].1));
+}
