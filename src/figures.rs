@@ -64,7 +64,8 @@ fn chart(title: &str, x: &str, y: &str, series: Vec<Series>) -> Chart {
 /// Balloon: FE against the closed form, Mooney and neo-Hookean, through the pressure maximum.
 pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = balloon::Params::standard();
-    let curves = balloon::run::<f64>(&p)?;
+    let mut curves = balloon::run::<f64>(&p)?;
+    curves.push(balloon::run_hbl::<f64>(&p)?);
     let mut t = Table::new(&["material", "stretch", "pressure_fe", "pressure_exact"]);
     let mut s = Vec::new();
     let mut out = Vec::new();
@@ -87,27 +88,14 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         ));
         let exact: Vec<(f64, f64)> = (0..=300)
             .map(|i| 1.0 + (p.max_stretch - 1.0) * i as f64 / 300.0)
-            .map(|l| {
-                (
-                    l,
-                    crate::exact::balloon::balloon_pressure(
-                        p.c1,
-                        if c.material == "mooney" { p.c2 } else { 0.0 },
-                        p.radius,
-                        p.thickness,
-                        l,
-                    ),
-                )
-            })
+            .map(|l| (l, balloon_exact(&p, c.material, l)))
             .collect();
         s.push(series(
             &format!("{} closed form", c.material),
             exact,
             Style::Line,
         ));
-        let c2 = if c.material == "mooney" { p.c2 } else { 0.0 };
-        let (lm, pm) =
-            crate::exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness);
+        let (lm, pm) = balloon_maximum(&p, c.material);
         if let Some(&(_, l, pr)) = c.limits.first() {
             out.push(Comparison::new(
                 "balloon",
@@ -133,6 +121,55 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         &chart(&title, "equatorial stretch r/R", "pressure (kg/cm2)", s),
     )?;
     Ok(out)
+}
+
+/// The balloon's closed form for a curve's material (Mooney, neo-Hookean or HBL).
+fn balloon_exact(p: &balloon::Params, material: &str, l: f64) -> f64 {
+    use crate::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
+    match material {
+        "mooney" => balloon_pressure(p.c1, p.c2, p.radius, p.thickness, l),
+        "hbl" => {
+            let (b, k) = balloon::HBL_CONSTANTS;
+            let h = crate::material::Hbl::<f64>::new(b, k).expect("valid constants");
+            balloon_pressure_invariants(
+                |i1, i2| h.invariant_derivatives(i1, i2),
+                p.radius,
+                p.thickness,
+                l,
+            )
+        }
+        _ => balloon_pressure(p.c1, 0.0, p.radius, p.thickness, l),
+    }
+}
+
+/// (stretch, pressure) of the closed form's first pressure maximum: Mooney and neo-Hookean in
+/// closed form, HBL by a scan and golden-section refinement of p(λ).
+fn balloon_maximum(p: &balloon::Params, material: &str) -> (f64, f64) {
+    if material != "hbl" {
+        let c2 = if material == "mooney" { p.c2 } else { 0.0 };
+        return crate::exact::balloon::balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness);
+    }
+    let f = |l: f64| balloon_exact(p, material, l);
+    let n = 4000;
+    let grid: Vec<f64> = (0..=n)
+        .map(|i| 1.0 + (p.max_stretch - 1.0) * i as f64 / n as f64)
+        .collect();
+    let Some(k) = (1..n).find(|&i| f(grid[i]) >= f(grid[i - 1]) && f(grid[i]) >= f(grid[i + 1]))
+    else {
+        return (f64::INFINITY, f64::INFINITY);
+    };
+    let (mut a, mut b) = (grid[k - 1], grid[k + 1]);
+    let g = (5f64.sqrt() - 1.0) / 2.0;
+    for _ in 0..100 {
+        let (c, d) = (b - g * (b - a), a + g * (b - a));
+        if f(c) > f(d) {
+            b = d;
+        } else {
+            a = c;
+        }
+    }
+    let l = 0.5 * (a + b);
+    (l, f(l))
 }
 
 /// Sheet stretching: edge force against the number of elements.

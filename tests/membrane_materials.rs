@@ -351,7 +351,10 @@ fn hencky_circle_against_axisymmetric_fe() {
     let run = integrate(&asm, &hist, &opts).unwrap();
     let w0 = run.points.last().unwrap().u[asm.dofs.equation[1].unwrap()].abs();
     let c = w0 / (a * (p * a / (e * h)).cbrt());
-    eprintln!("Hencky: axisymmetric FE {c:.5}, shooting {:.5}", hc.deflection);
+    eprintln!(
+        "Hencky: axisymmetric FE {c:.5}, shooting {:.5}",
+        hc.deflection
+    );
     assert!(
         (c - hc.deflection).abs() < 5e-3 * hc.deflection,
         "axisymmetric FE {c} vs Hencky {}",
@@ -538,4 +541,37 @@ fn voigt_balloon_creeps_to_inflated_equilibrium() {
     assert!((last - e_star).abs() < 3e-3 * e_star, "{last} vs {e_star}");
     // monotone creep
     assert!(c.points.windows(2).all(|w| w[1].1 >= w[0].1));
+}
+
+// ---------------------------------------------------------------- Hutchinson–Becker–Landel
+
+#[test]
+fn hbl_balloon_against_closed_form() {
+    use dualfem::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
+    use dualfem::material::{Hbl, MembraneEnergy};
+    // the invariant closed form reduces to the Mooney one, and HBL with B3 = B4 = 0 is Mooney
+    let m = Hbl::<f64>::new([1.75, 0.15, 0.0, 0.0], [0.3, 0.2]).unwrap();
+    for l in [1.1, 1.5, 3.0] {
+        let a =
+            balloon_pressure_invariants(|i1, i2| m.invariant_derivatives(i1, i2), 10.0, 0.127, l);
+        assert!((a - balloon_pressure(1.75, 0.15, 10.0, 0.127, l)).abs() < 1e-14);
+    }
+    let c = nalgebra::Matrix2::<f64>::new(2.0, 0.3, 0.3, 1.5);
+    let mo = Mooney::new(1.75, 0.15).unwrap();
+    let (wa, wb): (f64, f64) = (m.energy(&c), mo.energy(&c));
+    assert!((wa - wb).abs() < 1e-13);
+    // the HBL balloon (32 frusta) to λ = 4 against p = (4H/R)(1/λ − 1/λ⁷)(W₁ + λ²W₂) to 0.1 %
+    let p = dualfem::scenes::balloon::Params::standard();
+    let curve = dualfem::scenes::balloon::run_hbl::<f64>(&p).unwrap();
+    let worst = curve
+        .points
+        .iter()
+        .filter(|q| q.stretch > 1.0001)
+        .map(|q| ((q.pressure_fe - q.pressure_exact) / q.pressure_exact).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-3, "HBL balloon error {worst:e}");
+    assert!(curve.points.last().unwrap().stretch >= p.max_stretch);
+    assert!(Hbl::<f64>::new([0.0, 0.1, 0.1, 0.1], [0.1, 0.1]).is_err());
+    assert!(Hbl::<f64>::new([1.0, 0.1, -0.1, 0.1], [0.1, 0.1]).is_err());
+    assert!(Hbl::<f64>::new([1.0, 0.1, 0.1, 0.1], [f64::NAN, 0.1]).is_err());
 }

@@ -11,7 +11,7 @@
 //! coherence rules forbid a blanket `impl ConstitutiveLaw for W: MembraneEnergy` beside the
 //! history laws.)
 use super::law::{ConstitutiveLaw, Response};
-use super::{MembraneEnergy, Mooney, NeoHookean};
+use super::{Hbl, MembraneEnergy, Mooney, NeoHookean};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SVector};
 use num_dual::Dual2SVec;
@@ -62,4 +62,4 @@ macro_rules! membrane_law {
         }
     )*};
 }
-membrane_law!(Mooney, NeoHookean);
+membrane_law!(Mooney, NeoHookean, Hbl);

@@ -13,6 +13,7 @@
 use crate::scalar::{det2, Float, Scalar};
 use nalgebra::Matrix2;
 
+pub mod hbl;
 pub mod law;
 mod linear_elastic;
 pub mod membrane_law;
@@ -22,6 +23,7 @@ pub mod plastic;
 pub mod prony;
 pub mod prony_hand;
 pub mod voigt;
+pub use hbl::Hbl;
 pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};
 pub use membrane_law::Membrane;

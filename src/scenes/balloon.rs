@@ -6,8 +6,8 @@
 //! p has a maximum (λ = 7^{1/6} ≈ 1.38 for neo-Hookean), so pressure control fails there; arc length
 //! passes it. Half the meridian is modelled (pole to equator), the equator held in its plane.
 use crate::assemble::Assembler;
-use crate::exact::balloon::balloon_pressure;
-use crate::material::{Mooney, NeoHookean};
+use crate::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
+use crate::material::{Hbl, Mooney, NeoHookean};
 use crate::mesh::Meridian;
 use crate::model::Model;
 use crate::scalar::Float;
@@ -75,7 +75,7 @@ pub struct Curve {
 pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
     p: &Params,
     m: M,
-    c2_exact: f64,
+    exact: impl Fn(f64) -> f64,
     name: &'static str,
 ) -> Result<Curve, SceneError> {
     let n = p.elements;
@@ -112,7 +112,7 @@ pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
             Point {
                 stretch: l,
                 pressure_fe: s.lambda.as_f64() * p_ref,
-                pressure_exact: balloon_pressure(p.c1, c2_exact, p.radius, p.thickness, l),
+                pressure_exact: exact(l),
             }
         })
         .collect();
@@ -134,7 +134,42 @@ pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
 /// Both balloons, Mooney and neo-Hookean (C = C₁), in precision F.
 pub fn run<F: Float>(p: &Params) -> Result<Vec<Curve>, SceneError> {
     Ok(vec![
-        trace::<F, _>(p, Mooney::new(F::of(p.c1), F::of(p.c2))?, p.c2, "mooney")?,
-        trace::<F, _>(p, NeoHookean::new(F::of(p.c1))?, 0.0, "neo-hookean")?,
+        trace::<F, _>(
+            p,
+            Mooney::new(F::of(p.c1), F::of(p.c2))?,
+            |l| balloon_pressure(p.c1, p.c2, p.radius, p.thickness, l),
+            "mooney",
+        )?,
+        trace::<F, _>(
+            p,
+            NeoHookean::new(F::of(p.c1))?,
+            |l| balloon_pressure(p.c1, 0.0, p.radius, p.thickness, l),
+            "neo-hookean",
+        )?,
     ])
+}
+
+/// Illustrative Hutchinson–Becker–Landel constants (B₁ … B₄ kg/cm², b₁, b₂): the paper gives
+/// none; the Mooney part is the sheet's (B₁ = C₁, B₂ = C₂) with mild exponential stiffening.
+pub const HBL_CONSTANTS: ([f64; 4], [f64; 2]) = ([1.75, 0.15, 0.05, 0.01], [0.1, 0.005]);
+
+/// The balloon of the Hutchinson–Becker–Landel rubber (Eqs. 51–52) against the closed form
+/// p = (4H/R)(1/λ − 1/λ⁷)(W₁ + λ²W₂).
+pub fn run_hbl<F: Float>(p: &Params) -> Result<Curve, SceneError> {
+    let (b, k) = HBL_CONSTANTS;
+    let m = Hbl::new(b.map(F::of), k.map(F::of))?;
+    let h = Hbl::<f64>::new(b, k)?;
+    trace::<F, _>(
+        p,
+        m,
+        |l| {
+            balloon_pressure_invariants(
+                |i1, i2| h.invariant_derivatives(i1, i2),
+                p.radius,
+                p.thickness,
+                l,
+            )
+        },
+        "hbl",
+    )
 }
