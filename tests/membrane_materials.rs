@@ -575,3 +575,119 @@ fn hbl_balloon_against_closed_form() {
     assert!(Hbl::<f64>::new([1.0, 0.1, -0.1, 0.1], [0.1, 0.1]).is_err());
     assert!(Hbl::<f64>::new([1.0, 0.1, 0.1, 0.1], [f64::NAN, 0.1]).is_err());
 }
+
+// ---------------------------------------------------------------- fibre-reinforced fabric
+
+fn fabric(angle: f64) -> dualfem::material::Fabric<f64> {
+    // a coated fabric: core E = 500, ν = 0.3; fibres E_f = 20 000, ν_f = 0.25; k = 0.2
+    dualfem::material::Fabric::new((500.0, 0.3), (20_000.0, 0.25), 0.2, angle).unwrap()
+}
+
+#[test]
+fn fabric_rotated_stiffness_ad_equals_eq58_and_fd() {
+    let mut rng = Lcg(21);
+    for k in 0..8 {
+        let f = fabric(0.4 * k as f64 - 1.3);
+        let e = SVector::<f64, 3>::from_fn(|_, _| 0.01 * rng.sym());
+        let (_, s, c) = f.response(&e, &(), 0.0);
+        assert!(
+            rel(&c, &f.rotated_stiffness()) < 1e-13,
+            "Eq. 58 {:e}",
+            rel(&c, &f.rotated_stiffness())
+        );
+        assert!(rel(&(c * e), &s) < 1e-13);
+        let mut fd = SMatrix::<f64, 3, 3>::zeros();
+        for j in 0..3 {
+            let (mut ep, mut em) = (e, e);
+            ep[j] += 1e-6;
+            em[j] -= 1e-6;
+            fd.set_column(
+                j,
+                &((f.response(&ep, &(), 0.0).1 - f.response(&em, &(), 0.0).1) / 2e-6),
+            );
+        }
+        assert!(rel(&fd, &c) < 1e-8);
+    }
+}
+
+#[test]
+fn fabric_uniaxial_along_across_and_at_45_degrees() {
+    // uniaxial stress along y₁: E_x = 1/(D⁻¹)₁₁ against the closed forms E₁ (fibres along),
+    // E₂ (across), 1/E₄₅ = ¼(1/E₁ + 1/E₂ + 1/G_c − 2ν₁₂/E₁) (45°), with Eq. 57's mean constants
+    use std::f64::consts::FRAC_PI_4;
+    let f0 = fabric(0.0);
+    let [e1, e2, gc, nuc] = f0.mean;
+    let (ek, ef, k) = (500.0, 20_000.0, 0.2);
+    assert!((e1 - (k * ef + (1.0 - k) * ek)).abs() < 1e-9 * e1);
+    assert!((e2 - ek * ef / (k * ek + (1.0 - k) * ef)).abs() < 1e-9 * e2);
+    let e45 = 1.0 / (0.25 * (1.0 / e1 + 1.0 / e2 + 1.0 / gc - 2.0 * nuc / e1));
+    for (angle, exact) in [
+        (0.0, e1),
+        (std::f64::consts::FRAC_PI_2, e2),
+        (FRAC_PI_4, e45),
+    ] {
+        let f = fabric(angle);
+        let c = f.response(&SVector::zeros(), &(), 0.0).2;
+        let comp = c.try_inverse().unwrap();
+        let ex = 1.0 / comp[(0, 0)];
+        assert!(
+            (ex - exact).abs() < 1e-10 * exact,
+            "α = {angle}: {ex} vs {exact}"
+        );
+    }
+    // and on a triangle in the fibre frame: a homogeneous uniaxial stretch with free contraction
+    // (S22 = S12 = 0 solved by Newton) gives S11 = E_x E11
+    let f = fabric(FRAC_PI_4);
+    let mut e = SVector::<f64, 3>::new(1e-5, 0.0, 0.0);
+    for _ in 0..5 {
+        let (_, s, c) = f.response(&e, &(), 0.0);
+        let sub = nalgebra::Matrix2::new(c[(1, 1)], c[(1, 2)], c[(2, 1)], c[(2, 2)]);
+        let d = sub.try_inverse().unwrap() * nalgebra::Vector2::new(s[1], s[2]);
+        e[1] -= d[0];
+        e[2] -= d[1];
+    }
+    let s = f.response(&e, &(), 0.0).1;
+    assert!((s[0] / e[0] - e45).abs() < 1e-9 * e45);
+}
+
+#[test]
+fn fabric_invariant_under_rotating_mesh_and_fibres_together() {
+    use dualfem::membrane::Tri3Error;
+    let f = fabric(0.3);
+    let x_ref = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(2.0, 0.5, 0.0),
+        Vector3::new(0.4, 1.7, 0.0),
+    ];
+    let d = Vector3::new(1.0, 0.2, 0.0);
+    let fh = nalgebra::Matrix3::new(1.02, 0.01, 0.0, -0.005, 0.99, 0.0, 0.0, 0.0, 1.0);
+    let run = |r: &nalgebra::Matrix3<f64>| {
+        let xr: [Vector3<f64>; 3] = std::array::from_fn(|i| r * x_ref[i]);
+        let t = Tri3::with_direction(xr, 0.05, r * d).unwrap();
+        let xv = SVector::<f64, 9>::from_fn(|i, _| xr[i / 3][i % 3]);
+        let u = SVector::<f64, 9>::from_fn(|i, _| (r * fh * x_ref[i / 3] - xr[i / 3])[i % 3]);
+        let (w, force, _) = t.force_and_stiffness_step(&f, &xv, &u, &[], 0.0).unwrap();
+        (w, force)
+    };
+    let (w0, f0) = run(&nalgebra::Matrix3::identity());
+    let rot = nalgebra::Rotation3::from_euler_angles(0.4, -0.7, 1.1).into_inner();
+    let (w1, f1) = run(&rot);
+    assert!((w1 - w0).abs() < 1e-12 * w0, "energy {w0} vs {w1}");
+    for n in 0..3 {
+        let a = rot * Vector3::new(f0[3 * n], f0[3 * n + 1], f0[3 * n + 2]);
+        let b = Vector3::new(f1[3 * n], f1[3 * n + 1], f1[3 * n + 2]);
+        assert!((a - b).norm() < 1e-10 * f0.norm());
+    }
+    // the first-edge frame does not carry the fibres: a different energy
+    let t = Tri3::new(x_ref, 0.05).unwrap();
+    let xv = SVector::<f64, 9>::from_fn(|i, _| x_ref[i / 3][i % 3]);
+    let u = SVector::<f64, 9>::from_fn(|i, _| (fh * x_ref[i / 3] - x_ref[i / 3])[i % 3]);
+    let w_edge = t.force_and_stiffness_step(&f, &xv, &u, &[], 0.0).unwrap().0;
+    assert!((w_edge - w0).abs() > 1e-3 * w0);
+    assert!(matches!(
+        Tri3::with_direction(x_ref, 0.05, Vector3::new(0.0, 0.0, 1.0)),
+        Err(Tri3Error::Direction)
+    ));
+    assert!(dualfem::material::Fabric::new((500.0, 0.3), (20_000.0, 0.25), 1.5, 0.0).is_err());
+    assert!(dualfem::material::Fabric::new((-1.0, 0.3), (20_000.0, 0.25), 0.2, 0.0).is_err());
+}

@@ -13,6 +13,7 @@
 use crate::scalar::{det2, Float, Scalar};
 use nalgebra::Matrix2;
 
+pub mod fabric;
 pub mod hbl;
 pub mod law;
 mod linear_elastic;
@@ -23,6 +24,7 @@ pub mod plastic;
 pub mod prony;
 pub mod prony_hand;
 pub mod voigt;
+pub use fabric::Fabric;
 pub use hbl::Hbl;
 pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};

@@ -32,6 +32,9 @@ pub enum Tri3Error {
     /// Reference triangle with (near) zero area.
     #[error("degenerate reference triangle (area {area:.3e})")]
     Degenerate { area: f64 },
+    /// A material direction (almost) normal to the triangle: no in-plane axis.
+    #[error("material direction normal to the triangle")]
+    Direction,
     /// Current configuration with det C ≤ 0: the triangle collapsed to a line or a point.
     #[error("collapsed triangle (det C = {det_c:.3e})")]
     Collapsed { det_c: f64 },
@@ -49,8 +52,28 @@ pub struct Tri3<F: Float> {
 }
 
 impl<F: Float> Tri3<F> {
-    /// Reference geometry from the three reference node positions X_N (any orientation in 3-D).
+    /// Reference geometry from the three reference node positions X_N (any orientation in 3-D),
+    /// the local y₁ axis along the first edge.
     pub fn new(x_ref: [Vector3<F>; 3], thickness: F) -> Result<Self, Tri3Error> {
+        Self::frame(x_ref, thickness, None)
+    }
+
+    /// As [`Self::new`] with the local y₁ axis along the projection of `direction` on the plane
+    /// of the triangle: a material frame common to all triangles (the fibres of a fabric, say),
+    /// so that strains e = (E₁₁, E₂₂, E₁₂) are components in it.
+    pub fn with_direction(
+        x_ref: [Vector3<F>; 3],
+        thickness: F,
+        direction: Vector3<F>,
+    ) -> Result<Self, Tri3Error> {
+        Self::frame(x_ref, thickness, Some(direction))
+    }
+
+    fn frame(
+        x_ref: [Vector3<F>; 3],
+        thickness: F,
+        direction: Option<Vector3<F>>,
+    ) -> Result<Self, Tri3Error> {
         let a = x_ref[1] - x_ref[0];
         let b = x_ref[2] - x_ref[0];
         let n = a.cross(&b);
@@ -61,7 +84,18 @@ impl<F: Float> Tri3<F> {
                 area: (twice_area * F::HALF).as_f64(),
             });
         }
-        let e1 = a / a.dot(&a).sqrt();
+        let e1 = match direction {
+            None => a / a.dot(&a).sqrt(),
+            Some(d) => {
+                let nn = n / twice_area;
+                let p = d - nn * d.dot(&nn);
+                let len = p.dot(&p).sqrt();
+                if !(len.as_f64() > 1e-8 * d.dot(&d).sqrt().as_f64()) {
+                    return Err(Tri3Error::Direction);
+                }
+                p / len
+            }
+        };
         let e2 = n.cross(&e1) / twice_area;
         // local coordinates of node 1 and 2 relative to node 0: D = [y1 - y0, y2 - y0]
         let d = Matrix2::new(a.dot(&e1), b.dot(&e1), a.dot(&e2), b.dot(&e2));
