@@ -56,6 +56,20 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
     let u = SVector::<F, 9>::from_fn(|i, _| F::of(0.004 * ((i as f64) * 0.9).sin()));
     let mut hist = [law.initial_state()];
     tri.advance_history(&law, &xr, &(u * F::of(0.7)), &[], F::zero(), &mut hist);
+    // Mooney through the law route (what models now use) vs the energy route (unchanged)
+    let mooney = dualfem::material::Mooney::new(F::of(1.75), F::of(0.15)).unwrap();
+    let ub =
+        SVector::<F, 9>::from_fn(|i, _| F::of([0.0, 0.0, 0.0, 0.6, 0.1, 0.1, 0.1, 0.3, 0.2][i]));
+    let mut g = c.benchmark_group(format!("mooney_triangle_routes_{name}"));
+    g.bench_function("law_route", |b| {
+        b.iter(|| {
+            tri.force_and_stiffness_step(&mooney, black_box(&xr), black_box(&ub), &[], F::zero())
+        })
+    });
+    g.bench_function("energy_route", |b| {
+        b.iter(|| tri.force_and_stiffness(&mooney, black_box(&(xr + ub))))
+    });
+    g.finish();
     let mut g = c.benchmark_group(format!("j2_triangle_{name}"));
     g.bench_function("production", |b| {
         b.iter(|| {

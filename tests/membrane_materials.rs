@@ -691,3 +691,17 @@ fn fabric_invariant_under_rotating_mesh_and_fibres_together() {
     assert!(dualfem::material::Fabric::new((500.0, 0.3), (20_000.0, 0.25), 1.5, 0.0).is_err());
     assert!(dualfem::material::Fabric::new((-1.0, 0.3), (20_000.0, 0.25), 0.2, 0.0).is_err());
 }
+
+#[test]
+fn j2_in_f32_agrees_with_f64() {
+    // the return mapping and its AD tangent in single precision
+    let l64 = aluminium_law();
+    let l32 = aluminium::Params::paper().plastic::<f32>().unwrap();
+    let e64 = SVector::<f64, 3>::new(0.006, -0.002, 0.003);
+    let e32 = e64.map(|v| v as f32);
+    let (_, s64, c64) = l64.response(&e64, &l64.initial_state(), 0.0);
+    let (_, s32, c32) = l32.response(&e32, &l32.initial_state(), 0.0);
+    assert!(rel(&s32.map(f64::from), &s64) < 1e-4);
+    assert!(rel(&c32.map(f64::from), &c64) < 1e-3);
+    assert!(l32.update(&e32, &l32.initial_state()).dgamma > 0.0);
+}

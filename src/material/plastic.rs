@@ -20,9 +20,9 @@
 //! f̄² = (S₁₁+S₂₂)²_tr / (6 (1 + EΔγ/(3(1−ν)))²) + (½(S₂₂−S₁₁)² + 2S₁₂²)_tr / (1 + 2GΔγ)².
 //!
 //! [`J2Plastic::stress`] is that update written once over any scalar: the local Newton iteration
-//! for Δγ runs in the dual numbers of the caller, converged on the real part and followed by one
-//! more iteration, so the derivative parts are those of the implicit function Δγ(ε) and the AD
-//! Jacobian of the update is the consistent (algorithmic) tangent. The hand-derived consistent
+//! for Δγ converges on the real parts (in F), then one more iteration runs in the dual numbers of
+//! the caller from the converged value, so the derivative parts are those of the implicit function
+//! Δγ(ε) and the AD Jacobian of the update is the consistent (algorithmic) tangent. The hand-derived consistent
 //! tangent (Simo & Hughes Eq. 3.4.x: C_alg = Ξ − (ΞPS)(ΞPS)ᵀ / (SᵀPΞPS + β̄)) is
 //! [`J2Plastic::hand_tangent`], for verification only.
 //!
@@ -248,39 +248,27 @@ impl<F: Float> J2Plastic<F> {
         }
         let q1 = young / (F::of(3.0) * (F::one() - nu));
         let q2 = g * F::TWO;
-        let h = self.hardening;
         let r23 = F::of((2.0f64 / 3.0).sqrt());
-        // φ̄(Δγ) and its derivative (the derivative only sets the convergence rate)
-        let phi = |dg: T| -> (T, T) {
-            let d1 = dg * q1 + F::one();
-            let d2 = dg * q2 + F::one();
-            let f2 = a2 / (d1 * d1) + b2 / (d2 * d2);
-            let df2 = -(a2 * q1 * F::TWO) / (d1 * d1 * d1) - (b2 * q2 * F::TWO) / (d2 * d2 * d2);
-            let f = f2.sqrt();
-            let df = df2 / (f * F::TWO);
-            let kap = self.kappa(alpha_n + dg * f * r23);
-            let dkap = (f + dg * df) * (h * r23);
-            (
-                f2 * F::HALF - kap * kap * third,
-                df2 * F::HALF - kap * dkap * (third * F::TWO),
-            )
-        };
-        let mut dg = T::zero();
+        // the local Newton iteration on the real parts (in F, cheap), to round-off …
+        let (a2r, b2r, anr) = (a2.re(), b2.re(), state.alpha);
+        let mut dgr = F::zero();
         let mut iterations = 0;
-        let mut extra = false;
         loop {
-            let (r, dr) = phi(dg);
+            let (r, dr) = self.consistency(dgr, a2r, b2r, anr);
             let step = r / dr;
-            dg -= step;
+            dgr -= step;
             iterations += 1;
-            if extra || iterations > 60 {
+            let done = step.abs() <= tol * dgr.abs() || r.abs() <= tol * (k0.re() * k0.re());
+            if done || iterations > 60 {
                 break;
             }
-            // converged on the real part: one more iteration settles the derivative parts
-            if step.re().abs() <= tol * dg.re().abs() || r.re().abs() <= tol * (k0.re() * k0.re()) {
-                extra = true;
-            }
         }
+        // … then one Newton iteration in the caller's scalar from the converged value: its
+        // derivative parts are those of the implicit function Δγ(ε) (the consistent linearisation),
+        // its real part moves by the round-off residual only
+        let (r, dr) = self.consistency(T::from(dgr), a2, b2, alpha_n);
+        let dg = T::from(dgr) - r / dr;
+        iterations += 1;
         let s1 = (dg * q1 + F::one()).recip();
         let s2 = (dg * q2 + F::one()).recip();
         let am = a * s1;
@@ -294,6 +282,29 @@ impl<F: Float> J2Plastic<F> {
             alpha: alpha_n + dg * f * r23,
             iterations,
         }
+    }
+
+    /// φ̄(Δγ) and dφ̄/dΔγ over any scalar, for the trial invariants a² = (S₁₁+S₂₂)²/6,
+    /// b² = ½(S₂₂−S₁₁)² + 2S₁₂² and α_n (the derivative only sets the local convergence rate).
+    #[inline]
+    fn consistency<T: Scalar<F>>(&self, dg: T, a2: T, b2: T, alpha_n: T) -> (T, T) {
+        let g = self.young / (F::TWO * (F::one() + self.nu));
+        let q1 = self.young / (F::of(3.0) * (F::one() - self.nu));
+        let q2 = g * F::TWO;
+        let r23 = F::of((2.0f64 / 3.0).sqrt());
+        let third = F::of(1.0 / 3.0);
+        let d1 = dg * q1 + F::one();
+        let d2 = dg * q2 + F::one();
+        let f2 = a2 / (d1 * d1) + b2 / (d2 * d2);
+        let df2 = -(a2 * q1 * F::TWO) / (d1 * d1 * d1) - (b2 * q2 * F::TWO) / (d2 * d2 * d2);
+        let f = f2.sqrt();
+        let df = df2 / (f * F::TWO);
+        let kap = self.kappa(alpha_n + dg * f * r23);
+        let dkap = (f + dg * df) * (self.hardening * r23);
+        (
+            f2 * F::HALF - kap * kap * third,
+            df2 * F::HALF - kap * dkap * (third * F::TWO),
+        )
     }
 
     /// σ = (S₁₁, S₂₂, 2S₁₂) at the end of the step over any scalar: [`Self::update`]'s stress in
