@@ -8,7 +8,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut rows = Vec::new();
     type Scene = fn(&Path) -> Result<Vec<figures::Comparison>, figures::FigureError>;
-    let scenes: [(&str, Scene); 10] = [
+    let scenes: [(&str, Scene); 12] = [
         ("sheet_stretch", figures::sheet_stretch),
         ("disk_inflation", figures::disk_inflation),
         ("natural_rubber_disk", figures::natural_rubber_disk),
@@ -19,6 +19,14 @@ fn main() {
         ("creep_buckling", dualfem::figures_creep::creep_buckling),
         ("creep_life", dualfem::figures_creep::creep_life),
         ("stiffened_panel", dualfem::figures_panel::stiffened_panel),
+        (
+            "aluminium_membrane",
+            dualfem::figures_membrane_materials::aluminium_membrane,
+        ),
+        (
+            "voigt_creep",
+            dualfem::figures_membrane_materials::voigt_creep,
+        ),
     ];
     let mut failed = false;
     for (name, scene) in scenes {

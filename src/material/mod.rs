@@ -13,19 +13,29 @@
 use crate::scalar::{det2, Float, Scalar};
 use nalgebra::Matrix2;
 
+pub mod fabric;
+pub mod hbl;
 mod hookean;
 pub mod law;
 mod linear_elastic;
+pub mod membrane_law;
 mod mooney;
 mod neo_hookean;
+pub mod plastic;
 pub mod prony;
 pub mod prony_hand;
 pub use hookean::{AxialEnergy, Hookean};
+pub mod voigt;
+pub use fabric::Fabric;
+pub use hbl::Hbl;
 pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};
+pub use membrane_law::Membrane;
 pub use mooney::Mooney;
 pub use neo_hookean::NeoHookean;
+pub use plastic::{J2Plastic, PlasticError, PlasticState};
 pub use prony::{Prony, PronyState};
+pub use voigt::{Voigt, VoigtState};
 
 /// Bad material constants, reported by the constructors.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -46,6 +56,9 @@ pub enum MaterialError {
     /// Elastic constants out of range (ν ∉ (−1, ½), say).
     #[error(transparent)]
     Elastic(#[from] ElasticError),
+    /// Elasto-plastic constants out of range.
+    #[error(transparent)]
+    Plastic(plastic::PlasticError),
 }
 
 /// Strain energy per unit reference volume W(C) of a membrane, C the 2×2 in-plane right

@@ -26,6 +26,8 @@ pub enum SceneError {
     #[error("{0}")]
     Path(String),
 }
+pub mod aluminium;
 pub mod disk;
 pub mod panel;
 pub mod sheet;
+pub mod voigt;

@@ -210,8 +210,9 @@ pub struct TimeOptions<'a, F: Float> {
     pub continue_after_snap: bool,
     /// Newton controls of every solve.
     pub newton: NewtonOptions,
-    /// Newton scheme: iteration limit of a creep step (from the extrapolated predictor a step
-    /// converges in a few iterations; one that does not is cut at once rather than iterated on).
+    /// Newton scheme: iteration limit of a time step from a loaded state (from the extrapolated
+    /// predictor a step converges in a few iterations; one that does not is cut at once rather
+    /// than iterated on). A step from the unloaded state keeps `newton.max_iterations`.
     pub step_iterations: usize,
     /// Stop early when this returns true for a converged point.
     pub stop: Option<&'a dyn Fn(&TimePoint<F>) -> bool>,
@@ -552,7 +553,10 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
         };
         let lam = F::of(lambda);
         let mut nopts = self.opts.newton;
-        if dt > 0.0 {
+        // the cap applies to creep steps from a loaded state; a first step from the unloaded
+        // state (a flat membrane: singular K, damped start) keeps the full iteration limit
+        let loaded = last.u.iter().any(|v| *v != F::zero());
+        if dt > 0.0 && loaded {
             nopts.max_iterations = nopts.max_iterations.min(self.opts.step_iterations);
         }
         let rep = newton(&step, &mut self.lin, guess, lam, &nopts)?;
