@@ -1,8 +1,15 @@
 //! Global residual and sparse tangent, scattered from element kernels into faer matrices.
 //!
-//! The sparsity pattern of the free–free block is analysed once (faer's argsort of the triplet
-//! indices); each evaluation fills the values in triplet order and lets faer sum duplicates. The
-//! element loop runs in parallel (rayon) for meshes large enough to pay for it.
+//! Everything that depends only on the mesh is computed once per model: the CSC pattern of the
+//! free–free block (built column by column from the dof → element adjacency, no triplet list),
+//! for every element the position of each of its N × N entries in the CSC value array, the
+//! position of each entry's transpose (for the symmetry test), and a colouring of the elements
+//! in which no two elements of one colour share a free dof. An evaluation then writes every
+//! element block straight into the value array and the residual: sequentially for small meshes,
+//! and colour by colour in parallel (rayon) for large ones, each colour's elements writing
+//! disjoint entries — no sort, no triplet buffer, no buffer of element blocks. The order in which
+//! contributions are summed is fixed by the colouring, so results do not depend on the threads.
+//! [`Assembler::residual_step`] evaluates R and the energy alone (line searches, energy checks).
 //!
 //! History: the assembler numbers the quadrature-point records of every element once
 //! (`history_offsets`); a model's history is a plain `Vec` of records that the time solvers own
@@ -11,12 +18,58 @@
 use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
-use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
 /// Below this many elements the loop runs sequentially.
 const PARALLEL_THRESHOLD: usize = 512;
+/// Elements per parallel work item within one colour.
+const CHUNK: usize = 256;
+/// Scatter position of an entry that couples to a constrained dof.
+const NONE: u32 = u32::MAX;
+
+/// Why a model cannot be assembled.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum AssemblyError {
+    /// The tangent has more non-zeros than 32-bit scatter positions can address.
+    #[error("tangent pattern has {nnz} non-zeros, more than the {max} the assembler addresses")]
+    TooManyNonZeros { nnz: usize, max: usize },
+    /// A connectivity entry names a dof the model does not have.
+    #[error("element {element} names dof {dof}, the model has {ndof}")]
+    DofOutOfRange {
+        element: usize,
+        dof: usize,
+        ndof: usize,
+    },
+}
+
+/// Raw pointer shared by the element loop; writes through it go to entries that no other
+/// element of the same colour touches (see [`Assembler::evaluate_step`]).
+#[derive(Clone, Copy)]
+struct Shared<T>(*mut T);
+unsafe impl<T: Send> Send for Shared<T> {}
+unsafe impl<T: Send> Sync for Shared<T> {}
+impl<T> Shared<T> {
+    /// # Safety
+    /// `i` is in bounds and no other thread accesses entry `i` concurrently.
+    #[inline(always)]
+    unsafe fn add(self, i: usize, v: T)
+    where
+        T: std::ops::AddAssign,
+    {
+        *self.0.add(i) += v;
+    }
+}
+
+/// R and the stored energy without the tangent.
+#[derive(Debug, Clone)]
+pub struct ResidualEvaluation<F> {
+    /// Out-of-balance force at the free dofs.
+    pub residual: Vec<F>,
+    /// Stored strain energy (the step's incremental potential for history laws).
+    pub energy: F,
+}
 
 /// A model with its dof numbering and tangent pattern: the [`Equilibrium`] the solvers see.
 pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
@@ -24,11 +77,18 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     pub model: &'m Model<F, E, M, N>,
     /// Equation numbering.
     pub dofs: DofMap,
-    symbolic: SymbolicSparseColMat<usize>,
-    argsort: Argsort<usize>,
+    /// CSC pattern of the free–free tangent (sorted rows in every column).
+    pattern: SymbolicSparseColMat<usize>,
+    /// Per element, N × N positions in the CSC value array, column-major in the element's local
+    /// indices (entry (a, b) at `b * N + a`), [`NONE`] where a or b is constrained.
+    scatter: Vec<u32>,
+    /// Position of the transpose of every CSC entry.
+    transpose: Vec<u32>,
+    /// Elements grouped by colour (no two of one colour share a free dof), for the parallel loop;
+    /// empty for meshes below [`PARALLEL_THRESHOLD`].
+    colors: Vec<Vec<u32>>,
     /// Prescribed displacement at load factor 1 of every global dof (0 where free).
     prescribed: Vec<F>,
-    ntriplets: usize,
     /// Unit-tension metric G (see `solve::newton`), assembled once on the reference state, if
     /// the elements define one.
     metric: Option<SparseColMat<usize, F>>,
@@ -43,16 +103,179 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     virgin: Vec<E::State>,
 }
 
+/// The free–free CSC pattern of a mesh, each element's scatter positions, the transpose map
+/// and the element colouring.
+struct Pattern {
+    symbolic: SymbolicSparseColMat<usize>,
+    scatter: Vec<u32>,
+    transpose: Vec<u32>,
+    colors: Vec<Vec<u32>>,
+}
+
+fn analyse<const N: usize>(
+    connectivity: &[[usize; N]],
+    dofs: &DofMap,
+) -> Result<Pattern, AssemblyError> {
+    let ndof = dofs.equation.len();
+    let n = dofs.free.len();
+    let ne = connectivity.len();
+    for (element, conn) in connectivity.iter().enumerate() {
+        if let Some(&dof) = conn.iter().find(|&&d| d >= ndof) {
+            return Err(AssemblyError::DofOutOfRange { element, dof, ndof });
+        }
+    }
+    // free dof → elements (CSR)
+    let mut start = vec![0usize; n + 1];
+    for conn in connectivity {
+        for &d in conn {
+            if let Some(i) = dofs.equation[d] {
+                start[i + 1] += 1;
+            }
+        }
+    }
+    for i in 0..n {
+        start[i + 1] += start[i];
+    }
+    let mut fill = start.clone();
+    let mut elems = vec![0u32; start[n]];
+    for (e, conn) in connectivity.iter().enumerate() {
+        for &d in conn {
+            if let Some(i) = dofs.equation[d] {
+                elems[fill[i]] = e as u32;
+                fill[i] += 1;
+            }
+        }
+    }
+    drop(fill);
+    // rows of column j: the free dofs of every element at j
+    let rows_of = |j: usize| -> Vec<usize> {
+        let mut rows: Vec<usize> = elems[start[j]..start[j + 1]]
+            .iter()
+            .flat_map(|&e| connectivity[e as usize].iter())
+            .filter_map(|&d| dofs.equation[d])
+            .collect();
+        rows.sort_unstable();
+        rows.dedup();
+        rows
+    };
+    let columns: Vec<Vec<usize>> = if ne >= PARALLEL_THRESHOLD {
+        (0..n).into_par_iter().map(rows_of).collect()
+    } else {
+        (0..n).map(rows_of).collect()
+    };
+    let mut col_ptr = Vec::with_capacity(n + 1);
+    col_ptr.push(0usize);
+    for c in &columns {
+        col_ptr.push(col_ptr.last().copied().unwrap_or(0) + c.len());
+    }
+    let nnz = col_ptr[n];
+    if nnz >= NONE as usize {
+        return Err(AssemblyError::TooManyNonZeros {
+            nnz,
+            max: NONE as usize - 1,
+        });
+    }
+    let mut row_idx = Vec::with_capacity(nnz);
+    for c in columns {
+        row_idx.extend_from_slice(&c);
+    }
+    let find = |i: usize, j: usize| -> u32 {
+        let col = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+        // present by construction: i and j share an element
+        (col_ptr[j] + col.binary_search(&i).unwrap_or(0)) as u32
+    };
+    let block = |conn: &[usize; N]| -> Vec<u32> {
+        let mut out = vec![NONE; N * N];
+        for b in 0..N {
+            if let Some(j) = dofs.equation[conn[b]] {
+                for a in 0..N {
+                    if let Some(i) = dofs.equation[conn[a]] {
+                        out[b * N + a] = find(i, j);
+                    }
+                }
+            }
+        }
+        out
+    };
+    let scatter: Vec<u32> = if ne >= PARALLEL_THRESHOLD {
+        connectivity.par_iter().flat_map_iter(block).collect()
+    } else {
+        connectivity.iter().flat_map(block).collect()
+    };
+    let transpose_of = |j: usize| -> Vec<u32> {
+        (col_ptr[j]..col_ptr[j + 1])
+            .map(|p| find(j, row_idx[p]))
+            .collect()
+    };
+    let transpose: Vec<u32> = if ne >= PARALLEL_THRESHOLD {
+        (0..n).into_par_iter().flat_map_iter(transpose_of).collect()
+    } else {
+        (0..n).flat_map(transpose_of).collect()
+    };
+    // greedy colouring: the smallest colour that no element sharing a free dof has yet
+    let mut colors: Vec<Vec<u32>> = Vec::new();
+    if ne >= PARALLEL_THRESHOLD {
+        let mut color = vec![u32::MAX; ne];
+        let mut seen: Vec<u32> = Vec::new(); // seen[c] = last element that saw colour c taken
+        for (e, conn) in connectivity.iter().enumerate() {
+            for &d in conn {
+                if let Some(i) = dofs.equation[d] {
+                    for &o in &elems[start[i]..start[i + 1]] {
+                        let c = color[o as usize];
+                        if c != u32::MAX {
+                            seen[c as usize] = e as u32;
+                        }
+                    }
+                }
+            }
+            let c = (0..seen.len())
+                .find(|&c| seen[c] != e as u32)
+                .unwrap_or(seen.len());
+            if c == seen.len() {
+                seen.push(u32::MAX);
+                colors.push(Vec::new());
+            }
+            color[e] = c as u32;
+            colors[c].push(e as u32);
+        }
+    }
+    // SAFETY of the construction: column pointers are non-decreasing and rows sorted, unique
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    Ok(Pattern {
+        symbolic,
+        scatter,
+        transpose,
+        colors,
+    })
+}
+
 impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F, E, M, N> {
     /// Number the dofs and analyse the tangent's sparsity pattern.
+    ///
+    /// # Panics
+    /// If the model is malformed (a connectivity entry out of range) or has more than 4·10⁹
+    /// tangent non-zeros; [`Self::try_new`] reports those as errors.
     pub fn new(model: &'m Model<F, E, M, N>) -> Self {
-        Self::with_frames(model, &[])
+        Self::try_with_frames(model, &[]).expect("well-formed model")
+    }
+
+    /// As [`Self::new`], with typed errors.
+    pub fn try_new(model: &'m Model<F, E, M, N>) -> Result<Self, AssemblyError> {
+        Self::try_with_frames(model, &[])
     }
 
     /// As [`Self::new`], with the dof pairs (a, b) of some nodes expressed in a frame rotated by
     /// β about the third axis (ũ_a along (cos β, sin β), ũ_b along (−sin β, cos β)); the model's
     /// constraints then act on ũ — e.g. ũ_b = 0 on a symmetry plane at angle β.
     pub fn with_frames(model: &'m Model<F, E, M, N>, frames: &[(usize, usize, F)]) -> Self {
+        Self::try_with_frames(model, frames).expect("well-formed model")
+    }
+
+    /// As [`Self::with_frames`], with typed errors.
+    pub fn try_with_frames(
+        model: &'m Model<F, E, M, N>,
+        frames: &[(usize, usize, F)],
+    ) -> Result<Self, AssemblyError> {
         let rotations: Vec<(usize, usize, F, F)> = frames
             .iter()
             .map(|&(a, b, beta)| (a, b, beta.cos(), beta.sin()))
@@ -72,20 +295,12 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             })
             .collect();
         let dofs = DofMap::new(model.x_ref.len(), &model.constraints);
-        let mut pairs = Vec::new();
-        for conn in &model.connectivity {
-            for &a in conn {
-                for &b in conn {
-                    if let (Some(i), Some(j)) = (dofs.equation[a], dofs.equation[b]) {
-                        pairs.push(Pair { row: i, col: j });
-                    }
-                }
-            }
-        }
-        let n = dofs.free.len();
-        let (symbolic, argsort) =
-            SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).expect("indices in range");
-        let ntriplets = pairs.len();
+        let Pattern {
+            symbolic,
+            scatter,
+            transpose,
+            colors,
+        } = analyse(&model.connectivity, &dofs)?;
         let mut history_offsets = Vec::with_capacity(model.elements.len() + 1);
         let mut virgin = Vec::new();
         history_offsets.push(0);
@@ -100,33 +315,63 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             model,
             dofs,
             metric: None,
-            symbolic,
-            argsort,
+            pattern: symbolic,
+            scatter,
+            transpose,
+            colors,
             prescribed: vec![F::zero(); model.x_ref.len()],
-            ntriplets,
             rotations,
             element_rotations,
         };
         for &(d, v) in &this.dofs.fixed {
             this.prescribed[d] = F::of(v);
         }
-        let x0 = model.x_ref.clone();
-        let mut vals = Vec::with_capacity(ntriplets);
+        let x0 = &model.x_ref;
+        let mut vals = vec![F::zero(); this.pattern.row_idx().len()];
         for (idx, (e, conn)) in model.elements.iter().zip(&model.connectivity).enumerate() {
             let xe = SVector::<F, N>::from_fn(|i, _| x0[conn[i]]);
             match e.metric_hessian(&xe) {
                 Some(mut g) => {
                     this.rotate_block(&this.element_rotations[idx], None, Some(&mut g));
-                    this.push_block(conn, &g, &mut vals)
+                    let pos = &this.scatter[idx * N * N..(idx + 1) * N * N];
+                    for (p, v) in pos.iter().zip(g.as_slice()) {
+                        if *p != NONE {
+                            vals[*p as usize] += *v;
+                        }
+                    }
                 }
-                None => return this,
+                None => return Ok(this),
             }
         }
-        this.metric = Some(
-            SparseColMat::new_from_argsort(this.symbolic.clone(), &this.argsort, &vals)
-                .expect("pattern"),
-        );
-        this
+        this.metric = Some(SparseColMat::new(this.pattern.clone(), vals));
+        Ok(this)
+    }
+
+    /// Number of stored non-zeros of the tangent.
+    pub fn nnz(&self) -> usize {
+        self.pattern.row_idx().len()
+    }
+
+    /// Number of element colours of the parallel loop (0 when the loop is sequential).
+    pub fn colors(&self) -> usize {
+        self.colors.len()
+    }
+
+    /// Bytes held by the assembler's mesh-sized tables (pattern, scatter positions, transpose
+    /// map, colours, metric), for memory accounting.
+    pub fn table_bytes(&self) -> usize {
+        let idx = std::mem::size_of::<usize>();
+        let pattern = (self.pattern.col_ptr().len() + self.pattern.row_idx().len()) * idx;
+        let metric = self
+            .metric
+            .as_ref()
+            .map(|g| pattern + g.val().len() * std::mem::size_of::<F>())
+            .unwrap_or(0);
+        pattern
+            + 4 * (self.scatter.len()
+                + self.transpose.len()
+                + self.colors.iter().map(Vec::len).sum::<usize>())
+            + metric
     }
 
     /// Element vector f ↦ T f and matrix K ↦ T K Tᵀ for the rotated pairs (T orthogonal).
@@ -157,19 +402,6 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
                     let (ka, kb) = (k[(i, a)], k[(i, b)]);
                     k[(i, a)] = c * ka + s * kb;
                     k[(i, b)] = -s * ka + c * kb;
-                }
-            }
-        }
-    }
-
-    fn push_block(&self, conn: &[usize; N], k: &SMatrix<F, N, N>, vals: &mut Vec<F>) {
-        for a in 0..N {
-            if self.dofs.equation[conn[a]].is_none() {
-                continue;
-            }
-            for b in 0..N {
-                if self.dofs.equation[conn[b]].is_some() {
-                    vals.push(k[(a, b)]);
                 }
             }
         }
@@ -319,53 +551,6 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     }
 }
 
-/// Running sums of one assembly.
-struct Accumulator<F> {
-    r: Vec<F>,
-    magnitude: Vec<f64>,
-    internal: Vec<f64>,
-    q_ext: Vec<F>,
-    dr_dlambda_fixed: Vec<F>,
-    vals: Vec<F>,
-    energy: F,
-}
-
-impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E, M, N> {
-    /// Add one element block (energy, force, stiffness, unit pressure load and its stiffness) at
-    /// pressure p to the global sums, in triplet order.
-    fn scatter(
-        &self,
-        acc: &mut Accumulator<F>,
-        (w, f, k, q, l): &Block<F, N>,
-        conn: &[usize; N],
-        x: &[F],
-        p: F,
-    ) {
-        acc.energy += *w;
-        let kt = k - l * p;
-        for a in 0..N {
-            let Some(i) = self.dofs.equation[conn[a]] else {
-                continue;
-            };
-            acc.r[i] += f[a] - q[a] * p;
-            // kernels work on positions x: an error ε|x| in x costs |K||x|ε in force
-            let kx: f64 = (0..N)
-                .map(|b| (kt[(a, b)] * x[conn[b]]).as_f64().abs())
-                .sum();
-            acc.magnitude[i] += f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx;
-            acc.internal[i] += f[a].as_f64().abs();
-            acc.q_ext[i] += q[a] * self.model.pressure;
-            for b in 0..N {
-                match self.dofs.equation[conn[b]] {
-                    Some(_) => acc.vals.push(kt[(a, b)]),
-                    // ∂R_i/∂λ through the prescribed displacement λ·ū of dof b
-                    None => acc.dr_dlambda_fixed[i] += kt[(a, b)] * self.prescribed[conn[b]],
-                }
-            }
-        }
-    }
-}
-
 type Block<F, const N: usize> = (
     F,
     SVector<F, N>,
@@ -422,7 +607,167 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Evolution<F>
     }
 }
 
+/// Where one evaluation accumulates (pointers into vectors owned by the caller).
+#[derive(Clone, Copy)]
+struct Sinks<F> {
+    r: Shared<F>,
+    magnitude: Shared<f64>,
+    internal: Shared<f64>,
+    q_ext: Shared<F>,
+    dr_dlambda_fixed: Shared<F>,
+    vals: Shared<F>,
+}
+
 impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E, M, N> {
+    /// Run `work` on every element and sum the energies it returns: in element order for small
+    /// meshes; colour by colour, each colour in parallel chunks, for large ones. `work` may
+    /// write to the entries of its own element's free dofs only.
+    fn for_each_element(
+        &self,
+        work: impl Fn(usize) -> Result<F, ElementError> + Sync,
+    ) -> Result<F, ElementError> {
+        let mut energy = F::zero();
+        if self.colors.is_empty() {
+            for idx in 0..self.model.elements.len() {
+                energy += work(idx)?;
+            }
+            return Ok(energy);
+        }
+        for color in &self.colors {
+            let parts: Vec<Result<F, ElementError>> = color
+                .par_chunks(CHUNK)
+                .map(|chunk| {
+                    let mut s = F::zero();
+                    for &idx in chunk {
+                        s += work(idx as usize)?;
+                    }
+                    Ok(s)
+                })
+                .collect();
+            for part in parts {
+                energy += part?;
+            }
+        }
+        Ok(energy)
+    }
+
+    /// Element block (energy, force, stiffness, unit pressure load and its stiffness), rotated.
+    #[allow(clippy::too_many_arguments)]
+    fn element_block(
+        &self,
+        idx: usize,
+        x: &[F],
+        full: &[F],
+        history: &[E::State],
+        dt: F,
+        pressurised: bool,
+    ) -> Result<Block<F, N>, ElementError> {
+        let model = self.model;
+        let e = &model.elements[idx];
+        let conn = &model.connectivity[idx];
+        let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
+        let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
+        let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
+        let (w, mut f, mut k) = e.internal(
+            idx,
+            &model.material,
+            &xr,
+            &ue,
+            self.element_history(history, idx),
+            dt,
+        )?;
+        let (mut q, mut l) = if pressurised {
+            e.pressure_load(&xe)
+        } else {
+            (SVector::zeros(), SMatrix::zeros())
+        };
+        let rot = &self.element_rotations[idx];
+        self.rotate_block(rot, Some(&mut f), Some(&mut k));
+        self.rotate_block(rot, Some(&mut q), Some(&mut l));
+        Ok((w, f, k, q, l))
+    }
+
+    /// Add one element block at pressure p to the global sums.
+    ///
+    /// # Safety
+    /// The sinks point to vectors of the model's sizes (n free dofs, nnz values), and no other
+    /// thread writes to the entries of this element's free dofs meanwhile (the colouring).
+    unsafe fn write_block(
+        &self,
+        idx: usize,
+        (_, f, k, q, l): &Block<F, N>,
+        x: &[F],
+        p: F,
+        s: Sinks<F>,
+    ) {
+        let conn = &self.model.connectivity[idx];
+        let kt = k - l * p;
+        for a in 0..N {
+            let Some(i) = self.dofs.equation[conn[a]] else {
+                continue;
+            };
+            s.r.add(i, f[a] - q[a] * p);
+            // kernels work on positions x: an error ε|x| in x costs |K||x|ε in force
+            let kx: f64 = (0..N)
+                .map(|b| (kt[(a, b)] * x[conn[b]]).as_f64().abs())
+                .sum();
+            s.magnitude
+                .add(i, f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx);
+            s.internal.add(i, f[a].as_f64().abs());
+            s.q_ext.add(i, q[a] * self.model.pressure);
+            for b in 0..N {
+                if self.dofs.equation[conn[b]].is_none() {
+                    // ∂R_i/∂λ through the prescribed displacement λ·ū of dof b
+                    s.dr_dlambda_fixed
+                        .add(i, kt[(a, b)] * self.prescribed[conn[b]]);
+                }
+            }
+        }
+        let pos = &self.scatter[idx * N * N..(idx + 1) * N * N];
+        for (p, v) in pos.iter().zip(kt.as_slice()) {
+            if *p != NONE {
+                s.vals.add(*p as usize, *v);
+            }
+        }
+    }
+
+    /// Whether assembled values are symmetric to round-off, max|K − Kᵀ| ≤ tol · max|K| (tol 1e-10
+    /// in f64, 1e-5 in f32: the test of [`Evaluation::is_symmetric`]), with the transpose map.
+    fn values_symmetric(&self, vals: &[F]) -> bool {
+        let tol = if std::mem::size_of::<F>() == 4 {
+            1e-5
+        } else {
+            1e-10
+        };
+        let part = |(c, chunk): (usize, &[F])| -> (f64, f64) {
+            let base = c * 4096;
+            chunk
+                .iter()
+                .enumerate()
+                .fold((0.0f64, 0.0f64), |(kmax, dmax), (o, v)| {
+                    let t = vals[self.transpose[base + o] as usize];
+                    (
+                        kmax.max(v.as_f64().abs()),
+                        dmax.max((v.as_f64() - t.as_f64()).abs()),
+                    )
+                })
+        };
+        let merge = |a: (f64, f64), b: (f64, f64)| (a.0.max(b.0), a.1.max(b.1));
+        let (kmax, dmax) = if self.colors.is_empty() {
+            vals.chunks(4096)
+                .enumerate()
+                .map(part)
+                .fold((0.0, 0.0), merge)
+        } else {
+            vals.par_chunks(4096)
+                .enumerate()
+                .map(part)
+                .reduce(|| (0.0, 0.0), merge)
+        };
+        let asym = if kmax > 0.0 { dmax / kmax } else { 0.0 };
+        asym <= tol
+    }
+
     /// R, K and q at the end of a step of length `dt` from the committed `history` (the
     /// instantaneous response for `dt = 0`).
     pub fn evaluate_step(
@@ -435,77 +780,39 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         self.check_history(history)?;
         let model = self.model;
         let full = self.full_displacement(u, lambda);
-        let x: Vec<F> = self
-            .model
+        let x: Vec<F> = model
             .x_ref
             .iter()
             .zip(&full)
             .map(|(a, b)| *a + *b)
             .collect();
         let pressurised = model.pressure != F::zero();
-        let kernel =
-            |(idx, (e, conn)): (usize, (&E, &[usize; N]))| -> Result<Block<F, N>, ElementError> {
-                let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
-                let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
-                let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-                let (w, mut f, mut k) = e.internal(
-                    idx,
-                    &model.material,
-                    &xr,
-                    &ue,
-                    self.element_history(history, idx),
-                    dt,
-                )?;
-                let (mut q, mut l) = if pressurised {
-                    e.pressure_load(&xe)
-                } else {
-                    (SVector::zeros(), SMatrix::zeros())
-                };
-                let rot = &self.element_rotations[idx];
-                self.rotate_block(rot, Some(&mut f), Some(&mut k));
-                self.rotate_block(rot, Some(&mut q), Some(&mut l));
-                Ok((w, f, k, q, l))
-            };
         let n = self.n();
         let p = model.pressure * lambda;
-        let mut acc = Accumulator {
-            r: vec![F::zero(); n],
-            magnitude: vec![0.0f64; n],
-            internal: vec![0.0f64; n],
-            q_ext: vec![F::zero(); n],
-            dr_dlambda_fixed: vec![F::zero(); n],
-            vals: Vec::with_capacity(self.ntriplets),
-            energy: F::zero(),
+        let mut r = vec![F::zero(); n];
+        let mut magnitude = vec![0.0f64; n];
+        let mut internal = vec![0.0f64; n];
+        let mut q_ext = vec![F::zero(); n];
+        let mut dr_dlambda_fixed = vec![F::zero(); n];
+        let mut vals = vec![F::zero(); self.nnz()];
+        let sinks = Sinks {
+            r: Shared(r.as_mut_ptr()),
+            magnitude: Shared(magnitude.as_mut_ptr()),
+            internal: Shared(internal.as_mut_ptr()),
+            q_ext: Shared(q_ext.as_mut_ptr()),
+            dr_dlambda_fixed: Shared(dr_dlambda_fixed.as_mut_ptr()),
+            vals: Shared(vals.as_mut_ptr()),
         };
-        let items = model.elements.iter().zip(&model.connectivity).enumerate();
-        if model.elements.len() >= PARALLEL_THRESHOLD {
-            let blocks: Vec<Block<F, N>> = items
-                .collect::<Vec<_>>()
-                .into_par_iter()
-                .map(kernel)
-                .collect::<Result<_, _>>()?;
-            for (block, conn) in blocks.iter().zip(&model.connectivity) {
-                self.scatter(&mut acc, block, conn, &x, p);
-            }
-        } else {
-            // small meshes: scatter each block as it is made (no intermediate storage)
-            for item in items {
-                let conn = item.1 .1;
-                let block = kernel(item)?;
-                self.scatter(&mut acc, &block, conn, &x, p);
-            }
-        }
-        let Accumulator {
-            r,
-            magnitude,
-            internal,
-            q_ext,
-            dr_dlambda_fixed,
-            vals,
-            energy,
-        } = acc;
-        let k = SparseColMat::new_from_argsort(self.symbolic.clone(), &self.argsort, &vals)
-            .expect("pattern");
+        let energy = self.for_each_element(|idx| {
+            let block = self.element_block(idx, &x, &full, history, dt, pressurised)?;
+            // SAFETY: the vectors above have sizes n and nnz, and `for_each_element` runs
+            // elements sharing a free dof one after another (colours), never concurrently
+            unsafe { self.write_block(idx, &block, &x, p, sinks) };
+            Ok(block.0)
+        })?;
+        let symmetric = self.values_symmetric(&vals);
+        // the Evaluation owns its tangent: one copy of the index arrays per evaluation
+        let k = SparseColMat::new(self.pattern.clone(), vals);
         // the load vector of the path: q = −∂R/∂λ
         let q: Vec<F> = q_ext
             .iter()
@@ -525,7 +832,71 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             energy,
             roundoff,
             internal_magnitude: internal.iter().map(|m| m * m).sum::<f64>().sqrt(),
-            symmetric: std::cell::OnceCell::new(),
+            symmetric: std::cell::OnceCell::from(symmetric),
         })
+    }
+
+    /// R and the energy alone at the end of a step (no tangent assembled): for line searches
+    /// and energy checks. The element kernels still form their stiffness (the [`Element`] trait
+    /// has one entry point); the scatter of K, the load stiffness and the pattern copy are saved.
+    pub fn residual_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &[E::State],
+        dt: F,
+    ) -> Result<ResidualEvaluation<F>, ElementError> {
+        self.check_history(history)?;
+        let model = self.model;
+        let full = self.full_displacement(u, lambda);
+        let x: Vec<F> = model
+            .x_ref
+            .iter()
+            .zip(&full)
+            .map(|(a, b)| *a + *b)
+            .collect();
+        let pressurised = model.pressure != F::zero();
+        let p = model.pressure * lambda;
+        let mut r = vec![F::zero(); self.n()];
+        let rp = Shared(r.as_mut_ptr());
+        let energy = self.for_each_element(|idx| {
+            let e = &model.elements[idx];
+            let conn = &model.connectivity[idx];
+            let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
+            let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
+            let (w, mut f, _) = e.internal(
+                idx,
+                &model.material,
+                &xr,
+                &ue,
+                self.element_history(history, idx),
+                dt,
+            )?;
+            let mut q = if pressurised {
+                e.pressure_load(&SVector::<F, N>::from_fn(|i, _| x[conn[i]]))
+                    .0
+            } else {
+                SVector::zeros()
+            };
+            let rot = &self.element_rotations[idx];
+            self.rotate_block(rot, Some(&mut f), None);
+            self.rotate_block(rot, Some(&mut q), None);
+            for a in 0..N {
+                if let Some(i) = self.dofs.equation[conn[a]] {
+                    // SAFETY: i < n, and elements sharing a free dof never run concurrently
+                    unsafe { rp.add(i, f[a] - q[a] * p) };
+                }
+            }
+            Ok(w)
+        })?;
+        Ok(ResidualEvaluation {
+            residual: r,
+            energy,
+        })
+    }
+
+    /// [`Self::residual_step`] of the virgin history (the instantaneous response).
+    pub fn residual(&self, u: &[F], lambda: F) -> Result<ResidualEvaluation<F>, ElementError> {
+        self.residual_step(u, lambda, &self.virgin, F::zero())
     }
 }
