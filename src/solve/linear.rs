@@ -1,11 +1,16 @@
 //! Sparse linear solves of the tangent system, on faer.
 //!
 //! The symbolic factorisations are computed once per sparsity pattern and reused across Newton
-//! iterations and path steps. A symmetric tangent (the assembled follower-pressure stiffness is
-//! symmetric when the boundary is fixed) is factored as L D Lᵀ (simplicial, AMD-ordered), whose
-//! diagonal D gives the tangent's inertia — the number of negative pivots is the number of negative
-//! eigenvalues (Sylvester), the stability indicator along a path. A non-symmetric tangent, or one
-//! whose L D Lᵀ meets a zero pivot, falls back to sparse LU with partial pivoting.
+//! iterations and path steps (a solver that meets a different pattern analyses it afresh). A
+//! symmetric tangent (the assembled follower-pressure stiffness is symmetric when the boundary is
+//! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`], AMD by default),
+//! simplicial or supernodal as faer judges from the flop count, in parallel (rayon) for large
+//! systems. Its diagonal D gives the tangent's inertia — the number of negative pivots is the
+//! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
+//! non-symmetric tangent, or one whose L D Lᵀ meets a zero pivot, falls back to sparse LU with
+//! partial pivoting, unless the caller asks for the symmetric factorisation only
+//! ([`LinearSolver::factor_symmetric`]: Newton's damped start prefers K + μG to an LU of a
+//! singular K).
 use crate::scalar::Float;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
@@ -15,9 +20,21 @@ use faer::sparse::linalg::cholesky::{
     SymbolicCholeskyRaw, SymmetricOrdering,
 };
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
-use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::SparseColMatRef;
 use faer::{Conj, MatMut, Par, Side};
+
+/// Systems with at least this many equations are factored and solved in parallel.
+const PARALLEL_MIN: usize = 20_000;
+
+/// Fill-reducing ordering of the symmetric factorisation (the orderings faer offers).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ordering {
+    /// Approximate minimum degree (faer's AMD).
+    #[default]
+    Amd,
+    /// The equation numbering as it is (for a mesh numbered row by row: a band).
+    Natural,
+}
 
 /// Linear-algebra failures.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -68,41 +85,111 @@ pub struct Factored<'a, F: Float> {
 /// Reusable symbolic factorisations for one sparsity pattern.
 #[derive(Default)]
 pub struct LinearSolver {
-    ldlt: Option<SymbolicCholesky<usize>>,
-    lu: Option<SymbolicLu<usize>>,
+    ordering: Ordering,
+    /// (n, nnz) of the analysed pattern and its symbolic L D Lᵀ.
+    ldlt: Option<((usize, usize), SymbolicCholesky<usize>)>,
+    lu: Option<((usize, usize), SymbolicLu<usize>)>,
+}
+
+/// What the symbolic L D Lᵀ analysis found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SymbolicInfo {
+    /// Stored entries of L.
+    pub factor_nnz: usize,
+    /// Whether faer chose the supernodal (blocked) factorisation.
+    pub supernodal: bool,
+}
+
+fn parallelism(n: usize) -> Par {
+    if n >= PARALLEL_MIN && rayon::current_num_threads() > 1 {
+        Par::rayon(0)
+    } else {
+        Par::Seq
+    }
+}
+
+fn key<F>(k: SparseColMatRef<'_, usize, F>) -> (usize, usize) {
+    (k.nrows(), k.row_idx().len())
 }
 
 impl LinearSolver {
-    /// A solver with no symbolic analysis yet (made on first use).
+    /// A solver with no symbolic analysis yet (made on first use), AMD ordering.
     pub fn new() -> Self {
         Self::default()
     }
 
-    /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried.
+    /// A solver with the given fill-reducing ordering.
+    pub fn with_ordering(ordering: Ordering) -> Self {
+        Self {
+            ordering,
+            ..Self::default()
+        }
+    }
+
+    /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried (LU if not, or if it breaks down).
     pub fn factor<'a, F: Float>(
         &'a mut self,
         k: SparseColMatRef<'a, usize, F>,
         symmetric: bool,
     ) -> Result<Factored<'a, F>, LinearError> {
-        let n = k.nrows();
         if symmetric {
             if let Some((values, inertia)) = self.try_ldlt(k)? {
-                return Ok(Factored {
-                    solver: self,
-                    factor: Factor::Ldlt(values),
-                    inertia: Some(inertia),
-                    n,
-                    matrix: k,
-                });
+                return Ok(self.ldlt_factored(k, values, inertia));
             }
         }
-        if self.lu.is_none() {
-            self.lu = Some(
-                SymbolicLu::try_new(k.symbolic())
-                    .map_err(|e| LinearError::Faer(format!("{e:?}")))?,
-            );
+        self.lu(k)
+    }
+
+    /// Factor a symmetric `k` by L D Lᵀ only: a zero pivot is reported as
+    /// [`LinearError::Singular`] instead of falling back to LU.
+    pub fn factor_symmetric<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        match self.try_ldlt(k)? {
+            Some((values, inertia)) => Ok(self.ldlt_factored(k, values, inertia)),
+            None => Err(LinearError::Singular { n: k.nrows() }),
         }
-        let symbolic = self.lu.clone().expect("set above");
+    }
+
+    /// The symbolic L D Lᵀ analysis of `k`'s pattern (made now if not yet).
+    pub fn analyse<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<SymbolicInfo, LinearError> {
+        let sym = self.symbolic_ldlt(k)?;
+        Ok(SymbolicInfo {
+            factor_nnz: sym.len_val(),
+            supernodal: matches!(sym.raw(), SymbolicCholeskyRaw::Supernodal(_)),
+        })
+    }
+
+    fn ldlt_factored<'a, F: Float>(
+        &'a self,
+        k: SparseColMatRef<'a, usize, F>,
+        values: Vec<F>,
+        inertia: Inertia,
+    ) -> Factored<'a, F> {
+        Factored {
+            solver: self,
+            factor: Factor::Ldlt(values),
+            inertia: Some(inertia),
+            n: k.nrows(),
+            matrix: k,
+        }
+    }
+
+    fn lu<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        let n = k.nrows();
+        if self.lu.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            let s = SymbolicLu::try_new(k.symbolic())
+                .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
+            self.lu = Some((key(k), s));
+        }
+        let symbolic = self.lu.as_ref().expect("set above").1.clone();
         let lu = Lu::try_new_with_symbolic(symbolic, k).map_err(|_| LinearError::Singular { n })?;
         Ok(Factored {
             solver: self,
@@ -113,29 +200,42 @@ impl LinearSolver {
         })
     }
 
-    fn try_ldlt<F: Float>(
+    fn symbolic_ldlt<F: Float>(
         &mut self,
         k: SparseColMatRef<'_, usize, F>,
-    ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
-        if self.ldlt.is_none() {
-            let params = CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
-                ..Default::default()
+    ) -> Result<&SymbolicCholesky<usize>, LinearError> {
+        if self.ldlt.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            let ordering = match self.ordering {
+                Ordering::Amd => SymmetricOrdering::Amd,
+                Ordering::Natural => SymmetricOrdering::Identity,
             };
             let s = factorize_symbolic_cholesky(
                 k.symbolic(),
                 Side::Upper,
-                SymmetricOrdering::Amd,
-                params,
+                ordering,
+                CholeskySymbolicParams::default(),
             )
             .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
-            self.ldlt = Some(s);
+            self.ldlt = Some((key(k), s));
         }
-        let sym = self.ldlt.as_ref().expect("set above");
-        let mut values = vec![F::zero(); sym.len_val()];
-        let par = Par::Seq;
+        Ok(&self.ldlt.as_ref().expect("set above").1)
+    }
+
+    fn try_ldlt<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
+        let n = k.nrows();
+        let sym = self.symbolic_ldlt(k)?;
+        let mut values = Vec::new();
+        values.try_reserve_exact(sym.len_val()).map_err(|_| {
+            LinearError::Faer(format!("no memory for {} factor entries", sym.len_val()))
+        })?;
+        values.resize(sym.len_val(), F::zero());
+        let par = parallelism(n);
         let req = sym.factorize_numeric_ldlt_scratch::<F>(par, Default::default());
-        let mut buf = MemBuffer::new(req);
+        let mut buf = MemBuffer::try_new(req)
+            .map_err(|_| LinearError::Faer("no memory for the factorisation workspace".into()))?;
         let res = sym.factorize_numeric_ldlt(
             &mut values,
             k,
@@ -145,17 +245,32 @@ impl LinearSolver {
             MemStack::new(&mut buf),
             Default::default(),
         );
+        drop(buf);
         if res.is_err() {
             return Ok(None);
         }
-        let SymbolicCholeskyRaw::Simplicial(s) = sym.raw() else {
-            return Ok(None);
+        let d: Vec<f64> = match sym.raw() {
+            // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let col_ptr = s.col_ptr();
+                (0..n).map(|j| values[col_ptr[j]].as_f64()).collect()
+            }
+            // supernodal storage: supernode s is a column-major block of (pattern + width) rows
+            // and `width` columns whose square top holds L's unit diagonal block with D on it
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let begin = s.supernode_begin();
+                let val_ptr = s.col_ptr_for_val();
+                let mut d = Vec::with_capacity(n);
+                for sn in 0..s.n_supernodes() {
+                    let width = begin[sn + 1] - begin[sn];
+                    let rows = (val_ptr[sn + 1] - val_ptr[sn]) / width.max(1);
+                    for jj in 0..width {
+                        d.push(values[val_ptr[sn] + jj * rows + jj].as_f64());
+                    }
+                }
+                d
+            }
         };
-        // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
-        let col_ptr = s.col_ptr();
-        let d: Vec<f64> = (0..k.nrows())
-            .map(|j| values[col_ptr[j]].as_f64())
-            .collect();
         let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         if !dmax.is_finite() {
             return Ok(None);
@@ -167,7 +282,7 @@ impl LinearSolver {
         } * dmax;
         let zero = d.iter().filter(|x| x.abs() <= eps).count();
         if zero > 0 {
-            // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot: let LU decide
+            // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
             return Ok(None);
         }
         let negative = d.iter().filter(|x| **x < 0.0).count();
@@ -193,13 +308,14 @@ impl<F: Float> Factored<'_, F> {
         let rhs = MatMut::from_column_major_slice_mut(b, n, 1);
         match &self.factor {
             Factor::Ldlt(values) => {
-                let sym = self.solver.ldlt.as_ref().expect("factored");
-                let req = sym.solve_in_place_scratch::<F>(1, Par::Seq);
+                let sym = &self.solver.ldlt.as_ref().expect("factored").1;
+                let par = parallelism(n);
+                let req = sym.solve_in_place_scratch::<F>(1, par);
                 let mut buf = MemBuffer::new(req);
                 LdltRef::new(sym, values).solve_in_place_with_conj(
                     Conj::No,
                     rhs,
-                    Par::Seq,
+                    par,
                     MemStack::new(&mut buf),
                 );
             }

@@ -175,7 +175,14 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
             };
             // K + μG has the symmetry of K (G is symmetric)
             let sym = ev.is_symmetric();
-            let du = match lin.factor(k.as_ref(), sym).and_then(|f| {
+            // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
+            // (near-)singular matrix, where the problem has a metric to damp with
+            let factored = if sym && sys.metric().is_some() {
+                lin.factor_symmetric(k.as_ref())
+            } else {
+                lin.factor(k.as_ref(), sym)
+            };
+            let du = match factored.and_then(|f| {
                 let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
                 f.solve(&minus_r)
             }) {
