@@ -4,6 +4,82 @@ use crate::membrane::{Axisym2, Axisym2Error, Tri3, Tri3Error};
 use crate::scalar::Float;
 use nalgebra::{SVector, Vector3};
 
+/// Why a mesh of the requested size cannot be made.
+#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
+pub enum MeshError {
+    /// Zero cells in a direction.
+    #[error("a mesh needs at least one cell in each direction, got {nx} × {ny}")]
+    NoCells { nx: usize, ny: usize },
+    /// A side length that is not positive and finite.
+    #[error("mesh size {name} = {value} must be positive and finite")]
+    BadSize { name: &'static str, value: f64 },
+    /// The node or element count overflows.
+    #[error("{nx} × {ny} cells overflow the node and element counts")]
+    Overflow { nx: usize, ny: usize },
+    /// The mesh (and what is built on it, at the stated bytes per cell) would not fit in memory.
+    #[error("a {nx} × {ny} mesh needs about {needed_mb} MB, only {available_mb} MB are available")]
+    TooLarge {
+        nx: usize,
+        ny: usize,
+        needed_mb: u64,
+        available_mb: u64,
+    },
+}
+
+/// Memory the system can still give (MemAvailable of /proc/meminfo), in bytes; `None` where the
+/// system does not say.
+pub fn available_memory() -> Option<u64> {
+    let info = std::fs::read_to_string("/proc/meminfo").ok()?;
+    let line = info.lines().find(|l| l.starts_with("MemAvailable:"))?;
+    let kb: u64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb * 1024)
+}
+
+/// Bytes of a [`TriMesh::rectangle`] per cell (one node, two triangles) in precision F.
+fn rectangle_bytes_per_cell<F>() -> u64 {
+    (std::mem::size_of::<Vector3<F>>() + 2 * std::mem::size_of::<[usize; 3]>()) as u64
+}
+
+/// Check a rectangle request before anything is allocated: at least one cell each way, finite
+/// positive sides, counts that do not overflow, and `bytes_per_cell` × cells within the memory
+/// the system has available (where it says).
+pub fn check_rectangle(
+    lx: f64,
+    ly: f64,
+    nx: usize,
+    ny: usize,
+    bytes_per_cell: u64,
+) -> Result<(), MeshError> {
+    for (name, value) in [("lx", lx), ("ly", ly)] {
+        if !(value.is_finite() && value > 0.0) {
+            return Err(MeshError::BadSize { name, value });
+        }
+    }
+    if nx == 0 || ny == 0 {
+        return Err(MeshError::NoCells { nx, ny });
+    }
+    let nodes = (nx.checked_add(1))
+        .zip(ny.checked_add(1))
+        .and_then(|(a, b)| a.checked_mul(b));
+    let cells = nx.checked_mul(ny).and_then(|c| c.checked_mul(2));
+    let dofs = nodes.and_then(|n| n.checked_mul(3));
+    let (Some(_), Some(cells), Some(_)) = (nodes, cells, dofs) else {
+        return Err(MeshError::Overflow { nx, ny });
+    };
+    let needed = (cells as u128 / 2) * bytes_per_cell as u128;
+    if let Some(available) = available_memory() {
+        if needed > available as u128 {
+            return Err(MeshError::TooLarge {
+                nx,
+                ny,
+                needed_mb: u64::try_from(needed >> 20).unwrap_or(u64::MAX),
+                available_mb: available >> 20,
+            });
+        }
+    }
+    Ok(())
+}
+
 /// A meridian of `n` frusta through the points `(R, Z)` (n + 1 of them); dofs (r, z) per node.
 pub struct Meridian<F: Float> {
     /// Reference (R, Z) of each node.
@@ -72,6 +148,19 @@ impl<F: Float> TriMesh<F> {
     /// Reference positions of all dofs.
     pub fn x_ref(&self) -> Vec<F> {
         self.nodes.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
+    }
+
+    /// [`Self::rectangle`] with the request checked first (see [`check_rectangle`]): zero cells,
+    /// non-finite or non-positive sides and a mesh that would not fit in memory are errors.
+    pub fn try_rectangle(lx: F, ly: F, nx: usize, ny: usize) -> Result<Self, MeshError> {
+        check_rectangle(
+            lx.as_f64(),
+            ly.as_f64(),
+            nx,
+            ny,
+            rectangle_bytes_per_cell::<F>(),
+        )?;
+        Ok(Self::rectangle(lx, ly, nx, ny))
     }
 
     /// A circular sector of radius `a` and opening angle `angle` (radians) between the x-axis and
