@@ -77,8 +77,9 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     pub model: &'m Model<F, E, M, N>,
     /// Equation numbering.
     pub dofs: DofMap,
-    /// CSC pattern of the free–free tangent (sorted rows in every column).
-    pattern: SymbolicSparseColMat<usize>,
+    /// CSC pattern of the free–free tangent (sorted rows in every column), unless the metric
+    /// holds it (one copy of the index arrays per model: see [`Self::pattern`]).
+    pattern: Option<SymbolicSparseColMat<usize>>,
     /// Per element, N × N positions in the CSC value array, column-major in the element's local
     /// indices (entry (a, b) at `b * N + a`), [`NONE`] where a or b is constrained.
     scatter: Vec<u32>,
@@ -315,7 +316,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             model,
             dofs,
             metric: None,
-            pattern: symbolic,
+            pattern: Some(symbolic),
             scatter,
             transpose,
             colors,
@@ -327,7 +328,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             this.prescribed[d] = F::of(v);
         }
         let x0 = &model.x_ref;
-        let mut vals = vec![F::zero(); this.pattern.row_idx().len()];
+        let mut vals = vec![F::zero(); this.nnz()];
         for (idx, (e, conn)) in model.elements.iter().zip(&model.connectivity).enumerate() {
             let xe = SVector::<F, N>::from_fn(|i, _| x0[conn[i]]);
             match e.metric_hessian(&xe) {
@@ -343,13 +344,23 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
                 None => return Ok(this),
             }
         }
-        this.metric = Some(SparseColMat::new(this.pattern.clone(), vals));
+        let pattern = this.pattern.take().expect("set above");
+        this.metric = Some(SparseColMat::new(pattern, vals));
         Ok(this)
+    }
+
+    /// The CSC pattern of the tangent.
+    fn pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
+        match (&self.pattern, &self.metric) {
+            (Some(p), _) => p.as_ref(),
+            (None, Some(g)) => g.symbolic(),
+            (None, None) => unreachable!("the pattern is kept unless the metric holds it"),
+        }
     }
 
     /// Number of stored non-zeros of the tangent.
     pub fn nnz(&self) -> usize {
-        self.pattern.row_idx().len()
+        self.pattern().row_idx().len()
     }
 
     /// Number of element colours of the parallel loop (0 when the loop is sequential).
@@ -361,11 +372,11 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     /// map, colours, metric), for memory accounting.
     pub fn table_bytes(&self) -> usize {
         let idx = std::mem::size_of::<usize>();
-        let pattern = (self.pattern.col_ptr().len() + self.pattern.row_idx().len()) * idx;
+        let pattern = (self.pattern().col_ptr().len() + self.pattern().row_idx().len()) * idx;
         let metric = self
             .metric
             .as_ref()
-            .map(|g| pattern + g.val().len() * std::mem::size_of::<F>())
+            .map(|g| g.val().len() * std::mem::size_of::<F>())
             .unwrap_or(0);
         pattern
             + 4 * (self.scatter.len()
@@ -812,7 +823,18 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         })?;
         let symmetric = self.values_symmetric(&vals);
         // the Evaluation owns its tangent: one copy of the index arrays per evaluation
-        let k = SparseColMat::new(self.pattern.clone(), vals);
+        let pattern = self.pattern();
+        // SAFETY of the invariants: a copy of a checked pattern
+        let symbolic = unsafe {
+            SymbolicSparseColMat::new_unchecked(
+                pattern.nrows(),
+                pattern.ncols(),
+                pattern.col_ptr().to_vec(),
+                None,
+                pattern.row_idx().to_vec(),
+            )
+        };
+        let k = SparseColMat::new(symbolic, vals);
         // the load vector of the path: q = −∂R/∂λ
         let q: Vec<F> = q_ext
             .iter()

@@ -5,6 +5,7 @@ pub mod ad;
 pub mod assemble;
 pub mod exact;
 pub mod figures;
+pub mod figures_scale;
 pub mod figures_shell;
 pub mod material;
 pub mod membrane;

@@ -7,6 +7,7 @@
 
 pub mod csv;
 pub mod plot;
+pub mod vtk;
 
 pub use csv::{write_csv, Cell, Table};
 pub use plot::{write_png, write_png_grid, Chart, Series, Style};

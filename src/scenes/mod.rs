@@ -26,4 +26,5 @@ pub enum SceneError {
     Path(String),
 }
 pub mod disk;
+pub mod scale;
 pub mod sheet;

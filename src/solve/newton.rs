@@ -160,32 +160,36 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
         // a step: Newton, or damped when K is singular
         let mut accepted = false;
         for _attempt in 0..12 {
-            let damped;
-            let k = if mu > 0.0 {
-                let g = sys.metric().ok_or(SolveError::Linear(
-                    super::linear::LinearError::Singular { n: sys.n() },
-                ))?;
-                let s = *metric_scale.get_or_insert_with(|| {
-                    diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE)
-                });
-                damped = add_scaled(&ev.tangent, g, F::of(mu * s));
-                &damped
-            } else {
-                &ev.tangent
+            // the damped copy K + μG and the factor live only for the solve (memory)
+            let solved = {
+                let damped;
+                let k = if mu > 0.0 {
+                    let g = sys.metric().ok_or(SolveError::Linear(
+                        super::linear::LinearError::Singular { n: sys.n() },
+                    ))?;
+                    let s = *metric_scale.get_or_insert_with(|| {
+                        diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE)
+                    });
+                    damped = add_scaled(&ev.tangent, g, F::of(mu * s));
+                    &damped
+                } else {
+                    &ev.tangent
+                };
+                // K + μG has the symmetry of K (G is symmetric)
+                let sym = ev.is_symmetric();
+                // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
+                // (near-)singular matrix, where the problem has a metric to damp with
+                let factored = if sym && sys.metric().is_some() {
+                    lin.factor_symmetric(k.as_ref())
+                } else {
+                    lin.factor(k.as_ref(), sym)
+                };
+                factored.and_then(|f| {
+                    let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
+                    f.solve(&minus_r)
+                })
             };
-            // K + μG has the symmetry of K (G is symmetric)
-            let sym = ev.is_symmetric();
-            // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
-            // (near-)singular matrix, where the problem has a metric to damp with
-            let factored = if sym && sys.metric().is_some() {
-                lin.factor_symmetric(k.as_ref())
-            } else {
-                lin.factor(k.as_ref(), sym)
-            };
-            let du = match factored.and_then(|f| {
-                let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
-                f.solve(&minus_r)
-            }) {
+            let du = match solved {
                 Ok(du) => du,
                 Err(e) => {
                     if sys.metric().is_none() || mu > 1e6 {
