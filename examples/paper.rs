@@ -8,7 +8,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut rows = Vec::new();
     type Scene = fn(&Path) -> Result<Vec<figures::Comparison>, figures::FigureError>;
-    let scenes: [(&str, Scene); 7] = [
+    let scenes: [(&str, Scene); 8] = [
         ("sheet_stretch", figures::sheet_stretch),
         ("disk_inflation", figures::disk_inflation),
         ("natural_rubber_disk", figures::natural_rubber_disk),
@@ -16,6 +16,7 @@ fn main() {
         ("shallow_cap", dualfem::figures_shell::shallow_cap),
         ("cap_limit_loads", dualfem::figures_shell::cap_limit_loads),
         ("pmma_cap", dualfem::figures_shell::pmma_cap),
+        ("scale", dualfem::figures_scale::paper),
     ];
     let mut failed = false;
     for (name, scene) in scenes {

@@ -3,7 +3,7 @@
 //! the element kernels alone), peak memory; `figures/scale.{csv,png}`, and the fill-reducing
 //! orderings compared on the smaller sizes.
 //!
-//! `cargo run --release --example scale [-- --max-dofs N] [--ordering amd|nd|natural]
+//! `cargo run --release --example scale [-- --max-dofs N] [--ordering amd|natural]
 //! [--repeats R] [--vtk]`
 use dualfem::figures_scale::{
     compare_orderings, measure, write_membrane_vtu, write_scale, Progress,
@@ -26,7 +26,6 @@ fn main() {
             "--ordering" => {
                 ordering = match value().as_str() {
                     "natural" => Ordering::Natural,
-                    "nd" => Ordering::NestedDissection,
                     _ => Ordering::Amd,
                 }
             }

@@ -3,11 +3,12 @@
 //! Everything that depends only on the mesh is computed once per model: the CSC pattern of the
 //! free–free block (built column by column from the dof → element adjacency, no triplet list),
 //! for every element the position of each of its N × N entries in the CSC value array, the
-//! position of each entry's transpose (for the symmetry test), and a colouring of the elements
-//! in which no two elements of one colour share a free dof. An evaluation then writes every
-//! element block straight into the value array and the residual: sequentially for small meshes,
-//! and colour by colour in parallel (rayon) for large ones, each colour's elements writing
-//! disjoint entries — no sort, no triplet buffer, no buffer of element blocks. The order in which
+//! position of each entry's transpose (for the symmetry test), and a colouring of blocks of
+//! consecutive elements in which no two blocks of one colour share a free dof. An evaluation
+//! then writes every element block straight into the value array and the residual: sequentially
+//! for small meshes, and colour by colour in parallel (rayon) for large ones, the blocks of a
+//! colour writing disjoint entries and each block's elements, neighbours in the mesh numbering,
+//! keeping their writes in cache — no sort, no triplet buffer, no buffer of element blocks. The order in which
 //! contributions are summed is fixed by the colouring, so results do not depend on the threads.
 //! [`Assembler::residual_step`] evaluates R and the energy alone (line searches, energy checks).
 //!
@@ -24,8 +25,8 @@ use rayon::prelude::*;
 
 /// Below this many elements the loop runs sequentially.
 const PARALLEL_THRESHOLD: usize = 512;
-/// Elements per parallel work item within one colour.
-const CHUNK: usize = 256;
+/// Consecutive elements per block of the parallel loop (blocks are coloured, not elements).
+const BLOCK: usize = 64;
 /// Scatter position of an entry that couples to a constrained dof.
 const NONE: u32 = u32::MAX;
 
@@ -85,8 +86,8 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     scatter: Vec<u32>,
     /// Position of the transpose of every CSC entry.
     transpose: Vec<u32>,
-    /// Elements grouped by colour (no two of one colour share a free dof), for the parallel loop;
-    /// empty for meshes below [`PARALLEL_THRESHOLD`].
+    /// Blocks of [`BLOCK`] consecutive elements grouped by colour (no two blocks of one colour
+    /// share a free dof), for the parallel loop; empty below [`PARALLEL_THRESHOLD`] elements.
     colors: Vec<Vec<u32>>,
     /// Prescribed displacement at load factor 1 of every global dof (0 where free).
     prescribed: Vec<F>,
@@ -213,31 +214,35 @@ fn analyse<const N: usize>(
     } else {
         (0..n).flat_map(transpose_of).collect()
     };
-    // greedy colouring: the smallest colour that no element sharing a free dof has yet
+    // blocks of BLOCK consecutive elements (neighbours in the mesh numbering, so a block's
+    // writes stay in cache), coloured greedily: no two blocks of one colour share a free dof
     let mut colors: Vec<Vec<u32>> = Vec::new();
     if ne >= PARALLEL_THRESHOLD {
-        let mut color = vec![u32::MAX; ne];
-        let mut seen: Vec<u32> = Vec::new(); // seen[c] = last element that saw colour c taken
-        for (e, conn) in connectivity.iter().enumerate() {
-            for &d in conn {
-                if let Some(i) = dofs.equation[d] {
-                    for &o in &elems[start[i]..start[i + 1]] {
-                        let c = color[o as usize];
-                        if c != u32::MAX {
-                            seen[c as usize] = e as u32;
+        let nb = ne.div_ceil(BLOCK);
+        let mut color = vec![u32::MAX; nb];
+        let mut seen: Vec<u32> = Vec::new(); // seen[c] = last block that found colour c taken
+        for blk in 0..nb {
+            for conn in &connectivity[blk * BLOCK..ne.min((blk + 1) * BLOCK)] {
+                for &d in conn {
+                    if let Some(i) = dofs.equation[d] {
+                        for &o in &elems[start[i]..start[i + 1]] {
+                            let c = color[o as usize / BLOCK];
+                            if c != u32::MAX {
+                                seen[c as usize] = blk as u32;
+                            }
                         }
                     }
                 }
             }
             let c = (0..seen.len())
-                .find(|&c| seen[c] != e as u32)
+                .find(|&c| seen[c] != blk as u32)
                 .unwrap_or(seen.len());
             if c == seen.len() {
                 seen.push(u32::MAX);
                 colors.push(Vec::new());
             }
-            color[e] = c as u32;
-            colors[c].push(e as u32);
+            color[blk] = c as u32;
+            colors[c].push(blk as u32);
         }
     }
     // SAFETY of the construction: column pointers are non-decreasing and rows sorted, unique
@@ -363,7 +368,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         self.pattern().row_idx().len()
     }
 
-    /// Number of element colours of the parallel loop (0 when the loop is sequential).
+    /// Number of block colours of the parallel loop (0 when the loop is sequential).
     pub fn colors(&self) -> usize {
         self.colors.len()
     }
@@ -644,13 +649,15 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             }
             return Ok(energy);
         }
+        let ne = self.model.elements.len();
         for color in &self.colors {
             let parts: Vec<Result<F, ElementError>> = color
-                .par_chunks(CHUNK)
-                .map(|chunk| {
+                .par_iter()
+                .map(|&blk| {
+                    let blk = blk as usize;
                     let mut s = F::zero();
-                    for &idx in chunk {
-                        s += work(idx as usize)?;
+                    for idx in blk * BLOCK..ne.min((blk + 1) * BLOCK) {
+                        s += work(idx)?;
                     }
                     Ok(s)
                 })

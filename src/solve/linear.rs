@@ -27,6 +27,9 @@ use faer::{Conj, MatMut, Par, Side};
 /// Systems with at least this many equations are factored and solved in parallel.
 const PARALLEL_MIN: usize = 20_000;
 
+/// Below this many equations [`Storage::Auto`] factors column by column.
+const SUPERNODAL_MIN: usize = 1000;
+
 /// Fill-reducing ordering of the symmetric factorisation (the orderings faer offers).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Ordering {
@@ -35,9 +38,6 @@ pub enum Ordering {
     Amd,
     /// The equation numbering as it is (for a mesh numbered row by row: a band).
     Natural,
-    /// Nested dissection by breadth-first level-set separators on the node graph (ours; faer
-    /// has no graph partitioner).
-    NestedDissection,
 }
 
 /// Linear-algebra failures.
@@ -89,7 +89,8 @@ pub struct Factored<'a, F: Float> {
 /// Storage of the L D Lᵀ factor: faer's choice from the flop count, or forced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Storage {
-    /// Supernodal where the factor is dense enough to pay for blocks, else simplicial.
+    /// Supernodal where the factor is dense enough to pay for blocks (faer's flop-count test),
+    /// simplicial below a thousand equations.
     #[default]
     Auto,
     /// Column by column.
@@ -231,27 +232,25 @@ impl LinearSolver {
         k: SparseColMatRef<'_, usize, F>,
     ) -> Result<&SymbolicCholesky<usize>, LinearError> {
         if self.ldlt.as_ref().map(|(key, _)| *key) != Some(key(k)) {
-            // the natural and the nested-dissection orders as explicit permutations (faer's
-            // `Identity` skips the step that reads only the `side` triangle of a full matrix)
+            // the natural order as an explicit permutation (faer's `Identity` skips the step
+            // that reads only the `side` triangle of a full symmetric matrix)
             let fwd: Vec<usize> = match self.ordering {
                 Ordering::Natural => (0..k.nrows()).collect(),
-                Ordering::NestedDissection => nested_dissection(k.symbolic()),
                 Ordering::Amd => Vec::new(),
             };
-            let mut inv = vec![0usize; fwd.len()];
-            for (new, &old) in fwd.iter().enumerate() {
-                inv[old] = new;
-            }
-            let ordering = match self.ordering {
-                Ordering::Amd => SymmetricOrdering::Amd,
-                _ => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(
-                    &fwd,
-                    &inv,
-                    k.nrows(),
-                )),
-            };
+            let ordering =
+                match self.ordering {
+                    Ordering::Amd => SymmetricOrdering::Amd,
+                    Ordering::Natural => SymmetricOrdering::Custom(
+                        faer::perm::PermRef::new_checked(&fwd, &fwd, k.nrows()),
+                    ),
+                };
             let params = CholeskySymbolicParams {
                 supernodal_flop_ratio_threshold: match self.storage {
+                    // small systems: the blocked factorisation's set-up costs more than it saves
+                    Storage::Auto if k.nrows() < SUPERNODAL_MIN => {
+                        SupernodalThreshold::FORCE_SIMPLICIAL
+                    }
                     Storage::Auto => SupernodalThreshold::AUTO,
                     Storage::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
                     Storage::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
@@ -399,162 +398,4 @@ impl<F: Float> Factored<'_, F> {
         self.solve_in_place(&mut x)?;
         Ok(x)
     }
-}
-
-/// A nested-dissection elimination order of a symmetric pattern: consecutive equations with the
-/// same column pattern (the dofs of one node) are merged into one vertex; each connected part is
-/// split by the smallest breadth-first level set near its middle (from a pseudo-peripheral
-/// vertex), the two sides are ordered first, recursively, and the separator last. Parts below
-/// a few hundred vertices keep their breadth-first order. Returns `order[new] = old`.
-fn nested_dissection(pattern: faer::sparse::SymbolicSparseColMatRef<'_, usize>) -> Vec<usize> {
-    let n = pattern.ncols();
-    let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
-    let col = |j: usize| &ri[cp[j]..cp[j + 1]];
-    // supervariables: runs of consecutive columns with identical patterns
-    let mut group = vec![0usize; n];
-    let mut members: Vec<(usize, usize)> = Vec::new(); // (first column, count)
-    for j in 0..n {
-        if j > 0 && col(j) == col(j - 1) {
-            group[j] = members.len() - 1;
-            members.last_mut().expect("j > 0").1 += 1;
-        } else {
-            group[j] = members.len();
-            members.push((j, 1));
-        }
-    }
-    let m = members.len();
-    // vertex graph (CSR, no self loops)
-    let mut start = Vec::with_capacity(m + 1);
-    let mut adj = Vec::new();
-    start.push(0usize);
-    for &(j, _) in &members {
-        let g = group[j];
-        let mut last = usize::MAX;
-        for &i in col(j) {
-            let h = group[i];
-            if h != g && h != last {
-                adj.push(h);
-                last = h;
-            }
-        }
-        start.push(adj.len());
-    }
-    let neighbours = |v: usize| &adj[start[v]..start[v + 1]];
-    let mut mark = vec![usize::MAX; m]; // which part a vertex currently belongs to
-    let mut level = vec![0usize; m];
-    let mut order: Vec<usize> = Vec::with_capacity(m);
-    let mut stamp = 0usize;
-    // breadth-first levels of `part` from `root`, within the vertices marked `tag`
-    let bfs =
-        |root: usize, tag: usize, mark: &[usize], level: &mut [usize], seen: &mut Vec<usize>| {
-            let mut out = vec![root];
-            let mut head = 0;
-            level[root] = 0;
-            seen[root] = tag;
-            while head < out.len() {
-                let v = out[head];
-                head += 1;
-                for &w in neighbours(v) {
-                    if mark[w] == tag && seen[w] != tag {
-                        seen[w] = tag;
-                        level[w] = level[v] + 1;
-                        out.push(w);
-                    }
-                }
-            }
-            out
-        };
-    let mut seen = vec![usize::MAX; m];
-    const LEAF: usize = 256;
-    // work stack of parts; each entry: vertices of the part and whether its separator is placed
-    enum Task {
-        Split(Vec<usize>),
-        Emit(Vec<usize>),
-    }
-    let mut stack = vec![Task::Split((0..m).collect())];
-    while let Some(task) = stack.pop() {
-        let part = match task {
-            Task::Emit(sep) => {
-                order.extend(sep);
-                continue;
-            }
-            Task::Split(part) => part,
-        };
-        if part.len() <= LEAF {
-            stamp += 1;
-            for &v in &part {
-                mark[v] = stamp;
-            }
-            // breadth-first order of each component
-            let tag = stamp;
-            for &v in &part {
-                if seen[v] != tag {
-                    order.extend(bfs(v, tag, &mark, &mut level, &mut seen));
-                }
-            }
-            continue;
-        }
-        stamp += 1;
-        let tag = stamp;
-        for &v in &part {
-            mark[v] = tag;
-        }
-        // one component from the first vertex; the rest of the part is split later
-        let mut comp = bfs(part[0], tag, &mark, &mut level, &mut seen);
-        if comp.len() < part.len() {
-            let rest: Vec<usize> = part.iter().copied().filter(|&v| seen[v] != tag).collect();
-            stack.push(Task::Split(rest));
-            stack.push(Task::Split(comp));
-            continue;
-        }
-        // pseudo-peripheral root: restart from the last vertex reached, twice
-        for _ in 0..2 {
-            stamp += 1;
-            let t2 = stamp;
-            for &v in &comp {
-                mark[v] = t2;
-            }
-            let root = *comp.last().expect("non-empty");
-            comp = bfs(root, t2, &mark, &mut level, &mut seen);
-        }
-        let depth = level[*comp.last().expect("non-empty")] + 1;
-        if depth < 3 {
-            order.extend(comp);
-            continue;
-        }
-        let mut count = vec![0usize; depth];
-        for &v in &comp {
-            count[level[v]] += 1;
-        }
-        // the smallest level among those whose cumulative count lies within 35–65 %
-        let total = comp.len();
-        let mut below = 0usize;
-        let mut best = (usize::MAX, depth / 2);
-        for (l, &c) in count.iter().enumerate().take(depth - 1).skip(1) {
-            let frac = (below + c / 2) as f64 / total as f64;
-            if (0.35..=0.65).contains(&frac) && c < best.0 {
-                best = (c, l);
-            }
-            below += c;
-        }
-        let cut = best.1;
-        let (mut a, mut b, mut sep) = (Vec::new(), Vec::new(), Vec::new());
-        for &v in &comp {
-            match level[v].cmp(&cut) {
-                std::cmp::Ordering::Less => a.push(v),
-                std::cmp::Ordering::Greater => b.push(v),
-                std::cmp::Ordering::Equal => sep.push(v),
-            }
-        }
-        stack.push(Task::Emit(sep));
-        stack.push(Task::Split(b));
-        stack.push(Task::Split(a));
-    }
-    // expand vertices to equations
-    let mut out = Vec::with_capacity(n);
-    for v in order {
-        let (first, count) = members[v];
-        out.extend(first..first + count);
-    }
-    out
 }
