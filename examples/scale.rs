@@ -3,7 +3,7 @@
 //! the element kernels alone), peak memory; `figures/scale.{csv,png}`, and the fill-reducing
 //! orderings compared on the smaller sizes.
 //!
-//! `cargo run --release --example scale [-- --max-dofs N] [--ordering amd|natural]
+//! `cargo run --release --example scale [-- --max-dofs N] [--ordering auto|amd|metis|natural]
 //! [--repeats R] [--vtk]`
 use dualfem::figures_scale::{
     compare_orderings, measure, write_membrane_vtu, write_scale, Progress,
@@ -14,7 +14,7 @@ use std::path::Path;
 
 fn main() {
     let mut max_dofs = 1_010_000usize;
-    let mut ordering = Ordering::Amd;
+    let mut ordering = Ordering::Auto;
     let mut repeats = 3usize;
     let mut vtk = false;
     let mut args = std::env::args().skip(1);
@@ -26,7 +26,9 @@ fn main() {
             "--ordering" => {
                 ordering = match value().as_str() {
                     "natural" => Ordering::Natural,
-                    _ => Ordering::Amd,
+                    "metis" => Ordering::Metis,
+                    "amd" => Ordering::Amd,
+                    _ => Ordering::Auto,
                 }
             }
             "--vtk" => vtk = true,

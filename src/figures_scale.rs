@@ -252,7 +252,7 @@ pub fn compare_orderings(
     let asm = Assembler::try_new(&model).map_err(solve_error)?;
     let ev = asm.evaluate(u, 1.0).map_err(solve_error)?;
     let mut out = Vec::new();
-    for ordering in [Ordering::Amd, Ordering::Natural] {
+    for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
         let mut lin = LinearSolver::with_ordering(ordering);
         let t = Instant::now();
         let info = lin.analyse(ev.tangent.as_ref()).map_err(solve_error)?;
@@ -458,7 +458,7 @@ pub fn paper(dir: &Path) -> Result<Vec<crate::figures::Comparison>, FigureError>
     let mut last = None;
     for &cells in &sizes {
         let (q, u) =
-            measure(&p, cells, Ordering::Amd, 2, &mut |m| bar.message(m)).map_err(scene)?;
+            measure(&p, cells, Ordering::Auto, 2, &mut |m| bar.message(m)).map_err(scene)?;
         points.push(q);
         if cells == 40 {
             last = Some((cells, u));

@@ -256,7 +256,7 @@ fn inertia_from_simplicial_and_supernodal_factors_is_the_eigenvalue_count() {
     let rhs: Vec<f64> = (0..asm.n()).map(|i| (i as f64 * 0.1).cos()).collect();
     let mut solutions = Vec::new();
     for storage in [Storage::Simplicial, Storage::Supernodal, Storage::Auto] {
-        for ordering in [Ordering::Amd, Ordering::Natural] {
+        for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
             let mut lin = LinearSolver::with_options(ordering, storage);
             let info = lin.analyse(shifted.as_ref()).unwrap();
             match storage {

@@ -3,7 +3,8 @@
 //! The symbolic factorisations are computed once per sparsity pattern and reused across Newton
 //! iterations and path steps (a solver that meets a different pattern analyses it afresh). A
 //! symmetric tangent (the assembled follower-pressure stiffness is symmetric when the boundary is
-//! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`], AMD by default),
+//! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`]: AMD, or METIS's
+//! nested dissection for large systems),
 //! simplicial or supernodal as faer judges from the flop count, in parallel (rayon) for large
 //! systems. Its diagonal D gives the tangent's inertia — the number of negative pivots is the
 //! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
@@ -30,14 +31,22 @@ const PARALLEL_MIN: usize = 20_000;
 /// Below this many equations [`Storage::Auto`] factors column by column.
 const SUPERNODAL_MIN: usize = 1000;
 
-/// Fill-reducing ordering of the symmetric factorisation (the orderings faer offers).
+/// From this many equations [`Ordering::Auto`] orders by METIS instead of AMD.
+const METIS_MIN: usize = 50_000;
+
+/// Fill-reducing ordering of the symmetric factorisation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Ordering {
-    /// Approximate minimum degree (faer's AMD).
+    /// AMD below 50 000 equations, METIS from there on (fewer factor entries on large meshes:
+    /// −23 % at 119 k dofs on the issue-9 membrane; at small sizes AMD's fill is lower).
     #[default]
+    Auto,
+    /// Approximate minimum degree (faer's AMD).
     Amd,
     /// The equation numbering as it is (for a mesh numbered row by row: a band).
     Natural,
+    /// METIS's nested dissection on the node graph (faer has no graph partitioner).
+    Metis,
 }
 
 /// Linear-algebra failures.
@@ -131,7 +140,7 @@ fn key<F>(k: SparseColMatRef<'_, usize, F>) -> (usize, usize) {
 }
 
 impl LinearSolver {
-    /// A solver with no symbolic analysis yet (made on first use), AMD ordering.
+    /// A solver with no symbolic analysis yet (made on first use), [`Ordering::Auto`].
     pub fn new() -> Self {
         Self::default()
     }
@@ -232,19 +241,30 @@ impl LinearSolver {
         k: SparseColMatRef<'_, usize, F>,
     ) -> Result<&SymbolicCholesky<usize>, LinearError> {
         if self.ldlt.as_ref().map(|(key, _)| *key) != Some(key(k)) {
-            // the natural order as an explicit permutation (faer's `Identity` skips the step
-            // that reads only the `side` triangle of a full symmetric matrix)
-            let fwd: Vec<usize> = match self.ordering {
-                Ordering::Natural => (0..k.nrows()).collect(),
-                Ordering::Amd => Vec::new(),
+            // the natural and METIS orders as explicit permutations (faer's `Identity` skips
+            // the step that reads only the `side` triangle of a full symmetric matrix)
+            let chosen = match self.ordering {
+                Ordering::Auto if k.nrows() >= METIS_MIN => Ordering::Metis,
+                Ordering::Auto => Ordering::Amd,
+                other => other,
             };
-            let ordering =
-                match self.ordering {
-                    Ordering::Amd => SymmetricOrdering::Amd,
-                    Ordering::Natural => SymmetricOrdering::Custom(
-                        faer::perm::PermRef::new_checked(&fwd, &fwd, k.nrows()),
-                    ),
-                };
+            let fwd: Vec<usize> = match chosen {
+                Ordering::Natural => (0..k.nrows()).collect(),
+                Ordering::Metis => metis_order(k.symbolic())?,
+                Ordering::Amd | Ordering::Auto => Vec::new(),
+            };
+            let mut inv = vec![0usize; fwd.len()];
+            for (new, &old) in fwd.iter().enumerate() {
+                inv[old] = new;
+            }
+            let ordering = match chosen {
+                Ordering::Amd | Ordering::Auto => SymmetricOrdering::Amd,
+                _ => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(
+                    &fwd,
+                    &inv,
+                    k.nrows(),
+                )),
+            };
             let params = CholeskySymbolicParams {
                 supernodal_flop_ratio_threshold: match self.storage {
                     // small systems: the blocked factorisation's set-up costs more than it saves
@@ -398,4 +418,70 @@ impl<F: Float> Factored<'_, F> {
         self.solve_in_place(&mut x)?;
         Ok(x)
     }
+}
+
+/// METIS's nested dissection (`METIS_NodeND`) of a symmetric pattern, on the graph of its
+/// supervariables: runs of consecutive equations with the same column pattern (the dofs of one
+/// node) become one vertex weighted by its size. Returns `order[new] = old`.
+fn metis_order(
+    pattern: faer::sparse::SymbolicSparseColMatRef<'_, usize>,
+) -> Result<Vec<usize>, LinearError> {
+    let n = pattern.ncols();
+    let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
+    let col = |j: usize| &ri[cp[j]..cp[j + 1]];
+    let mut group = vec![0usize; n];
+    let mut members: Vec<(usize, usize)> = Vec::new(); // (first equation, count)
+    for j in 0..n {
+        if j > 0 && col(j) == col(j - 1) {
+            members.last_mut().expect("j > 0").1 += 1;
+        } else {
+            members.push((j, 1));
+        }
+        group[j] = members.len() - 1;
+    }
+    let too_large = || LinearError::Faer("graph too large for METIS's 32-bit indices".into());
+    let idx = |v: usize| metis_sys::idx_t::try_from(v).map_err(|_| too_large());
+    let mut xadj = Vec::with_capacity(members.len() + 1);
+    let mut adjncy = Vec::new();
+    let mut vwgt = Vec::with_capacity(members.len());
+    xadj.push(0);
+    for (g, &(j, count)) in members.iter().enumerate() {
+        let mut last = usize::MAX;
+        for &i in col(j) {
+            let h = group[i];
+            if h != g && h != last {
+                adjncy.push(idx(h)?);
+                last = h;
+            }
+        }
+        xadj.push(idx(adjncy.len())?);
+        vwgt.push(idx(count)?);
+    }
+    let mut nv = idx(members.len())?;
+    let mut perm = vec![0 as metis_sys::idx_t; members.len()];
+    let mut iperm = vec![0 as metis_sys::idx_t; members.len()];
+    let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
+    // SAFETY: the arrays have the lengths METIS_NodeND reads and writes (nv + 1, xadj[nv], nv,
+    // NOPTIONS, nv, nv), and METIS keeps no pointer past the call
+    let status = unsafe {
+        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
+        metis_sys::METIS_NodeND(
+            &mut nv,
+            xadj.as_mut_ptr(),
+            adjncy.as_mut_ptr(),
+            vwgt.as_mut_ptr(),
+            options.as_mut_ptr(),
+            perm.as_mut_ptr(),
+            iperm.as_mut_ptr(),
+        )
+    };
+    if status != metis_sys::rstatus_et_METIS_OK {
+        return Err(LinearError::Faer(format!("METIS_NodeND failed ({status})")));
+    }
+    let mut out = Vec::with_capacity(n);
+    for &v in &perm {
+        let (first, count) = members[v as usize];
+        out.extend(first..first + count);
+    }
+    Ok(out)
 }
