@@ -4,7 +4,7 @@
 //! orderings compared on the smaller sizes.
 //!
 //! `cargo run --release --example scale [-- --max-dofs N] [--ordering auto|amd|metis|natural]
-//! [--repeats R] [--vtk]`
+//! [--repeats R] [--vtk] [--cells N]` (`--cells N`: that size alone, no files written)
 use dualfem::figures_scale::{
     compare_orderings, measure, write_membrane_vtu, write_scale, Progress,
 };
@@ -17,6 +17,7 @@ fn main() {
     let mut ordering = Ordering::Auto;
     let mut repeats = 3usize;
     let mut vtk = false;
+    let mut only: Option<usize> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         let mut value = || args.next().unwrap_or_default();
@@ -32,6 +33,7 @@ fn main() {
                 }
             }
             "--vtk" => vtk = true,
+            "--cells" => only = value().parse().ok(),
             other => {
                 eprintln!("unknown argument {other}");
                 std::process::exit(2);
@@ -39,10 +41,13 @@ fn main() {
         }
     }
     let p = Params::issue9();
-    let sizes: Vec<usize> = [20usize, 40, 70, 100, 140, 200, 280, 400, 580]
-        .into_iter()
-        .filter(|&c| free_dofs(c) <= max_dofs)
-        .collect();
+    let sizes: Vec<usize> = match only {
+        Some(c) => vec![c],
+        None => [20usize, 40, 70, 100, 140, 200, 280, 400, 580]
+            .into_iter()
+            .filter(|&c| free_dofs(c) <= max_dofs)
+            .collect(),
+    };
     println!(
         "{:>8} {:>9} {:>10} {:>11} {:>5} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9} {:>9}",
         "elements",
@@ -94,10 +99,14 @@ fn main() {
                 eprintln!("vtk: {e}");
             }
         }
-        if q.dofs <= 120_000 {
+        if q.dofs <= 120_000 && only.is_none() {
             small.push((cells, u));
         }
         points.push(q);
+        if only.is_some() {
+            bar.step();
+            continue;
+        }
         if let Err(e) = write_scale(dir, "scale", &points) {
             eprintln!("figures/scale: {e}");
             std::process::exit(1);
