@@ -720,24 +720,27 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     ) {
         let conn = &self.model.connectivity[idx];
         let kt = k - l * p;
+        let eq: [Option<usize>; N] = std::array::from_fn(|a| self.dofs.equation[conn[a]]);
+        let xe: [F; N] = std::array::from_fn(|b| x[conn[b]]);
+        let constrained = eq.iter().any(Option::is_none);
         for a in 0..N {
-            let Some(i) = self.dofs.equation[conn[a]] else {
+            let Some(i) = eq[a] else {
                 continue;
             };
             s.r.add(i, f[a] - q[a] * p);
             // kernels work on positions x: an error ε|x| in x costs |K||x|ε in force
-            let kx: f64 = (0..N)
-                .map(|b| (kt[(a, b)] * x[conn[b]]).as_f64().abs())
-                .sum();
+            let kx: f64 = (0..N).map(|b| (kt[(a, b)] * xe[b]).as_f64().abs()).sum();
             s.magnitude
                 .add(i, f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx);
             s.internal.add(i, f[a].as_f64().abs());
             s.q_ext.add(i, q[a] * self.model.pressure);
-            for b in 0..N {
-                if self.dofs.equation[conn[b]].is_none() {
-                    // ∂R_i/∂λ through the prescribed displacement λ·ū of dof b
-                    s.dr_dlambda_fixed
-                        .add(i, kt[(a, b)] * self.prescribed[conn[b]]);
+            if constrained {
+                for b in 0..N {
+                    if eq[b].is_none() {
+                        // ∂R_i/∂λ through the prescribed displacement λ·ū of dof b
+                        s.dr_dlambda_fixed
+                            .add(i, kt[(a, b)] * self.prescribed[conn[b]]);
+                    }
                 }
             }
         }
