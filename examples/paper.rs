@@ -8,7 +8,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut rows = Vec::new();
     type Scene = fn(&Path) -> Result<Vec<figures::Comparison>, figures::FigureError>;
-    let scenes: [(&str, Scene); 12] = [
+    let scenes: [(&str, Scene); 13] = [
         ("sheet_stretch", figures::sheet_stretch),
         ("disk_inflation", figures::disk_inflation),
         ("natural_rubber_disk", figures::natural_rubber_disk),
@@ -27,6 +27,7 @@ fn main() {
             "voigt_creep",
             dualfem::figures_membrane_materials::voigt_creep,
         ),
+        ("scale", dualfem::figures_scale::paper),
     ];
     let mut failed = false;
     for (name, scene) in scenes {

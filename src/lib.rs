@@ -8,6 +8,7 @@ pub mod figures;
 pub mod figures_creep;
 pub mod figures_membrane_materials;
 pub mod figures_panel;
+pub mod figures_scale;
 pub mod figures_shell;
 pub mod material;
 pub mod membrane;

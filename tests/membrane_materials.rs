@@ -400,8 +400,11 @@ fn first_yield_at_edge_midpoint_on_converged_meshes() {
         "p_y = {}",
         y.pressure
     );
+    // either edge midpoint: the square is symmetric about its diagonal, and which of the two
+    // equal candidates comes first depends on the summation order of the assembly
     let (x, yy) = y.location;
-    assert!(yy > 25.0 && x < 10.0, "location {x}, {yy}");
+    let (near, far) = (x.min(yy), x.max(yy));
+    assert!(far > 25.0 && near < 10.0, "location {x}, {yy}");
     assert!(y.centre_ratio < 0.99 && y.centre_ratio > 0.9);
 }
 

@@ -29,5 +29,6 @@ pub enum SceneError {
 pub mod aluminium;
 pub mod disk;
 pub mod panel;
+pub mod scale;
 pub mod sheet;
 pub mod voigt;

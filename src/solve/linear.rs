@@ -1,11 +1,17 @@
 //! Sparse linear solves of the tangent system, on faer.
 //!
 //! The symbolic factorisations are computed once per sparsity pattern and reused across Newton
-//! iterations and path steps. A symmetric tangent (the assembled follower-pressure stiffness is
-//! symmetric when the boundary is fixed) is factored as L D Lᵀ (simplicial, AMD-ordered), whose
-//! diagonal D gives the tangent's inertia — the number of negative pivots is the number of negative
-//! eigenvalues (Sylvester), the stability indicator along a path. A non-symmetric tangent, or one
-//! whose L D Lᵀ meets a zero pivot, falls back to sparse LU with partial pivoting.
+//! iterations and path steps (a solver that meets a different pattern analyses it afresh). A
+//! symmetric tangent (the assembled follower-pressure stiffness is symmetric when the boundary is
+//! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`]: AMD, or METIS's
+//! nested dissection for large systems),
+//! simplicial or supernodal as faer judges from the flop count, in parallel (rayon) for large
+//! systems. Its diagonal D gives the tangent's inertia — the number of negative pivots is the
+//! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
+//! non-symmetric tangent, or one whose L D Lᵀ meets a zero pivot, falls back to sparse LU with
+//! partial pivoting, unless the caller asks for the symmetric factorisation only
+//! ([`LinearSolver::factor_symmetric`]: Newton's damped start prefers K + μG to an LU of a
+//! singular K).
 use crate::scalar::Float;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
@@ -18,6 +24,30 @@ use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::SparseColMatRef;
 use faer::{Conj, MatMut, Par, Side};
+
+/// Systems with at least this many equations are factored and solved in parallel.
+const PARALLEL_MIN: usize = 20_000;
+
+/// Below this many equations [`Storage::Auto`] factors column by column.
+const SUPERNODAL_MIN: usize = 1000;
+
+/// From this many equations [`Ordering::Auto`] orders by METIS instead of AMD.
+const METIS_MIN: usize = 50_000;
+
+/// Fill-reducing ordering of the symmetric factorisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ordering {
+    /// AMD below 50 000 equations, METIS from there on (fewer factor entries on large meshes:
+    /// −23 % at 119 k dofs on the issue-9 membrane; at small sizes AMD's fill is lower).
+    #[default]
+    Auto,
+    /// Approximate minimum degree (faer's AMD).
+    Amd,
+    /// The equation numbering as it is (for a mesh numbered row by row: a band).
+    Natural,
+    /// METIS's nested dissection on the node graph (faer has no graph partitioner).
+    Metis,
+}
 
 /// Linear-algebra failures.
 #[derive(Debug, Clone, thiserror::Error)]
@@ -65,44 +95,137 @@ pub struct Factored<'a, F: Float> {
     matrix: SparseColMatRef<'a, usize, F>,
 }
 
+/// Storage of the L D Lᵀ factor: faer's choice from the flop count, or forced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Storage {
+    /// Supernodal where the factor is dense enough to pay for blocks (faer's flop-count test),
+    /// simplicial below a thousand equations.
+    #[default]
+    Auto,
+    /// Column by column.
+    Simplicial,
+    /// Dense blocks of columns with the same pattern.
+    Supernodal,
+}
+
 /// Reusable symbolic factorisations for one sparsity pattern.
 #[derive(Default)]
 pub struct LinearSolver {
-    ldlt: Option<SymbolicCholesky<usize>>,
-    lu: Option<SymbolicLu<usize>>,
+    ordering: Ordering,
+    storage: Storage,
+    /// (n, nnz) of the analysed pattern and its symbolic L D Lᵀ.
+    ldlt: Option<((usize, usize), SymbolicCholesky<usize>)>,
+    lu: Option<((usize, usize), SymbolicLu<usize>)>,
+}
+
+/// What the symbolic L D Lᵀ analysis found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SymbolicInfo {
+    /// Stored entries of L.
+    pub factor_nnz: usize,
+    /// Whether faer chose the supernodal (blocked) factorisation.
+    pub supernodal: bool,
+}
+
+fn parallelism(n: usize) -> Par {
+    if n >= PARALLEL_MIN && rayon::current_num_threads() > 1 {
+        Par::rayon(0)
+    } else {
+        Par::Seq
+    }
+}
+
+fn key<F>(k: SparseColMatRef<'_, usize, F>) -> (usize, usize) {
+    (k.nrows(), k.row_idx().len())
 }
 
 impl LinearSolver {
-    /// A solver with no symbolic analysis yet (made on first use).
+    /// A solver with no symbolic analysis yet (made on first use), [`Ordering::Auto`].
     pub fn new() -> Self {
         Self::default()
     }
 
-    /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried.
+    /// A solver with the given fill-reducing ordering.
+    pub fn with_ordering(ordering: Ordering) -> Self {
+        Self {
+            ordering,
+            ..Self::default()
+        }
+    }
+
+    /// A solver with the given ordering and factor storage.
+    pub fn with_options(ordering: Ordering, storage: Storage) -> Self {
+        Self {
+            ordering,
+            storage,
+            ..Self::default()
+        }
+    }
+
+    /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried (LU if not, or if it breaks down).
     pub fn factor<'a, F: Float>(
         &'a mut self,
         k: SparseColMatRef<'a, usize, F>,
         symmetric: bool,
     ) -> Result<Factored<'a, F>, LinearError> {
-        let n = k.nrows();
         if symmetric {
             if let Some((values, inertia)) = self.try_ldlt(k)? {
-                return Ok(Factored {
-                    solver: self,
-                    factor: Factor::Ldlt(values),
-                    inertia: Some(inertia),
-                    n,
-                    matrix: k,
-                });
+                return Ok(self.ldlt_factored(k, values, inertia));
             }
         }
-        if self.lu.is_none() {
-            self.lu = Some(
-                SymbolicLu::try_new(k.symbolic())
-                    .map_err(|e| LinearError::Faer(format!("{e:?}")))?,
-            );
+        self.lu(k)
+    }
+
+    /// Factor a symmetric `k` by L D Lᵀ only: a zero pivot is reported as
+    /// [`LinearError::Singular`] instead of falling back to LU.
+    pub fn factor_symmetric<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        match self.try_ldlt(k)? {
+            Some((values, inertia)) => Ok(self.ldlt_factored(k, values, inertia)),
+            None => Err(LinearError::Singular { n: k.nrows() }),
         }
-        let symbolic = self.lu.clone().expect("set above");
+    }
+
+    /// The symbolic L D Lᵀ analysis of `k`'s pattern (made now if not yet).
+    pub fn analyse<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<SymbolicInfo, LinearError> {
+        let sym = self.symbolic_ldlt(k)?;
+        Ok(SymbolicInfo {
+            factor_nnz: sym.len_val(),
+            supernodal: matches!(sym.raw(), SymbolicCholeskyRaw::Supernodal(_)),
+        })
+    }
+
+    fn ldlt_factored<'a, F: Float>(
+        &'a self,
+        k: SparseColMatRef<'a, usize, F>,
+        values: Vec<F>,
+        inertia: Inertia,
+    ) -> Factored<'a, F> {
+        Factored {
+            solver: self,
+            factor: Factor::Ldlt(values),
+            inertia: Some(inertia),
+            n: k.nrows(),
+            matrix: k,
+        }
+    }
+
+    fn lu<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        let n = k.nrows();
+        if self.lu.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            let s = SymbolicLu::try_new(k.symbolic())
+                .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
+            self.lu = Some((key(k), s));
+        }
+        let symbolic = self.lu.as_ref().expect("set above").1.clone();
         let lu = Lu::try_new_with_symbolic(symbolic, k).map_err(|_| LinearError::Singular { n })?;
         Ok(Factored {
             solver: self,
@@ -113,29 +236,69 @@ impl LinearSolver {
         })
     }
 
+    fn symbolic_ldlt<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<&SymbolicCholesky<usize>, LinearError> {
+        if self.ldlt.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            // the natural and METIS orders as explicit permutations (faer's `Identity` skips
+            // the step that reads only the `side` triangle of a full symmetric matrix)
+            let chosen = match self.ordering {
+                Ordering::Auto if k.nrows() >= METIS_MIN => Ordering::Metis,
+                Ordering::Auto => Ordering::Amd,
+                other => other,
+            };
+            let fwd: Vec<usize> = match chosen {
+                Ordering::Natural => (0..k.nrows()).collect(),
+                Ordering::Metis => metis_order(k.symbolic())?,
+                Ordering::Amd | Ordering::Auto => Vec::new(),
+            };
+            let mut inv = vec![0usize; fwd.len()];
+            for (new, &old) in fwd.iter().enumerate() {
+                inv[old] = new;
+            }
+            let ordering = match chosen {
+                Ordering::Amd | Ordering::Auto => SymmetricOrdering::Amd,
+                _ => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(
+                    &fwd,
+                    &inv,
+                    k.nrows(),
+                )),
+            };
+            let params = CholeskySymbolicParams {
+                supernodal_flop_ratio_threshold: match self.storage {
+                    // small systems: the blocked factorisation's set-up costs more than it saves
+                    Storage::Auto if k.nrows() < SUPERNODAL_MIN => {
+                        SupernodalThreshold::FORCE_SIMPLICIAL
+                    }
+                    Storage::Auto => SupernodalThreshold::AUTO,
+                    Storage::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
+                    Storage::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
+                },
+                ..Default::default()
+            };
+            let s = factorize_symbolic_cholesky(k.symbolic(), Side::Upper, ordering, params)
+                .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
+            self.ldlt = Some((key(k), s));
+        }
+        Ok(&self.ldlt.as_ref().expect("set above").1)
+    }
+
     fn try_ldlt<F: Float>(
         &mut self,
         k: SparseColMatRef<'_, usize, F>,
     ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
-        if self.ldlt.is_none() {
-            let params = CholeskySymbolicParams {
-                supernodal_flop_ratio_threshold: SupernodalThreshold::FORCE_SIMPLICIAL,
-                ..Default::default()
-            };
-            let s = factorize_symbolic_cholesky(
-                k.symbolic(),
-                Side::Upper,
-                SymmetricOrdering::Amd,
-                params,
-            )
-            .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
-            self.ldlt = Some(s);
-        }
-        let sym = self.ldlt.as_ref().expect("set above");
-        let mut values = vec![F::zero(); sym.len_val()];
-        let par = Par::Seq;
+        let n = k.nrows();
+        let sym = self.symbolic_ldlt(k)?;
+        let mut values = Vec::new();
+        values.try_reserve_exact(sym.len_val()).map_err(|_| {
+            LinearError::Faer(format!("no memory for {} factor entries", sym.len_val()))
+        })?;
+        values.resize(sym.len_val(), F::zero());
+        let par = parallelism(n);
         let req = sym.factorize_numeric_ldlt_scratch::<F>(par, Default::default());
-        let mut buf = MemBuffer::new(req);
+        let mut buf = MemBuffer::try_new(req)
+            .map_err(|_| LinearError::Faer("no memory for the factorisation workspace".into()))?;
         let res = sym.factorize_numeric_ldlt(
             &mut values,
             k,
@@ -145,17 +308,32 @@ impl LinearSolver {
             MemStack::new(&mut buf),
             Default::default(),
         );
+        drop(buf);
         if res.is_err() {
             return Ok(None);
         }
-        let SymbolicCholeskyRaw::Simplicial(s) = sym.raw() else {
-            return Ok(None);
+        let d: Vec<f64> = match sym.raw() {
+            // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
+            SymbolicCholeskyRaw::Simplicial(s) => {
+                let col_ptr = s.col_ptr();
+                (0..n).map(|j| values[col_ptr[j]].as_f64()).collect()
+            }
+            // supernodal storage: supernode s is a column-major block of (pattern + width) rows
+            // and `width` columns whose square top holds L's unit diagonal block with D on it
+            SymbolicCholeskyRaw::Supernodal(s) => {
+                let (begin, end) = (s.supernode_begin(), s.supernode_end());
+                let val_ptr = s.col_ptr_for_val();
+                let mut d = Vec::with_capacity(n);
+                for sn in 0..s.n_supernodes() {
+                    let width = end[sn] - begin[sn];
+                    let rows = (val_ptr[sn + 1] - val_ptr[sn]) / width.max(1);
+                    for jj in 0..width {
+                        d.push(values[val_ptr[sn] + jj * rows + jj].as_f64());
+                    }
+                }
+                d
+            }
         };
-        // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
-        let col_ptr = s.col_ptr();
-        let d: Vec<f64> = (0..k.nrows())
-            .map(|j| values[col_ptr[j]].as_f64())
-            .collect();
         let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
         if !dmax.is_finite() {
             return Ok(None);
@@ -167,7 +345,7 @@ impl LinearSolver {
         } * dmax;
         let zero = d.iter().filter(|x| x.abs() <= eps).count();
         if zero > 0 {
-            // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot: let LU decide
+            // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
             return Ok(None);
         }
         let negative = d.iter().filter(|x| **x < 0.0).count();
@@ -193,13 +371,14 @@ impl<F: Float> Factored<'_, F> {
         let rhs = MatMut::from_column_major_slice_mut(b, n, 1);
         match &self.factor {
             Factor::Ldlt(values) => {
-                let sym = self.solver.ldlt.as_ref().expect("factored");
-                let req = sym.solve_in_place_scratch::<F>(1, Par::Seq);
+                let sym = &self.solver.ldlt.as_ref().expect("factored").1;
+                let par = parallelism(n);
+                let req = sym.solve_in_place_scratch::<F>(1, par);
                 let mut buf = MemBuffer::new(req);
                 LdltRef::new(sym, values).solve_in_place_with_conj(
                     Conj::No,
                     rhs,
-                    Par::Seq,
+                    par,
                     MemStack::new(&mut buf),
                 );
             }
@@ -239,4 +418,70 @@ impl<F: Float> Factored<'_, F> {
         self.solve_in_place(&mut x)?;
         Ok(x)
     }
+}
+
+/// METIS's nested dissection (`METIS_NodeND`) of a symmetric pattern, on the graph of its
+/// supervariables: runs of consecutive equations with the same column pattern (the dofs of one
+/// node) become one vertex weighted by its size. Returns `order[new] = old`.
+fn metis_order(
+    pattern: faer::sparse::SymbolicSparseColMatRef<'_, usize>,
+) -> Result<Vec<usize>, LinearError> {
+    let n = pattern.ncols();
+    let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
+    let col = |j: usize| &ri[cp[j]..cp[j + 1]];
+    let mut group = vec![0usize; n];
+    let mut members: Vec<(usize, usize)> = Vec::new(); // (first equation, count)
+    for j in 0..n {
+        if j > 0 && col(j) == col(j - 1) {
+            members.last_mut().expect("j > 0").1 += 1;
+        } else {
+            members.push((j, 1));
+        }
+        group[j] = members.len() - 1;
+    }
+    let too_large = || LinearError::Faer("graph too large for METIS's 32-bit indices".into());
+    let idx = |v: usize| metis_sys::idx_t::try_from(v).map_err(|_| too_large());
+    let mut xadj = Vec::with_capacity(members.len() + 1);
+    let mut adjncy = Vec::new();
+    let mut vwgt = Vec::with_capacity(members.len());
+    xadj.push(0);
+    for (g, &(j, count)) in members.iter().enumerate() {
+        let mut last = usize::MAX;
+        for &i in col(j) {
+            let h = group[i];
+            if h != g && h != last {
+                adjncy.push(idx(h)?);
+                last = h;
+            }
+        }
+        xadj.push(idx(adjncy.len())?);
+        vwgt.push(idx(count)?);
+    }
+    let mut nv = idx(members.len())?;
+    let mut perm = vec![0 as metis_sys::idx_t; members.len()];
+    let mut iperm = vec![0 as metis_sys::idx_t; members.len()];
+    let mut options = [0 as metis_sys::idx_t; metis_sys::METIS_NOPTIONS as usize];
+    // SAFETY: the arrays have the lengths METIS_NodeND reads and writes (nv + 1, xadj[nv], nv,
+    // NOPTIONS, nv, nv), and METIS keeps no pointer past the call
+    let status = unsafe {
+        metis_sys::METIS_SetDefaultOptions(options.as_mut_ptr());
+        metis_sys::METIS_NodeND(
+            &mut nv,
+            xadj.as_mut_ptr(),
+            adjncy.as_mut_ptr(),
+            vwgt.as_mut_ptr(),
+            options.as_mut_ptr(),
+            perm.as_mut_ptr(),
+            iperm.as_mut_ptr(),
+        )
+    };
+    if status != metis_sys::rstatus_et_METIS_OK {
+        return Err(LinearError::Faer(format!("METIS_NodeND failed ({status})")));
+    }
+    let mut out = Vec::with_capacity(n);
+    for &v in &perm {
+        let (first, count) = members[v as usize];
+        out.extend(first..first + count);
+    }
+    Ok(out)
 }
