@@ -3,9 +3,11 @@
 //! Data flow: material → element kernel → assembly → solver → scene → report.
 pub mod ad;
 pub mod assemble;
+pub mod dynamics;
 pub mod exact;
 pub mod figures;
 pub mod figures_creep;
+pub mod figures_modes;
 pub mod figures_shell;
 pub mod material;
 pub mod membrane;

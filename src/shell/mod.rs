@@ -4,6 +4,7 @@
 pub mod element;
 pub mod geometry;
 pub mod hand;
+pub mod mass;
 pub mod pressure;
 pub use crate::material::{ElasticError, LinearElastic};
 pub use element::{PressureKind, Shell4, ShellError, ShellNode};

@@ -1,0 +1,272 @@
+//! Consistent mass (Eq. 19) and small oscillations (Eqs. 31–33): element masses AD = closed form,
+//! total mass and rigid-body kinetic energy exact, eigen-solvers against each other and against
+//! matrices with known spectra, typed errors on bad input, and the modal scenes against their
+//! closed forms.
+use dualfem::dynamics::{
+    dense_modes, modes_about, shift_invert_modes, ConsistentMass, EigenOptions, MassAssembler,
+    ModalError, ModeKind,
+};
+use dualfem::membrane::mass::{
+    axisym2_kinetic_energy, axisym2_mass, axisym2_mass_closed_form, tri3_kinetic_energy, tri3_mass,
+    tri3_mass_closed_form,
+};
+use dualfem::membrane::{Axisym2, Tri3};
+use dualfem::shell::mass::{shell_kinetic_energy, shell_mass, shell_mass_closed_form};
+use dualfem::shell::{Shell4, ShellNode};
+use faer::sparse::{SparseColMat, Triplet};
+use nalgebra::{Matrix3, SVector, Vector3};
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs().max(1e-300)
+}
+
+#[test]
+fn tri3_mass_ad_equals_closed_form_total_mass_and_rigid_rotation() {
+    let x = [
+        Vector3::new(0.3, -0.2, 0.1),
+        Vector3::new(2.1, 0.4, -0.3),
+        Vector3::new(0.7, 1.9, 0.5),
+    ];
+    let (rho, h) = (1.3e-6, 0.07);
+    let tri = Tri3::new(x, h).unwrap();
+    let m = tri3_mass(&tri, rho);
+    let mc = tri3_mass_closed_form(&tri, rho);
+    assert!((m - mc).amax() <= 1e-14 * mc.amax(), "AD vs closed form");
+    assert!((m - m.transpose()).amax() == 0.0);
+    // total mass: a unit translation in each direction
+    let mass = rho * h * tri.area;
+    for c in 0..3 {
+        let v = SVector::<f64, 9>::from_fn(|i, _| if i % 3 == c { 1.0 } else { 0.0 });
+        assert!(rel((v.transpose() * m * v)[0], mass) < 1e-14);
+    }
+    // rigid rotation ω about the origin: 2T = ωᵀ I ω, I = ρh ∫(|x|² 1 − x xᵀ) dA,
+    // ∫ x xᵀ dA = A/12 (Σ x_i x_iᵀ + s sᵀ), s = Σ x_i
+    let s = x[0] + x[1] + x[2];
+    let second = (x.iter().map(|p| p * p.transpose()).sum::<Matrix3<f64>>() + s * s.transpose())
+        * (tri.area / 12.0);
+    let inertia = (Matrix3::identity() * second.trace() - second) * (rho * h);
+    let w = Vector3::new(0.4, -1.1, 0.7);
+    let v = SVector::<f64, 9>::from_fn(|i, _| w.cross(&x[i / 3])[i % 3]);
+    let t_exact = 0.5 * (w.transpose() * inertia * w)[0];
+    assert!(rel(tri3_kinetic_energy(&tri, rho, &v), t_exact) < 1e-13);
+    assert!(rel(0.5 * (v.transpose() * m * v)[0], t_exact) < 1e-13);
+    // f32 builds and agrees
+    let t32 = Tri3::new(x.map(|p| p.cast::<f32>()), h as f32).unwrap();
+    let m32 = tri3_mass(&t32, rho as f32);
+    assert!((m32.cast::<f64>() - m).amax() < 1e-6 * m.amax());
+    // the trait route is the same matrix
+    assert_eq!(
+        ConsistentMass::<f64, 9>::consistent_mass(&tri, rho, &SVector::zeros()),
+        m
+    );
+}
+
+#[test]
+fn axisym2_mass_ad_equals_closed_form_total_mass_and_expansion_energy() {
+    let (rho, h) = (1.0e-6, 0.02);
+    let el = Axisym2::new(SVector::<f64, 4>::new(0.8, 0.1, 1.7, -0.4), h).unwrap();
+    let m = axisym2_mass(&el, rho);
+    let mc = axisym2_mass_closed_form(&el, rho);
+    assert!((m - mc).amax() <= 1e-14 * mc.amax());
+    let (r0, r1, l) = (0.8, 1.7, el.length);
+    // total mass ρ h 2π L (R₀ + R₁)/2: unit axial translation
+    let vz = SVector::<f64, 4>::new(0.0, 1.0, 0.0, 1.0);
+    let mass = rho * h * 2.0 * std::f64::consts::PI * l * 0.5 * (r0 + r1);
+    assert!(rel((vz.transpose() * m * vz)[0], mass) < 1e-14);
+    // uniform radial expansion at unit rate, v_r = R: T = ½ ρ h 2π L (R₁⁴ − R₀⁴)/(4(R₁ − R₀))
+    let ve = SVector::<f64, 4>::new(r0, 0.0, r1, 0.0);
+    let t_exact = 0.5 * rho * h * 2.0 * std::f64::consts::PI * l * (r1.powi(4) - r0.powi(4))
+        / (4.0 * (r1 - r0));
+    assert!(rel(axisym2_kinetic_energy(&el, rho, &ve), t_exact) < 1e-13);
+    assert!(rel(0.5 * (ve.transpose() * m * ve)[0], t_exact) < 1e-13);
+}
+
+fn cylinder_element(r0: f64, length: f64, h: f64) -> Shell4<f64> {
+    // meridian along +z at radius r0; the normal (−z′, r′) = (−1, 0) points to the axis
+    let nodes = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0].map(|s| ShellNode {
+        r: r0,
+        z: length * s,
+        theta: std::f64::consts::PI,
+        h,
+    });
+    Shell4::new(nodes, 4, 3).unwrap()
+}
+
+#[test]
+fn shell_mass_ad_equals_hand_total_mass_and_rigid_section_rotation() {
+    let (r0, len, h, rho) = (3.0, 1.2, 0.15, 1.1e-4);
+    let el = cylinder_element(r0, len, h);
+    // at a rotated state the rotational entries turn with the director
+    let mut u = SVector::<f64, 12>::zeros();
+    for i in 0..4 {
+        u[3 * i + 2] = 0.1 * (i as f64 + 1.0);
+    }
+    for state in [SVector::zeros(), u] {
+        let m = shell_mass(&el, rho, &state);
+        let mh = shell_mass_closed_form(&el, rho, &state);
+        assert!((m - mh).amax() <= 1e-13 * mh.amax(), "AD vs hand");
+    }
+    let m = shell_mass(&el, rho, &SVector::zeros());
+    // total mass ρ 2π R₀ h L
+    let vz = SVector::<f64, 12>::from_fn(|i, _| if i % 3 == 1 { 1.0 } else { 0.0 });
+    let mass = rho * 2.0 * std::f64::consts::PI * r0 * h * len;
+    assert!(rel((vz.transpose() * m * vz)[0], mass) < 1e-13);
+    // rigid rotation ω of the section about its centre (R₀, L/2): v = ω e_θ × (X − X_c), the
+    // nodes translate and every director turns by ω; T = ½ω²ρ 2πR₀ (h³L + hL³)/12
+    let w = 0.7;
+    let v = SVector::<f64, 12>::from_fn(|k, _| {
+        let z = len * (k / 3) as f64 / 3.0;
+        match k % 3 {
+            0 => -w * (z - 0.5 * len),
+            1 => 0.0,
+            _ => w,
+        }
+    });
+    let t_exact =
+        0.5 * w * w * rho * 2.0 * std::f64::consts::PI * r0 * (h.powi(3) * len + h * len.powi(3))
+            / 12.0;
+    assert!(
+        rel(
+            shell_kinetic_energy(&el, rho, &SVector::zeros(), &v),
+            t_exact
+        ) < 1e-13
+    );
+    assert!(rel(0.5 * (v.transpose() * m * v)[0], t_exact) < 1e-13);
+}
+
+fn sparse(n: usize, entries: &[(usize, usize, f64)]) -> SparseColMat<usize, f64> {
+    let t: Vec<Triplet<usize, usize, f64>> = entries
+        .iter()
+        .map(|&(i, j, v)| Triplet::new(i, j, v))
+        .collect();
+    SparseColMat::try_new_from_triplets(n, n, &t).unwrap()
+}
+
+#[test]
+fn known_spectra_complex_pair_rigid_mode_and_dense_equals_arnoldi() {
+    // K = [[2, 1], [−1, 2]], M = 1: ω² = 2 ± i, a flutter pair
+    let k = sparse(2, &[(0, 0, 2.0), (0, 1, 1.0), (1, 0, -1.0), (1, 1, 2.0)]);
+    let m = sparse(2, &[(0, 0, 1.0), (0, 1, 0.0), (1, 0, 0.0), (1, 1, 1.0)]);
+    let s = dense_modes(&k, &m, &EigenOptions::new(2)).unwrap();
+    assert!(s.asymmetry > 0.5);
+    for md in &s.modes {
+        assert_eq!(md.kind, ModeKind::Complex);
+        assert!((md.omega2 - 2.0).abs() < 1e-12 && (md.omega2_imag.abs() - 1.0).abs() < 1e-12);
+        assert!(md.residual < 1e-12);
+    }
+    // symmetrised: (K + Kᵀ)/2 = 2·1, ω² = 2 twice
+    let s = dense_modes(
+        &k,
+        &m,
+        &EigenOptions {
+            symmetrize: true,
+            ..EigenOptions::new(2)
+        },
+    )
+    .unwrap();
+    assert!(s.modes.iter().all(|md| (md.omega2 - 2.0).abs() < 1e-12));
+    // a free two-mass spring: one rigid mode, one at ω² = k(1/m₁ + 1/m₂)
+    let k = sparse(2, &[(0, 0, 3.0), (0, 1, -3.0), (1, 0, -3.0), (1, 1, 3.0)]);
+    let m = sparse(2, &[(0, 0, 1.0), (0, 1, 0.0), (1, 0, 0.0), (1, 1, 2.0)]);
+    let s = dense_modes(&k, &m, &EigenOptions::new(2)).unwrap();
+    assert_eq!(s.modes[0].kind, ModeKind::Rigid);
+    assert_eq!(s.modes[0].omega(), 0.0);
+    assert!(rel(s.modes[1].omega2, 4.5) < 1e-13);
+    // a chain of 300 springs and masses, fixed at one end: ω_j² = 4(k/m) sin²((2j−1)π/(2(2n+1)))
+    let n = 300;
+    let mut e = Vec::new();
+    let mut me = Vec::new();
+    for i in 0..n {
+        e.push((i, i, if i + 1 < n { 2.0 } else { 1.0 }));
+        me.push((i, i, 1.0));
+        if i + 1 < n {
+            e.push((i, i + 1, -1.0));
+            e.push((i + 1, i, -1.0));
+            me.push((i, i + 1, 0.0));
+            me.push((i + 1, i, 0.0));
+        }
+    }
+    let (k, m) = (sparse(n, &e), sparse(n, &me));
+    let opts = EigenOptions::new(6);
+    let a = shift_invert_modes(&k, &m, &opts).unwrap();
+    let d = dense_modes(&k, &m, &opts).unwrap();
+    for j in 0..6 {
+        let exact = 4.0
+            * (((2 * j + 1) as f64) * std::f64::consts::PI / (2.0 * (2 * n + 1) as f64))
+                .sin()
+                .powi(2);
+        assert!(rel(a.modes[j].omega2, exact) < 1e-9, "Arnoldi mode {j}");
+        assert!(rel(d.modes[j].omega2, exact) < 1e-9, "dense mode {j}");
+        assert!(a.modes[j].residual < 1e-9);
+    }
+}
+
+#[test]
+fn bad_input_is_a_typed_error() {
+    use dualfem::assemble::Assembler;
+    use dualfem::scenes::modes::{prestressed_disk, PrestressModel, PrestressParams};
+    let k = sparse(1, &[(0, 0, 1.0)]);
+    assert!(matches!(
+        dense_modes(&k, &k, &EigenOptions::new(2)),
+        Err(ModalError::TooManyModes {
+            requested: 2,
+            available: 1
+        })
+    ));
+    assert!(matches!(
+        dense_modes(&k, &k, &EigenOptions::new(0)),
+        Err(ModalError::NoModes)
+    ));
+    // a clamped stretched frustum chain: bad density, an unconverged state
+    let n = 4;
+    let mer =
+        dualfem::mesh::Meridian::new((0..=n).map(|i| (i as f64, 0.0)).collect(), 0.1).unwrap();
+    let model = dualfem::model::Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+        pressure: 0.0,
+        constraints: vec![(0, 0.0), (2 * n, 0.2 * n as f64), (2 * n + 1, 0.0)],
+    };
+    let asm = Assembler::new(&model);
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let u: Vec<f64> = asm
+        .dofs
+        .free
+        .iter()
+        .map(|&d| {
+            if d % 2 == 0 {
+                0.2 * model.x_ref[d]
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let opts = EigenOptions::new(2);
+    for rho in [0.0, -1.0, f64::NAN] {
+        assert!(matches!(
+            modes_about(&asm, &mass, rho, &u, 1.0, 1e-9, &opts),
+            Err(ModalError::NonPositiveDensity { .. })
+        ));
+        assert!(matches!(
+            mass.mass(&model, rho, &vec![0.0; model.x_ref.len()]),
+            Err(ModalError::NonPositiveDensity { .. })
+        ));
+    }
+    assert!(modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).is_ok());
+    let mut off = u.clone();
+    off[0] += 0.05;
+    assert!(matches!(
+        modes_about(&asm, &mass, 1e-6, &off, 1.0, 1e-9, &opts),
+        Err(ModalError::Unconverged { .. })
+    ));
+    assert!(matches!(
+        modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &EigenOptions::new(100)),
+        Err(ModalError::TooManyModes { .. })
+    ));
+    // and through a scene
+    let mut p = PrestressParams::standard();
+    p.density = -1.0;
+    assert!(prestressed_disk::<f64>(&p, PrestressModel::Axisym(8), 2).is_err());
+}
