@@ -270,3 +270,137 @@ fn bad_input_is_a_typed_error() {
     p.density = -1.0;
     assert!(prestressed_disk::<f64>(&p, PrestressModel::Axisym(8), 2).is_err());
 }
+
+#[test]
+fn prestressed_disk_against_bessel_zeros_with_mesh_convergence() {
+    use dualfem::scenes::modes::{prestressed_disk, PrestressModel, PrestressParams};
+    let p = PrestressParams::standard();
+    // axisymmetric: linear elements converge at second order, 20 → 40 frusta cuts the error 4×
+    let a20 = prestressed_disk::<f64>(&p, PrestressModel::Axisym(20), 3).unwrap();
+    let a40 = prestressed_disk::<f64>(&p, PrestressModel::Axisym(40), 3).unwrap();
+    assert_eq!(a40.rows.len(), 3);
+    for (r20, r40) in a20.rows.iter().zip(&a40.rows) {
+        assert_eq!(r40.name(), format!("m0n{}", r40.n));
+        let (e20, e40) = (
+            r20.omega / r20.omega_exact - 1.0,
+            r40.omega / r40.omega_exact - 1.0,
+        );
+        assert!(e40 > 0.0 && e40 < 2e-3, "{} {e40}", r40.name());
+        assert!((e20 / e40 - 4.0).abs() < 0.3, "order {}", e20 / e40);
+    }
+    assert!(a40.asymmetry < 1e-14);
+    // whole disk of triangles: the identified (m, n) come in the order of the Bessel zeros
+    let d = prestressed_disk::<f64>(&p, PrestressModel::Disk { rings: 12 }, 6).unwrap();
+    let names: Vec<String> = d.rows.iter().map(|r| r.name()).collect();
+    assert_eq!(names, ["m0n1", "m1n1", "m1n1", "m2n1", "m2n1", "m0n2"]);
+    for r in &d.rows {
+        let e = r.omega / r.omega_exact - 1.0;
+        assert!(e > 0.0 && e < 1.5e-2, "{} {e}", r.name());
+    }
+}
+
+#[test]
+fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
+    use dualfem::assemble::Assembler;
+    use dualfem::scenes::modes::full_disk;
+    let mesh = full_disk(10.0f64, 6);
+    let (elements, connectivity) = mesh.elements(0.1).unwrap();
+    let mut constraints = Vec::new();
+    for (i, x) in mesh.nodes.iter().enumerate() {
+        if x.x.hypot(x.y) >= 10.0 - 1e-9 {
+            constraints.extend([(3 * i, 0.2 * x.x), (3 * i + 1, 0.2 * x.y), (3 * i + 2, 0.0)]);
+        }
+    }
+    let model = dualfem::model::Model {
+        x_ref: mesh.x_ref(),
+        elements,
+        connectivity,
+        material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+        pressure: 0.0,
+        constraints,
+    };
+    let asm = Assembler::new(&model);
+    let u: Vec<f64> = asm
+        .dofs
+        .free
+        .iter()
+        .map(|&d| {
+            if d % 3 == 2 {
+                0.0
+            } else {
+                0.2 * model.x_ref[d]
+            }
+        })
+        .collect();
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let opts = EigenOptions::new(12);
+    let arnoldi = modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap();
+    let dense = modes_about(
+        &asm,
+        &mass,
+        1e-6,
+        &u,
+        1.0,
+        1e-9,
+        &EigenOptions {
+            dense_limit: usize::MAX,
+            ..opts
+        },
+    )
+    .unwrap();
+    assert_eq!(dense.method, dualfem::dynamics::Method::DenseSymmetric);
+    assert_eq!(
+        arnoldi.method,
+        dualfem::dynamics::Method::ShiftInvertArnoldi
+    );
+    for (a, d) in arnoldi.modes.iter().zip(&dense.modes) {
+        assert!(rel(a.omega2, d.omega2) < 1e-9, "{} {}", a.omega2, d.omega2);
+        assert_eq!(a.kind, ModeKind::Oscillatory);
+    }
+}
+
+#[test]
+fn inflated_disk_modes_converge_and_the_load_stiffness_matters() {
+    use dualfem::scenes::modes::{inflated_disk_axisym, InflatedParams};
+    let mut ip = InflatedParams::standard();
+    ip.pressures = vec![0.06];
+    let a = inflated_disk_axisym::<f64>(&ip, 50).unwrap();
+    let b = inflated_disk_axisym::<f64>(&ip, 100).unwrap();
+    let (pa, pb) = (&a.pressures[0], &b.pressures[0]);
+    for i in 0..4 {
+        assert!(rel(pa.omega[i], pb.omega[i]) < 1e-3, "mode {i}");
+        assert!(pb.omega[i] > 0.0 && pb.kinds[i] == ModeKind::Oscillatory);
+        // the clamped disk's assembled K is symmetric (the pressure work is p·ΔV): symmetrising
+        // changes nothing
+        assert!(rel(pb.omega_symmetrized[i], pb.omega[i]) < 1e-9);
+    }
+    assert!(pb.asymmetry < 1e-12);
+    // dropping the follower load stiffness raises the lowest frequency by a quarter at 0.06
+    assert!(pb.omega_no_load_stiffness[0] / pb.omega[0] > 1.2);
+    assert!(pb.omega.windows(2).all(|w| w[0] < w[1]));
+}
+
+#[test]
+fn balloon_breathing_mode_against_closed_form_and_vanishing_at_the_pressure_maximum() {
+    use dualfem::exact::balloon::balloon_pressure_maximum;
+    use dualfem::scenes::{balloon, modes::balloon_modes};
+    let mut p = balloon::Params::standard();
+    p.max_stretch = 2.0;
+    for (name, pts) in balloon_modes::<f64>(&p, 1e-6).unwrap() {
+        let c2 = if name == "mooney" { p.c2 } else { 0.0 };
+        let (lm, _) = balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness);
+        let w = pts
+            .windows(2)
+            .find(|w| w[0].omega2_fe > 0.0 && w[1].omega2_fe <= 0.0)
+            .expect("sign change");
+        assert!(w[0].stretch <= lm + 1e-3 && w[1].stretch >= lm - 1e-3);
+        let scale = pts[0].omega2_exact.abs();
+        for q in &pts {
+            assert!(
+                (q.omega2_fe - q.omega2_exact).abs() < 2e-3 * scale,
+                "{name} {q:?}"
+            );
+            assert!(q.overlap > 0.99);
+        }
+    }
+}

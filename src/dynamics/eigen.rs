@@ -6,12 +6,15 @@
 //! - [`dense_modes`]: M = LLᵀ (Cholesky), A = L⁻¹ K L⁻ᵀ, eigen-decomposition of A — symmetric
 //!   (real ω², faer's self-adjoint solver) when K is symmetric to round-off, otherwise the general
 //!   real Schur route (faer), eigenvalues real or complex as they come;
-//! - [`shift_invert_modes`]: the modes nearest a shift σ by shift-invert Arnoldi on the sparse
-//!   LU of K − σM (faer), OP = (K − σM)⁻¹M, with the Krylov basis orthonormal in the M inner
-//!   product (so OP is self-adjoint in it when K is symmetric), Rayleigh–Ritz on K in that basis,
-//!   true residuals ‖KΦ − ω²MΦ‖ checked, and the Krylov sequence extended from the unconverged
-//!   Ritz vectors until the wanted modes converge (this also picks up the second member of a
-//!   nearly degenerate pair, which one Krylov sequence sees only weakly).
+//! - [`shift_invert_modes`]: the modes nearest a shift σ by shift-invert block Arnoldi on the
+//!   sparse LU of K − σM (faer), OP = (K − σM)⁻¹M, with the Krylov basis orthonormal in the M
+//!   inner product (iterated Gram–Schmidt), Rayleigh–Ritz on K in that basis (WᵀKW y = ω² WᵀMW y),
+//!   and the normwise backward error of every wanted pair checked; unconverged, the basis is
+//!   extended by a further Krylov block from fresh pseudo-random starts. Blocks of 3 see the
+//!   pairs (m > 0) of a rotationally symmetric mesh, which a single Krylov sequence sees only
+//!   through round-off. The backward error stagnates near 10⁻⁹ on the larger membranes (in-plane
+//!   stiffness ≫ prestress stiffness), hence the default tolerance 10⁻⁸; the test holds the
+//!   eigenvalues equal to the dense solver's to 10⁻⁹.
 //!
 //! No maintained Rust crate offers a sparse generalized non-symmetric eigen-solver on faer: the
 //! ARPACK bindings (`arpack-ng`, `eigs`) need the Fortran library, `linfa-linalg`'s LOBPCG is

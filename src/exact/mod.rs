@@ -30,6 +30,7 @@
 pub mod balloon;
 pub mod inflated_disk;
 pub mod shallow_cap;
+pub mod vibration;
 pub mod viscoelastic;
 
 pub use balloon::{balloon_pressure, balloon_pressure_maximum};

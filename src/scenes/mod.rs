@@ -22,9 +22,13 @@ pub enum SceneError {
     /// A triangle could not be built.
     #[error("triangle {0}: {1}")]
     Tri(usize, crate::membrane::Tri3Error),
+    /// A modal analysis failed.
+    #[error(transparent)]
+    Modal(#[from] crate::dynamics::ModalError),
     /// The path or a solve failed (message carries the solver's numbers).
     #[error("{0}")]
     Path(String),
 }
 pub mod disk;
+pub mod modes;
 pub mod sheet;

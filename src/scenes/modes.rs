@@ -1,0 +1,704 @@
+//! Small oscillations about large deformations — Oden & Kubitza §3, Eqs. (31)–(33):
+//!
+//! - [`prestressed_disk`]: a flat Mooney disk stretched equibiaxially and clamped, its transverse
+//!   frequencies against the Bessel-zero closed form ([`crate::exact::vibration`]), from the
+//!   axisymmetric model and from a full-disk triangle model (modes named `m{m}n{n}`: m nodal
+//!   diameters identified from the shape's angular harmonics, n-th radial);
+//! - [`inflated_disk_axisym`], [`inflated_disk_sector`]: the §6.4 disk inflated to given gas
+//!   pressures (held constant during the vibration: K includes the follower load stiffness), the
+//!   lowest modes with the full K, without the load stiffness and with K symmetrised;
+//! - [`balloon_breathing`]: the breathing mode of the spherical balloon under constant pressure
+//!   along the inflation path, through the pressure maximum where ω² = 0.
+use crate::assemble::Assembler;
+use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler, ModeKind};
+use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
+use crate::material::{MembraneEnergy, Mooney, NeoHookean};
+use crate::mesh::{Meridian, TriMesh};
+use crate::model::{Element, Model};
+use crate::scalar::Float;
+use crate::scenes::{balloon, disk, SceneError};
+use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
+use faer::sparse::SparseColMat;
+
+/// The prestressed disk (kg, cm, s).
+#[derive(Debug, Clone)]
+pub struct PrestressParams {
+    /// Radius before stretching, cm.
+    pub radius: f64,
+    /// Thickness before stretching, cm.
+    pub thickness: f64,
+    /// Mooney C₁, kg/cm².
+    pub c1: f64,
+    /// Mooney C₂, kg/cm².
+    pub c2: f64,
+    /// Density per unit reference volume, kg·s²/cm⁴.
+    pub density: f64,
+    /// Equibiaxial stretch before clamping.
+    pub stretch: f64,
+}
+
+impl PrestressParams {
+    /// R = 10 cm, H = 0.1 cm, C₁ = 1.75, C₂ = 0.15 kg/cm², ρ₀ = 10⁻⁶ kg·s²/cm⁴, λ = 1.2.
+    pub fn standard() -> Self {
+        Self {
+            radius: 10.0,
+            thickness: 0.1,
+            c1: 1.75,
+            c2: 0.15,
+            density: 1.0e-6,
+            stretch: 1.2,
+        }
+    }
+}
+
+/// A model of the prestressed disk.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PrestressModel {
+    /// `n` frusta along the radius (axisymmetric modes only).
+    Axisym(usize),
+    /// The whole disk of triangles: `rings` rings, ring k with 6k nodes.
+    Disk { rings: usize },
+}
+
+/// One transverse mode against its closed form.
+#[derive(Debug, Clone)]
+pub struct ModeRow {
+    /// Nodal diameters.
+    pub m: usize,
+    /// Radial order (1 = no interior nodal circle).
+    pub n: usize,
+    /// ω, rad/s.
+    pub omega: f64,
+    /// ω_mn of the closed form, rad/s.
+    pub omega_exact: f64,
+}
+
+impl ModeRow {
+    /// `m{m}n{n}`.
+    pub fn name(&self) -> String {
+        format!("m{}n{}", self.m, self.n)
+    }
+}
+
+/// The transverse modes of one model.
+#[derive(Debug, Clone)]
+pub struct PrestressRun {
+    /// `axisym-40`, `disk-3456` (triangles).
+    pub model: String,
+    /// Free unknowns.
+    pub unknowns: usize,
+    /// Transverse modes, ascending (both members of a pair listed).
+    pub rows: Vec<ModeRow>,
+    /// Modes computed (transverse and in-plane) to find them.
+    pub computed: usize,
+    /// Asymmetry of the assembled K.
+    pub asymmetry: f64,
+}
+
+/// A full disk of triangles: [`TriMesh::sector`] over 2π with its seam merged.
+pub fn full_disk<F: Float>(a: F, rings: usize) -> TriMesh<F> {
+    let m = 6;
+    let s = TriMesh::sector(a, F::TWO * F::PI(), rings, m);
+    // ring k occupies 1 + Σ_{j<k}(jm + 1) … ; its last node (angle 2π) is its first
+    let mut map: Vec<usize> = (0..s.nodes.len()).collect();
+    let mut start = 1;
+    for k in 1..=rings {
+        let nk = k * m;
+        map[start + nk] = start;
+        start += nk + 1;
+    }
+    let mut new_index = vec![usize::MAX; s.nodes.len()];
+    let mut nodes = Vec::new();
+    for i in 0..s.nodes.len() {
+        if map[i] == i {
+            new_index[i] = nodes.len();
+            nodes.push(s.nodes[i]);
+        }
+    }
+    let triangles = s
+        .triangles
+        .iter()
+        .map(|t| t.map(|i| new_index[map[i]]))
+        .collect();
+    TriMesh { nodes, triangles }
+}
+
+/// Transverse modes of the prestressed clamped disk: the first `wanted` of them (modes with more
+/// than half their kinetic energy in the z components), with (m, n) identified from the shape.
+pub fn prestressed_disk<F: Float>(
+    p: &PrestressParams,
+    model: PrestressModel,
+    wanted: usize,
+) -> Result<PrestressRun, SceneError> {
+    let mat = Mooney::new(F::of(p.c1), F::of(p.c2))?;
+    let h = F::of(p.thickness);
+    let e = p.stretch - 1.0;
+    let exact = |m: usize, n: usize| {
+        prestressed_disk_frequency(
+            p.c1,
+            p.c2,
+            p.radius,
+            p.thickness,
+            p.density,
+            p.stretch,
+            m,
+            n,
+        )
+    };
+    // enough modes to hold `wanted` transverse ones among the in-plane ones
+    let count = 3 * wanted + 8;
+    match model {
+        PrestressModel::Axisym(n) => {
+            let pts: Vec<(F, F)> = (0..=n)
+                .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
+                .collect();
+            let mer = Meridian::new(pts, h)?;
+            let model = Model {
+                x_ref: mer.x_ref(),
+                elements: mer.elements,
+                connectivity: mer.connectivity,
+                material: mat,
+                pressure: F::zero(),
+                constraints: vec![
+                    (0, F::zero()),
+                    (2 * n, F::of(e * p.radius)),
+                    (2 * n + 1, F::zero()),
+                ],
+            };
+            let asm = Assembler::new(&model);
+            // the stretched state is homogeneous: u_r = (λ − 1)R, w = 0
+            let u: Vec<F> = asm
+                .dofs
+                .free
+                .iter()
+                .map(|&d| {
+                    if d % 2 == 0 {
+                        model.x_ref[d] * F::of(e)
+                    } else {
+                        F::zero()
+                    }
+                })
+                .collect();
+            let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+            let opts = EigenOptions::new(count.min(asm.n()));
+            let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
+            let m = mass.mass(
+                &model,
+                F::of(p.density),
+                &asm.full_displacement(&u, F::one()),
+            )?;
+            let zmask: Vec<f64> = asm
+                .dofs
+                .free
+                .iter()
+                .map(|&d| if d % 2 == 1 { 1.0 } else { 0.0 })
+                .collect();
+            let mut rows = Vec::new();
+            for md in &spec.modes {
+                let z: Vec<f64> = md.shape.iter().zip(&zmask).map(|(a, b)| a * b).collect();
+                if m_product(&m, &z, &z) > 0.5 && rows.len() < wanted {
+                    let nn = rows.len() + 1;
+                    if let Some(w) = exact(0, nn) {
+                        rows.push(ModeRow {
+                            m: 0,
+                            n: nn,
+                            omega: md.omega(),
+                            omega_exact: w,
+                        });
+                    }
+                }
+            }
+            Ok(PrestressRun {
+                model: format!("axisym-{n}"),
+                unknowns: asm.n(),
+                rows,
+                computed: spec.modes.len(),
+                asymmetry: spec.asymmetry,
+            })
+        }
+        PrestressModel::Disk { rings } => {
+            let mesh = full_disk(F::of(p.radius), rings);
+            let (elements, connectivity) = mesh
+                .elements(h)
+                .map_err(|(e, err)| SceneError::Tri(e, err))?;
+            let ne = elements.len();
+            let tol = 1e-9 * p.radius;
+            let mut constraints = Vec::new();
+            for (i, x) in mesh.nodes.iter().enumerate() {
+                if x.x.hypot(x.y).as_f64() >= p.radius - tol {
+                    constraints.extend([
+                        (3 * i, x.x * F::of(e)),
+                        (3 * i + 1, x.y * F::of(e)),
+                        (3 * i + 2, F::zero()),
+                    ]);
+                }
+            }
+            let model = Model {
+                x_ref: mesh.x_ref(),
+                elements,
+                connectivity,
+                material: mat,
+                pressure: F::zero(),
+                constraints,
+            };
+            let asm = Assembler::new(&model);
+            let u: Vec<F> = asm
+                .dofs
+                .free
+                .iter()
+                .map(|&d| {
+                    if d % 3 == 2 {
+                        F::zero()
+                    } else {
+                        model.x_ref[d] * F::of(e)
+                    }
+                })
+                .collect();
+            let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+            let opts = EigenOptions::new(count.min(asm.n()));
+            let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
+            let m = mass.mass(
+                &model,
+                F::of(p.density),
+                &asm.full_displacement(&u, F::one()),
+            )?;
+            let free = &asm.dofs.free;
+            let zmask: Vec<f64> = free
+                .iter()
+                .map(|&d| if d % 3 == 2 { 1.0 } else { 0.0 })
+                .collect();
+            let theta: Vec<f64> = free
+                .iter()
+                .map(|&d| {
+                    let nd = mesh.nodes[d / 3];
+                    nd.y.as_f64().atan2(nd.x.as_f64())
+                })
+                .collect();
+            // transverse modes with their dominant angular harmonic m
+            let mut found: Vec<(usize, f64)> = Vec::new();
+            for md in &spec.modes {
+                let z: Vec<f64> = md.shape.iter().zip(&zmask).map(|(a, b)| a * b).collect();
+                if m_product(&m, &z, &z) <= 0.5 {
+                    continue;
+                }
+                let mz: Vec<f64> = {
+                    // M z, through aᵀMb with unit vectors would be n² — form it once
+                    let mr = m.as_ref();
+                    let mut out = vec![0.0; z.len()];
+                    for j in 0..mr.ncols() {
+                        for q in mr.col_ptr()[j]..mr.col_ptr()[j + 1] {
+                            out[mr.row_idx()[q]] += mr.val()[q].as_f64() * z[j];
+                        }
+                    }
+                    out
+                };
+                let power = |k: usize| -> f64 {
+                    let (mut c, mut s) = (0.0, 0.0);
+                    for i in 0..z.len() {
+                        c += mz[i] * (k as f64 * theta[i]).cos();
+                        s += mz[i] * (k as f64 * theta[i]).sin();
+                    }
+                    // ∫cos² = π for k > 0, ∫1 = 2π for k = 0
+                    (c * c + s * s) / if k == 0 { 2.0 } else { 1.0 }
+                };
+                let mm = (0..=12)
+                    .max_by(|&a, &b| power(a).total_cmp(&power(b)))
+                    .expect("range");
+                found.push((mm, md.omega()));
+                if found.len() >= wanted {
+                    break;
+                }
+            }
+            let mut rows = Vec::new();
+            for (i, &(mm, w)) in found.iter().enumerate() {
+                let rank = found[..i].iter().filter(|(k, _)| *k == mm).count();
+                let nn = if mm == 0 { rank + 1 } else { rank / 2 + 1 };
+                if let Some(we) = exact(mm, nn) {
+                    rows.push(ModeRow {
+                        m: mm,
+                        n: nn,
+                        omega: w,
+                        omega_exact: we,
+                    });
+                }
+            }
+            Ok(PrestressRun {
+                model: format!("disk-{ne}"),
+                unknowns: asm.n(),
+                rows,
+                computed: spec.modes.len(),
+                asymmetry: spec.asymmetry,
+            })
+        }
+    }
+}
+
+/// The §6.4 disk's modal parameters (the disk itself is [`disk::Params::hart_smith_crisp`]).
+#[derive(Debug, Clone)]
+pub struct InflatedParams {
+    /// The disk.
+    pub disk: disk::Params,
+    /// Density per unit reference volume, kg·s²/cm⁴.
+    pub density: f64,
+    /// Gas pressures, kg/cm².
+    pub pressures: Vec<f64>,
+    /// Modes per pressure.
+    pub count: usize,
+}
+
+impl InflatedParams {
+    /// p = 0.02 … 0.097 kg/cm², ρ₀ = 10⁻⁶ kg·s²/cm⁴, four modes.
+    pub fn standard() -> Self {
+        Self {
+            disk: disk::Params::hart_smith_crisp(),
+            density: 1.0e-6,
+            pressures: vec![0.02, 0.04, 0.06, 0.08, 0.097],
+            count: 4,
+        }
+    }
+}
+
+/// The modes at one pressure.
+#[derive(Debug, Clone)]
+pub struct PressureModes {
+    /// Gas pressure, kg/cm².
+    pub pressure: f64,
+    /// Pole height, cm.
+    pub pole_height: f64,
+    /// ω (rad/s) with the full tangent (incl. the follower load stiffness), ascending.
+    pub omega: Vec<f64>,
+    /// Kinds of those modes (all oscillatory for a stable state).
+    pub kinds: Vec<ModeKind>,
+    /// ω without the pressure load stiffness (K_material + K_geometric only).
+    pub omega_no_load_stiffness: Vec<f64>,
+    /// ω with K replaced by (K + Kᵀ)/2.
+    pub omega_symmetrized: Vec<f64>,
+    /// max|K − Kᵀ|/max|K| of the full tangent.
+    pub asymmetry: f64,
+    /// max|L − Lᵀ|/max|L| of the assembled load stiffness alone.
+    pub load_asymmetry: f64,
+    /// Deformed meridian (r, z), cm (axisymmetric model; empty for the sector).
+    pub profile: Vec<(f64, f64)>,
+    /// Mode shapes along the meridian: per mode, per node (Δr, Δz), M-normalised.
+    pub shapes: Vec<Vec<(f64, f64)>>,
+}
+
+/// One model's modes at every pressure.
+#[derive(Debug, Clone)]
+pub struct InflatedModes {
+    /// `axisym-400`, `sector30-768`.
+    pub model: String,
+    /// Free unknowns.
+    pub unknowns: usize,
+    /// Per pressure.
+    pub pressures: Vec<PressureModes>,
+}
+
+/// Trace the disk by arc length to the largest pressure and locate each pressure on the path.
+fn inflated_states<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    p_ref: f64,
+    pressures: &[f64],
+) -> Result<Vec<Step<F>>, SceneError> {
+    let top = pressures.iter().cloned().fold(0.0, f64::max) / p_ref;
+    let stop = |s: &Step<F>| s.lambda.as_f64() >= 1.02 * top;
+    let mut opts = ArcLengthOptions::new(F::of(0.02), F::of(1e6), &stop);
+    opts.max_step_ratio = 4.0;
+    let path = arc_length(sys, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let nopts = NewtonOptions::for_precision::<F>();
+    pressures
+        .iter()
+        .map(|&pr| {
+            locate_where(sys, &path, &|_, l| l.as_f64(), pr / p_ref, &nopts)
+                .ok_or_else(|| SceneError::Path(format!("pressure {pr} not reached")))
+        })
+        .collect()
+}
+
+/// The three stiffnesses at a state: full K, K + λpL (no load stiffness), and the assembled
+/// load stiffness L (unit pressure) for its asymmetry.
+fn stiffness_variants<F: Float, E: Element<F, M, N>, M: Sync, const N: usize>(
+    asm: &Assembler<'_, F, E, M, N>,
+    pattern: &MassAssembler<F, N>,
+    u: &[F],
+    lambda: F,
+) -> Result<(SparseColMat<usize, F>, SparseColMat<usize, F>, f64), SceneError> {
+    let ev = asm
+        .evaluate(u, lambda)
+        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let x = asm.positions(u, lambda);
+    let model = asm.model;
+    let l = pattern.assemble_blocks(|idx| -> Result<_, SceneError> {
+        let conn = &model.connectivity[idx];
+        let xe = nalgebra::SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
+        Ok(model.elements[idx].pressure_load(&xe).1)
+    })?;
+    let p = model.pressure * lambda;
+    let mut k_no = ev.tangent.clone();
+    for (a, b) in k_no.val_mut().iter_mut().zip(l.val()) {
+        *a += *b * p;
+    }
+    Ok((ev.tangent, k_no, crate::solve::asymmetry(&l)))
+}
+
+/// The axisymmetric model with `n` frusta at every pressure (see the module doc).
+pub fn inflated_disk_axisym<F: Float>(
+    ip: &InflatedParams,
+    n: usize,
+) -> Result<InflatedModes, SceneError> {
+    let p = &ip.disk;
+    let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
+    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
+        .collect();
+    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: m,
+        pressure: F::of(p_ref),
+        constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
+    };
+    let asm = Assembler::new(&model);
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let states = inflated_states(&asm, p_ref, &ip.pressures)?;
+    let rho = F::of(ip.density);
+    let mut out = Vec::new();
+    for (s, &pr) in states.iter().zip(&ip.pressures) {
+        let opts = EigenOptions::new(ip.count);
+        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
+        let full = asm.full_displacement(&s.u, s.lambda);
+        let mm = mass.mass(&model, rho, &full)?;
+        let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+        let no = modes(&k_no, &mm, &opts)?;
+        let sym = modes(
+            &k,
+            &mm,
+            &EigenOptions {
+                symmetrize: true,
+                ..opts
+            },
+        )?;
+        let x = asm.positions(&s.u, s.lambda);
+        let profile: Vec<(f64, f64)> = (0..=n)
+            .map(|i| (x[2 * i].as_f64(), x[2 * i + 1].as_f64()))
+            .collect();
+        let shapes = spec
+            .modes
+            .iter()
+            .map(|md| {
+                let mut g = vec![0.0; model.x_ref.len()];
+                for (i, &d) in asm.dofs.free.iter().enumerate() {
+                    g[d] = md.shape[i];
+                }
+                (0..=n).map(|i| (g[2 * i], g[2 * i + 1])).collect()
+            })
+            .collect();
+        out.push(PressureModes {
+            pressure: pr,
+            pole_height: x[1].as_f64(),
+            omega: spec.modes.iter().map(|m| m.omega()).collect(),
+            kinds: spec.modes.iter().map(|m| m.kind).collect(),
+            omega_no_load_stiffness: no.modes.iter().map(|m| m.omega()).collect(),
+            omega_symmetrized: sym.modes.iter().map(|m| m.omega()).collect(),
+            asymmetry: spec.asymmetry,
+            load_asymmetry: load_asym,
+            profile,
+            shapes,
+        });
+    }
+    Ok(InflatedModes {
+        model: format!("axisym-{n}"),
+        unknowns: asm.n(),
+        pressures: out,
+    })
+}
+
+/// The 30° segment of triangles between its two symmetry planes (`rings` rings, one node step
+/// per ring, as [`disk::Discretization::Sector`]): it represents only the modes symmetric about
+/// both planes, m = 0, 6, 12, … nodal diameters.
+pub fn inflated_disk_sector<F: Float>(
+    ip: &InflatedParams,
+    rings: usize,
+    count: usize,
+) -> Result<InflatedModes, SceneError> {
+    let p = &ip.disk;
+    let degrees = 30.0f64;
+    let mat = Mooney::new(F::of(p.c1), F::of(p.c2))?;
+    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
+    let h = F::of(p.thickness);
+    let mesh = TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, 1);
+    let beta = degrees.to_radians();
+    let (elements, connectivity) = mesh
+        .elements(h)
+        .map_err(|(e, err)| SceneError::Tri(e, err))?;
+    let ne = elements.len();
+    let tol = 1e-9 * p.radius;
+    let mut constraints = Vec::new();
+    let mut frames = Vec::new();
+    for (i, x) in mesh.nodes.iter().enumerate() {
+        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
+        let r = xx.hypot(yy);
+        if r <= tol {
+            constraints.extend([(3 * i, F::zero()), (3 * i + 1, F::zero())]);
+            continue;
+        }
+        if r >= p.radius - tol {
+            constraints.extend([
+                (3 * i, F::zero()),
+                (3 * i + 1, F::zero()),
+                (3 * i + 2, F::zero()),
+            ]);
+            continue;
+        }
+        if yy.abs() <= tol {
+            constraints.push((3 * i + 1, F::zero()));
+        }
+        if (yy.atan2(xx) - beta).abs() * r <= tol {
+            frames.push((3 * i, 3 * i + 1, F::of(beta)));
+            constraints.push((3 * i + 1, F::zero()));
+        }
+    }
+    let model = Model {
+        x_ref: mesh.x_ref(),
+        elements,
+        connectivity,
+        material: mat,
+        pressure: F::of(p_ref),
+        constraints,
+    };
+    let asm = Assembler::with_frames(&model, &frames);
+    let mass = MassAssembler::new(&model, &asm.dofs, &frames);
+    let states = inflated_states(&asm, p_ref, &ip.pressures)?;
+    let rho = F::of(ip.density);
+    let pole_z = asm.dofs.equation[2].expect("pole height free");
+    let mut out = Vec::new();
+    for (s, &pr) in states.iter().zip(&ip.pressures) {
+        let opts = EigenOptions::new(count);
+        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
+        let full = asm.full_displacement(&s.u, s.lambda);
+        let mm = mass.mass(&model, rho, &full)?;
+        let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+        let no = modes(&k_no, &mm, &opts)?;
+        let sym = modes(
+            &k,
+            &mm,
+            &EigenOptions {
+                symmetrize: true,
+                ..opts
+            },
+        )?;
+        out.push(PressureModes {
+            pressure: pr,
+            pole_height: s.u[pole_z].as_f64(),
+            omega: spec.modes.iter().map(|m| m.omega()).collect(),
+            kinds: spec.modes.iter().map(|m| m.kind).collect(),
+            omega_no_load_stiffness: no.modes.iter().map(|m| m.omega()).collect(),
+            omega_symmetrized: sym.modes.iter().map(|m| m.omega()).collect(),
+            asymmetry: spec.asymmetry,
+            load_asymmetry: load_asym,
+            profile: Vec::new(),
+            shapes: Vec::new(),
+        });
+    }
+    Ok(InflatedModes {
+        model: format!("sector30-{}", 12 * ne),
+        unknowns: asm.n(),
+        pressures: out,
+    })
+}
+
+/// One point of the balloon's breathing-mode curve.
+#[derive(Debug, Clone, Copy)]
+pub struct BreathingPoint {
+    /// Equatorial stretch r/R.
+    pub stretch: f64,
+    /// Gas pressure (FE path), kg/cm².
+    pub pressure: f64,
+    /// FE breathing ω², (rad/s)²: the mode of the lowest few most like a uniform expansion.
+    pub omega2_fe: f64,
+    /// Closed form [`balloon_breathing_omega2`] at the FE stretch.
+    pub omega2_exact: f64,
+    /// (ΦᵀMb)²/(bᵀMb) of the chosen mode with the uniform expansion b (1 = pure breathing).
+    pub overlap: f64,
+}
+
+/// The breathing mode along the balloon's inflation path ([`balloon::Params`], half meridian,
+/// pressure held constant during the vibration), material `m` with constants (c1, c2_exact).
+pub fn balloon_breathing<F: Float, M: MembraneEnergy<F>>(
+    p: &balloon::Params,
+    m: M,
+    c2_exact: f64,
+    density: f64,
+) -> Result<Vec<BreathingPoint>, SceneError> {
+    let n = p.elements;
+    let r = F::of(p.radius);
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| {
+            let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
+            (r * th.sin(), r * th.cos())
+        })
+        .collect();
+    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    let p_ref = 4.0 * p.thickness * p.c1 / p.radius;
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: m,
+        pressure: F::of(p_ref),
+        constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
+    };
+    let asm = Assembler::new(&model);
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let eq_dof = asm.dofs.equation[2 * n].expect("equator radius is free");
+    let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
+    let stop = |s: &Step<F>| stretch(&s.u) >= p.max_stretch;
+    let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);
+    opts.max_step_ratio = 2.0;
+    let path = arc_length(&asm, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let rho = F::of(density);
+    let eopts = EigenOptions::new(8.min(asm.n()));
+    let mut out = Vec::with_capacity(path.steps.len());
+    for s in &path.steps {
+        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &eopts)?;
+        let mm = mass.mass(&model, rho, &asm.full_displacement(&s.u, s.lambda))?;
+        let x = asm.positions(&s.u, s.lambda);
+        let b: Vec<f64> = asm.dofs.free.iter().map(|&d| x[d].as_f64()).collect();
+        let bb = m_product(&mm, &b, &b);
+        let (best, overlap) = spec
+            .modes
+            .iter()
+            .map(|md| (md, m_product(&mm, &md.shape, &b).powi(2) / bb))
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .expect("modes");
+        let l = stretch(&s.u);
+        out.push(BreathingPoint {
+            stretch: l,
+            pressure: s.lambda.as_f64() * p_ref,
+            omega2_fe: best.omega2,
+            omega2_exact: balloon_breathing_omega2(p.c1, c2_exact, p.radius, density, l),
+            overlap,
+        });
+    }
+    Ok(out)
+}
+
+/// Both balloons (Mooney, neo-Hookean with C = C₁) of [`balloon::Params::standard`], ρ₀ = 10⁻⁶.
+pub fn balloon_modes<F: Float>(
+    p: &balloon::Params,
+    density: f64,
+) -> Result<Vec<(&'static str, Vec<BreathingPoint>)>, SceneError> {
+    Ok(vec![
+        (
+            "mooney",
+            balloon_breathing::<F, _>(p, Mooney::new(F::of(p.c1), F::of(p.c2))?, p.c2, density)?,
+        ),
+        (
+            "neo-hookean",
+            balloon_breathing::<F, _>(p, NeoHookean::new(F::of(p.c1))?, 0.0, density)?,
+        ),
+    ])
+}
