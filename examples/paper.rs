@@ -8,7 +8,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut rows = Vec::new();
     type Scene = fn(&Path) -> Result<Vec<figures::Comparison>, figures::FigureError>;
-    let scenes: [(&str, Scene); 9] = [
+    let scenes: [(&str, Scene); 12] = [
         ("sheet_stretch", figures::sheet_stretch),
         ("disk_inflation", figures::disk_inflation),
         ("natural_rubber_disk", figures::natural_rubber_disk),
@@ -18,6 +18,15 @@ fn main() {
         ("pmma_cap", dualfem::figures_shell::pmma_cap),
         ("creep_buckling", dualfem::figures_creep::creep_buckling),
         ("creep_life", dualfem::figures_creep::creep_life),
+        (
+            "prestressed_disk_modes",
+            dualfem::figures_modes::prestressed_disk_modes,
+        ),
+        (
+            "inflated_disk_modes",
+            dualfem::figures_modes::inflated_disk_modes,
+        ),
+        ("balloon_modes", dualfem::figures_modes::balloon_modes),
     ];
     let mut failed = false;
     for (name, scene) in scenes {

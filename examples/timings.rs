@@ -211,4 +211,91 @@ fn main() {
         "{:<40} {:>10.2} {:>8} {:>14}",
         "creep_life (9 fractions + quasi-elastic)", ms, "-", "-"
     );
+    // dynamics (issue 8): modal scenes, and the lowest 6 modes of a ~50 000-dof membrane
+    {
+        use dualfem::scenes::modes as sm;
+        let ip = sm::InflatedParams {
+            variants: false,
+            ..sm::InflatedParams::standard()
+        };
+        for n in [100, 400] {
+            let (r, ms) = time(|| sm::inflated_disk_axisym::<f64>(&ip, n).unwrap());
+            println!(
+                "{:<40} {:>10.2} {:>8} {:>14}",
+                format!("inflated_disk_modes {} (5 p, 4 modes)", r.model),
+                ms,
+                "-",
+                "-"
+            );
+        }
+        let pp = sm::PrestressParams::standard();
+        let (r, ms) = time(|| {
+            sm::prestressed_disk::<f64>(&pp, sm::PrestressModel::Disk { rings: 24 }, 12).unwrap()
+        });
+        let worst = r
+            .rows
+            .iter()
+            .map(|q| (q.omega / q.omega_exact - 1.0).abs())
+            .fold(0.0, f64::max);
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>13.4}%",
+            format!("prestressed_disk_modes {} (12)", r.model),
+            ms,
+            "-",
+            100.0 * worst
+        );
+        let bp = balloon::Params::standard();
+        let (_, ms) = time(|| sm::balloon_modes::<f64>(&bp, 1e-6).unwrap());
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>14}",
+            "balloon_modes (2 materials, whole path)", ms, "-", "-"
+        );
+        // 50 000-dof prestressed triangle disk: assembly of K and M, then 6 modes
+        let rings = 74;
+        let mesh = sm::full_disk(10.0f64, rings);
+        let (elements, connectivity) = mesh.elements(0.1).unwrap();
+        let mut constraints = Vec::new();
+        for (i, x) in mesh.nodes.iter().enumerate() {
+            if x.x.hypot(x.y) >= 10.0 - 1e-9 {
+                constraints.extend([(3 * i, 0.2 * x.x), (3 * i + 1, 0.2 * x.y), (3 * i + 2, 0.0)]);
+            }
+        }
+        let model = dualfem::model::Model {
+            x_ref: mesh.x_ref(),
+            elements,
+            connectivity,
+            material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+            pressure: 0.0,
+            constraints,
+        };
+        let asm = dualfem::assemble::Assembler::new(&model);
+        let u: Vec<f64> = asm
+            .dofs
+            .free
+            .iter()
+            .map(|&d| {
+                if d % 3 == 2 {
+                    0.0
+                } else {
+                    0.2 * model.x_ref[d]
+                }
+            })
+            .collect();
+        let mass = dualfem::dynamics::MassAssembler::new(&model, &asm.dofs, &[]);
+        let opts = dualfem::dynamics::EigenOptions::new(6);
+        let (spec, ms) = time(|| {
+            dualfem::dynamics::modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap()
+        });
+        println!(
+            "{:<40} {:>10.2} {:>8} {:>14}",
+            format!(
+                "6 modes, {} dofs ({} triangles)",
+                spec.n,
+                model.elements.len()
+            ),
+            ms,
+            "-",
+            format!("w1 {:.3}", spec.modes[0].omega())
+        );
+    }
 }

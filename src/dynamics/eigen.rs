@@ -136,7 +136,7 @@ impl EigenOptions {
             max_extensions: 12,
             rigid_tolerance: 1e-10,
             complex_tolerance: 1e-9,
-            dense_limit: 200,
+            dense_limit: 60,
         }
     }
 }

@@ -344,6 +344,8 @@ pub struct InflatedParams {
     pub pressures: Vec<f64>,
     /// Modes per pressure.
     pub count: usize,
+    /// Also solve without the load stiffness and with K symmetrised (else those lists are empty).
+    pub variants: bool,
 }
 
 impl InflatedParams {
@@ -354,6 +356,7 @@ impl InflatedParams {
             density: 1.0e-6,
             pressures: vec![0.02, 0.04, 0.06, 0.08, 0.097],
             count: 4,
+            variants: true,
         }
     }
 }
@@ -471,16 +474,25 @@ pub fn inflated_disk_axisym<F: Float>(
         let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
         let full = asm.full_displacement(&s.u, s.lambda);
         let mm = mass.mass(&model, rho, &full)?;
-        let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
-        let no = modes(&k_no, &mm, &opts)?;
-        let sym = modes(
-            &k,
-            &mm,
-            &EigenOptions {
+        let (no, sym, load_asym) = if ip.variants {
+            let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+            let no = modes(&k_no, &mm, &opts)?;
+            let sym = EigenOptions {
                 symmetrize: true,
                 ..opts
-            },
-        )?;
+            };
+            (
+                no.modes.iter().map(|m| m.omega()).collect(),
+                modes(&k, &mm, &sym)?
+                    .modes
+                    .iter()
+                    .map(|m| m.omega())
+                    .collect(),
+                load_asym,
+            )
+        } else {
+            (Vec::new(), Vec::new(), f64::NAN)
+        };
         let x = asm.positions(&s.u, s.lambda);
         let profile: Vec<(f64, f64)> = (0..=n)
             .map(|i| (x[2 * i].as_f64(), x[2 * i + 1].as_f64()))
@@ -501,8 +513,8 @@ pub fn inflated_disk_axisym<F: Float>(
             pole_height: x[1].as_f64(),
             omega: spec.modes.iter().map(|m| m.omega()).collect(),
             kinds: spec.modes.iter().map(|m| m.kind).collect(),
-            omega_no_load_stiffness: no.modes.iter().map(|m| m.omega()).collect(),
-            omega_symmetrized: sym.modes.iter().map(|m| m.omega()).collect(),
+            omega_no_load_stiffness: no,
+            omega_symmetrized: sym,
             asymmetry: spec.asymmetry,
             load_asymmetry: load_asym,
             profile,
@@ -580,23 +592,32 @@ pub fn inflated_disk_sector<F: Float>(
         let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
         let full = asm.full_displacement(&s.u, s.lambda);
         let mm = mass.mass(&model, rho, &full)?;
-        let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
-        let no = modes(&k_no, &mm, &opts)?;
-        let sym = modes(
-            &k,
-            &mm,
-            &EigenOptions {
+        let (no, sym, load_asym) = if ip.variants {
+            let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+            let no = modes(&k_no, &mm, &opts)?;
+            let sym = EigenOptions {
                 symmetrize: true,
                 ..opts
-            },
-        )?;
+            };
+            (
+                no.modes.iter().map(|m| m.omega()).collect(),
+                modes(&k, &mm, &sym)?
+                    .modes
+                    .iter()
+                    .map(|m| m.omega())
+                    .collect(),
+                load_asym,
+            )
+        } else {
+            (Vec::new(), Vec::new(), f64::NAN)
+        };
         out.push(PressureModes {
             pressure: pr,
             pole_height: s.u[pole_z].as_f64(),
             omega: spec.modes.iter().map(|m| m.omega()).collect(),
             kinds: spec.modes.iter().map(|m| m.kind).collect(),
-            omega_no_load_stiffness: no.modes.iter().map(|m| m.omega()).collect(),
-            omega_symmetrized: sym.modes.iter().map(|m| m.omega()).collect(),
+            omega_no_load_stiffness: no,
+            omega_symmetrized: sym,
             asymmetry: spec.asymmetry,
             load_asymmetry: load_asym,
             profile: Vec::new(),
