@@ -250,6 +250,19 @@ fn main() {
             "{:<40} {:>10.2} {:>8} {:>14}",
             "balloon_modes (2 materials, whole path)", ms, "-", "-"
         );
+        for (p0, p1) in [(0.06, 0.0606), (0.06, 0.07)] {
+            let (r, ms) = time(|| {
+                sm::sudden_pressure_disk::<f64>(&sm::InflatedParams::standard(), 40, p0, p1, 40, 4)
+                    .unwrap()
+            });
+            println!(
+                "{:<40} {:>10.2} {:>8} {:>13.4}%",
+                format!("sudden p {p0} -> {p1}: T_fe/T_1 - 1"),
+                ms,
+                160,
+                100.0 * (r.period_fe / r.period_linear - 1.0)
+            );
+        }
         // 50 000-dof prestressed triangle disk: assembly of K and M, then 6 modes
         let rings = 74;
         let mesh = sm::full_disk(10.0f64, rings);

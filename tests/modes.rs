@@ -404,3 +404,15 @@ fn balloon_breathing_mode_against_closed_form_and_vanishing_at_the_pressure_maxi
         }
     }
 }
+
+#[test]
+fn suddenly_pressurised_disk_oscillates_at_the_lowest_frequency() {
+    use dualfem::scenes::modes::{sudden_pressure_disk, InflatedParams};
+    // a 1 % pressure step at 0.06 kg/cm²: nearly linear; Newmark with 40 steps per period
+    // elongates the period by (2π/40)²/12 ≈ 0.2 %
+    let s =
+        sudden_pressure_disk::<f64>(&InflatedParams::standard(), 40, 0.06, 0.0606, 40, 4).unwrap();
+    let e = s.period_fe / s.period_linear - 1.0;
+    assert!(e > 0.0 && e < 5e-3, "period error {e}");
+    assert!(s.pole.iter().all(|(_, z)| z.is_finite()));
+}

@@ -9,6 +9,7 @@
 //!   they come, rigid (ω = 0) modes reported as such.
 pub mod eigen;
 pub mod mass;
+pub mod transient;
 
 pub use eigen::{
     dense_modes, m_product, modes, modes_about, shift_invert_modes, EigenOptions, Method, Mode,
@@ -43,6 +44,12 @@ pub enum ModalError {
     /// The dense eigen-decomposition failed to converge.
     #[error("dense eigen-decomposition failed: {0}")]
     Dense(String),
+    /// An evaluation failed during a transient.
+    #[error("transient: {0}")]
+    Transient(String),
+    /// A Newmark step did not converge.
+    #[error("Newmark step {step} did not converge (|G| = {residual:.3e})")]
+    TransientStep { step: usize, residual: f64 },
     /// Arnoldi did not converge the wanted modes.
     #[error("Arnoldi: {converged} of {wanted} modes converged after {restarts} restarts (worst residual {residual:.3e})")]
     Arnoldi {

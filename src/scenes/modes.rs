@@ -723,3 +723,97 @@ pub fn balloon_modes<F: Float>(
         ),
     ])
 }
+
+/// A suddenly pressurised disk (Eq. 31 in time, Newmark average acceleration).
+#[derive(Debug, Clone)]
+pub struct SuddenPressure {
+    /// Period of the mode-1 coordinate q₁(t) = Φ₁ᵀM(u(t) − u₁) (u₁ the static state at p₁), s.
+    pub period_fe: f64,
+    /// 2π/ω₁ of the lowest mode about the state at p₁, s.
+    pub period_linear: f64,
+    /// (t s, pole height cm) along the history.
+    pub pole: Vec<(f64, f64)>,
+}
+
+/// The axisymmetric §6.4 disk (`n` frusta) at rest in equilibrium at p₀, the pressure raised at
+/// t = 0 to p₁ and held: `periods` × `steps_per_period` Newmark steps of T₁/`steps_per_period`.
+pub fn sudden_pressure_disk<F: Float>(
+    ip: &InflatedParams,
+    n: usize,
+    p0: f64,
+    p1: f64,
+    steps_per_period: usize,
+    periods: usize,
+) -> Result<SuddenPressure, SceneError> {
+    let p = &ip.disk;
+    let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
+    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
+        .collect();
+    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: m,
+        pressure: F::of(p_ref),
+        constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
+    };
+    let asm = Assembler::new(&model);
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let states = inflated_states(&asm, p_ref, &[p0, p1])?;
+    let (s0, s1) = (&states[0], &states[1]);
+    let rho = F::of(ip.density);
+    let spec = modes_about(
+        &asm,
+        &mass,
+        rho,
+        &s1.u,
+        s1.lambda,
+        1e-8,
+        &EigenOptions::new(1),
+    )?;
+    let w1 = spec.modes[0].omega();
+    let period_linear = 2.0 * std::f64::consts::PI / w1;
+    let mm = mass.mass(&model, rho, &asm.full_displacement(&s1.u, s1.lambda))?;
+    let dt = period_linear / steps_per_period as f64;
+    let hist = crate::dynamics::transient::newmark(
+        &asm,
+        &mm,
+        &s0.u,
+        s1.lambda,
+        dt,
+        steps_per_period * periods,
+        1e-10,
+    )?;
+    let pole_z = asm.dofs.equation[1].expect("pole height free");
+    let u1: Vec<f64> = s1.u.iter().map(|v| v.as_f64()).collect();
+    let q: Vec<f64> = hist
+        .iter()
+        .map(|u| {
+            let d: Vec<f64> = u.iter().zip(&u1).map(|(a, b)| a - b).collect();
+            m_product(&mm, &spec.modes[0].shape, &d)
+        })
+        .collect();
+    // upward zero crossings of q₁, linearly interpolated
+    let crossings: Vec<f64> = q
+        .windows(2)
+        .enumerate()
+        .filter(|(_, w)| w[0] < 0.0 && w[1] >= 0.0)
+        .map(|(i, w)| (i as f64 + w[0] / (w[0] - w[1])) * dt)
+        .collect();
+    if crossings.len() < 2 {
+        return Err(SceneError::Path("fewer than two periods resolved".into()));
+    }
+    let period_fe = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    Ok(SuddenPressure {
+        period_fe,
+        period_linear,
+        pole: hist
+            .iter()
+            .enumerate()
+            .map(|(i, u)| (i as f64 * dt, u[pole_z]))
+            .collect(),
+    })
+}
