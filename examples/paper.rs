@@ -8,7 +8,7 @@ fn main() {
     let t = std::time::Instant::now();
     let mut rows = Vec::new();
     type Scene = fn(&Path) -> Result<Vec<figures::Comparison>, figures::FigureError>;
-    let scenes: [(&str, Scene); 13] = [
+    let scenes: [(&str, Scene); 16] = [
         ("sheet_stretch", figures::sheet_stretch),
         ("disk_inflation", figures::disk_inflation),
         ("natural_rubber_disk", figures::natural_rubber_disk),
@@ -28,6 +28,15 @@ fn main() {
             dualfem::figures_membrane_materials::voigt_creep,
         ),
         ("scale", dualfem::figures_scale::paper),
+        (
+            "prestressed_disk_modes",
+            dualfem::figures_modes::prestressed_disk_modes,
+        ),
+        (
+            "inflated_disk_modes",
+            dualfem::figures_modes::inflated_disk_modes,
+        ),
+        ("balloon_modes", dualfem::figures_modes::balloon_modes),
     ];
     let mut failed = false;
     for (name, scene) in scenes {

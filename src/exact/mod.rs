@@ -32,6 +32,7 @@ pub mod inflated_disk;
 pub mod pressurised_membrane;
 pub mod shallow_cap;
 pub mod shear_lag;
+pub mod vibration;
 pub mod viscoelastic;
 
 pub use balloon::{balloon_pressure, balloon_pressure_maximum};

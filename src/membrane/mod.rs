@@ -3,6 +3,7 @@
 pub mod axisym2;
 pub mod bar;
 pub mod hand;
+pub mod mass;
 pub mod pressure;
 pub mod tri3;
 pub use axisym2::{Axisym2, Axisym2Error};

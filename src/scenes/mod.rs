@@ -22,12 +22,16 @@ pub enum SceneError {
     /// A triangle could not be built.
     #[error("triangle {0}: {1}")]
     Tri(usize, crate::membrane::Tri3Error),
+    /// A modal analysis failed.
+    #[error(transparent)]
+    Modal(#[from] crate::dynamics::ModalError),
     /// The path or a solve failed (message carries the solver's numbers).
     #[error("{0}")]
     Path(String),
 }
 pub mod aluminium;
 pub mod disk;
+pub mod modes;
 pub mod panel;
 pub mod scale;
 pub mod sheet;
