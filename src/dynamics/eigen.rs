@@ -30,8 +30,6 @@ use crate::assemble::Assembler;
 use crate::model::Element;
 use crate::scalar::Float;
 use crate::solve::{asymmetry, Equilibrium};
-use faer::linalg::solvers::Solve;
-use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::SparseColMat;
 use faer::{Mat, Side};
 
@@ -431,12 +429,15 @@ pub fn shift_invert_modes<F: Float>(
             .collect(),
     );
     let singular = ModalError::SingularShift { shift: sigma };
-    let sym = SymbolicLu::try_new(shifted.symbolic()).map_err(|_| singular.clone())?;
-    let lu = Lu::try_new_with_symbolic(sym, shifted.as_ref()).map_err(|_| singular.clone())?;
+    // the crate's linear solver: L D Lᵀ with its fill-reducing ordering when K is symmetric
+    // (the usual case: follower pressure on a closed boundary), LU otherwise
+    let mut lin = crate::solve::LinearSolver::new();
+    let fac = lin
+        .factor(shifted.as_ref(), symmetric)
+        .map_err(|_| singular.clone())?;
     let op = |x: &[f64], out: &mut [f64]| -> Result<(), ModalError> {
         matvec(&m64, x, out);
-        let mut rhs = faer::MatMut::from_column_major_slice_mut(out, n, 1);
-        lu.solve_in_place(rhs.as_mut());
+        fac.solve_in_place(out).map_err(|_| singular.clone())?;
         if out.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
