@@ -96,6 +96,12 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                     }
                     Outcome::Neither => format!("{p:.0} psi ({:.0} %)", frac * 100.0),
                 };
+                let label = match (&c.stopped, c.points.last()) {
+                    (Some(_), Some(&(t_stop, _))) => {
+                        format!("{label}; shell inverted at {t_stop:.0} h")
+                    }
+                    _ => label,
+                };
                 if let Some(ts) = outcome_time(c.outcome) {
                     out.push(Comparison::new(
                         "creep_buckling",

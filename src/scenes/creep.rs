@@ -100,7 +100,7 @@ pub enum Outcome {
     /// Equilibrium lost under constant load at this time (h).
     Snap(f64),
     /// The cap passed continuously into the snapped shape; the time (h) of the largest deflection
-    /// rate dw/dt after the first hour.
+    /// rate dw/dt beyond w = h.
     Gradual(f64),
     /// Neither within the integrated time.
     Neither,
@@ -121,6 +121,8 @@ pub struct CreepCurve {
     pub steps: usize,
     /// Rejected (cut) steps.
     pub rejected: usize,
+    /// Why a one-correction history stopped before its end (None: it ran to its end).
+    pub stopped: Option<String>,
 }
 
 /// Options of a creep run.
@@ -172,7 +174,16 @@ pub fn creep<F: Float>(
     opts.first_step = run.first_step;
     opts.max_increment = run.max_increment;
     opts.stop = Some(&stop);
-    let hist = integrate(&asm, &load, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    // a one-correction scheme may drive the shell into an inverted state after its oscillation
+    // (the state no longer a shell: det F ≤ 0); its history up to there is kept and reported
+    let (hist, stopped) = match integrate(&asm, &load, &opts) {
+        Ok(h) => (h, None),
+        Err(crate::solve::IntegrateError::Solve(e)) if scheme != Scheme::Newton => {
+            let reason = e.source.to_string();
+            (e.converged, Some(reason))
+        }
+        Err(e) => return Err(SceneError::Path(e.to_string())),
+    };
     let points: Vec<(f64, f64)> = hist
         .points
         .iter()
@@ -189,13 +200,15 @@ pub fn creep<F: Float>(
         outcome,
         steps: hist.points.len(),
         rejected: hist.rejected,
+        stopped,
     })
 }
 
 /// A continuous passage into the snapped shape: the apex deflection reaches the snapped range
 /// (w > 2h, beyond the instantaneous path's load minimum at w = 2.84h); its time is that of the
-/// largest deflection rate dw/dt after the first hour (past the loading transient, where the
-/// one-correction schemes still work off the out-of-balance force of the load increments).
+/// largest deflection rate dw/dt while the apex passes from w = h toward the snapped shape (the
+/// one-correction schemes' loading transient, which still works off the out-of-balance force of
+/// the load increments, lies below w = h and is not counted).
 pub fn gradual(points: &[(f64, f64)], h: f64) -> Outcome {
     if !points.iter().any(|p| p.1 > 2.0 * h) {
         return Outcome::Neither;
@@ -203,7 +216,7 @@ pub fn gradual(points: &[(f64, f64)], h: f64) -> Outcome {
     let mut best = (f64::NEG_INFINITY, f64::NAN);
     for w in points.windows(2) {
         let ((t0, w0), (t1, w1)) = (w[0], w[1]);
-        if t0 >= 1.0 && t1 > t0 {
+        if t0 > 0.0 && w0 >= h && t1 > t0 {
             let rate = (w1 - w0) / (t1 - t0);
             if rate > best.0 {
                 best = (rate, 0.5 * (t0 + t1));
