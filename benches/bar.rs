@@ -6,7 +6,7 @@ use dualfem::assemble::Assembler;
 use dualfem::material::Hookean;
 use dualfem::membrane::bar::hand_force_and_stiffness;
 use dualfem::membrane::Bar2;
-use dualfem::mesh::TriMesh;
+use dualfem::membrane::mesh::TriMesh;
 use dualfem::model::Model;
 use dualfem::parts::Parts;
 use dualfem::scalar::Float;

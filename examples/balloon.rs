@@ -1,8 +1,8 @@
 //! One scene: writes figures/balloon.png and figures/balloon.csv and prints paper vs ours.
-//! `cargo run --release --example balloon` (see `dualfem::figures::balloon` for the scene and its source).
+//! `cargo run --release --example balloon` (see `dualfem::report::figures::balloon` for the scene and its source).
 fn main() {
-    match dualfem::figures::balloon(std::path::Path::new("figures")) {
-        Ok(rows) => dualfem::figures::print_table(&rows),
+    match dualfem::report::figures::balloon(std::path::Path::new("figures")) {
+        Ok(rows) => dualfem::report::figures::print_table(&rows),
         Err(e) => {
             eprintln!("balloon: {e}");
             std::process::exit(1);

@@ -1,8 +1,8 @@
 //! One scene: writes figures/sheet_stretch.png and figures/sheet_stretch.csv and prints paper vs ours.
-//! `cargo run --release --example sheet_stretch` (see `dualfem::figures::sheet_stretch` for the scene and its source).
+//! `cargo run --release --example sheet_stretch` (see `dualfem::report::figures::sheet_stretch` for the scene and its source).
 fn main() {
-    match dualfem::figures::sheet_stretch(std::path::Path::new("figures")) {
-        Ok(rows) => dualfem::figures::print_table(&rows),
+    match dualfem::report::figures::sheet_stretch(std::path::Path::new("figures")) {
+        Ok(rows) => dualfem::report::figures::print_table(&rows),
         Err(e) => {
             eprintln!("sheet_stretch: {e}");
             std::process::exit(1);

@@ -1,8 +1,8 @@
 //! Wall time, Newton iterations and error of each scene (speed is shown here, never in tests).
 //! `cargo run --release --example timings`
 use dualfem::exact;
-use dualfem::figures_shell::{lambdas, GAUSS};
 use dualfem::scenes::cap::{self, Method};
+use dualfem::scenes::cap::{lambdas, GAUSS};
 use dualfem::scenes::creep::{self as creep_scene, CreepRun, Outcome, PAPER_PRESSURES};
 use dualfem::scenes::{balloon, disk, sheet};
 use dualfem::shell::Edge;
@@ -222,7 +222,7 @@ fn main() {
         );
     }
     let (_, ms) = time(|| {
-        dualfem::figures_creep::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
+        dualfem::report::figures::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
     });
     println!(
         "{:<40} {:>10.2} {:>8} {:>14}",

@@ -24,7 +24,7 @@
 use crate::assemble::Assembler;
 use crate::material::MaterialError;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
-use crate::mesh::TriMesh;
+use crate::membrane::mesh::TriMesh;
 use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};

@@ -2,7 +2,7 @@
 use dualfem::assemble::Assembler;
 use dualfem::material::{MaterialError, Mooney, NeoHookean};
 use dualfem::membrane::{Tri3, Tri3Error};
-use dualfem::mesh::{Meridian, TriMesh};
+use dualfem::membrane::mesh::{Meridian, TriMesh};
 use dualfem::model::{ElementError, Model};
 use dualfem::solve::linear::LinearError;
 use dualfem::solve::{

@@ -326,7 +326,7 @@ fn bad_plastic_constants_are_typed_errors() {
 fn hencky_circle_against_axisymmetric_fe() {
     // Hencky's clamped circular membrane (shooting) against the frustum model with the membrane
     // Hooke law (the law route of Axisym2), small strain: coefficient of w0 = C a (pa/Eh)^(1/3).
-    use dualfem::mesh::Meridian;
+    use dualfem::membrane::mesh::Meridian;
     use dualfem::model::Model;
     use dualfem::solve::{integrate, LoadHistory, Scheme, TimeOptions};
     let hc = dualfem::exact::pressurised_membrane::hencky_circle(0.3).unwrap();

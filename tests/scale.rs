@@ -4,10 +4,10 @@
 //! the symbolic analysis follows a change of pattern, bad mesh requests are typed errors, and
 //! the VTK files read back as written.
 use dualfem::assemble::Assembler;
-use dualfem::figures_scale::membrane_fields;
 use dualfem::material::Mooney;
+use dualfem::membrane::fields::membrane_fields;
 use dualfem::membrane::Tri3;
-use dualfem::mesh::{check_rectangle, MeshError, TriMesh};
+use dualfem::membrane::mesh::{check_rectangle, MeshError, TriMesh};
 use dualfem::model::{Element, Model};
 use dualfem::report::vtk::{read_vtu, write_vtu, Field, TriangleMesh, VtkError};
 use dualfem::scenes::scale::{self, free_dofs, Params, ScaleError};

@@ -9,7 +9,7 @@ use dualfem::shell::{CapMesh, Edge, LinearElastic, PressureKind, Shell4, ShellNo
 use dualfem::solve::{load_control, CriticalKind, Equilibrium, NewtonOptions};
 use nalgebra::SVector;
 
-const GAUSS: (usize, usize) = dualfem::figures_shell::GAUSS;
+const GAUSS: (usize, usize) = dualfem::scenes::cap::GAUSS;
 
 fn arc_element(phi0: f64, dphi: f64, radius: f64, h: f64) -> Shell4<f64> {
     Shell4::new(
@@ -313,7 +313,7 @@ fn pmma_cap_in_f32_matches_f64() {
 #[test]
 fn clamped_limit_loads_match_the_exact_shallow_shell_solution() {
     // λ = 3.5 … 8: within 0.5 % (shallow-shell theory neglects O(α²) terms)
-    for lam in dualfem::figures_shell::lambdas() {
+    for lam in dualfem::scenes::cap::lambdas() {
         let exact = cap_limit_load(lam, &CapOptions::new(CapEdge::Clamped))
             .unwrap()
             .q_limit;

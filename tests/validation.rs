@@ -2,7 +2,7 @@
 use dualfem::assemble::Assembler;
 use dualfem::exact;
 use dualfem::material::Mooney;
-use dualfem::mesh::TriMesh;
+use dualfem::membrane::mesh::TriMesh;
 use dualfem::model::Model;
 use dualfem::scenes::{balloon, disk, sheet};
 use dualfem::solve::{asymmetry, Equilibrium};

@@ -2,8 +2,10 @@
 //! at finite strain (§2), the axisymmetric reduced model, follower pressure (§5.2).
 pub mod axisym2;
 pub mod bar;
+pub mod fields;
 pub mod hand;
 pub mod mass;
+pub mod mesh;
 pub mod pressure;
 pub mod tri3;
 pub use axisym2::{Axisym2, Axisym2Error};

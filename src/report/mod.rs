@@ -6,7 +6,9 @@
 //! machine without any system fonts.
 
 pub mod csv;
+pub mod figures;
 pub mod plot;
+pub mod progress;
 pub mod vtk;
 
 pub use csv::{write_csv, Cell, Table};

@@ -15,7 +15,7 @@
 use crate::assemble::Assembler;
 use crate::material::{ConstitutiveLaw, J2Plastic, LinearElastic};
 use crate::membrane::Tri3;
-use crate::mesh::TriMesh;
+use crate::membrane::mesh::TriMesh;
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::SceneError;

@@ -8,7 +8,7 @@
 use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
 use crate::material::{Hbl, Mooney, NeoHookean};
-use crate::mesh::Meridian;
+use crate::membrane::mesh::Meridian;
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::SceneError;

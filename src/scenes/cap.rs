@@ -11,6 +11,15 @@ use crate::scenes::SceneError;
 use crate::shell::{CapMesh, Edge, LinearElastic, PressureKind};
 use crate::solve::{arc_length, load_reversal, ArcLengthOptions, CriticalKind, Step};
 
+/// Gauss rule of the cubic element (n_ξ × n_η): 4 × 3 integrates the PMMA cap's limit load to
+/// 1e-7 relative against 6 × 6 (see the convergence test).
+pub const GAUSS: (usize, usize) = (4, 3);
+
+/// λ values of the limit-load scan (3.5 … 8 in steps of 0.5).
+pub fn lambdas() -> Vec<f64> {
+    (0..=9).map(|k| 3.5 + 0.5 * k as f64).collect()
+}
+
 /// Cap parameters (psi, in).
 #[derive(Debug, Clone)]
 pub struct Params {

@@ -8,7 +8,7 @@
 //! `solve::newton`) and then follow the path by arc length in the pressure.
 use crate::assemble::Assembler;
 use crate::material::Mooney;
-use crate::mesh::{Meridian, TriMesh};
+use crate::membrane::mesh::{Meridian, TriMesh};
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::SceneError;

@@ -13,7 +13,7 @@ use crate::assemble::Assembler;
 use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler, ModeKind};
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
-use crate::mesh::{Meridian, TriMesh};
+use crate::membrane::mesh::{Meridian, TriMesh};
 use crate::model::{Element, Model};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};

@@ -29,7 +29,7 @@
 use crate::exact::shear_lag::{kuhn_shear_lag, ShearLag, ShearLagPanel};
 use crate::exact::ExactError;
 use crate::material::Hookean;
-use crate::mesh::TriMesh;
+use crate::membrane::mesh::TriMesh;
 use crate::model::Model;
 use crate::parts::{bar_elements, tri_elements, Parts, PartsError};
 use crate::scalar::Float;

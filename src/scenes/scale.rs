@@ -3,11 +3,18 @@
 //! pre-stretch, under a follower pressure of 2·10⁻⁴ kg/cm². The interior starts flat and
 //! unstressed (no transverse stiffness), so the first Newton steps are damped (`solve::newton`);
 //! 3(n − 1)² unknowns.
+use crate::assemble::Assembler;
 use crate::material::Mooney;
+use crate::membrane::pressure::triangle_load_and_stiffness;
 use crate::membrane::Tri3;
-use crate::mesh::{check_rectangle, MeshError, TriMesh};
+use crate::membrane::mesh::{check_rectangle, MeshError, TriMesh};
 use crate::model::Model;
 use crate::scalar::Float;
+use crate::solve::linear::{LinearSolver, Ordering};
+use crate::solve::{newton, Equilibrium, NewtonOptions};
+use nalgebra::SVector;
+use rayon::prelude::*;
+use std::time::Instant;
 
 /// Membrane parameters (kg, cm).
 #[derive(Debug, Clone)]
@@ -116,3 +123,203 @@ pub fn build<F: Float>(
     };
     Ok((mesh, model))
 }
+
+// ---- the scale study: Newton from the flat start, one iteration timed at the converged state ----
+
+/// One size of the study: timings at the converged state (best of a few repeats), seconds.
+#[derive(Debug, Clone)]
+pub struct ScalePoint {
+    /// Cells per side.
+    pub cells: usize,
+    /// Triangles.
+    pub elements: usize,
+    /// Free unknowns.
+    pub dofs: usize,
+    /// Stored non-zeros of the tangent.
+    pub nnz: usize,
+    /// Stored entries of the L D Lᵀ factor.
+    pub factor_nnz: usize,
+    /// Newton iterations from the flat start to convergence.
+    pub iterations: usize,
+    /// Wall time of the whole Newton solve (line searches and damped retries included).
+    pub newton_s: f64,
+    /// Symbolic analysis (ordering and elimination tree), once per pattern.
+    pub analyse_s: f64,
+    /// Residual, tangent and load: one evaluation.
+    pub evaluate_s: f64,
+    /// Residual alone.
+    pub residual_s: f64,
+    /// The element kernels alone (internal force and stiffness, pressure load and stiffness),
+    /// parallel, no assembly.
+    pub kernels_s: f64,
+    /// Numeric L D Lᵀ factorisation.
+    pub factor_s: f64,
+    /// One solve (with its backward-error check).
+    pub solve_s: f64,
+    /// Peak resident memory of the size's solve, MB.
+    pub peak_memory_mb: f64,
+}
+
+impl ScalePoint {
+    /// Evaluate + factor + solve.
+    pub fn iteration_s(&self) -> f64 {
+        self.evaluate_s + self.factor_s + self.solve_s
+    }
+}
+
+/// Peak resident memory of this process since the last [`reset_peak_memory`], MB (VmHWM).
+pub fn peak_memory_mb() -> Option<f64> {
+    let s = std::fs::read_to_string("/proc/self/status").ok()?;
+    let line = s.lines().find(|l| l.starts_with("VmHWM:"))?;
+    let kb: f64 = line.split_whitespace().nth(1)?.parse().ok()?;
+    Some(kb / 1024.0)
+}
+
+/// Reset the peak-memory mark to the current resident size (Linux `clear_refs` 5).
+pub fn reset_peak_memory() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
+fn best<T>(repeats: usize, mut f: impl FnMut() -> T) -> (T, f64) {
+    let mut best = f64::INFINITY;
+    let mut out = None;
+    for _ in 0..repeats.max(1) {
+        let t = Instant::now();
+        let r = f();
+        best = best.min(t.elapsed().as_secs_f64());
+        out = Some(r);
+    }
+    (out.expect("ran at least once"), best)
+}
+
+fn solve_error(e: impl std::fmt::Display) -> ScaleError {
+    ScaleError::Solve(e.to_string())
+}
+
+/// The element kernels of a model at displacements `full` (all dofs) without any assembly, in
+/// parallel: the floor that assembly is compared with.
+fn kernels_only(model: &crate::model::Model<f64, Tri3<f64>, Mooney<f64>, 9>, full: &[f64]) -> f64 {
+    model
+        .elements
+        .par_iter()
+        .zip(&model.connectivity)
+        .with_min_len(256)
+        .map(|(e, conn)| {
+            let x = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]] + full[conn[i]]);
+            let (w, f, k) = e.force_and_stiffness(&model.material, &x).unwrap_or((
+                0.0,
+                SVector::zeros(),
+                nalgebra::SMatrix::zeros(),
+            ));
+            let (q, l) = triangle_load_and_stiffness(model.pressure, &x);
+            w + f[0] + k[(0, 0)] + q[0] + l[(0, 1)]
+        })
+        .sum()
+}
+
+/// Solve the n × n membrane and time one iteration at the converged state. Returns the point
+/// and the converged displacements. `progress` gets a message per stage.
+pub fn measure(
+    p: &Params,
+    cells: usize,
+    ordering: Ordering,
+    repeats: usize,
+    progress: &mut dyn FnMut(String),
+) -> Result<(ScalePoint, Vec<f64>), ScaleError> {
+    reset_peak_memory();
+    let (_mesh, model) = build::<f64>(p, cells)?;
+    let asm = Assembler::try_new(&model).map_err(solve_error)?;
+    let n = asm.n();
+    progress(format!("{n} dofs: Newton"));
+    let mut lin = LinearSolver::with_ordering(ordering);
+    let t = Instant::now();
+    let rep = newton(
+        &asm,
+        &mut lin,
+        vec![0.0; n],
+        1.0,
+        &NewtonOptions::for_precision::<f64>(),
+    )
+    .map_err(solve_error)?;
+    let newton_s = t.elapsed().as_secs_f64();
+    let u = rep.u;
+    let iterations = rep.iterations;
+    drop(rep.evaluation);
+    progress(format!("{n} dofs: timing"));
+    let (ev, evaluate_s) = best(repeats, || asm.evaluate(&u, 1.0));
+    let ev = ev.map_err(solve_error)?;
+    let (_, residual_s) = best(repeats, || asm.residual(&u, 1.0).map(|r| r.residual[0]));
+    let full = asm.full_displacement(&u, 1.0);
+    let (_, kernels_s) = best(repeats, || kernels_only(&model, &full));
+    let mut fresh = LinearSolver::with_ordering(ordering);
+    let (info, analyse_s) = best(1, || fresh.analyse(ev.tangent.as_ref()));
+    let info = info.map_err(solve_error)?;
+    drop(fresh);
+    let sym = ev.is_symmetric();
+    let minus_r: Vec<f64> = ev.residual.iter().map(|r| -r).collect();
+    let mut factor_s = f64::INFINITY;
+    let mut solve_s = f64::INFINITY;
+    for _ in 0..repeats.clamp(1, 2) {
+        let t = Instant::now();
+        let f = lin.factor(ev.tangent.as_ref(), sym).map_err(solve_error)?;
+        factor_s = factor_s.min(t.elapsed().as_secs_f64());
+        let (x, s) = best(repeats, || f.solve(&minus_r));
+        x.map_err(solve_error)?;
+        solve_s = solve_s.min(s);
+    }
+    let point = ScalePoint {
+        cells,
+        elements: model.elements.len(),
+        dofs: n,
+        nnz: asm.nnz(),
+        factor_nnz: info.factor_nnz,
+        iterations,
+        newton_s,
+        analyse_s,
+        evaluate_s,
+        residual_s,
+        kernels_s,
+        factor_s,
+        solve_s,
+        peak_memory_mb: peak_memory_mb().unwrap_or(f64::NAN),
+    };
+    Ok((point, u))
+}
+
+/// Symbolic analysis and numeric factorisation of the converged tangent of an n × n membrane
+/// under each ordering: (ordering, factor entries, analyse s, factor s). Orderings whose factor
+/// would exceed `max_factor_nnz` entries (estimated before factoring) are skipped.
+pub fn compare_orderings(
+    p: &Params,
+    cells: usize,
+    u: &[f64],
+    max_factor_nnz: usize,
+) -> Result<Vec<(Ordering, usize, f64, f64)>, ScaleError> {
+    let (_mesh, model) = build::<f64>(p, cells)?;
+    let asm = Assembler::try_new(&model).map_err(solve_error)?;
+    let ev = asm.evaluate(u, 1.0).map_err(solve_error)?;
+    let mut out = Vec::new();
+    for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
+        let mut lin = LinearSolver::with_ordering(ordering);
+        let t = Instant::now();
+        let info = lin.analyse(ev.tangent.as_ref()).map_err(solve_error)?;
+        let analyse_s = t.elapsed().as_secs_f64();
+        if info.factor_nnz > max_factor_nnz {
+            out.push((ordering, info.factor_nnz, analyse_s, f64::NAN));
+            continue;
+        }
+        let t = Instant::now();
+        lin.factor(ev.tangent.as_ref(), true).map_err(solve_error)?;
+        out.push((
+            ordering,
+            info.factor_nnz,
+            analyse_s,
+            t.elapsed().as_secs_f64(),
+        ));
+    }
+    Ok(out)
+}
+
+/// FElupe (MKL PARDISO) on this machine, from issue 9: (dofs, s per Newton iteration, peak MB).
+pub const FELUPE: [(f64, f64, Option<f64>); 2] =
+    [(59e3, 1.06, None), (595e3, 16.3, Some(10.0 * 1024.0))];

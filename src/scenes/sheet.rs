@@ -9,7 +9,7 @@
 //! element counts are those of the whole sheet.
 use crate::assemble::Assembler;
 use crate::material::Mooney;
-use crate::mesh::TriMesh;
+use crate::membrane::mesh::TriMesh;
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::SceneError;

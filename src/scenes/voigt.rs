@@ -17,7 +17,7 @@ use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_maximum};
 use crate::material::{LinearElastic, Mooney, Voigt};
 use crate::membrane::Tri3;
-use crate::mesh::{Meridian, TriMesh};
+use crate::membrane::mesh::{Meridian, TriMesh};
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::aluminium::DeadPressure;

@@ -1,7 +1,7 @@
 //! Figures of the history-dependent membrane materials: the aluminium membrane (Oden & Kubitza
 //! §6.2, Fig. 8) and the Voigt membranes (§4.2).
+use super::{Comparison, FigureError};
 use crate::exact::pressurised_membrane::{foppl_square_coefficient, hencky_circle};
-use crate::figures::{Comparison, FigureError};
 use crate::report::{write_csv, write_png, Cell, Chart, Series, Style, Table};
 use crate::scenes::aluminium::{self, first_yield, path, Load, Params};
 use crate::scenes::SceneError;

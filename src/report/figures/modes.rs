@@ -1,9 +1,9 @@
 //! The dynamics figures (Oden & Kubitza §3, Eqs. 31–33): the prestressed disk against the Bessel
 //! zeros, the inflated §6.4 disk's modes against pressure, the balloon's breathing mode through
 //! its pressure maximum.
+use super::{Comparison, FigureError};
 use crate::exact::balloon::balloon_pressure_maximum;
 use crate::exact::vibration::balloon_breathing_omega2;
-use crate::figures::{Comparison, FigureError};
 use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
 use crate::scenes::balloon;
 use crate::scenes::modes::{

@@ -1,4 +1,5 @@
-//! Meshes for the scenes: meridians of the axisymmetric model and triangulated sectors and sheets.
+//! Meshes of the membrane elements (meshes live beside their elements; the shell's is `crate::shell::mesh`):
+//! meridians of the axisymmetric model and triangulated sectors and sheets.
 //! Each builder returns reference geometry only; a scene adds material, loads and constraints.
 use crate::membrane::{Axisym2, Axisym2Error, Tri3, Tri3Error};
 use crate::scalar::Float;

@@ -1,7 +1,7 @@
 //! Larsen & Popov example 2: creep buckling of the PMMA window (Fig. 5), its convergence in Δt,
 //! and the life expectancy against the load fraction.
+use super::{Comparison, FigureError};
 use crate::exact::viscoelastic::PronySeries;
-use crate::figures::{Comparison, FigureError};
 use crate::report::{write_csv, write_png, write_png_grid, Chart, Series, Style, Table};
 use crate::scenes::creep::{self, CreepCurve, CreepRun, Outcome, E_INF, PAPER_PRESSURES, TERMS};
 use crate::scenes::SceneError;

@@ -1,27 +1,11 @@
 //! The Larsen–Popov figures: shallow cap (Fig. 3), clamped-cap limit loads against λ, and the
 //! instantaneous PMMA window (Fig. 4).
+use super::{chart, series as s, Comparison, FigureError};
 use crate::exact::shallow_cap::{cap_limit_load, cap_path, CapEdge, CapOptions};
-use crate::figures::{Comparison, FigureError};
-use crate::report::{write_csv, write_png, Cell, Chart, Series, Style, Table};
-use crate::scenes::cap::{self, Method, Params};
+use crate::report::{write_csv, write_png, Cell, Style, Table};
+use crate::scenes::cap::{self, lambdas, Method, Params, GAUSS};
 use crate::shell::Edge;
 use std::path::Path;
-
-/// Gauss rule of the cubic element (n_ξ × n_η): 4 × 3 integrates the PMMA cap's limit load to
-/// 1e-7 relative against 6 × 6 (see the convergence test).
-pub const GAUSS: (usize, usize) = (4, 3);
-
-fn chart(title: &str, x: &str, y: &str, series: Vec<Series>) -> Chart {
-    Chart::with_series(title, x, y, series)
-}
-
-fn s(label: impl Into<String>, points: Vec<(f64, f64)>, style: Style) -> Series {
-    Series {
-        label: label.into(),
-        points,
-        style,
-    }
-}
 
 fn cap_edge(e: Edge) -> CapEdge {
     match e {
@@ -139,11 +123,6 @@ pub fn shallow_cap(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     );
     write_png(&dir.join("shallow_cap.png"), &c)?;
     Ok(out)
-}
-
-/// λ values of the limit-load scan.
-pub fn lambdas() -> Vec<f64> {
-    (0..=9).map(|k| 3.5 + 0.5 * k as f64).collect()
 }
 
 /// The clamped shallow cap's axisymmetric limit load against λ (ν = 0.3).

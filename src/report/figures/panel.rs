@@ -2,7 +2,7 @@
 //! stiffener against the distance from the fixed edge, for a mesh sequence, against Kuhn's
 //! shear-lag theory. Writes `stiffened_panel.csv` (model, x_cm, stiffener_stress_kg_cm2; the
 //! `kuhn` rows beside `tri-<elements>`) and `stiffened_panel.png`.
-use crate::figures::{Comparison, FigureError};
+use super::{Comparison, FigureError};
 use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
 use crate::scenes::panel::{self, PanelError, Params, MESHES};
 use crate::scenes::SceneError;

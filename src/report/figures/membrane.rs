@@ -1,65 +1,9 @@
-//! Every scene as a figure: run it, write `figures/<scene>.csv` and `.png`, and return the rows of
-//! the paper-comparison table (scene, quantity, paper, ours). The examples call these.
-use crate::report::{
-    write_csv, write_png, write_png_grid, Cell, Chart, ReportError, Series, Style, Table,
-};
-use crate::scenes::{balloon, disk, sheet, SceneError};
+//! Oden & Kubitza §6.3–6.5 and the balloon: the stretched sheet, the inflated disks and the
+//! balloon through its pressure maximum, each against its closed form or the paper's numbers.
+use super::{chart, series, Comparison, FigureError};
+use crate::report::{write_csv, write_png, write_png_grid, Cell, ReportError, Style, Table};
+use crate::scenes::{balloon, disk, sheet};
 use std::path::Path;
-
-/// A failure while producing a figure.
-#[derive(Debug, thiserror::Error)]
-pub enum FigureError {
-    /// The scene failed.
-    #[error(transparent)]
-    Scene(#[from] SceneError),
-    /// Writing the CSV or PNG failed.
-    #[error(transparent)]
-    Report(#[from] ReportError),
-}
-
-/// A scene that writes its figures into a directory and returns its comparison rows.
-pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
-
-/// One line of the comparison table (`Comparison::new(scene, quantity, reference, ours)`).
-#[derive(Debug, Clone)]
-pub struct Comparison {
-    /// Scene name.
-    pub scene: &'static str,
-    /// What is compared, with units.
-    pub quantity: String,
-    /// The paper's (or closed form's) value, if it has one.
-    pub reference: Option<f64>,
-    /// Ours.
-    pub ours: f64,
-}
-
-impl Comparison {
-    pub fn new(
-        scene: &'static str,
-        quantity: impl Into<String>,
-        reference: Option<f64>,
-        ours: f64,
-    ) -> Self {
-        Self {
-            scene,
-            quantity: quantity.into(),
-            reference,
-            ours,
-        }
-    }
-}
-
-fn series(label: &str, pts: Vec<(f64, f64)>, style: Style) -> Series {
-    Series {
-        label: label.to_string(),
-        points: pts,
-        style,
-    }
-}
-
-fn chart(title: &str, x: &str, y: &str, series: Vec<Series>) -> Chart {
-    Chart::with_series(title, x, y, series)
-}
 
 /// Balloon: FE against the closed form, Mooney and neo-Hookean, through the pressure maximum.
 pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
@@ -400,25 +344,4 @@ pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     c.equal_aspect = true;
     write_png(&dir.join("natural_rubber_disk.png"), &c)?;
     Ok(out)
-}
-
-/// Print the comparison table.
-pub fn print_table(rows: &[Comparison]) {
-    println!(
-        "{:<22} {:<58} {:>12} {:>12} {:>9}",
-        "scene", "quantity", "reference", "ours", "diff %"
-    );
-    for r in rows {
-        let (refv, diff) = match r.reference {
-            Some(v) => (
-                format!("{v:.6}"),
-                format!("{:+.3}", 100.0 * (r.ours - v) / v),
-            ),
-            None => ("-".into(), "-".into()),
-        };
-        println!(
-            "{:<22} {:<58} {:>12} {:>12.6} {:>9}",
-            r.scene, r.quantity, refv, r.ours, diff
-        );
-    }
 }

@@ -1,0 +1,142 @@
+//! Every scene as a figure: run it, write `figures/<scene>.csv` and `.png`, and return the rows of
+//! the paper-comparison table (scene, quantity, paper, ours). One file per paper section or
+//! scene; [`SCENES`] lists them in the order `--example paper` runs them.
+use crate::report::{Chart, ReportError, Series, Style};
+use crate::scenes::SceneError;
+
+pub mod creep;
+pub mod membrane;
+pub mod membrane_materials;
+pub mod modes;
+pub mod panel;
+pub mod scale;
+pub mod shell;
+pub mod vtk_scenes;
+
+pub use creep::{creep_buckling, creep_life};
+pub use membrane::{balloon, disk_inflation, natural_rubber_disk, sheet_stretch};
+pub use membrane_materials::{aluminium_membrane, voigt_creep};
+pub use modes::{balloon_modes, inflated_disk_modes, prestressed_disk_modes};
+pub use panel::stiffened_panel;
+pub use shell::{cap_limit_loads, pmma_cap, shallow_cap};
+
+/// A failure while producing a figure.
+#[derive(Debug, thiserror::Error)]
+pub enum FigureError {
+    /// The scene failed.
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// Writing the CSV or PNG failed.
+    #[error(transparent)]
+    Report(#[from] ReportError),
+}
+
+/// A scene that writes its figures into a directory and returns its comparison rows.
+pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
+
+/// Every scene of the two papers (and of the issues that grew from them), by name, in the
+/// order `--example paper` runs them.
+pub const SCENES: [(&str, SceneFn); 16] = [
+    ("sheet_stretch", sheet_stretch),
+    ("disk_inflation", disk_inflation),
+    ("natural_rubber_disk", natural_rubber_disk),
+    ("balloon", balloon),
+    ("shallow_cap", shallow_cap),
+    ("cap_limit_loads", cap_limit_loads),
+    ("pmma_cap", pmma_cap),
+    ("creep_buckling", creep_buckling),
+    ("creep_life", creep_life),
+    ("stiffened_panel", stiffened_panel),
+    ("aluminium_membrane", aluminium_membrane),
+    ("voigt_creep", voigt_creep),
+    ("scale", scale::paper),
+    ("prestressed_disk_modes", prestressed_disk_modes),
+    ("inflated_disk_modes", inflated_disk_modes),
+    ("balloon_modes", balloon_modes),
+];
+
+/// Run the named scenes (all of [`SCENES`] when `names` is empty) into `dir`; failures are
+/// printed and counted, the other scenes still run. Returns the comparison rows and the number
+/// of failed scenes.
+pub fn run_scenes(dir: &std::path::Path, names: &[String]) -> (Vec<Comparison>, usize) {
+    let mut rows = Vec::new();
+    let mut failed = 0;
+    for (name, scene) in SCENES {
+        if !names.is_empty() && !names.iter().any(|n| n == name) {
+            continue;
+        }
+        match scene(dir) {
+            Ok(r) => rows.extend(r),
+            Err(e) => {
+                eprintln!("{name}: {e}");
+                failed += 1;
+            }
+        }
+    }
+    (rows, failed)
+}
+
+/// One line of the comparison table (`Comparison::new(scene, quantity, reference, ours)`).
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// Scene name.
+    pub scene: &'static str,
+    /// What is compared, with units.
+    pub quantity: String,
+    /// The paper's (or closed form's) value, if it has one.
+    pub reference: Option<f64>,
+    /// Ours.
+    pub ours: f64,
+}
+
+impl Comparison {
+    /// A row: `reference` is the paper's or the closed form's value where one exists.
+    pub fn new(
+        scene: &'static str,
+        quantity: impl Into<String>,
+        reference: Option<f64>,
+        ours: f64,
+    ) -> Self {
+        Self {
+            scene,
+            quantity: quantity.into(),
+            reference,
+            ours,
+        }
+    }
+}
+
+/// A labelled series (the figure files' shorthand).
+pub(crate) fn series(label: impl Into<String>, points: Vec<(f64, f64)>, style: Style) -> Series {
+    Series {
+        label: label.into(),
+        points,
+        style,
+    }
+}
+
+/// A chart with a title, axis labels and series (the figure files' shorthand).
+pub(crate) fn chart(title: &str, x: &str, y: &str, series: Vec<Series>) -> Chart {
+    Chart::with_series(title, x, y, series)
+}
+
+/// Print the comparison table.
+pub fn print_table(rows: &[Comparison]) {
+    println!(
+        "{:<22} {:<58} {:>12} {:>12} {:>9}",
+        "scene", "quantity", "reference", "ours", "diff %"
+    );
+    for r in rows {
+        let (refv, diff) = match r.reference {
+            Some(v) => (
+                format!("{v:.6}"),
+                format!("{:+.3}", 100.0 * (r.ours - v) / v),
+            ),
+            None => ("-".into(), "-".into()),
+        };
+        println!(
+            "{:<22} {:<58} {:>12} {:>12.6} {:>9}",
+            r.scene, r.quantity, refv, r.ours, diff
+        );
+    }
+}
