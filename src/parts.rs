@@ -23,8 +23,8 @@
 //! Scenes of one part use their `Assembler` directly and pay nothing.
 use crate::assemble::Assembler;
 use crate::material::MaterialError;
-use crate::membrane::{Bar2, Bar2Error, Tri3Error};
 use crate::membrane::mesh::TriMesh;
+use crate::membrane::{Bar2, Bar2Error, Tri3Error};
 use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};

@@ -1,8 +1,8 @@
 //! Bad input gets a typed error, never a panic or a NaN; failed paths keep their converged part.
 use dualfem::assemble::Assembler;
 use dualfem::material::{MaterialError, Mooney, NeoHookean};
-use dualfem::membrane::{Tri3, Tri3Error};
 use dualfem::membrane::mesh::{Meridian, TriMesh};
+use dualfem::membrane::{Tri3, Tri3Error};
 use dualfem::model::{ElementError, Model};
 use dualfem::solve::linear::LinearError;
 use dualfem::solve::{

@@ -220,7 +220,8 @@ fn bad_input_is_a_typed_error() {
     // a clamped stretched frustum chain: bad density, an unconverged state
     let n = 4;
     let mer =
-        dualfem::membrane::mesh::Meridian::new((0..=n).map(|i| (i as f64, 0.0)).collect(), 0.1).unwrap();
+        dualfem::membrane::mesh::Meridian::new((0..=n).map(|i| (i as f64, 0.0)).collect(), 0.1)
+            .unwrap();
     let model = dualfem::model::Model {
         x_ref: mer.x_ref(),
         elements: mer.elements,

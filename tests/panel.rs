@@ -3,8 +3,8 @@
 use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, MaterialError, MembraneEnergy};
 use dualfem::membrane::bar::hand_force_and_stiffness;
-use dualfem::membrane::{Axisym2, Bar2, Bar2Error, Tri3};
 use dualfem::membrane::mesh::TriMesh;
+use dualfem::membrane::{Axisym2, Bar2, Bar2Error, Tri3};
 use dualfem::model::Model;
 use dualfem::parts::{bar_elements, tri_elements, Parts, PartsError};
 use dualfem::scenes::panel::{self, PanelError, Params};

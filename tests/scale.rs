@@ -6,8 +6,8 @@
 use dualfem::assemble::Assembler;
 use dualfem::material::Mooney;
 use dualfem::membrane::fields::membrane_fields;
-use dualfem::membrane::Tri3;
 use dualfem::membrane::mesh::{check_rectangle, MeshError, TriMesh};
+use dualfem::membrane::Tri3;
 use dualfem::model::{Element, Model};
 use dualfem::report::vtk::{read_vtu, write_vtu, Field, TriangleMesh, VtkError};
 use dualfem::scenes::scale::{self, free_dofs, Params, ScaleError};

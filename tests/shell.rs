@@ -518,3 +518,21 @@ fn thin_shallow_cap_in_f32_matches_f64() {
         );
     }
 }
+
+#[test]
+fn fe_brackets_the_snap_threshold_lambdas_of_the_shallow_shell_solution() {
+    // The FE shell and the spectral shallow-shell solution are independent codes. Below the
+    // threshold λ the path stiffens monotonically (no limit point up to w = 3h); above it, the
+    // cap snaps. The exact solution's thresholds (clamped 3.3318, hinged 2.1437; see
+    // `exact_cap_threshold`) must lie inside the FE's brackets.
+    for (edge, below, above) in [(Edge::Clamped, 3.30, 3.36), (Edge::Hinged, 2.11, 2.17)] {
+        for (lam, snaps) in [(below, false), (above, true)] {
+            let mut p = Params::with_lambda(lam);
+            p.edge = edge;
+            let r = cap::run::<f64>(&p, 12, GAUSS, Method::ArcLength).unwrap();
+            let has_limit = r.limits.iter().any(|l| l.0 == CriticalKind::LimitMaximum);
+            eprintln!("{edge:?} λ = {lam}: limits {:?}", r.limits);
+            assert_eq!(has_limit, snaps, "{edge:?} λ = {lam}: {:?}", r.limits);
+        }
+    }
+}

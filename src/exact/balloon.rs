@@ -151,7 +151,6 @@ mod tests {
         // critical ratio α_c from G = G' = 0
         let uc = (19.0 + 396f64.sqrt()).cbrt();
         let ac = 3.0 * uc * uc / (4.0 * uc.powi(3) + 5.0);
-        println!("critical C2/C1 = {ac:.10}");
         assert!((ac - 0.2144).abs() < 1e-4);
         assert!(balloon_pressure_maximum(1.0, ac * (1.0 - 1e-6), r, h)
             .unwrap()
@@ -178,7 +177,28 @@ mod tests {
                 Err(ExactError::InvalidInput { name: n, .. }) if n == name
             ));
         }
-        println!("balloon C2=C1/9.5: lambda_max = {l:.10}, p_max = {p:.10e}");
+        // the scenes' balloon (C₂ = C₁/9.5, R = 2.54, H = 0.02): the maximum found by a direct
+        // golden-section search of p(λ) on (1, 3), independent of the root-finding above
+        let pp = |x: f64| balloon_pressure(1.75, 1.75 / 9.5, 2.54, 0.02, x);
+        let g = 0.5 * (5f64.sqrt() - 1.0);
+        let (mut a, mut b) = (1.0 + 1e-9, 3.0);
+        for _ in 0..120 {
+            let (x1, x2) = (b - g * (b - a), a + g * (b - a));
+            if pp(x1) < pp(x2) {
+                a = x1
+            } else {
+                b = x2
+            }
+        }
+        let l_search = 0.5 * (a + b);
+        // a maximum is flat: λ to √ε relative, p to ε relative
+        assert!((l - l_search).abs() < 1e-6 * l, "{l} vs {l_search}");
+        assert!(
+            (p - pp(l_search)).abs() < 1e-13 * p,
+            "{p} vs {}",
+            pp(l_search)
+        );
+        assert!((p - pp(l)).abs() < 1e-15 * p);
     }
 }
 

@@ -585,23 +585,43 @@ mod tests {
         (8.0, 1.13, 1.115, 1.109),
     ];
 
-    /// Printed table λ = 3.5..8 (both edges) with the discretisation error estimate
-    /// |q(N) − q(2N)|.
+    /// The module doc's results table (λ = 3.5..8, both edges) is what the code computes, to
+    /// the digits printed there; the discretisation error |q(N) − q(2N)| is below 1e-8.
     #[test]
     fn exact_cap_table() {
-        for i in 0..=9 {
+        let doc = include_str!("shallow_cap.rs");
+        let rows: Vec<Vec<f64>> = doc
+            .lines()
+            .filter_map(|l| l.strip_prefix("//! | "))
+            .filter(|l| l.starts_with(|c: char| c.is_ascii_digit()))
+            .map(|l| {
+                l.split('|')
+                    .filter_map(|c| c.trim().parse::<f64>().ok())
+                    .collect()
+            })
+            .collect();
+        assert_eq!(rows.len(), 10, "the doc table has λ = 3.5 … 8");
+        for (i, row) in rows.iter().enumerate() {
             let lam = 3.5 + 0.5 * i as f64;
-            for edge in [CapEdge::Clamped, CapEdge::Hinged] {
+            assert_eq!(row.len(), 5, "{row:?}");
+            assert_eq!(row[0], lam);
+            for (k, edge) in [CapEdge::Clamped, CapEdge::Hinged].into_iter().enumerate() {
                 let c = cap_limit_load(lam, &opts(edge, 0.3, DEFAULT_MODES)).unwrap();
                 let f = cap_limit_load(lam, &opts(edge, 0.3, 2 * DEFAULT_MODES)).unwrap();
-                eprintln!(
-                    "lambda {lam:4.1} {edge:?}: q_limit = {:.6}  w/h = {:.4}  |q(N)-q(2N)| = {:.1e}",
-                    c.q_limit,
-                    c.apex_w_over_h,
-                    (c.q_limit - f.q_limit).abs()
-                );
                 assert!((c.q_limit - f.q_limit).abs() < 1e-8);
                 assert!((c.apex_w_over_h - f.apex_w_over_h).abs() < 1e-7);
+                // printed to 6 and 3 decimals
+                let (q_doc, w_doc) = (row[1 + 2 * k], row[2 + 2 * k]);
+                assert!(
+                    (c.q_limit - q_doc).abs() <= 5e-7,
+                    "λ {lam} {edge:?}: q {} vs doc {q_doc}",
+                    c.q_limit
+                );
+                assert!(
+                    (c.apex_w_over_h - w_doc).abs() <= 5e-4,
+                    "λ {lam} {edge:?}: w/h {} vs doc {w_doc}",
+                    c.apex_w_over_h
+                );
             }
         }
     }
@@ -653,7 +673,10 @@ mod tests {
         ));
     }
 
-    /// The threshold λ below which the clamped cap has no limit point lies in (3.3, 3.4).
+    /// The thresholds λ below which the cap has no limit point: clamped 3.3318, hinged 2.1437.
+    /// Both lie inside the brackets that the independent FE shell finds (no limit point at
+    /// λ = 3.30 / 2.11, a limit point at 3.36 / 2.17: tests/shell.rs
+    /// `fe_brackets_the_snap_threshold_lambdas_of_the_shallow_shell_solution`).
     #[test]
     fn exact_cap_threshold() {
         let has = |lam: f64| clamped_cap_limit_load(lam).is_ok();
@@ -667,8 +690,8 @@ mod tests {
                 lo = mid
             }
         }
-        eprintln!("clamped threshold lambda in ({lo:.4}, {hi:.4})");
-        assert!(lo > 3.3 && hi < 3.4);
+        assert!(hi - lo < 1e-3);
+        assert!(lo > 3.30 && hi < 3.36, "clamped threshold in ({lo}, {hi})");
         let has = |lam: f64| hinged_cap_limit_load(lam).is_ok();
         let (mut lo, mut hi) = (2.0, 3.5);
         assert!(!has(lo) && has(hi));
@@ -680,7 +703,8 @@ mod tests {
                 lo = mid
             }
         }
-        eprintln!("hinged threshold lambda in ({lo:.4}, {hi:.4})");
+        assert!(hi - lo < 1e-3);
+        assert!(lo > 2.11 && hi < 2.17, "hinged threshold in ({lo}, {hi})");
     }
 
     /// The limit point is the maximum of the traced path up to it, and the path continues

@@ -1,8 +1,8 @@
 //! Post-processing of a deformed membrane: principal stretches, thickness and stresses per
 //! triangle, as VTK fields.
 use crate::material::MembraneEnergy;
-use crate::membrane::Tri3;
 use crate::membrane::mesh::TriMesh;
+use crate::membrane::Tri3;
 use crate::report::vtk::{Field, TriangleMesh};
 use nalgebra::{Matrix2, SVector};
 use num_dual::Dual2SVec;

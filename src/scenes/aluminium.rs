@@ -14,8 +14,8 @@
 //! history is committed at every converged load step and never by a failed one.
 use crate::assemble::Assembler;
 use crate::material::{ConstitutiveLaw, J2Plastic, LinearElastic};
-use crate::membrane::Tri3;
 use crate::membrane::mesh::TriMesh;
+use crate::membrane::Tri3;
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::SceneError;

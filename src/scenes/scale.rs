@@ -5,9 +5,9 @@
 //! 3(n − 1)² unknowns.
 use crate::assemble::Assembler;
 use crate::material::Mooney;
+use crate::membrane::mesh::{check_rectangle, MeshError, TriMesh};
 use crate::membrane::pressure::triangle_load_and_stiffness;
 use crate::membrane::Tri3;
-use crate::membrane::mesh::{check_rectangle, MeshError, TriMesh};
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::solve::linear::{LinearSolver, Ordering};

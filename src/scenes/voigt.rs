@@ -16,8 +16,8 @@
 use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_maximum};
 use crate::material::{LinearElastic, Mooney, Voigt};
-use crate::membrane::Tri3;
 use crate::membrane::mesh::{Meridian, TriMesh};
+use crate::membrane::Tri3;
 use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::aluminium::DeadPressure;

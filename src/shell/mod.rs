@@ -2,9 +2,9 @@
 //! cubic degenerate axisymmetric shell element (§5–6), linear elasticity in Lagrangian form
 //! (Eq. 7), pressure loading (Eq. 32).
 pub mod element;
-pub mod mesh;
 pub mod hand;
 pub mod mass;
+pub mod mesh;
 pub mod pressure;
 pub use crate::material::{ElasticError, LinearElastic};
 pub use element::{PressureKind, Shell4, ShellError, ShellNode};
