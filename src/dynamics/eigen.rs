@@ -163,12 +163,11 @@ fn symmetrized(k: &SparseColMat<usize, f64>) -> SparseColMat<usize, f64> {
 }
 
 /// y = A x for a sparse column matrix.
-fn matvec(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
+pub(crate) fn matvec(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
     let a = a.as_ref();
     y.iter_mut().for_each(|v| *v = 0.0);
     let (cp, ri, v) = (a.col_ptr(), a.row_idx(), a.val());
-    for j in 0..a.ncols() {
-        let xj = x[j];
+    for (j, &xj) in x.iter().enumerate().take(a.ncols()) {
         if xj == 0.0 {
             continue;
         }

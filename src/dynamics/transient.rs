@@ -22,13 +22,8 @@ fn solve(lu: &Lu<usize, f64>, b: &mut [f64]) {
 }
 
 fn matvec(a: &SparseColMat<usize, f64>, x: &[f64]) -> Vec<f64> {
-    let a = a.as_ref();
     let mut y = vec![0.0; a.nrows()];
-    for j in 0..a.ncols() {
-        for p in a.col_ptr()[j]..a.col_ptr()[j + 1] {
-            y[a.row_idx()[p]] += a.val()[p] * x[j];
-        }
-    }
+    super::eigen::matvec(a, x, &mut y);
     y
 }
 

@@ -95,6 +95,20 @@ fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
     0.5 * (lo + hi)
 }
 
+/// Inflation pressure of a thin spherical balloon of any incompressible W(I₁, I₂) at equibiaxial
+/// stretch λ, p(λ) = (4H/R)(1/λ − 1/λ⁷)(W₁ + λ²W₂) with W_k = ∂W/∂I_k at I₁ = 2λ² + λ⁻⁴,
+/// I₂ = λ⁴ + 2λ⁻² (for Mooney, W₁ = C₁, W₂ = C₂: [`balloon_pressure`]).
+pub fn balloon_pressure_invariants(
+    dw: impl Fn(f64, f64) -> (f64, f64),
+    radius: f64,
+    thickness: f64,
+    stretch: f64,
+) -> f64 {
+    let l = stretch;
+    let (w1, w2) = dw(2.0 * l * l + l.powi(-4), l.powi(4) + 2.0 * l.powi(-2));
+    4.0 * thickness / radius * (1.0 / l - 1.0 / l.powi(7)) * (w1 + l * l * w2)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -200,18 +214,4 @@ mod tests {
         );
         assert!((p - pp(l)).abs() < 1e-15 * p);
     }
-}
-
-/// Inflation pressure of a thin spherical balloon of any incompressible W(I₁, I₂) at equibiaxial
-/// stretch λ, p(λ) = (4H/R)(1/λ − 1/λ⁷)(W₁ + λ²W₂) with W_k = ∂W/∂I_k at I₁ = 2λ² + λ⁻⁴,
-/// I₂ = λ⁴ + 2λ⁻² (for Mooney, W₁ = C₁, W₂ = C₂: [`balloon_pressure`]).
-pub fn balloon_pressure_invariants(
-    dw: impl Fn(f64, f64) -> (f64, f64),
-    radius: f64,
-    thickness: f64,
-    stretch: f64,
-) -> f64 {
-    let l = stretch;
-    let (w1, w2) = dw(2.0 * l * l + l.powi(-4), l.powi(4) + 2.0 * l.powi(-2));
-    4.0 * thickness / radius * (1.0 / l - 1.0 / l.powi(7)) * (w1 + l * l * w2)
 }

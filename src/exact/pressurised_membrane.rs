@@ -8,11 +8,11 @@
 //! - [`foppl_square_coefficient`]: Föppl's energy (Ritz) method with one term per field, as in
 //!   Timoshenko & Woinowsky-Krieger §97 for a square of side 2a:
 //!   w = w₀ cos(πx/2a) cos(πy/2a), u = c sin(πx/a) cos(πy/2a), v = c sin(πy/a) cos(πx/2a).
-//!   The membrane energy is U = Eh/(2(1−ν²)) ∫ (ε_x² + ε_y² + 2νε_xε_y + ½(1−ν)γ²) = A c² + B c w₀²
-//!   + D w₀⁴ (the integrals are taken numerically here, not copied); minimising over c gives
-//!   U = k w₀⁴ Eh/(2(1−ν²)a²), k = D − B²/4A, and over w₀ against the work p w₀ (4a/π)²:
-//!   C = (8(1 − ν²)/(π² k))^{1/3}. A one-term Ritz solution is too stiff: C is a lower bound of
-//!   the true coefficient, which the converged finite-element path gives.
+//!   The membrane energy is U = Eh/(2(1−ν²)) ∫ (ε_x² + ε_y² + 2νε_xε_y + ½(1−ν)γ²) =
+//!   A c² + B c w₀² + D w₀⁴ (the integrals are taken numerically here, not copied); minimising
+//!   over c gives U = k w₀⁴ Eh/(2(1−ν²)a²), k = D − B²/4A, and over w₀ against the work
+//!   p w₀ (4a/π)²: C = (8(1 − ν²)/(π² k))^{1/3}. A one-term Ritz solution is too stiff: C is a
+//!   lower bound of the true coefficient, which the converged finite-element path gives.
 //! - [`hencky_circle`]: Hencky's exact solution for the clamped circular membrane (1915), by
 //!   shooting rather than from his series (whose published constants carry known errors, corrected
 //!   by Chien and by Campbell). With N_r = (E h p² a²)^{1/3} n(ρ), ρ = r/a, equilibrium and

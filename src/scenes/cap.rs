@@ -78,9 +78,8 @@ impl Params {
     }
     /// A clamped shallow cap with geometric parameter λ (ν = 0.3, R/h = 400).
     pub fn with_lambda(lambda: f64) -> Self {
-        let (radius, thickness, nu) = (400.0, 1.0, 0.3);
-        let alpha =
-            lambda / ((12.0f64 * (1.0 - nu * nu)).powf(0.25) * (radius / thickness as f64).sqrt());
+        let (radius, thickness, nu) = (400.0f64, 1.0f64, 0.3f64);
+        let alpha = lambda / ((12.0f64 * (1.0 - nu * nu)).powf(0.25) * (radius / thickness).sqrt());
         Self {
             radius,
             thickness,

@@ -285,9 +285,9 @@ pub fn prestressed_disk<F: Float>(
                     // M z, through aᵀMb with unit vectors would be n² — form it once
                     let mr = m.as_ref();
                     let mut out = vec![0.0; z.len()];
-                    for j in 0..mr.ncols() {
+                    for (j, &zj) in z.iter().enumerate().take(mr.ncols()) {
                         for q in mr.col_ptr()[j]..mr.col_ptr()[j + 1] {
-                            out[mr.row_idx()[q]] += mr.val()[q].as_f64() * z[j];
+                            out[mr.row_idx()[q]] += mr.val()[q].as_f64() * zj;
                         }
                     }
                     out

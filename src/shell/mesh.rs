@@ -41,6 +41,8 @@ impl<F: Float> CapMesh<F> {
     /// at z = R(1 − cos α) above the edge plane. `grading` > 1 makes elements shrink toward the
     /// edge geometrically (ratio of the first to the last element length). Gauss rule `n_xi` ×
     /// `n_eta`.
+    // the eight arguments are the cap's geometry, mesh and rule, each a plain number
+    #[allow(clippy::too_many_arguments)]
     pub fn spherical(
         radius: F,
         h: F,
@@ -103,7 +105,7 @@ impl<F: Float> CapMesh<F> {
         n_eta: usize,
     ) -> Result<Self, ShellError> {
         let nn = nodes.len();
-        if nn < 4 || (nn - 1) % 3 != 0 {
+        if nn < 4 || !(nn - 1).is_multiple_of(3) {
             return Err(ShellError::Meridian { nodes: nn });
         }
         let n = (nn - 1) / 3;

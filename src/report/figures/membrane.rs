@@ -23,7 +23,7 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ])?;
         }
         s.push(series(
-            &format!("{} FE ({} frusta)", c.material, p.elements),
+            format!("{} FE ({} frusta)", c.material, p.elements),
             c.points
                 .iter()
                 .map(|q| (q.stretch, q.pressure_fe))
@@ -35,7 +35,7 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             .map(|l| (l, balloon_exact(&p, c.material, l)))
             .collect();
         s.push(series(
-            &format!("{} closed form", c.material),
+            format!("{} closed form", c.material),
             exact,
             Style::Line,
         ));
