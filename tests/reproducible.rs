@@ -21,7 +21,7 @@ const CHEAP: [&str; 8] = [
     "balloon",
     "shallow_cap",
     "pmma_cap",
-    "creep_buckling",
+    "creep_life",
     "stiffened_panel",
     "voigt_creep",
     "balloon_modes",
