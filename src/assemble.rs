@@ -103,6 +103,23 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     history_offsets: Vec<usize>,
     /// The virgin history of the model.
     virgin: Vec<E::State>,
+    /// Which follower-pressure stiffness enters the tangent (the residual is unchanged).
+    pressure_tangent: PressureTangent,
+}
+
+/// The load stiffness −p ∂Q/∂x of a follower pressure in the tangent: exact (the non-symmetric
+/// AD/closed-form term), its symmetric part (what codes that need a symmetric tangent use), or
+/// none (the dead-load tangent). The residual always carries the follower load; only Newton's
+/// convergence changes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PressureTangent {
+    /// The exact ∂Q/∂x.
+    #[default]
+    Exact,
+    /// ½(∂Q/∂x + ∂Q/∂xᵀ), element by element.
+    Symmetrised,
+    /// Omitted.
+    None,
 }
 
 /// The free–free CSC pattern of a mesh, each element's scatter positions, the transpose map
@@ -328,6 +345,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             prescribed: vec![F::zero(); model.x_ref.len()],
             rotations,
             element_rotations,
+            pressure_tangent: PressureTangent::Exact,
         };
         for &(d, v) in &this.dofs.fixed {
             this.prescribed[d] = F::of(v);
@@ -352,6 +370,11 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         let pattern = this.pattern.take().expect("set above");
         this.metric = Some(SparseColMat::new(pattern, vals));
         Ok(this)
+    }
+
+    /// Choose the follower-pressure stiffness of the tangent (default [`PressureTangent::Exact`]).
+    pub fn set_pressure_tangent(&mut self, mode: PressureTangent) {
+        self.pressure_tangent = mode;
     }
 
     /// The CSC pattern of the tangent.
@@ -699,6 +722,11 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         } else {
             (SVector::zeros(), SMatrix::zeros())
         };
+        match self.pressure_tangent {
+            PressureTangent::Exact => {}
+            PressureTangent::Symmetrised => l = (l + l.transpose()) * F::HALF,
+            PressureTangent::None => l = SMatrix::zeros(),
+        }
         let rot = &self.element_rotations[idx];
         self.rotate_block(rot, Some(&mut f), Some(&mut k));
         self.rotate_block(rot, Some(&mut q), Some(&mut l));

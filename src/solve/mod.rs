@@ -1,11 +1,13 @@
 //! Solvers: sparse linear algebra, Newton–Raphson, path following. They see R(u, λ), K(u, λ) and
 //! q = −∂R/∂λ through [`Equilibrium`], nothing of elements or materials.
+pub mod control;
 pub mod error;
 pub mod linear;
 pub mod newton;
 pub mod path;
 pub mod time;
 
+pub use control::{displacement_control, FdJacobian, Undamped};
 pub use error::SolveError;
 pub use linear::{Inertia, LinearSolver};
 pub use newton::{newton, NewtonOptions, NewtonReport};
