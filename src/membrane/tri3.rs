@@ -240,7 +240,9 @@ impl<F: Float> Tri3<F> {
         history: &[L::State],
         dt: F,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
-        let f = self.deformation_gradient(&(x_ref + u));
+        // displacement form: F = Q + H with Q = ∂X/∂y and H = ∂u/∂y, never x = X + u (whose
+        // rounding would cost u its low digits where |X| ≫ |u|, as in f32)
+        let f = self.deformation_gradient(x_ref) + self.deformation_gradient(u);
         self.check(&(f.transpose() * f))?;
         let e = self.strain(x_ref, u);
         let virgin;
