@@ -10,7 +10,9 @@ pub mod plot;
 pub mod vtk;
 
 pub use csv::{write_csv, Cell, Table};
-pub use plot::{write_png, write_png_grid, Chart, Series, Style};
+pub use plot::{
+    write_category_grid, write_png, write_png_grid, CategoryGrid, Chart, Series, Style,
+};
 
 /// Errors of the reporting layer.
 #[derive(Debug, thiserror::Error)]

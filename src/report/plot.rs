@@ -687,6 +687,143 @@ fn attach_legend<'a, DB: DrawingBackend + 'a>(
     });
 }
 
+/// A categorical grid (a heat map of categories): rows × columns of cells, each filled with the
+/// colour of its category and optionally labelled; empty cells stay white. A legend names the
+/// categories.
+#[derive(Debug, Clone)]
+pub struct CategoryGrid {
+    pub title: String,
+    /// Row labels, top to bottom.
+    pub rows: Vec<String>,
+    /// Column labels, left to right.
+    pub columns: Vec<String>,
+    /// Category names with their RGB colours, in legend order.
+    pub categories: Vec<(String, (u8, u8, u8))>,
+    /// Cells: (row, column, category index, text drawn in the cell).
+    pub cells: Vec<(usize, usize, usize, String)>,
+    /// A note under the grid (what the colours mean, where the reasons are).
+    pub note: String,
+}
+
+/// Write a [`CategoryGrid`] as a PNG (size from the grid: columns as wide as the longest cell
+/// text, 44 px per row).
+pub fn write_category_grid(path: &Path, grid: &CategoryGrid) -> Result<(), ReportError> {
+    if grid.rows.is_empty() || grid.columns.is_empty() {
+        return Err(ReportError::Plot("empty category grid".into()));
+    }
+    for &(r, c, k, _) in &grid.cells {
+        if r >= grid.rows.len() || c >= grid.columns.len() || k >= grid.categories.len() {
+            return Err(ReportError::Plot(format!(
+                "grid cell ({r}, {c}, {k}) out of range"
+            )));
+        }
+    }
+    ensure_font()?;
+    ensure_parent(path)?;
+    let longest = grid
+        .cells
+        .iter()
+        .flat_map(|c| c.3.lines())
+        .map(|l| l.chars().count())
+        .max()
+        .unwrap_or(0) as i32;
+    let (cw, rh) = ((7 * longest + 14).max(150), 44i32);
+    let left = 8 + 9 * grid
+        .rows
+        .iter()
+        .map(|r| r.chars().count())
+        .max()
+        .unwrap_or(0) as i32;
+    let header_lines = grid
+        .columns
+        .iter()
+        .map(|c| c.chars().count().div_ceil(17).max(1))
+        .max()
+        .unwrap_or(1) as i32;
+    let top = 50 + 18 * header_lines + 10;
+    let legend_h = 40;
+    let w = left + cw * grid.columns.len() as i32 + 20;
+    let h = top + rh * grid.rows.len() as i32 + legend_h + 40;
+    let root = BitMapBackend::new(path, (w as u32, h as u32)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let title = TextStyle::from((FAMILY, 24).into_font()).color(&BLACK);
+    root.draw_text(&grid.title, &title, (10, 10))?;
+    let label = TextStyle::from((FAMILY, 15).into_font()).color(&BLACK);
+    let small = TextStyle::from((FAMILY, 12).into_font()).color(&BLACK);
+    // column labels: wrapped onto up to 4 lines of ~18 characters
+    for (j, c) in grid.columns.iter().enumerate() {
+        let mut lines: Vec<String> = vec![String::new()];
+        for word in c.split(' ') {
+            let cur = lines.last_mut().expect("one line");
+            if !cur.is_empty() && cur.chars().count() + word.chars().count() > 17 {
+                lines.push(word.to_string());
+            } else {
+                if !cur.is_empty() {
+                    cur.push(' ');
+                }
+                cur.push_str(word);
+            }
+        }
+        let n = lines.len() as i32;
+        for (l, text) in lines.iter().enumerate() {
+            root.draw_text(
+                text,
+                &label,
+                (left + cw * j as i32 + 6, top - 6 - 18 * (n - l as i32)),
+            )?;
+        }
+    }
+    for (i, r) in grid.rows.iter().enumerate() {
+        root.draw_text(r, &label, (6, top + rh * i as i32 + rh / 2 - 8))?;
+    }
+    for &(r, c, k, ref text) in &grid.cells {
+        let (x0, y0) = (left + cw * c as i32, top + rh * r as i32);
+        let (cr, cg, cb) = grid.categories[k].1;
+        root.draw(&Rectangle::new(
+            [(x0 + 1, y0 + 1), (x0 + cw - 1, y0 + rh - 1)],
+            RGBColor(cr, cg, cb).filled(),
+        ))?;
+        let dark = (cr as u32 + cg as u32 + cb as u32) < 330;
+        let st = if dark {
+            small.color(&WHITE)
+        } else {
+            small.clone()
+        };
+        for (l, line) in text.lines().take(2).enumerate() {
+            root.draw_text(line, &st, (x0 + 5, y0 + 5 + 17 * l as i32))?;
+        }
+    }
+    // grid lines
+    for i in 0..=grid.rows.len() as i32 {
+        let y = top + rh * i;
+        root.draw(&PathElement::new(
+            vec![(left, y), (left + cw * grid.columns.len() as i32, y)],
+            RGBColor(180, 180, 180),
+        ))?;
+    }
+    for j in 0..=grid.columns.len() as i32 {
+        let x = left + cw * j;
+        root.draw(&PathElement::new(
+            vec![(x, top), (x, top + rh * grid.rows.len() as i32)],
+            RGBColor(180, 180, 180),
+        ))?;
+    }
+    // legend
+    let ly = top + rh * grid.rows.len() as i32 + 14;
+    let mut x = left;
+    for (name, (cr, cg, cb)) in &grid.categories {
+        root.draw(&Rectangle::new(
+            [(x, ly), (x + 18, ly + 18)],
+            RGBColor(*cr, *cg, *cb).filled(),
+        ))?;
+        root.draw_text(name, &label, (x + 24, ly + 1))?;
+        x += 34 + 9 * name.chars().count() as i32;
+    }
+    root.draw_text(&grid.note, &small, (10, ly + legend_h - 4))?;
+    root.present()?;
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
