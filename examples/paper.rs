@@ -50,6 +50,8 @@ fn main() {
     }
     figures::print_table(&rows);
     println!("all scenes in {:.2} s", t.elapsed().as_secs_f64());
+    // the atlas (~4 s) would take the whole past 10 s: it has its own example
+    println!("stability atlas and work–precision charts: cargo run --release --example atlas");
     if failed {
         std::process::exit(1);
     }

@@ -6,6 +6,7 @@ pub mod assemble;
 pub mod dynamics;
 pub mod exact;
 pub mod figures;
+pub mod figures_atlas;
 pub mod figures_creep;
 pub mod figures_membrane_materials;
 pub mod figures_modes;

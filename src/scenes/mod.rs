@@ -30,9 +30,11 @@ pub enum SceneError {
     Path(String),
 }
 pub mod aluminium;
+pub mod atlas;
 pub mod disk;
 pub mod modes;
 pub mod panel;
 pub mod scale;
 pub mod sheet;
 pub mod voigt;
+pub mod work_precision;

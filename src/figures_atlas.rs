@@ -1,0 +1,185 @@
+//! The stability atlas and the work–precision charts as figures: `figures/stability_atlas.{csv,png}`,
+//! `figures/work_precision.csv` and `figures/work_precision_<scene>.png`. The runs are in
+//! `scenes::atlas` and `scenes::work_precision`.
+use crate::figures::{Comparison, FigureError};
+use crate::report::{
+    write_category_grid, write_csv, write_png, CategoryGrid, Cell, Chart, Series, Style, Table,
+};
+use crate::scenes::atlas::{cells, AtlasCell, Outcome};
+use crate::scenes::work_precision::{self, SceneStudy};
+use std::path::Path;
+
+fn colour(o: Outcome) -> (u8, u8, u8) {
+    match o {
+        Outcome::Converged => (44, 160, 44),
+        Outcome::Inaccurate => (188, 189, 34),
+        Outcome::Oscillating => (255, 187, 120),
+        Outcome::WrongBranch => (255, 127, 14),
+        Outcome::Stalled => (214, 39, 40),
+        Outcome::Diverged => (140, 20, 20),
+        Outcome::Singular => (148, 103, 189),
+        Outcome::Inverted => (90, 90, 90),
+    }
+}
+
+/// Write the atlas of `cells` (CSV and PNG) into `dir`.
+pub fn write_atlas(dir: &Path, cells: &[AtlasCell]) -> Result<(), FigureError> {
+    let mut t = Table::new(&[
+        "scene",
+        "method",
+        "outcome",
+        "reason",
+        "iterations",
+        "wall_ms",
+        "error",
+    ]);
+    for c in cells {
+        t.push(vec![
+            c.scene.into(),
+            c.method.clone().into(),
+            c.outcome.name().into(),
+            c.reason.replace(',', ";").into(),
+            c.iterations.into(),
+            c.wall_ms.into(),
+            c.error.map_or(Cell::Text(String::new()), Cell::from),
+        ])?;
+    }
+    write_csv(&dir.join("stability_atlas.csv"), &t)?;
+    let mut rows: Vec<&'static str> = Vec::new();
+    for c in cells {
+        if !rows.contains(&c.scene) {
+            rows.push(c.scene);
+        }
+    }
+    let slots = rows
+        .iter()
+        .map(|r| cells.iter().filter(|c| c.scene == *r).count())
+        .max()
+        .unwrap_or(0);
+    let all = Outcome::all();
+    let mut grid_cells = Vec::new();
+    for (i, r) in rows.iter().enumerate() {
+        for (j, c) in cells.iter().filter(|c| c.scene == *r).enumerate() {
+            let k = all.iter().position(|o| *o == c.outcome).unwrap_or(0);
+            let detail = match c.error {
+                Some(e) => format!("{} · {} it · err {:.1e}", c.outcome.name(), c.iterations, e),
+                None => format!("{} · {} it", c.outcome.name(), c.iterations),
+            };
+            grid_cells.push((i, j, k, format!("{}\n{detail}", c.method)));
+        }
+    }
+    let grid = CategoryGrid {
+        title: "Stability atlas: every cell a run, coloured by the outcome the code detected"
+            .into(),
+        rows: rows.iter().map(|r| r.to_string()).collect(),
+        columns: (1..=slots).map(|j| format!("method {j}")).collect(),
+        categories: all
+            .iter()
+            .map(|o| (o.name().to_string(), colour(*o)))
+            .collect(),
+        cells: grid_cells,
+        note: "err: relative error against the scene's exact or converged reference; the detected reasons are in stability_atlas.csv".into(),
+    };
+    write_category_grid(&dir.join("stability_atlas.png"), &grid)?;
+    Ok(())
+}
+
+/// Run the atlas and write it.
+pub fn stability_atlas(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    let cells = cells::all()?;
+    write_atlas(dir, &cells)?;
+    Ok(Vec::new())
+}
+
+/// Write the work–precision CSV (all scenes) and one chart per scene.
+pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), FigureError> {
+    let mut t = Table::new(&[
+        "scene",
+        "model",
+        "method",
+        "precision",
+        "error",
+        "wall_ms",
+        "iterations",
+    ]);
+    for s in studies {
+        for r in &s.rows {
+            t.push(vec![
+                s.scene.into(),
+                r.model.clone().into(),
+                r.method.clone().into(),
+                r.precision.into(),
+                r.error.into(),
+                r.wall_ms.into(),
+                r.iterations.into(),
+            ])?;
+        }
+    }
+    write_csv(&dir.join("work_precision.csv"), &t)?;
+    for s in studies {
+        // one series per (model kind, method, precision); the models along it in the order run
+        // (refinement), or the step sizes of one method
+        let key =
+            |r: &work_precision::Row| (model_kind(&r.model), series_key(&r.method), r.precision);
+        let mut keys = Vec::new();
+        for r in &s.rows {
+            if !keys.contains(&key(r)) {
+                keys.push(key(r));
+            }
+        }
+        let series = keys
+            .iter()
+            .map(|k| {
+                let pts: Vec<(f64, f64)> = s
+                    .rows
+                    .iter()
+                    .filter(|r| key(r) == *k)
+                    .map(|r| (r.wall_ms, r.error.max(1e-16).log10()))
+                    .collect();
+                let style = if pts.len() > 1 {
+                    Style::LineMarkers
+                } else {
+                    Style::Markers
+                };
+                Series::new(format!("{} {} {}", k.0, k.1, k.2), pts, style)
+            })
+            .collect();
+        let mut chart = Chart::with_series(
+            format!("work–precision, {}: {}", s.scene, s.quantity),
+            "wall time of the whole run [ms]",
+            format!("log₁₀ relative error vs {} [-]", s.against),
+            series,
+        );
+        chart.log_x = true;
+        write_png(&dir.join(format!("work_precision_{}.png", s.scene)), &chart)?;
+    }
+    Ok(())
+}
+
+/// The kind of a model name (`axisym-25` → `axisym`, `5el` → `shell`).
+fn model_kind(model: &str) -> String {
+    match model.find('-') {
+        Some(i) => model[..i].to_string(),
+        None => "shell".into(),
+    }
+}
+
+/// Methods that differ only in a step size share a series (the step varies along it).
+fn series_key(method: &str) -> String {
+    if let Some(i) = method.find(" dq=") {
+        return method[..i].to_string();
+    }
+    if let Some(i) = method.rfind(' ') {
+        if method.ends_with("/decade") {
+            return method[..i].to_string();
+        }
+    }
+    method.to_string()
+}
+
+/// Run the work–precision study and write it.
+pub fn work_precision(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    let studies = work_precision::all()?;
+    write_work_precision(dir, &studies)?;
+    Ok(Vec::new())
+}

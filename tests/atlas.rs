@@ -1,0 +1,139 @@
+//! The stability atlas's qualitative findings, pinned (outcomes and rates, not timings).
+use dualfem::scenes::atlas::{cells, AtlasCell, Outcome};
+
+fn cell<'a>(cells: &'a [AtlasCell], method: &str) -> &'a AtlasCell {
+    cells
+        .iter()
+        .find(|c| c.method == method)
+        .unwrap_or_else(|| panic!("no cell {method}"))
+}
+
+#[test]
+fn balloon_load_control_fails_past_the_pressure_maximum_arc_length_passes() {
+    let c = cells::balloon_paths().unwrap();
+    let lc = cell(&c, "load control");
+    assert!(
+        matches!(
+            lc.outcome,
+            Outcome::WrongBranch | Outcome::Stalled | Outcome::Diverged
+        ),
+        "{lc:?}"
+    );
+    assert!(!lc.reason.is_empty());
+    for m in ["arc length", "displacement control"] {
+        let a = cell(&c, m);
+        assert_eq!(a.outcome, Outcome::Converged, "{a:?}");
+        // the closed-form pressure maximum, to the 32-frustum discretisation error
+        assert!(a.error.unwrap() < 2e-3, "{a:?}");
+    }
+}
+
+#[test]
+fn hinged_cap_and_pmma_window_load_control_stops_at_the_snap_arc_length_passes() {
+    for c in [
+        cells::hinged_cap_paths().unwrap(),
+        cells::pmma_paths().unwrap(),
+    ] {
+        let lc = cell(&c, "load control");
+        assert_ne!(lc.outcome, Outcome::Converged, "{lc:?}");
+        let al = cell(&c, "arc length");
+        assert_eq!(al.outcome, Outcome::Converged, "{al:?}");
+        let dc = cell(&c, "displacement control");
+        assert_ne!(dc.outcome, Outcome::Stalled, "{dc:?}");
+    }
+}
+
+#[test]
+fn flat_disk_needs_the_damped_start() {
+    let c = cells::flat_start(25).unwrap();
+    let plain = cell(&c, "plain Newton");
+    assert!(
+        matches!(plain.outcome, Outcome::Singular | Outcome::Stalled),
+        "{plain:?}"
+    );
+    assert_eq!(cell(&c, "damped start").outcome, Outcome::Converged);
+}
+
+#[test]
+fn dead_load_tangent_loses_quadratic_convergence_symmetrised_keeps_it_on_closed_boundaries() {
+    let c = cells::pressure_tangents().unwrap();
+    for scene in ["disk (pressure tangent)", "balloon (pressure tangent)"] {
+        let of = |m: &str| {
+            c.iter()
+                .find(|x| x.scene == scene && x.method == m)
+                .unwrap()
+        };
+        let exact = of("exact pressure tangent");
+        assert_eq!(exact.outcome, Outcome::Converged);
+        assert!(exact.reason.starts_with("quadratic"), "{exact:?}");
+        // the assembled follower stiffness of a pressure on a surface with a fixed (or
+        // symmetry-plane) boundary is symmetric: symmetrising changes nothing here
+        let sym = of("symmetrised pressure tangent");
+        assert!(sym.reason.starts_with("quadratic"), "{sym:?}");
+        assert_eq!(sym.iterations, exact.iterations);
+        let none = of("no pressure tangent");
+        assert!(
+            none.outcome != Outcome::Converged || none.reason.starts_with("linear"),
+            "{none:?}"
+        );
+        assert!(none.iterations > 2 * exact.iterations, "{none:?}");
+    }
+}
+
+#[test]
+fn f32_agrees_with_f64_on_the_thin_flat_membrane() {
+    let c = cells::precision().unwrap();
+    // the axisymmetric model; the f32 triangle sector still stalls at its damped start (see
+    // the atlas)
+    for x in c.iter().filter(|x| x.method.starts_with("f32 axisym")) {
+        assert_eq!(x.outcome, Outcome::Converged, "{x:?}");
+        // pressure at pole stretch 3 of the natural-rubber disk, f32 against f64
+        assert!(x.error.unwrap() < 1e-4, "{x:?}");
+    }
+}
+
+#[test]
+fn reduced_gauss_rules_fail_on_the_thin_cap_full_and_three_point_rules_converge() {
+    let c = cells::reduced_gauss().unwrap();
+    for m in ["Gauss 4×3", "Gauss 3×3"] {
+        assert_eq!(cell(&c, m).outcome, Outcome::Converged, "{:?}", cell(&c, m));
+    }
+    // two or one points along the meridian, or one through the thickness: no first step
+    for m in ["Gauss 2×3", "Gauss 1×3", "Gauss 4×1"] {
+        let x = cell(&c, m);
+        assert!(
+            matches!(x.outcome, Outcome::Singular | Outcome::Stalled),
+            "{x:?}"
+        );
+    }
+}
+
+#[test]
+fn one_correction_creep_schemes_are_less_accurate_than_newton() {
+    let c = cells::creep_schemes().unwrap();
+    let newton = cell(&c, "newton");
+    assert_eq!(newton.outcome, Outcome::Converged);
+    for m in ["paper", "paper-fix"] {
+        let x = cell(&c, m);
+        assert!(
+            x.outcome != Outcome::Converged || x.error.unwrap_or(1.0) > 0.01,
+            "{x:?}"
+        );
+    }
+}
+
+#[test]
+fn tangent_routes_agree_on_the_balloon() {
+    let s = dualfem::scenes::work_precision::balloon().unwrap();
+    let at16: Vec<f64> = s
+        .rows
+        .iter()
+        .filter(|r| r.model == "axisym-16" && r.precision == "f64")
+        .map(|r| r.error)
+        .collect();
+    // production AD, element-level AD, hand-derived and FD Jacobian: the same discrete answer
+    assert_eq!(at16.len(), 4);
+    for e in &at16 {
+        assert!((e - at16[0]).abs() < 1e-9, "{at16:?}");
+    }
+}
