@@ -484,11 +484,17 @@ fn cap_limit<F: Float>(
             .find(|l| l.0 == CriticalKind::LimitMaximum)
             .map(|l| l.2)
             .ok_or(SceneError::Path("no limit point".into()))?,
-        cap::Method::LoadReversal { .. } => r
-            .points
-            .iter()
-            .map(|p| p.1)
-            .fold(f64::NEG_INFINITY, f64::max),
+        cap::Method::LoadReversal { .. } => {
+            // the first load maximum (the path rises again past its minimum)
+            let mut best = f64::NEG_INFINITY;
+            for p in &r.points {
+                if p.1 < best {
+                    break;
+                }
+                best = p.1;
+            }
+            best
+        }
     };
     Ok((q, r.iterations))
 }
