@@ -510,8 +510,7 @@ fn method_name(m: cap::Method) -> String {
 fn cap_study(
     scene: &'static str,
     p: &cap::Params,
-    reference: f64,
-    what: String,
+    (reference, what): (f64, String),
     labels: (&'static str, &'static str),
     meshes: &[usize],
     base_n: usize,
@@ -581,9 +580,11 @@ pub fn shallow_cap() -> Result<SceneStudy, SceneError> {
     cap_study(
         "shallow_cap",
         &p,
-        exact,
-        format!(
-            "hinged-cap limit load q = p/p_cl against the exact shallow-shell value {exact:.5}"
+        (
+            exact,
+            format!(
+                "hinged-cap limit load q = p/p_cl against the exact shallow-shell value {exact:.5}"
+            ),
         ),
         ("hinged-cap limit load q", "exact shallow-shell"),
         &[2, 3, 4, 5, 8, 12],
@@ -599,8 +600,12 @@ pub fn pmma() -> Result<SceneStudy, SceneError> {
     cap_study(
         "pmma",
         &p,
-        reference,
-        format!("upper critical q = p/p_cl against the converged 24-element value {reference:.5}"),
+        (
+            reference,
+            format!(
+                "upper critical q = p/p_cl against the converged 24-element value {reference:.5}"
+            ),
+        ),
         ("upper critical load q", "converged 24 el"),
         &[2, 3, 4, 6, 12],
         6,
