@@ -10,6 +10,8 @@ fn main() {
     let (rows, failed) = run_scenes(Path::new("figures"), &names);
     print_table(&rows);
     println!("all scenes in {:.2} s", t.elapsed().as_secs_f64());
+    // the atlas (~5 s) would take the whole past 10 s: it has its own example
+    println!("stability atlas and work–precision charts: cargo run --release --example atlas");
     if failed > 0 {
         std::process::exit(1);
     }

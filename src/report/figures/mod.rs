@@ -4,6 +4,7 @@
 use crate::report::{Chart, ReportError, Series, Style};
 use crate::scenes::SceneError;
 
+pub mod atlas;
 pub mod creep;
 pub mod membrane;
 pub mod membrane_materials;
