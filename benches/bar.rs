@@ -28,13 +28,13 @@ fn bar_group<F: Float>(c: &mut Criterion, name: &str) {
         b.iter(|| bar.force_and_stiffness(black_box(&m), black_box(&x)))
     });
     g.bench_function("hand", |b| {
-        b.iter(|| hand_force_and_stiffness(m.young, black_box(&bar), black_box(&x)))
+        b.iter(|| hand_force_and_stiffness(m.young(), black_box(&bar), black_box(&x)))
     });
     g.finish();
 }
 
 fn assembly(c: &mut Criterion, (nx, ny): (usize, usize)) {
-    let mesh = TriMesh::<f64>::rectangle(76.2, 25.4, nx, ny);
+    let mesh = TriMesh::<f64>::rectangle(76.2, 25.4, nx, ny).unwrap();
     let (els, conn) = mesh.elements(0.127).unwrap();
     let mut constraints = Vec::new();
     for (k, x) in mesh.nodes.iter().enumerate() {
@@ -55,7 +55,7 @@ fn assembly(c: &mut Criterion, (nx, ny): (usize, usize)) {
     };
     let n = els.len();
     let (whole, left, right) = (model(0..n), model(0..n / 2), model(n / 2..n));
-    let one = Assembler::new(&whole);
+    let one = Assembler::new(&whole).unwrap();
     let single = Parts::builder().part("all", &whole).build().unwrap();
     let two = Parts::builder()
         .part("left", &left)

@@ -340,7 +340,7 @@ fn main() {
         }
         // 50 000-dof prestressed triangle disk: assembly of K and M, then 6 modes
         let rings = 74;
-        let mesh = sm::full_disk(10.0f64, rings);
+        let mesh = sm::full_disk(10.0f64, rings).unwrap();
         let (elements, connectivity) = mesh.elements(0.1).unwrap();
         let mut constraints = Vec::new();
         for (i, x) in mesh.nodes.iter().enumerate() {
@@ -356,7 +356,7 @@ fn main() {
             pressure: 0.0,
             constraints,
         };
-        let asm = dualfem::assemble::Assembler::new(&model);
+        let asm = dualfem::assemble::Assembler::new(&model).unwrap();
         let u: Vec<f64> = asm
             .dofs
             .free
@@ -369,7 +369,7 @@ fn main() {
                 }
             })
             .collect();
-        let mass = dualfem::dynamics::MassAssembler::new(&model, &asm.dofs, &[]);
+        let mass = dualfem::dynamics::MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
         let opts = dualfem::dynamics::EigenOptions::new(6);
         let (spec, ms) = time(|| {
             dualfem::dynamics::modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap()

@@ -43,6 +43,81 @@ pub enum AssemblyError {
         dof: usize,
         ndof: usize,
     },
+    /// The model lists a different number of elements and connectivity rows.
+    #[error("the model has {elements} elements but {connectivity} connectivity rows")]
+    ElementCount {
+        elements: usize,
+        connectivity: usize,
+    },
+    /// Constraint number `constraint` (0-based in the model's list) names a dof the model does
+    /// not have.
+    #[error("constraint {constraint} names dof {dof}, the model has {ndof}")]
+    ConstraintOutOfRange {
+        constraint: usize,
+        dof: usize,
+        ndof: usize,
+    },
+    /// The same dof is constrained twice to different displacements.
+    #[error("dof {dof} is constrained twice, to {first} and to {second}")]
+    ConflictingConstraint { dof: usize, first: f64, second: f64 },
+    /// A rotated nodal frame names a dof the model does not have, or the same dof twice.
+    #[error("rotated frame {frame} names dofs ({a}, {b}), the model has {ndof}")]
+    FrameOutOfRange {
+        frame: usize,
+        a: usize,
+        b: usize,
+        ndof: usize,
+    },
+    /// An input that must be finite is NaN or infinite: `what` says which (a reference
+    /// position, a prescribed displacement, the pressure, a frame angle), `index` its position
+    /// in the model's list.
+    #[error("{what} {index} is not finite ({value})")]
+    NonFinite {
+        what: &'static str,
+        index: usize,
+        value: f64,
+    },
+    /// An element's own data are invalid (a thickness or area set to zero, a negative or NaN
+    /// value past the validating constructor).
+    #[error(transparent)]
+    Element(#[from] ElementError),
+}
+
+/// Check a model's inputs before anything is built from them: as many connectivity rows as
+/// elements, finite reference positions, pressure and prescribed displacements, and every
+/// element's own data (see [`Element::validate`]). Indices are checked by [`DofMap::new`] and
+/// the pattern analysis.
+fn check_model<F: Float, E: Element<F, M, N>, M, const N: usize>(
+    model: &Model<F, E, M, N>,
+) -> Result<(), AssemblyError> {
+    if model.elements.len() != model.connectivity.len() {
+        return Err(AssemblyError::ElementCount {
+            elements: model.elements.len(),
+            connectivity: model.connectivity.len(),
+        });
+    }
+    let non_finite = |what, index, value: F| {
+        if value.is_finite() {
+            Ok(())
+        } else {
+            Err(AssemblyError::NonFinite {
+                what,
+                index,
+                value: value.as_f64(),
+            })
+        }
+    };
+    for (i, &x) in model.x_ref.iter().enumerate() {
+        non_finite("reference position of dof", i, x)?;
+    }
+    non_finite("pressure", 0, model.pressure)?;
+    for (i, &(_, v)) in model.constraints.iter().enumerate() {
+        non_finite("prescribed displacement of constraint", i, v)?;
+    }
+    for (i, e) in model.elements.iter().enumerate() {
+        e.validate(i)?;
+    }
+    Ok(())
 }
 
 /// Raw pointer shared by the element loop; writes through it go to entries that no other
@@ -256,32 +331,42 @@ fn analyse<const N: usize>(
 }
 
 impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F, E, M, N> {
-    /// Number the dofs and analyse the tangent's sparsity pattern.
+    /// Check the model, number the dofs and analyse the tangent's sparsity pattern.
     ///
-    /// # Panics
-    /// If the model is malformed (a connectivity entry out of range) or has more than 4·10⁹
-    /// tangent non-zeros; [`Self::try_new`] reports those as errors.
-    pub fn new(model: &'m Model<F, E, M, N>) -> Self {
-        Self::try_with_frames(model, &[]).expect("well-formed model")
+    /// Errors: a connectivity, constraint or frame index out of range, a dof constrained twice
+    /// to different values, as many elements as connectivity rows not given, a non-finite
+    /// reference position, pressure or prescribed displacement, invalid element data
+    /// ([`Element::validate`]), or more than 4·10⁹ tangent non-zeros.
+    pub fn new(model: &'m Model<F, E, M, N>) -> Result<Self, AssemblyError> {
+        Self::with_frames(model, &[])
     }
 
-    /// As [`Self::new`], with typed errors.
+    /// The same as [`Self::new`]; kept for callers written when `new` panicked.
     pub fn try_new(model: &'m Model<F, E, M, N>) -> Result<Self, AssemblyError> {
-        Self::try_with_frames(model, &[])
+        Self::with_frames(model, &[])
     }
 
     /// As [`Self::new`], with the dof pairs (a, b) of some nodes expressed in a frame rotated by
     /// β about the third axis (ũ_a along (cos β, sin β), ũ_b along (−sin β, cos β)); the model's
     /// constraints then act on ũ — e.g. ũ_b = 0 on a symmetry plane at angle β.
-    pub fn with_frames(model: &'m Model<F, E, M, N>, frames: &[(usize, usize, F)]) -> Self {
-        Self::try_with_frames(model, frames).expect("well-formed model")
-    }
-
-    /// As [`Self::with_frames`], with typed errors.
-    pub fn try_with_frames(
+    pub fn with_frames(
         model: &'m Model<F, E, M, N>,
         frames: &[(usize, usize, F)],
     ) -> Result<Self, AssemblyError> {
+        check_model(model)?;
+        let ndof = model.x_ref.len();
+        for (frame, &(a, b, beta)) in frames.iter().enumerate() {
+            if a >= ndof || b >= ndof || a == b {
+                return Err(AssemblyError::FrameOutOfRange { frame, a, b, ndof });
+            }
+            if !beta.is_finite() {
+                return Err(AssemblyError::NonFinite {
+                    what: "angle of rotated frame",
+                    index: frame,
+                    value: beta.as_f64(),
+                });
+            }
+        }
         let rotations: Vec<(usize, usize, F, F)> = frames
             .iter()
             .map(|&(a, b, beta)| (a, b, beta.cos(), beta.sin()))
@@ -300,7 +385,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
                     .collect()
             })
             .collect();
-        let dofs = DofMap::new(model.x_ref.len(), &model.constraints);
+        let dofs = DofMap::new(model.x_ref.len(), &model.constraints)?;
         let Pattern {
             symbolic,
             scatter,
@@ -424,6 +509,10 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     }
 
     /// Full displacement vector (all dofs) from the free unknowns at load factor λ.
+    ///
+    /// # Panics
+    /// If `u` has fewer entries than the model has unknowns (the evaluations check this and
+    /// return [`ElementError::Unknowns`] instead).
     pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
         let mut full = vec![F::zero(); self.model.x_ref.len()];
         for (i, &d) in self.dofs.free.iter().enumerate() {
@@ -442,6 +531,9 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     }
 
     /// Current positions x = X + u of all dofs.
+    ///
+    /// # Panics
+    /// As [`Self::full_displacement`].
     pub fn positions(&self, u: &[F], lambda: F) -> Vec<F> {
         let full = self.full_displacement(u, lambda);
         self.model
@@ -460,6 +552,19 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     /// The history records of element `idx`.
     fn element_history<'h>(&self, history: &'h [E::State], idx: usize) -> &'h [E::State] {
         &history[self.history_offsets[idx]..self.history_offsets[idx + 1]]
+    }
+
+    /// Check that a displacement vector has one entry per unknown.
+    fn check_unknowns(&self, u: &[F]) -> Result<(), ElementError> {
+        let expected = self.dofs.free.len();
+        if u.len() == expected {
+            Ok(())
+        } else {
+            Err(ElementError::Unknowns {
+                expected,
+                got: u.len(),
+            })
+        }
     }
 
     /// Check that a history belongs to this model.
@@ -484,6 +589,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         history: &[E::State],
         dt: F,
     ) -> Result<Vec<E::State>, ElementError> {
+        self.check_unknowns(u)?;
         self.check_history(history)?;
         let full = self.full_displacement(u, lambda);
         let mut next = history.to_vec();
@@ -523,6 +629,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
 
     /// Nodal forces f_int − λ p Q at every dof (reactions at constrained dofs), virgin history.
     pub fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, ElementError> {
+        self.check_unknowns(u)?;
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = self
             .model
@@ -798,6 +905,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         history: &[E::State],
         dt: F,
     ) -> Result<Evaluation<F>, ElementError> {
+        self.check_unknowns(u)?;
         self.check_history(history)?;
         let model = self.model;
         let full = self.full_displacement(u, lambda);
@@ -878,6 +986,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         history: &[E::State],
         dt: F,
     ) -> Result<ResidualEvaluation<F>, ElementError> {
+        self.check_unknowns(u)?;
         self.check_history(history)?;
         let model = self.model;
         let full = self.full_displacement(u, lambda);

@@ -505,7 +505,8 @@ fn inflated_quarter_disk(
     ),
     String,
 > {
-    let mesh = TriMesh::<f64>::sector(p.radius, std::f64::consts::FRAC_PI_2, rings, m);
+    let mesh = TriMesh::<f64>::sector(p.radius, std::f64::consts::FRAC_PI_2, rings, m)
+        .map_err(|e| e.to_string())?;
     let (elements, connectivity) = mesh
         .elements(p.thickness)
         .map_err(|(e, err)| format!("triangle {e}: {err}"))?;
@@ -571,7 +572,7 @@ pub fn vtk_scenes(dir: &Path) -> Result<(), FigureError> {
     // the sheet: a quarter (centre lines held), grip at x = 10 cm pulled by 10 cm and clamped
     let sp = crate::scenes::sheet::Params::paper(20.0);
     let half = sp.side / 2.0;
-    let mesh = TriMesh::<f64>::rectangle(half, half, 8, 8);
+    let mesh = TriMesh::<f64>::rectangle(half, half, 8, 8).map_err(|e| fail(e.to_string()))?;
     let (elements, connectivity) = mesh
         .elements(sp.thickness)
         .map_err(|(e, err)| fail(format!("triangle {e}: {err}")))?;

@@ -10,6 +10,15 @@ pub enum MeshError {
     /// Zero cells in a direction.
     #[error("a mesh needs at least one cell in each direction, got {nx} × {ny}")]
     NoCells { nx: usize, ny: usize },
+    /// A count of rings, segments or nodes per ring outside what the builder can mesh (fewer
+    /// than two rings of spokes, zero segments, more segments than fit in a full turn …).
+    #[error("mesh count {name} = {value} must lie in {min} ..= {max}")]
+    Count {
+        name: &'static str,
+        value: usize,
+        min: usize,
+        max: usize,
+    },
     /// A side length that is not positive and finite.
     #[error("mesh size {name} = {value} must be positive and finite")]
     BadSize { name: &'static str, value: f64 },
@@ -80,6 +89,31 @@ pub fn check_rectangle(
     Ok(())
 }
 
+/// Largest ring (or per-ring) count of the polar meshes: far more than any scene needs, small
+/// enough that node counts cannot overflow.
+const MAX_RINGS: usize = 1 << 16;
+
+fn positive_size(name: &'static str, value: f64) -> Result<(), MeshError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(MeshError::BadSize { name, value })
+    }
+}
+
+fn count(name: &'static str, value: usize, min: usize, max: usize) -> Result<(), MeshError> {
+    if (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(MeshError::Count {
+            name,
+            value,
+            min,
+            max,
+        })
+    }
+}
+
 /// A meridian of `n` frusta through the points `(R, Z)` (n + 1 of them); dofs (r, z) per node.
 pub struct Meridian<F: Float> {
     /// Reference (R, Z) of each node.
@@ -91,8 +125,15 @@ pub struct Meridian<F: Float> {
 }
 
 impl<F: Float> Meridian<F> {
-    /// Frusta joining consecutive points.
+    /// Frusta joining consecutive points: at least two points ([`Axisym2Error::Meridian`]), a
+    /// positive finite thickness ([`Axisym2Error::Thickness`]), no degenerate frustum.
     pub fn new(points: Vec<(F, F)>, thickness: F) -> Result<Self, Axisym2Error> {
+        if points.len() < 2 {
+            return Err(Axisym2Error::Meridian {
+                points: points.len(),
+            });
+        }
+        crate::membrane::axisym2::check_thickness(thickness)?;
         let mut elements = Vec::new();
         let mut connectivity = Vec::new();
         for i in 0..points.len() - 1 {
@@ -125,14 +166,20 @@ pub struct TriMesh<F: Float> {
 }
 
 impl<F: Float> TriMesh<F> {
-    /// Element geometries and dof connectivity.
+    /// Element geometries and dof connectivity; a failing triangle is named by its index (a
+    /// thickness that is not positive and finite, a node index out of range, a degenerate
+    /// triangle).
     pub fn elements(
         &self,
         thickness: F,
     ) -> Result<(Vec<Tri3<F>>, Vec<[usize; 9]>), (usize, Tri3Error)> {
         let mut els = Vec::with_capacity(self.triangles.len());
         let mut conn = Vec::with_capacity(self.triangles.len());
+        let nodes = self.nodes.len();
         for (e, t) in self.triangles.iter().enumerate() {
+            if let Some(&node) = t.iter().find(|&&n| n >= nodes) {
+                return Err((e, Tri3Error::Node { node, nodes }));
+            }
             els.push(
                 Tri3::new(
                     [self.nodes[t[0]], self.nodes[t[1]], self.nodes[t[2]]],
@@ -150,23 +197,43 @@ impl<F: Float> TriMesh<F> {
         self.nodes.iter().flat_map(|p| [p.x, p.y, p.z]).collect()
     }
 
-    /// [`Self::rectangle`] with the request checked first (see [`check_rectangle`]): zero cells,
-    /// non-finite or non-positive sides and a mesh that would not fit in memory are errors.
+    /// The same as [`Self::rectangle`] (which checks its request too); kept for callers written
+    /// when only this form was checked.
     pub fn try_rectangle(lx: F, ly: F, nx: usize, ny: usize) -> Result<Self, MeshError> {
-        check_rectangle(
-            lx.as_f64(),
-            ly.as_f64(),
-            nx,
-            ny,
-            rectangle_bytes_per_cell::<F>(),
-        )?;
-        Ok(Self::rectangle(lx, ly, nx, ny))
+        Self::rectangle(lx, ly, nx, ny)
     }
 
     /// A circular sector of radius `a` and opening angle `angle` (radians) between the x-axis and
     /// the ray at `angle`: `rings` rings of nodes, ring k with k·m + 1 nodes (m = nodes per ring
     /// step, ≥ 1), the pole at the origin. Triangles: m·k² per ring band… m(2k − 1) in band k.
-    pub fn sector(a: F, angle: F, rings: usize, m: usize) -> Self {
+    ///
+    /// Errors: `a` not positive and finite, `angle` not in (0, 2π] ([`MeshError::BadSize`]);
+    /// no rings or m = 0 ([`MeshError::Count`]).
+    pub fn sector(a: F, angle: F, rings: usize, m: usize) -> Result<Self, MeshError> {
+        positive_size("a", a.as_f64())?;
+        positive_size("angle", angle.as_f64())?;
+        if angle.as_f64() > 2.0 * std::f64::consts::PI * (1.0 + 1e-12) {
+            return Err(MeshError::BadSize {
+                name: "angle (at most 2π)",
+                value: angle.as_f64(),
+            });
+        }
+        count("rings", rings, 1, MAX_RINGS)?;
+        count("m", m, 1, MAX_RINGS)?;
+        // 1 + Σ_k (k m + 1) nodes, about twice as many triangles
+        let (r, mm) = (rings as u128, m as u128);
+        let nodes = 1 + r + mm * r * (r + 1) / 2;
+        let needed = nodes * rectangle_bytes_per_cell::<F>() as u128;
+        if let Some(available) = available_memory() {
+            if needed > available as u128 {
+                return Err(MeshError::TooLarge {
+                    nx: rings,
+                    ny: m,
+                    needed_mb: u64::try_from(needed >> 20).unwrap_or(u64::MAX),
+                    available_mb: available >> 20,
+                });
+            }
+        }
         let mut nodes = vec![Vector3::zeros()];
         let mut start = vec![0usize];
         for k in 1..=rings {
@@ -206,12 +273,23 @@ impl<F: Float> TriMesh<F> {
                 }
             }
         }
-        Self { nodes, triangles }
+        Ok(Self { nodes, triangles })
     }
 
     /// A rectangle [0, lx] × [0, ly] with nx × ny cells, each cut into 2 triangles along
     /// alternating diagonals (a "union-jack"-free criss-cross that keeps the mesh symmetric).
-    pub fn rectangle(lx: F, ly: F, nx: usize, ny: usize) -> Self {
+    ///
+    /// The request is checked before anything is allocated (see [`check_rectangle`]): zero
+    /// cells, non-finite or non-positive sides and a mesh that would not fit in memory are
+    /// errors.
+    pub fn rectangle(lx: F, ly: F, nx: usize, ny: usize) -> Result<Self, MeshError> {
+        check_rectangle(
+            lx.as_f64(),
+            ly.as_f64(),
+            nx,
+            ny,
+            rectangle_bytes_per_cell::<F>(),
+        )?;
         let mut nodes = Vec::new();
         for j in 0..=ny {
             for i in 0..=nx {
@@ -236,14 +314,20 @@ impl<F: Float> TriMesh<F> {
                 }
             }
         }
-        Self { nodes, triangles }
+        Ok(Self { nodes, triangles })
     }
 
     /// Oden & Kubitza's §6.5 network: `segments` 30° segments from the x-axis, `rings` equally
     /// spaced nodes along each radial spoke (the pole besides), and one extra node mid-arc on the
     /// rim of each segment. Each segment has 1 + 2(rings − 2) + 3 = 2·rings triangles (8 for the
     /// paper's four nodes per spoke, 96 in the whole disk).
-    pub fn spokes(a: F, segments: usize, rings: usize) -> Self {
+    ///
+    /// Errors: `a` not positive and finite ([`MeshError::BadSize`]); segments outside 1 ..= 12
+    /// (a full turn) or fewer than two rings ([`MeshError::Count`]).
+    pub fn spokes(a: F, segments: usize, rings: usize) -> Result<Self, MeshError> {
+        positive_size("a", a.as_f64())?;
+        count("segments", segments, 1, 12)?;
+        count("rings", rings, 2, MAX_RINGS)?;
         let step = std::f64::consts::PI / 6.0;
         let mut nodes = vec![Vector3::zeros()];
         let at =
@@ -270,6 +354,6 @@ impl<F: Float> TriMesh<F> {
             triangles.push([id(j, k), mid, id(j + 1, k)]);
             triangles.push([id(j + 1, k), mid, id(j + 1, k + 1)]);
         }
-        Self { nodes, triangles }
+        Ok(Self { nodes, triangles })
     }
 }

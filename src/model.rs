@@ -3,10 +3,11 @@
 //! The unknowns are nodal displacements u; element kernels see current positions x = X + u of
 //! their own dofs only. Constraints fix a dof's displacement to λ·ū (ū = 0 for a support); the load
 //! factor λ also multiplies the reference follower pressure.
+use crate::assemble::AssemblyError;
 use crate::material::ConstitutiveLaw;
 use crate::material::MembraneEnergy;
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
-use crate::membrane::{Axisym2, Axisym2Error, Tri3, Tri3Error};
+use crate::membrane::{Axisym2, Axisym2Error, Bar2Error, Tri3, Tri3Error};
 use crate::scalar::Float;
 use crate::shell::{PressureKind, Shell4};
 use nalgebra::{SMatrix, SVector};
@@ -35,6 +36,25 @@ pub enum ElementError {
         element: usize,
         source: Axisym2Error,
     },
+    /// A bar's data are invalid (an area or length set past [`Bar2::new`]).
+    #[error("element {element}: {source}")]
+    Bar2 { element: usize, source: Bar2Error },
+    /// A displacement vector of the wrong length was passed: the model has `expected` unknowns.
+    #[error("displacement vector has {got} entries, the model has {expected} unknowns")]
+    Unknowns { expected: usize, got: usize },
+}
+
+/// A positive finite value, else `err(value)`.
+pub(crate) fn positive_or<F: Float, Err>(
+    value: F,
+    err: impl FnOnce(f64) -> Err,
+) -> Result<(), Err> {
+    let v = value.as_f64();
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        Err(err(v))
+    }
 }
 
 /// What assembly needs of an element with `N` dofs and a material of type `M`.
@@ -53,6 +73,15 @@ pub trait Element<F: Float, M, const N: usize>: Sync + Send {
     }
     /// The virgin record (no strain history).
     fn initial_state(&self, m: &M) -> Self::State;
+    /// Check the element's own data (a thickness or area positive and finite, say), which
+    /// public fields let a caller change after the validating constructor; [`Assembler::new`]
+    /// calls it for every element. Elements with nothing to check keep the default.
+    ///
+    /// [`Assembler::new`]: crate::assemble::Assembler::new
+    fn validate(&self, index: usize) -> Result<(), ElementError> {
+        let _ = index;
+        Ok(())
+    }
     /// Π_e (or the step's incremental potential), the internal force and its (algorithmic)
     /// tangent at the end of a step of length `dt` from the committed `history` of the element,
     /// for reference positions `x_ref` and displacements `u`. Elements that can evaluate strains
@@ -110,6 +139,20 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 9> for Tri3<F> {
     fn initial_state(&self, m: &M) -> M::State {
         m.initial_state()
     }
+    fn validate(&self, index: usize) -> Result<(), ElementError> {
+        let err = |source| ElementError::Tri3 {
+            element: index,
+            source,
+        };
+        crate::membrane::tri3::check_thickness(self.thickness).map_err(err)?;
+        positive_or(self.area, |area| err(Tri3Error::Degenerate { area }))?;
+        if !self.g.iter().all(|v| v.is_finite()) {
+            return Err(err(Tri3Error::Degenerate {
+                area: self.area.as_f64(),
+            }));
+        }
+        Ok(())
+    }
     fn internal(
         &self,
         index: usize,
@@ -159,6 +202,21 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 4> for Axisym2<F> {
     }
     fn initial_state(&self, m: &M) -> M::State {
         m.initial_state()
+    }
+    fn validate(&self, index: usize) -> Result<(), ElementError> {
+        let err = |source| ElementError::Axisym2 {
+            element: index,
+            source,
+        };
+        crate::membrane::axisym2::check_thickness(self.thickness).map_err(err)?;
+        Axisym2::new(self.x_ref, self.thickness).map_err(err)?;
+        positive_or(self.length, |length| {
+            err(Axisym2Error::Degenerate {
+                length,
+                r0: self.x_ref[0].as_f64(),
+                r1: self.x_ref[2].as_f64(),
+            })
+        })
     }
     fn internal(
         &self,
@@ -224,15 +282,40 @@ pub struct DofMap {
 }
 
 impl DofMap {
-    /// Number the free dofs of a model with `ndof` dofs.
-    pub fn new<F: Float>(ndof: usize, constraints: &[(usize, F)]) -> Self {
+    /// Number the free dofs of a model with `ndof` dofs. A constraint on a dof the model does
+    /// not have, a non-finite prescribed displacement, or one dof constrained twice to different
+    /// values is an error (the same value twice is accepted).
+    pub fn new<F: Float>(ndof: usize, constraints: &[(usize, F)]) -> Result<Self, AssemblyError> {
         let mut equation = vec![Some(0); ndof];
-        let mut fixed = Vec::new();
-        for &(d, v) in constraints {
-            if equation[d].is_some() {
-                fixed.push((d, v.as_f64()));
+        let mut fixed: Vec<(usize, f64)> = Vec::new();
+        for (constraint, &(d, v)) in constraints.iter().enumerate() {
+            let Some(slot) = equation.get_mut(d) else {
+                return Err(AssemblyError::ConstraintOutOfRange {
+                    constraint,
+                    dof: d,
+                    ndof,
+                });
+            };
+            let v = v.as_f64();
+            if !v.is_finite() {
+                return Err(AssemblyError::NonFinite {
+                    what: "prescribed displacement of constraint",
+                    index: constraint,
+                    value: v,
+                });
             }
-            equation[d] = None;
+            if slot.is_some() {
+                fixed.push((d, v));
+            } else if let Some(&(_, first)) = fixed.iter().find(|(e, _)| *e == d) {
+                if first != v {
+                    return Err(AssemblyError::ConflictingConstraint {
+                        dof: d,
+                        first,
+                        second: v,
+                    });
+                }
+            }
+            *slot = None;
         }
         let mut free = Vec::new();
         for (d, e) in equation.iter_mut().enumerate() {
@@ -241,11 +324,11 @@ impl DofMap {
                 free.push(d);
             }
         }
-        Self {
+        Ok(Self {
             equation,
             free,
             fixed,
-        }
+        })
     }
 }
 

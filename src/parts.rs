@@ -21,7 +21,7 @@
 //! Cost: each part's assembler makes its own full-length vectors (displacements, residual), and
 //! the sum adds O(n + nnz) per part; a single part is returned as it is (plus nodal loads).
 //! Scenes of one part use their `Assembler` directly and pay nothing.
-use crate::assemble::Assembler;
+use crate::assemble::{Assembler, AssemblyError};
 use crate::material::MaterialError;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
 use crate::mesh::TriMesh;
@@ -76,6 +76,18 @@ pub enum PartsError {
     /// An element of a part failed during an evaluation (the source names the element).
     #[error("part `{part}`, {source}")]
     Element { part: String, source: ElementError },
+    /// A part's model cannot be assembled (an index out of range, a non-finite input, invalid
+    /// element data).
+    #[error("part `{part}`: {source}")]
+    Assembly { part: String, source: AssemblyError },
+    /// A bar names a node that the node list does not have.
+    #[error("part `{part}`, bar {element} names node {node}, the list has {nodes}")]
+    Node {
+        part: String,
+        element: usize,
+        node: usize,
+        nodes: usize,
+    },
     /// A part's history is not a history of that part.
     #[error("part `{part}`: history of another model")]
     History { part: String },
@@ -232,17 +244,30 @@ where
 pub struct PartsBuilder<'m, F: Float> {
     parts: Vec<Box<dyn Part<F> + 'm>>,
     nodal_loads: Vec<(usize, F)>,
+    /// The first part whose model could not be assembled: [`Self::build`] reports it.
+    error: Option<PartsError>,
 }
 
 impl<'m, F: Float> PartsBuilder<'m, F> {
     /// Add a part: a model with its own element kind, material and pressure over the common dofs.
-    pub fn part<E, M, const N: usize>(self, name: &str, model: &'m Model<F, E, M, N>) -> Self
+    /// A model that cannot be assembled (see [`Assembler::new`]) makes [`Self::build`] return
+    /// [`PartsError::Assembly`] naming the part.
+    pub fn part<E, M, const N: usize>(mut self, name: &str, model: &'m Model<F, E, M, N>) -> Self
     where
         M: Sync + 'm,
         E: Element<F, M, N> + 'm,
         E::State: 'static,
     {
-        self.assembled(name, Assembler::new(model))
+        match Assembler::new(model) {
+            Ok(asm) => self.assembled(name, asm),
+            Err(source) => {
+                self.error.get_or_insert(PartsError::Assembly {
+                    part: name.to_string(),
+                    source,
+                });
+                self
+            }
+        }
     }
 
     /// Add a part from a ready assembler (e.g. one with rotated frames).
@@ -271,6 +296,9 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
 
     /// Check the parts against each other and analyse the union tangent pattern.
     pub fn build(self) -> Result<Parts<'m, F>, PartsError> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
         let first = self.parts.first().ok_or(PartsError::NoParts)?;
         let (ndof, dofs0, name0) = (first.ndof(), first.dofs().clone(), first.name().to_string());
         for p in &self.parts {
@@ -309,6 +337,12 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
                     return Err(PartsError::Load {
                         dof,
                         reason: "the dof is constrained",
+                    })
+                }
+                Some(Some(_)) if !f.is_finite() => {
+                    return Err(PartsError::Load {
+                        dof,
+                        reason: "the load is not finite",
                     })
                 }
                 Some(Some(i)) => loads[*i] += f,
@@ -400,6 +434,7 @@ impl<'m, F: Float> Parts<'m, F> {
         PartsBuilder {
             parts: Vec::new(),
             nodal_loads: Vec::new(),
+            error: None,
         }
     }
 
@@ -558,6 +593,14 @@ pub fn bar_elements<F: Float>(
     let mut els = Vec::with_capacity(pairs.len());
     let mut conn = Vec::with_capacity(pairs.len());
     for (element, &[a, b]) in pairs.iter().enumerate() {
+        if let Some(&node) = [a, b].iter().find(|&&n| n >= nodes.len()) {
+            return Err(PartsError::Node {
+                part: part.to_string(),
+                element,
+                node,
+                nodes: nodes.len(),
+            });
+        }
         let bar = Bar2::new([nodes[a], nodes[b]], area).map_err(|source| PartsError::Bar {
             part: part.to_string(),
             element,

@@ -74,7 +74,7 @@ fn collapsed_triangle_is_an_error_not_nan() {
 
 #[test]
 fn assembled_model_names_the_failing_element() {
-    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2);
+    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
     let (elements, connectivity) = mesh.elements(0.1).unwrap();
     let model = Model {
         x_ref: mesh.x_ref(),
@@ -84,7 +84,7 @@ fn assembled_model_names_the_failing_element() {
         pressure: 0.0,
         constraints: vec![],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     // squash node 4 (the centre) onto node 0 → the triangles around it collapse
     let mut u = vec![0.0; asm.n()];
     u[12] = -0.5;
@@ -101,7 +101,7 @@ fn assembled_model_names_the_failing_element() {
 #[test]
 fn unconstrained_model_reports_a_singular_tangent() {
     // a stretched sheet with no supports at all: rigid-body modes make K singular
-    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2);
+    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
     let (elements, connectivity) = mesh.elements(0.1).unwrap();
     let model = Model {
         x_ref: mesh.x_ref(),
@@ -111,7 +111,7 @@ fn unconstrained_model_reports_a_singular_tangent() {
         pressure: 0.1,
         constraints: vec![],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     // rigid-body modes: the tangent at the start is singular and the solver says so
     let ev = asm.evaluate(&vec![0.0; asm.n()], 1.0).unwrap();
     let mut lin = LinearSolver::new();
@@ -146,7 +146,7 @@ fn divergence_keeps_the_converged_part_of_the_path() {
         pressure: p_max,
         constraints: vec![(0, 0.0), (2 * n + 1, 0.0)],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let loads = [0.3, 0.6, 0.9, 1.2, 1.5];
     let err = load_control(&asm, &loads, &NewtonOptions::for_precision::<f64>())
         .err()
@@ -230,7 +230,7 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
         pressure: -1.0,
         constraints: mesh.constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let mut u = vec![0.0; asm.n()];
     for (i, &d) in asm.dofs.free.iter().enumerate() {
         if d % 3 == 0 {

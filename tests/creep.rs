@@ -195,7 +195,7 @@ fn shell_production_tangent_with_history_matches_reference_route_and_fd() {
 fn small_load_creep_follows_the_creep_compliance() {
     // at 1 % of the critical pressure the cap is nearly linear: w(t)/w(0⁺) = J(t)/J(0)
     let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let load = LoadHistory::step_and_hold(19.0).unwrap();
     let mut opts = TimeOptions::new(Scheme::Newton, 1e5);
     opts.jump_increments = 1;
@@ -222,7 +222,7 @@ fn small_load_creep_follows_the_creep_compliance() {
 #[test]
 fn a_failed_history_keeps_every_converged_step_and_the_committed_state_unchanged() {
     let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     // 1000 psi at t = 0, held; at t = 10 h the load jumps in one increment to 10⁸ psi (no
     // equilibrium near the cap anywhere)
     let fail =
@@ -301,7 +301,7 @@ fn bad_viscoelastic_and_time_input_is_a_typed_error() {
         Err(TimeInputError::NotFinite { index: 1, .. })
     ));
     let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let load = LoadHistory::step_and_hold(100.0).unwrap();
     for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let mut opts = TimeOptions::new(Scheme::Newton, 10.0);

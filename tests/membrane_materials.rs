@@ -241,7 +241,7 @@ fn elastic_membrane_law_is_hooke() {
 fn plastic_step_rollback_leaves_committed_state_unchanged() {
     let p = aluminium::Params::paper();
     let m = aluminium::model(&p, 3, p.plastic::<f64>().unwrap(), 1.0).unwrap();
-    let asm = Assembler::new(&m);
+    let asm = Assembler::new(&m).unwrap();
     let mut lin = LinearSolver::new();
     let opts = NewtonOptions::for_precision::<f64>();
     // load into the plastic range in a few converged steps, committing each
@@ -342,7 +342,7 @@ fn hencky_circle_against_axisymmetric_fe() {
         pressure: 1.0,
         constraints: vec![(0, 0.0), (2 * n, 0.0), (2 * n + 1, 0.0)],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let p = 0.05;
     let hist = LoadHistory::new(vec![(0.0, 0.0), (p, p)]).unwrap();
     let mut opts = TimeOptions::<f64>::new(Scheme::Newton, p);
@@ -619,7 +619,7 @@ fn fabric_uniaxial_along_across_and_at_45_degrees() {
     // E₂ (across), 1/E₄₅ = ¼(1/E₁ + 1/E₂ + 1/G_c − 2ν₁₂/E₁) (45°), with Eq. 57's mean constants
     use std::f64::consts::FRAC_PI_4;
     let f0 = fabric(0.0);
-    let [e1, e2, gc, nuc] = f0.mean;
+    let [e1, e2, gc, nuc] = f0.mean();
     let (ek, ef, k) = (500.0, 20_000.0, 0.2);
     assert!((e1 - (k * ef + (1.0 - k) * ek)).abs() < 1e-9 * e1);
     assert!((e2 - ek * ef / (k * ek + (1.0 - k) * ef)).abs() < 1e-9 * e2);

@@ -29,8 +29,8 @@ fn tri3_mass_ad_equals_closed_form_total_mass_and_rigid_rotation() {
     ];
     let (rho, h) = (1.3e-6, 0.07);
     let tri = Tri3::new(x, h).unwrap();
-    let m = tri3_mass(&tri, rho);
-    let mc = tri3_mass_closed_form(&tri, rho);
+    let m = tri3_mass(&tri, rho).unwrap();
+    let mc = tri3_mass_closed_form(&tri, rho).unwrap();
     assert!((m - mc).amax() <= 1e-14 * mc.amax(), "AD vs closed form");
     assert!((m - m.transpose()).amax() == 0.0);
     // total mass: a unit translation in each direction
@@ -52,11 +52,11 @@ fn tri3_mass_ad_equals_closed_form_total_mass_and_rigid_rotation() {
     assert!(rel(0.5 * (v.transpose() * m * v)[0], t_exact) < 1e-13);
     // f32 builds and agrees
     let t32 = Tri3::new(x.map(|p| p.cast::<f32>()), h as f32).unwrap();
-    let m32 = tri3_mass(&t32, rho as f32);
+    let m32 = tri3_mass(&t32, rho as f32).unwrap();
     assert!((m32.cast::<f64>() - m).amax() < 1e-6 * m.amax());
     // the trait route is the same matrix
     assert_eq!(
-        ConsistentMass::<f64, 9>::consistent_mass(&tri, rho, &SVector::zeros()),
+        ConsistentMass::<f64, 9>::consistent_mass(&tri, rho, &SVector::zeros()).unwrap(),
         m
     );
 }
@@ -65,8 +65,8 @@ fn tri3_mass_ad_equals_closed_form_total_mass_and_rigid_rotation() {
 fn axisym2_mass_ad_equals_closed_form_total_mass_and_expansion_energy() {
     let (rho, h) = (1.0e-6, 0.02);
     let el = Axisym2::new(SVector::<f64, 4>::new(0.8, 0.1, 1.7, -0.4), h).unwrap();
-    let m = axisym2_mass(&el, rho);
-    let mc = axisym2_mass_closed_form(&el, rho);
+    let m = axisym2_mass(&el, rho).unwrap();
+    let mc = axisym2_mass_closed_form(&el, rho).unwrap();
     assert!((m - mc).amax() <= 1e-14 * mc.amax());
     let (r0, r1, l) = (0.8, 1.7, el.length);
     // total mass ρ h 2π L (R₀ + R₁)/2: unit axial translation
@@ -102,11 +102,11 @@ fn shell_mass_ad_equals_hand_total_mass_and_rigid_section_rotation() {
         u[3 * i + 2] = 0.1 * (i as f64 + 1.0);
     }
     for state in [SVector::zeros(), u] {
-        let m = shell_mass(&el, rho, &state);
-        let mh = shell_mass_closed_form(&el, rho, &state);
+        let m = shell_mass(&el, rho, &state).unwrap();
+        let mh = shell_mass_closed_form(&el, rho, &state).unwrap();
         assert!((m - mh).amax() <= 1e-13 * mh.amax(), "AD vs hand");
     }
-    let m = shell_mass(&el, rho, &SVector::zeros());
+    let m = shell_mass(&el, rho, &SVector::zeros()).unwrap();
     // total mass ρ 2π R₀ h L
     let vz = SVector::<f64, 12>::from_fn(|i, _| if i % 3 == 1 { 1.0 } else { 0.0 });
     let mass = rho * 2.0 * std::f64::consts::PI * r0 * h * len;
@@ -229,8 +229,8 @@ fn bad_input_is_a_typed_error() {
         pressure: 0.0,
         constraints: vec![(0, 0.0), (2 * n, 0.2 * n as f64), (2 * n + 1, 0.0)],
     };
-    let asm = Assembler::new(&model);
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let asm = Assembler::new(&model).unwrap();
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
     let u: Vec<f64> = asm
         .dofs
         .free
@@ -303,7 +303,7 @@ fn prestressed_disk_against_bessel_zeros_with_mesh_convergence() {
 fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
     use dualfem::assemble::Assembler;
     use dualfem::scenes::modes::full_disk;
-    let mesh = full_disk(10.0f64, 6);
+    let mesh = full_disk(10.0f64, 6).unwrap();
     let (elements, connectivity) = mesh.elements(0.1).unwrap();
     let mut constraints = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {
@@ -319,7 +319,7 @@ fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
         pressure: 0.0,
         constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let u: Vec<f64> = asm
         .dofs
         .free
@@ -332,7 +332,7 @@ fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
             }
         })
         .collect();
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
     let opts = EigenOptions::new(12);
     let arnoldi = modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap();
     let dense = modes_about(

@@ -54,7 +54,7 @@ struct Fixture {
 
 fn fixture() -> Fixture {
     let (nx, ny) = (4, 3);
-    let mesh = TriMesh::<f64>::rectangle(4.0, 3.0, nx, ny);
+    let mesh = TriMesh::<f64>::rectangle(4.0, 3.0, nx, ny).unwrap();
     let mut constraints = Vec::new();
     for (k, x) in mesh.nodes.iter().enumerate() {
         if x.x < 1e-12 || x.y < 1e-12 || (x.x - 4.0).abs() < 1e-12 || (x.y - 3.0).abs() < 1e-12 {
@@ -126,7 +126,7 @@ fn parts_equal_one_model() {
     let whole = tri_model(&f, |_| true, 0.02);
     let left = tri_model(&f, |e| e < n_tri / 2, 0.02);
     let right = tri_model(&f, |e| e >= n_tri / 2, 0.02);
-    let asm = Assembler::new(&whole);
+    let asm = Assembler::new(&whole).unwrap();
     let parts = Parts::builder()
         .part("left", &left)
         .part("right", &right)
@@ -151,7 +151,10 @@ fn parts_equal_one_model() {
         .unwrap();
     compare(
         &bars.evaluate(&u, lambda).unwrap(),
-        &Assembler::new(&all_bars).evaluate(&u, lambda).unwrap(),
+        &Assembler::new(&all_bars)
+            .unwrap()
+            .evaluate(&u, lambda)
+            .unwrap(),
     );
 
     // sheet + bars: the sum of the separate evaluations, plus nodal loads
@@ -165,7 +168,10 @@ fn parts_equal_one_model() {
     let ev = mixed.evaluate(&u, lambda).unwrap();
     let (es, eb) = (
         asm.evaluate(&u, lambda).unwrap(),
-        Assembler::new(&all_bars).evaluate(&u, lambda).unwrap(),
+        Assembler::new(&all_bars)
+            .unwrap()
+            .evaluate(&u, lambda)
+            .unwrap(),
     );
     let mut r: Vec<f64> = es
         .residual

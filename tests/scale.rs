@@ -152,7 +152,7 @@ fn parallel_assembly_does_not_depend_on_the_threads() {
 fn rotated_frames_assemble_as_before() {
     // a disk sector with a skew symmetry plane (rotated frames), > 512 elements: the coloured
     // path with rotations; R of the rotated model is T R of the plain one at the same state
-    let mesh = TriMesh::<f64>::sector(2.0, 30f64.to_radians(), 24, 1);
+    let mesh = TriMesh::<f64>::sector(2.0, 30f64.to_radians(), 24, 1).unwrap();
     let (elements, connectivity) = mesh.elements(0.02).unwrap();
     assert!(elements.len() > 512);
     let beta = 30f64.to_radians();
@@ -172,7 +172,7 @@ fn rotated_frames_assemble_as_before() {
         constraints: vec![],
     };
     let plain = Assembler::try_new(&model).unwrap();
-    let rotated = Assembler::try_with_frames(&model, &frames).unwrap();
+    let rotated = Assembler::with_frames(&model, &frames).unwrap();
     assert!(rotated.colors() > 0);
     let u: Vec<f64> = (0..plain.n())
         .map(|i| 0.01 * ((i as f64) * 0.37).sin())

@@ -146,7 +146,7 @@ fn constant_bending_state_of_a_plate() {
     }
     // the production route at every Gauss point (ξ-major order of the 4 × 3 rule)
     let strains = el.point_strain_vectors(&(x - el.x_ref()));
-    let rule = |n| dualfem::shell::element::gauss_legendre(n);
+    let rule = |n| dualfem::shell::element::gauss_legendre(n).unwrap();
     let mut k = 0;
     for (xi, _) in rule(4) {
         for (eta, _) in rule(3) {
@@ -193,7 +193,7 @@ fn pressurised_hemisphere(n: usize, radius: f64, h: f64, p: f64) -> f64 {
         pressure: p,
         constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let path = load_control(&asm, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
     let u = &path.steps[0].u;
     u[asm.dofs.equation[last].unwrap()]
@@ -394,7 +394,7 @@ fn follower_and_dead_pressure_differ_and_the_follower_system_is_symmetric() {
         pressure: -1000.0,
         constraints: mesh.constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let u: Vec<f64> = (0..asm.n())
         .map(|i| 0.05 * (i as f64 * 0.37).sin())
         .collect();
@@ -444,7 +444,7 @@ fn general_meridian_open_cylinder_under_internal_pressure() {
         pressure: -p,
         constraints: mesh.constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let path = load_control(&asm, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
     let delta = path.steps[0].u[asm.dofs.equation[0].unwrap()];
     let exact = p * r * r / (e * h);
@@ -487,7 +487,7 @@ fn graded_meridian_gives_the_same_limit_load() {
         pressure: -p.p_classical(),
         constraints: mesh.constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     let stop =
         |s: &dualfem::solve::Step<f64>| -s.u[asm.dofs.equation[1].unwrap()] > 1.2 * p.thickness;
     let path = dualfem::solve::arc_length(

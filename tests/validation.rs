@@ -133,7 +133,7 @@ fn sheet_with_sliding_grips_is_exact_uniaxial_tension() {
 #[test]
 fn assembled_pressure_stiffness_is_symmetric_with_a_fixed_boundary() {
     // element load stiffnesses are not symmetric; their sum over a clamped membrane is
-    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2);
+    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2).unwrap();
     let (elements, connectivity) = mesh.elements(0.02).unwrap();
     let mut constraints = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {
@@ -155,7 +155,7 @@ fn assembled_pressure_stiffness_is_symmetric_with_a_fixed_boundary() {
         pressure: 0.5,
         constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model).unwrap();
     // a curved, non-axisymmetric deformed state
     let u: Vec<f64> = (0..asm.n())
         .map(|i| 0.05 * ((i as f64) * 0.7).sin())
@@ -179,7 +179,7 @@ fn rotated_nodal_frames_leave_the_solution_unchanged() {
     // the skew-symmetry machinery: expressing interior nodes' (x, y) in frames rotated by arbitrary
     // angles, with no constraint on them, must give the same equilibrium positions
     use dualfem::solve::{load_control, NewtonOptions};
-    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2);
+    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2).unwrap();
     let (elements, connectivity) = mesh.elements(0.02).unwrap();
     let mut constraints = Vec::new();
     let mut frames = Vec::new();
@@ -210,8 +210,8 @@ fn rotated_nodal_frames_leave_the_solution_unchanged() {
         constraints,
     };
     let opts = NewtonOptions::for_precision::<f64>();
-    let plain = Assembler::new(&model);
-    let rotated = Assembler::with_frames(&model, &frames);
+    let plain = Assembler::new(&model).unwrap();
+    let rotated = Assembler::with_frames(&model, &frames).unwrap();
     let a = load_control(&plain, &[1.0], &opts).unwrap();
     let b = load_control(&rotated, &[1.0], &opts).unwrap();
     let xa = plain.positions(&a.steps[0].u, 1.0);

@@ -6,6 +6,7 @@
 //! arrays. Nodes given rotated frames (symmetry planes) get the same rotation as in the tangent,
 //! M ↦ T M Tᵀ.
 use super::ModalError;
+use crate::assemble::AssemblyError;
 use crate::membrane::mass::{axisym2_mass, tri3_mass};
 use crate::membrane::{Axisym2, Tri3};
 use crate::model::{DofMap, Model};
@@ -18,24 +19,41 @@ use nalgebra::{SMatrix, SVector};
 /// The consistent mass of an element with `N` dofs at its current displacements `u` (only the
 /// shell's rotational inertia depends on them), for a density per unit reference volume.
 pub trait ConsistentMass<F: Float, const N: usize> {
-    /// M_e = ∂²T/∂v_e² (Eq. 19).
-    fn consistent_mass(&self, density: F, u: &SVector<F, N>) -> SMatrix<F, N, N>;
+    /// M_e = ∂²T/∂v_e² (Eq. 19); a density that is not positive and finite is
+    /// [`ModalError::NonPositiveDensity`].
+    fn consistent_mass(
+        &self,
+        density: F,
+        u: &SVector<F, N>,
+    ) -> Result<SMatrix<F, N, N>, ModalError>;
 }
 
 impl<F: Float> ConsistentMass<F, 9> for Tri3<F> {
-    fn consistent_mass(&self, density: F, _u: &SVector<F, 9>) -> SMatrix<F, 9, 9> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        _u: &SVector<F, 9>,
+    ) -> Result<SMatrix<F, 9, 9>, ModalError> {
         tri3_mass(self, density)
     }
 }
 
 impl<F: Float> ConsistentMass<F, 4> for Axisym2<F> {
-    fn consistent_mass(&self, density: F, _u: &SVector<F, 4>) -> SMatrix<F, 4, 4> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        _u: &SVector<F, 4>,
+    ) -> Result<SMatrix<F, 4, 4>, ModalError> {
         axisym2_mass(self, density)
     }
 }
 
 impl<F: Float> ConsistentMass<F, 12> for Shell4<F> {
-    fn consistent_mass(&self, density: F, u: &SVector<F, 12>) -> SMatrix<F, 12, 12> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        u: &SVector<F, 12>,
+    ) -> Result<SMatrix<F, 12, 12>, ModalError> {
         shell_mass(self, density, u)
     }
 }
@@ -54,12 +72,19 @@ pub struct MassAssembler<F: Float, const N: usize> {
 
 impl<F: Float, const N: usize> MassAssembler<F, N> {
     /// The pattern of `model` on the numbering `dofs` (pass the assembler's `dofs`), with the
-    /// rotated frames given to `Assembler::with_frames` (empty if none).
+    /// rotated frames given to `Assembler::with_frames` (empty if none). A connectivity entry
+    /// outside the numbering is [`AssemblyError::DofOutOfRange`].
     pub fn new<E, M>(
         model: &Model<F, E, M, N>,
         dofs: &DofMap,
         frames: &[(usize, usize, F)],
-    ) -> Self {
+    ) -> Result<Self, AssemblyError> {
+        let ndof = dofs.equation.len();
+        for (element, conn) in model.connectivity.iter().enumerate() {
+            if let Some(&dof) = conn.iter().find(|&&d| d >= ndof) {
+                return Err(AssemblyError::DofOutOfRange { element, dof, ndof });
+            }
+        }
         let mut pairs = Vec::new();
         for conn in &model.connectivity {
             for &a in conn {
@@ -71,8 +96,12 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
             }
         }
         let n = dofs.free.len();
-        let (symbolic, argsort) =
-            SymbolicSparseColMat::try_new_from_indices(n, n, &pairs).expect("indices in range");
+        // every index is below n: the connectivity was checked against the numbering above
+        let (symbolic, argsort) = SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
+            .map_err(|_| AssemblyError::TooManyNonZeros {
+                nnz: pairs.len(),
+                max: usize::MAX,
+            })?;
         let element_rotations = model
             .connectivity
             .iter()
@@ -87,14 +116,14 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
                     .collect()
             })
             .collect();
-        Self {
+        Ok(Self {
             dofs: dofs.clone(),
             symbolic,
             argsort,
             connectivity: model.connectivity.clone(),
             element_rotations,
             ntriplets: pairs.len(),
-        }
+        })
     }
 
     /// Number of free unknowns.
@@ -147,15 +176,26 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
         density: F,
         u_full: &[F],
     ) -> Result<SparseColMat<usize, F>, ModalError> {
-        if !(density.as_f64() > 0.0 && density.is_finite()) {
-            return Err(ModalError::NonPositiveDensity {
-                density: density.as_f64(),
-            });
+        super::check_density(density)?;
+        if model.elements.len() != self.connectivity.len() {
+            return Err(AssemblyError::ElementCount {
+                elements: model.elements.len(),
+                connectivity: self.connectivity.len(),
+            }
+            .into());
+        }
+        let ndof = self.dofs.equation.len();
+        if u_full.len() != ndof {
+            return Err(crate::model::ElementError::Unknowns {
+                expected: ndof,
+                got: u_full.len(),
+            }
+            .into());
         }
         self.assemble_blocks(|idx| {
             let conn = &model.connectivity[idx];
             let ue = SVector::<F, N>::from_fn(|i, _| u_full[conn[i]]);
-            Ok(model.elements[idx].consistent_mass(density, &ue))
+            model.elements[idx].consistent_mass(density, &ue)
         })
     }
 }

@@ -17,10 +17,20 @@ pub use eigen::{
 };
 pub use mass::{ConsistentMass, MassAssembler};
 
+/// A mass density that is positive and finite, else [`ModalError::NonPositiveDensity`].
+pub(crate) fn check_density<F: crate::scalar::Float>(density: F) -> Result<(), ModalError> {
+    let d = density.as_f64();
+    if d.is_finite() && d > 0.0 {
+        Ok(())
+    } else {
+        Err(ModalError::NonPositiveDensity { density: d })
+    }
+}
+
 /// Why a modal analysis could not run.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum ModalError {
-    /// The density must be positive and finite.
+    /// The mass density given is zero, negative or not finite: it must be positive and finite.
     #[error("mass density must be positive and finite (got {density})")]
     NonPositiveDensity { density: f64 },
     /// More modes were asked for than the model has unknowns.
@@ -35,6 +45,9 @@ pub enum ModalError {
     /// An element failed at the base state.
     #[error(transparent)]
     Element(#[from] crate::model::ElementError),
+    /// The model cannot be assembled (an index out of range, a non-finite input …).
+    #[error(transparent)]
+    Assembly(#[from] crate::assemble::AssemblyError),
     /// The mass matrix is not positive definite (Cholesky failed).
     #[error("mass matrix not positive definite")]
     MassNotPositive,

@@ -22,7 +22,8 @@ use super::ExactError;
 
 /// Composite Gauss–Legendre nodes and weights on [−1, 1] (`panels` × 6 points).
 fn quadrature(panels: usize) -> Vec<(f64, f64)> {
-    let g = crate::shell::element::gauss_legendre(6);
+    // the 6-point rule is implemented
+    let g = crate::shell::element::gauss_legendre(6).expect("6-point rule");
     let h = 2.0 / panels as f64;
     let mut out = Vec::with_capacity(6 * panels);
     for k in 0..panels {

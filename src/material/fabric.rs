@@ -24,9 +24,9 @@ use nalgebra::{SMatrix, SVector};
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Fabric<F> {
     /// (E₁, E₂, G_c, ν_c) of Eq. (57).
-    pub mean: [F; 4],
+    mean: [F; 4],
     /// Fibre angle α to the y₁ axis, rad.
-    pub angle: F,
+    angle: F,
     /// (a₁₁, a₂₂, a₁₂) of Eq. (59).
     a: [F; 3],
 }
@@ -72,6 +72,16 @@ impl<F: Float> Fabric<F> {
             angle,
             a: [e1 / delta, e2 / delta, nuc * e2 / delta],
         })
+    }
+
+    /// The mean constants (E₁, E₂, G_c, ν_c) of Eq. (57).
+    pub fn mean(&self) -> [F; 4] {
+        self.mean
+    }
+
+    /// Fibre angle α to the y₁ axis, rad.
+    pub fn angle(&self) -> F {
+        self.angle
     }
 
     /// The strain in the fibre frame (rotation of the tensor by −α): εᶠ = (E_ff, E_tt, E_ft).

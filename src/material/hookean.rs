@@ -16,13 +16,15 @@ use super::{positive, MaterialError, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::Matrix2;
 
-/// Isotropic Hookean (St Venant–Kirchhoff) membrane in plane stress, Eqs. (53)–(56).
+/// Isotropic Hookean (St Venant–Kirchhoff) membrane in plane stress, Eqs. (53)–(56). Built by
+/// [`Hookean::new`] only (E > 0, −1 < ν < ½); read the constants by [`Hookean::young`],
+/// [`Hookean::nu`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Hookean<F> {
     /// Young's modulus E, kg/cm².
-    pub young: F,
+    young: F,
     /// Poisson's ratio ν.
-    pub nu: F,
+    nu: F,
 }
 
 impl<F: Float> Hookean<F> {
@@ -34,6 +36,16 @@ impl<F: Float> Hookean<F> {
             return Err(MaterialError::Poisson { nu: v });
         }
         Ok(Self { young, nu })
+    }
+
+    /// Young's modulus E, kg/cm².
+    pub fn young(&self) -> F {
+        self.young
+    }
+
+    /// Poisson's ratio ν.
+    pub fn nu(&self) -> F {
+        self.nu
     }
 
     /// Shear modulus G = E / (2(1 + ν)).

@@ -3,13 +3,15 @@ use super::{incompressible_invariants, positive, MaterialError, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::Matrix2;
 
-/// Mooney solid, W = C₁(I₁ − 3) + C₂(I₂ − 3) (Eq. 42), constants in kg/cm².
+/// Mooney solid, W = C₁(I₁ − 3) + C₂(I₂ − 3) (Eq. 42), constants in kg/cm². Built by
+/// [`Mooney::new`] only, so that C₁ > 0 and C₂ ≥ 0 always hold; read them by [`Mooney::c1`],
+/// [`Mooney::c2`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mooney<F> {
     /// C₁, kg/cm²
-    pub c1: F,
+    c1: F,
     /// C₂, kg/cm²
-    pub c2: F,
+    c2: F,
 }
 
 impl<F: Float> Mooney<F> {
@@ -23,6 +25,16 @@ impl<F: Float> Mooney<F> {
             });
         }
         Ok(Self { c1, c2 })
+    }
+
+    /// C₁, kg/cm².
+    pub fn c1(&self) -> F {
+        self.c1
+    }
+
+    /// C₂, kg/cm².
+    pub fn c2(&self) -> F {
+        self.c2
     }
 }
 

@@ -3,11 +3,12 @@ use super::{incompressible_invariants, positive, MaterialError, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::Matrix2;
 
-/// Neo-Hookean solid, W = C (I₁ − 3) (Eq. 43), C in kg/cm² (C = μ/2).
+/// Neo-Hookean solid, W = C (I₁ − 3) (Eq. 43), C in kg/cm² (C = μ/2). Built by
+/// [`NeoHookean::new`] only, so that C > 0 always holds; read it by [`NeoHookean::c`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NeoHookean<F> {
     /// C, kg/cm²
-    pub c: F,
+    c: F,
 }
 
 impl<F: Float> NeoHookean<F> {
@@ -15,6 +16,11 @@ impl<F: Float> NeoHookean<F> {
     pub fn new(c: F) -> Result<Self, MaterialError> {
         positive("C", c.as_f64())?;
         Ok(Self { c })
+    }
+
+    /// C, kg/cm².
+    pub fn c(&self) -> F {
+        self.c
     }
 }
 

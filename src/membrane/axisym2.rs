@@ -28,6 +28,23 @@ pub enum Axisym2Error {
     /// Current length or hoop radius at a Gauss point not positive.
     #[error("collapsed frustum (λs = {lambda_s:.3e}, λθ = {lambda_theta:.3e})")]
     Collapsed { lambda_s: f64, lambda_theta: f64 },
+    /// The reference thickness h₀ given is zero, negative or not finite (a negative one would
+    /// flip the sign of the internal force and solve the opposite problem).
+    #[error("membrane thickness h₀ = {thickness} must be positive and finite")]
+    Thickness { thickness: f64 },
+    /// A meridian of fewer than two points: no frustum.
+    #[error("a meridian needs at least two points, got {points}")]
+    Meridian { points: usize },
+}
+
+/// A reference thickness that is positive and finite, else [`Axisym2Error::Thickness`].
+pub(crate) fn check_thickness<F: Float>(thickness: F) -> Result<(), Axisym2Error> {
+    let t = thickness.as_f64();
+    if t.is_finite() && t > 0.0 {
+        Ok(())
+    } else {
+        Err(Axisym2Error::Thickness { thickness: t })
+    }
 }
 
 /// Gauss points on [0, 1] (2 points) and their weights.
@@ -48,10 +65,12 @@ pub struct Axisym2<F: Float> {
 }
 
 impl<F: Float> Axisym2<F> {
-    /// Reference frustum between (R₀, Z₀) and (R₁, Z₁); radii ≥ 0, not both zero.
+    /// Reference frustum between (R₀, Z₀) and (R₁, Z₁); radii ≥ 0, not both zero, the thickness
+    /// positive and finite ([`Axisym2Error::Thickness`]).
     pub fn new(x_ref: SVector<F, 4>, thickness: F) -> Result<Self, Axisym2Error> {
+        check_thickness(thickness)?;
         let length = ((x_ref[2] - x_ref[0]).powi(2) + (x_ref[3] - x_ref[1]).powi(2)).sqrt();
-        let bad = !(length.as_f64() > 0.0)
+        let bad = !(length.as_f64() > 0.0 && length.is_finite())
             || x_ref[0] < F::zero()
             || x_ref[2] < F::zero()
             || x_ref[0] + x_ref[2] <= F::zero();

@@ -163,6 +163,14 @@ impl<F: Float> AxialEnergy<F> for UnitAxialTension {
 impl<F: Float, M: AxialEnergy<F>> Element<F, M, 6> for Bar2<F> {
     type State = ();
     fn initial_state(&self, _m: &M) {}
+    fn validate(&self, index: usize) -> Result<(), ElementError> {
+        let err = |source| ElementError::Bar2 {
+            element: index,
+            source,
+        };
+        crate::model::positive_or(self.area, |area| err(Bar2Error::Area { area }))?;
+        crate::model::positive_or(self.length, |length| err(Bar2Error::ZeroLength { length }))
+    }
     fn internal(
         &self,
         _index: usize,

@@ -683,7 +683,7 @@ mod tests {
                 rng.range(-0.4, 0.4),
             );
             let v = SVector::<f64, 3>::new(a11, a22, a12);
-            let mat = Mooney { c1, c2 };
+            let mat = Mooney::new(c1, c2).unwrap();
             let cm = |v: &SVector<f64, 3>| Matrix2::new(v[0], v[2], v[2], v[1]);
             // W as a function of the Voigt strain (E11, E22, 2E12) = (c11/2, c22/2, c12) + const
             let we = |e: &SVector<f64, 3>| {
@@ -735,7 +735,7 @@ mod tests {
                 let dot = |a: usize, b: usize| (0..3).map(|i| fd[i][a] * fd[i][b]).sum::<f64>();
                 Matrix2::new(dot(0, 0), dot(0, 1), dot(1, 0), dot(1, 1))
             };
-            let ew = a0 * h0 * Mooney { c1, c2 }.energy::<f64>(&fm);
+            let ew = a0 * h0 * Mooney::new(c1, c2).unwrap().energy::<f64>(&fm);
             assert!(
                 (e - ew).abs() <= 1e-12 * ew.abs().max(1.0),
                 "case {case}: energy {e} vs {ew}"
@@ -757,7 +757,7 @@ mod tests {
             assert_close(&k, &k.transpose(), 1e-14, "mooney K symmetric");
 
             let (e, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, &x);
-            let ew = a0 * h0 * NeoHookean { c: c1 }.energy::<f64>(&fm);
+            let ew = a0 * h0 * NeoHookean::new(c1).unwrap().energy::<f64>(&fm);
             assert!(
                 (e - ew).abs() <= 1e-12 * ew.abs().max(1.0),
                 "case {case}: nh energy {e} vs {ew}"
@@ -948,7 +948,7 @@ mod tests {
                     * 0.5
                     * rr
                     * l0
-                    * Mooney { c1, c2 }.energy::<f64>(&c);
+                    * Mooney::new(c1, c2).unwrap().energy::<f64>(&c);
             }
             assert!(
                 (e - ew).abs() < 1e-12 * ew.abs().max(1.0),

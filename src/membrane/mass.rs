@@ -8,13 +8,15 @@
 //! ([`tri3_mass_closed_form`], [`axisym2_mass_closed_form`]) are for the tests. Both masses are
 //! constant: they do not depend on the deformation (the reference volume carries the mass).
 use crate::ad;
+use crate::dynamics::{check_density, ModalError};
 use crate::membrane::axisym2::gauss2;
 use crate::membrane::{Axisym2, Tri3};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector};
 
 /// Kinetic energy ½ ρ₀ h₀ ∫_{A₀} |v|² dA₀ of a triangle with nodal velocities v (9, node-major),
-/// integrated by the edge-midpoint rule (exact for the quadratic integrand).
+/// integrated by the edge-midpoint rule (exact for the quadratic integrand). A building block:
+/// the density is not checked here, [`tri3_mass`] checks it.
 pub fn tri3_kinetic_energy<F: Float, T: Scalar<F>>(
     tri: &Tri3<F>,
     density: F,
@@ -31,15 +33,22 @@ pub fn tri3_kinetic_energy<F: Float, T: Scalar<F>>(
     sum * (F::HALF * density * tri.thickness * tri.area / F::of(3.0))
 }
 
-/// Consistent mass of a triangle, M_e = ∂²T/∂v² by AD of [`tri3_kinetic_energy`] (Eq. 19).
-pub fn tri3_mass<F: Float>(tri: &Tri3<F>, density: F) -> SMatrix<F, 9, 9> {
-    ad::energy_hessian(|v| tri3_kinetic_energy(tri, density, &v), &SVector::zeros()).2
+/// Consistent mass of a triangle, M_e = ∂²T/∂v² by AD of [`tri3_kinetic_energy`] (Eq. 19); the
+/// density must be positive and finite ([`ModalError::NonPositiveDensity`]).
+pub fn tri3_mass<F: Float>(tri: &Tri3<F>, density: F) -> Result<SMatrix<F, 9, 9>, ModalError> {
+    check_density(density)?;
+    Ok(ad::energy_hessian(|v| tri3_kinetic_energy(tri, density, &v), &SVector::zeros()).2)
 }
 
-/// Closed form: m_NM = ρ₀ h₀ A₀ (1 + δ_NM)/12 times the 3×3 identity.
-pub fn tri3_mass_closed_form<F: Float>(tri: &Tri3<F>, density: F) -> SMatrix<F, 9, 9> {
+/// Closed form: m_NM = ρ₀ h₀ A₀ (1 + δ_NM)/12 times the 3×3 identity (density checked as by
+/// [`tri3_mass`]).
+pub fn tri3_mass_closed_form<F: Float>(
+    tri: &Tri3<F>,
+    density: F,
+) -> Result<SMatrix<F, 9, 9>, ModalError> {
+    check_density(density)?;
     let m = density * tri.thickness * tri.area / F::of(12.0);
-    SMatrix::from_fn(|r, c| {
+    Ok(SMatrix::from_fn(|r, c| {
         if r % 3 != c % 3 {
             F::zero()
         } else if r / 3 == c / 3 {
@@ -47,11 +56,12 @@ pub fn tri3_mass_closed_form<F: Float>(tri: &Tri3<F>, density: F) -> SMatrix<F, 
         } else {
             m
         }
-    })
+    }))
 }
 
 /// Kinetic energy of a frustum, ½ ρ₀ h₀ 2π L ∫₀¹ R(ξ) (ṙ² + ż²) dξ with the velocities
-/// v = (ṙ₀, ż₀, ṙ₁, ż₁) interpolated linearly; two Gauss points integrate the cubic exactly.
+/// v = (ṙ₀, ż₀, ṙ₁, ż₁) interpolated linearly; two Gauss points integrate the cubic exactly. A
+/// building block: the density is not checked here, [`axisym2_mass`] checks it.
 pub fn axisym2_kinetic_energy<F: Float, T: Scalar<F>>(
     el: &Axisym2<F>,
     density: F,
@@ -67,18 +77,25 @@ pub fn axisym2_kinetic_energy<F: Float, T: Scalar<F>>(
     sum * (F::HALF * density * el.thickness * F::TWO * F::PI() * el.length)
 }
 
-/// Consistent mass of a frustum by AD of [`axisym2_kinetic_energy`] (Eq. 19, axisymmetric).
-pub fn axisym2_mass<F: Float>(el: &Axisym2<F>, density: F) -> SMatrix<F, 4, 4> {
-    ad::energy_hessian(
+/// Consistent mass of a frustum by AD of [`axisym2_kinetic_energy`] (Eq. 19, axisymmetric); the
+/// density must be positive and finite ([`ModalError::NonPositiveDensity`]).
+pub fn axisym2_mass<F: Float>(el: &Axisym2<F>, density: F) -> Result<SMatrix<F, 4, 4>, ModalError> {
+    check_density(density)?;
+    Ok(ad::energy_hessian(
         |v| axisym2_kinetic_energy(el, density, &v),
         &SVector::zeros(),
     )
-    .2
+    .2)
 }
 
 /// Closed form: with c = 2π ρ₀ h₀ L, m₀₀ = c (R₀/4 + R₁/12), m₀₁ = c (R₀ + R₁)/12,
-/// m₁₁ = c (R₀/12 + R₁/4), the same for r and z, no r–z coupling.
-pub fn axisym2_mass_closed_form<F: Float>(el: &Axisym2<F>, density: F) -> SMatrix<F, 4, 4> {
+/// m₁₁ = c (R₀/12 + R₁/4), the same for r and z, no r–z coupling (density checked as by
+/// [`axisym2_mass`]).
+pub fn axisym2_mass_closed_form<F: Float>(
+    el: &Axisym2<F>,
+    density: F,
+) -> Result<SMatrix<F, 4, 4>, ModalError> {
+    check_density(density)?;
     let c = F::TWO * F::PI() * density * el.thickness * el.length;
     let (r0, r1) = (el.x_ref[0], el.x_ref[2]);
     let twelve = F::of(12.0);
@@ -86,11 +103,11 @@ pub fn axisym2_mass_closed_form<F: Float>(el: &Axisym2<F>, density: F) -> SMatri
         [c * (r0 / F::of(4.0) + r1 / twelve), c * (r0 + r1) / twelve],
         [c * (r0 + r1) / twelve, c * (r0 / twelve + r1 / F::of(4.0))],
     ];
-    SMatrix::from_fn(|r, cc| {
+    Ok(SMatrix::from_fn(|r, cc| {
         if r % 2 != cc % 2 {
             F::zero()
         } else {
             m[r / 2][cc / 2]
         }
-    })
+    }))
 }

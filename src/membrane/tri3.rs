@@ -38,6 +38,23 @@ pub enum Tri3Error {
     /// Current configuration with det C ≤ 0: the triangle collapsed to a line or a point.
     #[error("collapsed triangle (det C = {det_c:.3e})")]
     Collapsed { det_c: f64 },
+    /// The reference thickness h₀ given is zero, negative or not finite (a negative one would
+    /// flip the sign of the internal force and solve the opposite problem).
+    #[error("membrane thickness h₀ = {thickness} must be positive and finite")]
+    Thickness { thickness: f64 },
+    /// The triangle names a node the mesh does not have.
+    #[error("triangle names node {node}, the mesh has {nodes} nodes")]
+    Node { node: usize, nodes: usize },
+}
+
+/// A reference thickness that is positive and finite, else [`Tri3Error::Thickness`].
+pub(crate) fn check_thickness<F: Float>(thickness: F) -> Result<(), Tri3Error> {
+    let t = thickness.as_f64();
+    if t.is_finite() && t > 0.0 {
+        Ok(())
+    } else {
+        Err(Tri3Error::Thickness { thickness: t })
+    }
 }
 
 /// Reference geometry of one flat membrane triangle.
@@ -53,7 +70,8 @@ pub struct Tri3<F: Float> {
 
 impl<F: Float> Tri3<F> {
     /// Reference geometry from the three reference node positions X_N (any orientation in 3-D),
-    /// the local y₁ axis along the first edge.
+    /// the local y₁ axis along the first edge. The thickness must be positive and finite
+    /// ([`Tri3Error::Thickness`]), the triangle not degenerate ([`Tri3Error::Degenerate`]).
     pub fn new(x_ref: [Vector3<F>; 3], thickness: F) -> Result<Self, Tri3Error> {
         Self::frame(x_ref, thickness, None)
     }
@@ -74,6 +92,7 @@ impl<F: Float> Tri3<F> {
         thickness: F,
         direction: Option<Vector3<F>>,
     ) -> Result<Self, Tri3Error> {
+        check_thickness(thickness)?;
         let a = x_ref[1] - x_ref[0];
         let b = x_ref[2] - x_ref[0];
         let n = a.cross(&b);

@@ -107,7 +107,7 @@ pub fn model<F: Float, L: ConstitutiveLaw<F, 3>>(
     pressure: F,
 ) -> Result<Model<F, Tri3<F>, L, 9>, SceneError> {
     let half = p.side / 2.0;
-    let mesh = TriMesh::<F>::rectangle(F::of(half), F::of(half), n, n);
+    let mesh = TriMesh::<F>::rectangle(F::of(half), F::of(half), n, n)?;
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
@@ -229,7 +229,7 @@ where
     L::State: std::fmt::Debug,
 {
     let m = model(p, n, law, F::one())?;
-    let asm = Assembler::new(&m);
+    let asm = Assembler::new(&m)?;
     let centre = asm.dofs.equation[2].expect("centre deflection is free");
     let history = LoadHistory::new(vec![(0.0, 0.0), (p_end, p_end)])
         .map_err(|e| SceneError::Path(e.to_string()))?;
@@ -245,7 +245,7 @@ where
                 .map_err(|e| SceneError::Path(e.to_string()))?
                 .load;
             let unloaded = model(p, n, m.material.clone(), F::zero())?;
-            let asm0 = Assembler::new(&unloaded);
+            let asm0 = Assembler::new(&unloaded)?;
             let dead = DeadPressure {
                 system: &asm0,
                 load: q0,
@@ -317,7 +317,7 @@ fn von_mises<F: Float>(
 /// to |max σ_vM/σ_y − 1| < 1e-9.
 pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYield, SceneError> {
     let m = model(p, n, p.elastic::<F>()?, F::one())?;
-    let asm = Assembler::new(&m);
+    let asm = Assembler::new(&m)?;
     let centre = asm.dofs.equation[2].expect("centre deflection is free");
     let history = LoadHistory::new(vec![(0.0, 0.0), (p_max, p_max)])
         .map_err(|e| SceneError::Path(e.to_string()))?;

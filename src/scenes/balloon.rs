@@ -97,7 +97,7 @@ pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
         // pole on the axis, equator in the symmetry plane
         constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let eq_dof = asm.dofs.equation[2 * n].expect("equator radius is free");
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &crate::solve::Step<F>| stretch(&s.u) >= p.max_stretch;

@@ -154,7 +154,7 @@ pub fn run<F: Float>(
         pressure: F::of(-p.p_classical()),
         constraints: mesh.constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let w_apex = asm.dofs.equation[1].expect("apex w is free");
     let h = p.thickness;
     let wh = move |u: &[F]| -u[w_apex].as_f64() / h;

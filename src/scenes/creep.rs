@@ -82,7 +82,7 @@ pub fn instantaneous_upper_critical<F: Float>(
     gauss: (usize, usize),
 ) -> Result<f64, SceneError> {
     let model = window::<F>(n, gauss)?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let stop = |s: &Step<F>| apex_w(&asm, &s.u) > 4.0 * Params::pmma().thickness;
     let mut opts = ArcLengthOptions::new(F::of(20.0), F::of(1e5), &stop);
     opts.max_step_ratio = 3.0;
@@ -165,7 +165,7 @@ pub fn creep<F: Float>(
     run: &CreepRun,
 ) -> Result<CreepCurve, SceneError> {
     let model = window::<F>(run.elements, run.gauss)?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let h = Params::pmma().thickness;
     let load = LoadHistory::step_and_hold(pressure).map_err(|e| SceneError::Path(e.to_string()))?;
     let stop = |p: &crate::solve::TimePoint<F>| apex_w(&asm, &p.u) > SNAPPED_W_OVER_H * h;

@@ -167,7 +167,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
                 pressure: F::of(p_ref),
                 constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
             };
-            let asm = Assembler::new(&model);
+            let asm = Assembler::new(&model)?;
             let eq = |d: usize| asm.dofs.equation[d];
             let (z0, r1, z1) = (
                 eq(1).expect("free"),
@@ -201,11 +201,11 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
         Discretization::Sector { .. } | Discretization::Spokes { .. } => {
             let (mesh, degrees) = match d {
                 Discretization::Sector { degrees, rings, m } => (
-                    TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, m),
+                    TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, m)?,
                     degrees,
                 ),
                 Discretization::Spokes { rings } => {
-                    (TriMesh::spokes(F::of(p.radius), 1, rings), 30.0)
+                    (TriMesh::spokes(F::of(p.radius), 1, rings)?, 30.0)
                 }
                 Discretization::Axisym(_) => unreachable!(),
             };
@@ -264,7 +264,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
                 pressure: F::of(p_ref),
                 constraints,
             };
-            let asm = Assembler::with_frames(&model, &frames);
+            let asm = Assembler::with_frames(&model, &frames)?;
             let pole_z = asm.dofs.equation[2].expect("pole height is free");
             let nodes = &mesh.nodes;
             let pole_stretch = |u: &[F]| {

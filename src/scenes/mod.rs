@@ -22,6 +22,12 @@ pub enum SceneError {
     /// A triangle could not be built.
     #[error("triangle {0}: {1}")]
     Tri(usize, crate::membrane::Tri3Error),
+    /// A mesh of the requested size cannot be made.
+    #[error(transparent)]
+    Mesh(#[from] crate::mesh::MeshError),
+    /// The model cannot be assembled (an index out of range, a non-finite input …).
+    #[error(transparent)]
+    Assembly(#[from] crate::assemble::AssemblyError),
     /// A modal analysis failed.
     #[error(transparent)]
     Modal(#[from] crate::dynamics::ModalError),

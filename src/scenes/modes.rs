@@ -13,7 +13,7 @@ use crate::assemble::Assembler;
 use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler, ModeKind};
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
-use crate::mesh::{Meridian, TriMesh};
+use crate::mesh::{Meridian, MeshError, TriMesh};
 use crate::model::{Element, Model};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
@@ -95,10 +95,11 @@ pub struct PrestressRun {
     pub asymmetry: f64,
 }
 
-/// A full disk of triangles: [`TriMesh::sector`] over 2π with its seam merged.
-pub fn full_disk<F: Float>(a: F, rings: usize) -> TriMesh<F> {
+/// A full disk of triangles: [`TriMesh::sector`] over 2π with its seam merged (its errors as
+/// [`TriMesh::sector`]'s).
+pub fn full_disk<F: Float>(a: F, rings: usize) -> Result<TriMesh<F>, MeshError> {
     let m = 6;
-    let s = TriMesh::sector(a, F::TWO * F::PI(), rings, m);
+    let s = TriMesh::sector(a, F::TWO * F::PI(), rings, m)?;
     // ring k occupies 1 + Σ_{j<k}(jm + 1) … ; its last node (angle 2π) is its first
     let mut map: Vec<usize> = (0..s.nodes.len()).collect();
     let mut start = 1;
@@ -120,7 +121,7 @@ pub fn full_disk<F: Float>(a: F, rings: usize) -> TriMesh<F> {
         .iter()
         .map(|t| t.map(|i| new_index[map[i]]))
         .collect();
-    TriMesh { nodes, triangles }
+    Ok(TriMesh { nodes, triangles })
 }
 
 /// Transverse modes of the prestressed clamped disk: the first `wanted` of them (modes with more
@@ -165,7 +166,7 @@ pub fn prestressed_disk<F: Float>(
                     (2 * n + 1, F::zero()),
                 ],
             };
-            let asm = Assembler::new(&model);
+            let asm = Assembler::new(&model)?;
             // the stretched state is homogeneous: u_r = (λ − 1)R, w = 0
             let u: Vec<F> = asm
                 .dofs
@@ -179,7 +180,7 @@ pub fn prestressed_disk<F: Float>(
                     }
                 })
                 .collect();
-            let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+            let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
             let opts = EigenOptions::new(count.min(asm.n()));
             let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
             let m = mass.mass(
@@ -217,7 +218,7 @@ pub fn prestressed_disk<F: Float>(
             })
         }
         PrestressModel::Disk { rings } => {
-            let mesh = full_disk(F::of(p.radius), rings);
+            let mesh = full_disk(F::of(p.radius), rings)?;
             let (elements, connectivity) = mesh
                 .elements(h)
                 .map_err(|(e, err)| SceneError::Tri(e, err))?;
@@ -241,7 +242,7 @@ pub fn prestressed_disk<F: Float>(
                 pressure: F::zero(),
                 constraints,
             };
-            let asm = Assembler::new(&model);
+            let asm = Assembler::new(&model)?;
             let u: Vec<F> = asm
                 .dofs
                 .free
@@ -254,7 +255,7 @@ pub fn prestressed_disk<F: Float>(
                     }
                 })
                 .collect();
-            let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+            let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
             let opts = EigenOptions::new(count.min(asm.n()));
             let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
             let m = mass.mass(
@@ -464,8 +465,8 @@ pub fn inflated_disk_axisym<F: Float>(
         pressure: F::of(p_ref),
         constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
     };
-    let asm = Assembler::new(&model);
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let asm = Assembler::new(&model)?;
+    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
     let states = inflated_states(&asm, p_ref, &ip.pressures)?;
     let rho = F::of(ip.density);
     let mut out = Vec::new();
@@ -541,7 +542,7 @@ pub fn inflated_disk_sector<F: Float>(
     let mat = Mooney::new(F::of(p.c1), F::of(p.c2))?;
     let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
     let h = F::of(p.thickness);
-    let mesh = TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, 1);
+    let mesh = TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, 1)?;
     let beta = degrees.to_radians();
     let (elements, connectivity) = mesh
         .elements(h)
@@ -581,8 +582,8 @@ pub fn inflated_disk_sector<F: Float>(
         pressure: F::of(p_ref),
         constraints,
     };
-    let asm = Assembler::with_frames(&model, &frames);
-    let mass = MassAssembler::new(&model, &asm.dofs, &frames);
+    let asm = Assembler::with_frames(&model, &frames)?;
+    let mass = MassAssembler::new(&model, &asm.dofs, &frames)?;
     let states = inflated_states(&asm, p_ref, &ip.pressures)?;
     let rho = F::of(ip.density);
     let pole_z = asm.dofs.equation[2].expect("pole height free");
@@ -675,8 +676,8 @@ pub fn balloon_breathing<
         pressure: F::of(p_ref),
         constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
     };
-    let asm = Assembler::new(&model);
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let asm = Assembler::new(&model)?;
+    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
     let eq_dof = asm.dofs.equation[2 * n].expect("equator radius is free");
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &Step<F>| stretch(&s.u) >= p.max_stretch;
@@ -763,8 +764,8 @@ pub fn sudden_pressure_disk<F: Float>(
         pressure: F::of(p_ref),
         constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
     };
-    let asm = Assembler::new(&model);
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]);
+    let asm = Assembler::new(&model)?;
+    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
     let states = inflated_states(&asm, p_ref, &[p0, p1])?;
     let (s0, s1) = (&states[0], &states[1]);
     let rho = F::of(ip.density);

@@ -48,6 +48,9 @@ pub enum PanelError {
     /// A mesh with fewer than 1 × 1 cells.
     #[error("mesh needs at least one cell each way (got {nx} × {ny})")]
     Mesh { nx: usize, ny: usize },
+    /// The mesh request was refused (a non-positive or non-finite size).
+    #[error(transparent)]
+    MeshSize(#[from] crate::mesh::MeshError),
     /// The solve failed (message carries the solver's numbers).
     #[error("{0}")]
     Path(String),
@@ -127,7 +130,7 @@ pub fn run<F: Float>(p: &Params, nx: usize, ny: usize) -> Result<PanelRun, Panel
     if nx == 0 || ny == 0 {
         return Err(PanelError::Mesh { nx, ny });
     }
-    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny);
+    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny)?;
     let node = |i: usize, j: usize| j * (nx + 1) + i;
     let tol = 1e-9 * p.length;
     let mut constraints = Vec::new();
@@ -210,7 +213,7 @@ pub fn run<F: Float>(p: &Params, nx: usize, ny: usize) -> Result<PanelRun, Panel
             .map(|(b, c)| {
                 let xe = SVector::<F, 6>::from_fn(|i, _| x[c[i]]);
                 let mid = (m.x_ref[c[0]] + m.x_ref[c[3]]).as_f64() / 2.0;
-                (mid, (m.material.young * b.green_strain(&xe)).as_f64())
+                (mid, (m.material.young() * b.green_strain(&xe)).as_f64())
             })
             .collect::<Vec<_>>()
     };

@@ -90,7 +90,7 @@ pub fn build<F: Float>(
         }
     }
     let material = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    let mesh = TriMesh::<F>::rectangle(F::of(p.side), F::of(p.side), cells, cells);
+    let mesh = TriMesh::<F>::rectangle(F::of(p.side), F::of(p.side), cells, cells)?;
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| ScaleError::Tri(e, err))?;

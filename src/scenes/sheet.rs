@@ -60,7 +60,7 @@ pub struct EdgeForce {
 /// Stretch the sheet with an n × n quarter mesh (8n² triangles in the whole sheet).
 pub fn run<F: Float>(p: &Params, n: usize) -> Result<EdgeForce, SceneError> {
     let half = F::of(p.side / 2.0);
-    let mesh = TriMesh::<F>::rectangle(half, half, n, n);
+    let mesh = TriMesh::<F>::rectangle(half, half, n, n)?;
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
@@ -94,7 +94,7 @@ pub fn run<F: Float>(p: &Params, n: usize) -> Result<EdgeForce, SceneError> {
         pressure: F::zero(),
         constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let loads: Vec<F> = (1..=p.steps)
         .map(|k| F::of(k as f64 / p.steps as f64))
         .collect();

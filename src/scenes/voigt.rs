@@ -110,7 +110,7 @@ pub fn sheet_creep<F: Float>(p: &SheetParams, stress: f64) -> Result<Creep, Scen
         F::of(p.nu),
     )?;
     let (nx, ny) = (2, 1);
-    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.width), nx, ny);
+    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.width), nx, ny)?;
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
@@ -138,7 +138,7 @@ pub fn sheet_creep<F: Float>(p: &SheetParams, stress: f64) -> Result<Creep, Scen
         pressure: F::zero(),
         constraints,
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     // consistent nodal forces of a uniform edge traction P h along the right edge
     let force = stress * p.thickness * p.width / ny as f64;
     let mut q = vec![F::zero(); asm.n()];
@@ -211,7 +211,7 @@ pub fn balloon_creep<F: Float>(
         pressure: F::of(pressure),
         constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
     };
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let eq = asm.dofs.equation[2 * n].expect("equator radius is free");
     let history =
         LoadHistory::new(vec![(0.0, 1.0)]).map_err(|e| SceneError::Path(e.to_string()))?;

@@ -45,6 +45,23 @@ pub enum ShellError {
     /// The current state turned a point inside out (det F ≤ 0) or across the axis (r < 0).
     #[error("shell state inverted at a Gauss point: det F = {det_f:.3e}, r = {radius:.3e}")]
     Inverted { det_f: f64, radius: f64 },
+    /// A node's thickness h is zero, negative or not finite, or a node coordinate or angle is
+    /// not finite.
+    #[error("shell node {node}: thickness h = {thickness} must be positive and finite, and R, Z, θ finite")]
+    Thickness { node: usize, thickness: f64 },
+}
+
+/// Every node with finite R, Z, θ and a positive finite thickness, else
+/// [`ShellError::Thickness`] naming the first bad node.
+pub(crate) fn check_nodes<F: Float>(nodes: &[ShellNode<F>]) -> Result<(), ShellError> {
+    for (node, nd) in nodes.iter().enumerate() {
+        let h = nd.h.as_f64();
+        let finite = nd.r.is_finite() && nd.z.is_finite() && nd.theta.is_finite();
+        if !(finite && h.is_finite() && h > 0.0) {
+            return Err(ShellError::Thickness { node, thickness: h });
+        }
+    }
+    Ok(())
 }
 
 /// Largest Gauss–Legendre rule per direction of [`gauss_legendre`].
@@ -65,10 +82,10 @@ pub struct ShellNode<F> {
     pub h: F,
 }
 
-/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … 6 (n = 6 for anything above: callers
-/// validate n, as [`Shell4::new`] does).
-pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    match n {
+/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … [`MAX_GAUSS_POINTS`]; any other n
+/// is [`ShellError::GaussRule`] (with n in both directions).
+pub fn gauss_legendre(n: usize) -> Result<Vec<(f64, f64)>, ShellError> {
+    Ok(match n {
         1 => vec![(0.0, 2.0)],
         2 => {
             let a = 1.0 / 3f64.sqrt();
@@ -97,7 +114,7 @@ pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
             );
             vec![(-b, wb), (-a, wa), (0.0, 128.0 / 225.0), (a, wa), (b, wb)]
         }
-        _ => {
+        6 => {
             let p = [0.2386191860831969, 0.6612093864662645, 0.9324695142031521];
             let w = [0.4679139345726910, 0.3607615730481386, 0.1713244923791704];
             vec![
@@ -109,7 +126,8 @@ pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
                 (p[2], w[2]),
             ]
         }
-    }
+        _ => return Err(ShellError::GaussRule { n_xi: n, n_eta: n }),
+    })
 }
 
 /// Cubic Lagrange shape functions at ξ and their derivatives (nodes −1, −1/3, 1/3, 1).
@@ -182,9 +200,10 @@ impl<F: Float> Shell4<F> {
         if !(rule_ok(n_xi) && rule_ok(n_eta)) {
             return Err(ShellError::GaussRule { n_xi, n_eta });
         }
+        check_nodes(&nodes)?;
         let mut points = Vec::with_capacity(n_xi * n_eta);
-        for (xi, wx) in gauss_legendre(n_xi) {
-            for (eta, we) in gauss_legendre(n_eta) {
+        for (xi, wx) in gauss_legendre(n_xi)? {
+            for (eta, we) in gauss_legendre(n_eta)? {
                 points.push(Self::point(&nodes, xi, eta, wx * we)?);
             }
         }

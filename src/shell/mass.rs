@@ -13,15 +13,21 @@
 use super::element::{cubic_shape, gauss_legendre};
 use super::Shell4;
 use crate::ad;
+use crate::dynamics::{check_density, ModalError};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 
 /// Reference quadrature data of the mass: (φ(ξ), η, weight 2π R det J₀ w_ξ w_η).
 fn mass_points<F: Float>(el: &Shell4<F>) -> Vec<([F; 4], F, F)> {
     let mut out = Vec::with_capacity(18);
-    for (xi, wx) in gauss_legendre(6) {
+    // fixed rules of 6 and 3 points, both implemented
+    let (rule_xi, rule_eta) = (
+        gauss_legendre(6).expect("6-point rule"),
+        gauss_legendre(3).expect("3-point rule"),
+    );
+    for &(xi, wx) in &rule_xi {
         let (n, dn) = cubic_shape(xi);
-        for (eta, we) in gauss_legendre(3) {
+        for &(eta, we) in &rule_eta {
             let (phi, dphi, e) = (n.map(F::of), dn.map(F::of), F::of(eta));
             let mut dx_dxi = Vector2::zeros();
             let mut dx_deta = Vector2::zeros();
@@ -64,22 +70,29 @@ pub fn shell_kinetic_energy<F: Float, T: Scalar<F>>(
     sum * (F::HALF * density)
 }
 
-/// Consistent mass at the current rotations, M_e = ∂²T/∂v² by AD of [`shell_kinetic_energy`].
-pub fn shell_mass<F: Float>(el: &Shell4<F>, density: F, u: &SVector<F, 12>) -> SMatrix<F, 12, 12> {
-    ad::energy_hessian(
+/// Consistent mass at the current rotations, M_e = ∂²T/∂v² by AD of [`shell_kinetic_energy`];
+/// the density must be positive and finite ([`ModalError::NonPositiveDensity`]).
+pub fn shell_mass<F: Float>(
+    el: &Shell4<F>,
+    density: F,
+    u: &SVector<F, 12>,
+) -> Result<SMatrix<F, 12, 12>, ModalError> {
+    check_density(density)?;
+    Ok(ad::energy_hessian(
         |v| shell_kinetic_energy(el, density, u, &v),
         &SVector::zeros(),
     )
-    .2
+    .2)
 }
 
 /// Hand-summed mass: with N_i^c the velocity shape vectors (φ_i e_r, φ_i e_z, φ_i η h_i/2 t_i),
-/// M_ab = Σ_points w ρ₀ N_a·N_b.
+/// M_ab = Σ_points w ρ₀ N_a·N_b (density checked as by [`shell_mass`]).
 pub fn shell_mass_closed_form<F: Float>(
     el: &Shell4<F>,
     density: F,
     u: &SVector<F, 12>,
-) -> SMatrix<F, 12, 12> {
+) -> Result<SMatrix<F, 12, 12>, ModalError> {
+    check_density(density)?;
     let mut m = SMatrix::<F, 12, 12>::zeros();
     for (phi, eta, w) in mass_points(el) {
         let shape = |k: usize| -> Vector2<F> {
@@ -100,5 +113,5 @@ pub fn shell_mass_closed_form<F: Float>(
             }
         }
     }
-    m
+    Ok(m)
 }

@@ -8,7 +8,9 @@ use nalgebra::{SMatrix, SVector};
 fn pressure_points() -> &'static [(f64, [f64; 4], [f64; 4])] {
     static POINTS: std::sync::OnceLock<Vec<(f64, [f64; 4], [f64; 4])>> = std::sync::OnceLock::new();
     POINTS.get_or_init(|| {
+        // the 5-point rule is implemented
         gauss_legendre(5)
+            .expect("5-point rule")
             .into_iter()
             .map(|(xi, w)| {
                 let (n, dn) = cubic_shape(xi);

@@ -1,5 +1,33 @@
 //! Solver errors: typed, carrying the numbers that matter.
 use super::linear::LinearError;
+use super::Evaluation;
+use crate::scalar::Float;
+
+/// [`SolveError::NonFinite`] if the residual or the load of `ev` holds a NaN or an infinity.
+pub(crate) fn check_finite<F: Float, E: std::error::Error + 'static>(
+    ev: &Evaluation<F>,
+    lambda: F,
+) -> Result<(), SolveError<E>> {
+    for (what, v) in [("residual", &ev.residual), ("load", &ev.load)] {
+        if let Some(index) = v.iter().position(|x| !x.is_finite()) {
+            return Err(SolveError::NonFinite {
+                what,
+                index,
+                lambda: lambda.as_f64(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Whether an error is a non-finite input (no step size or damping cures it at the state
+/// where it was found).
+pub(crate) fn is_non_finite<E: std::error::Error + 'static>(e: &SolveError<E>) -> bool {
+    matches!(
+        e,
+        SolveError::NonFinite { .. } | SolveError::Linear(LinearError::NonFinite { .. })
+    )
+}
 
 /// Why a solve failed. `E` is the model's own error (an inverted element, say).
 #[derive(Debug, Clone, thiserror::Error)]
@@ -21,6 +49,16 @@ pub enum SolveError<E: std::error::Error + 'static> {
         iteration: usize,
         lambda: f64,
         history: Vec<f64>,
+    },
+    /// The model returned a residual or load vector holding a NaN or an infinity (`what` says
+    /// which, `index` the first equation where it sits) at a state the solver had to start
+    /// from — a non-finite input (pressure, load, material constant, displacement) reached the
+    /// model. Unlike [`SolveError::Diverged`] no step of the solver caused it.
+    #[error("non-finite {what} at equation {index}, load factor {lambda:.6e}: a NaN or infinite input reached the model")]
+    NonFinite {
+        what: &'static str,
+        index: usize,
+        lambda: f64,
     },
     /// The tangent could not be factored or solved.
     #[error(transparent)]

@@ -56,9 +56,28 @@ pub enum LinearError {
     /// is not finite).
     #[error("singular tangent matrix ({n} equations): the model is unconstrained or at a critical point")]
     Singular { n: usize },
+    /// The matrix or the right-hand side holds a NaN or an infinity (`what` says which, `index`
+    /// the first equation where it sits): a non-finite input reached the model — a NaN
+    /// pressure, load, material constant or displacement — or the state overflowed. Detected
+    /// before factorisation; not a singular matrix.
+    #[error("non-finite entry in the {what} at equation {index} (a NaN or infinite input reached the model)")]
+    NonFinite { what: &'static str, index: usize },
     /// faer reported a structural or allocation error.
     #[error("sparse factorisation failed: {0}")]
     Faer(String),
+}
+
+/// [`LinearError::NonFinite`] at the first column of `k` holding a NaN or an infinity.
+fn check_matrix<F: Float>(k: SparseColMatRef<'_, usize, F>) -> Result<(), LinearError> {
+    let (cp, vals) = (k.col_ptr(), k.val());
+    match vals.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(p) => Err(LinearError::NonFinite {
+            what: "matrix",
+            // the column holding value p: the last j with col_ptr[j] ≤ p
+            index: cp.partition_point(|&c| c <= p).saturating_sub(1),
+        }),
+    }
 }
 
 /// The inertia of a symmetric tangent: counts of negative and zero pivots of L D Lᵀ.
@@ -163,11 +182,13 @@ impl LinearSolver {
     }
 
     /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried (LU if not, or if it breaks down).
+    /// A NaN or infinite entry is [`LinearError::NonFinite`], found before factorisation.
     pub fn factor<'a, F: Float>(
         &'a mut self,
         k: SparseColMatRef<'a, usize, F>,
         symmetric: bool,
     ) -> Result<Factored<'a, F>, LinearError> {
+        check_matrix(k)?;
         if symmetric {
             if let Some((values, inertia)) = self.try_ldlt(k)? {
                 return Ok(self.ldlt_factored(k, values, inertia));
@@ -182,6 +203,7 @@ impl LinearSolver {
         &'a mut self,
         k: SparseColMatRef<'a, usize, F>,
     ) -> Result<Factored<'a, F>, LinearError> {
+        check_matrix(k)?;
         match self.try_ldlt(k)? {
             Some((values, inertia)) => Ok(self.ldlt_factored(k, values, inertia)),
             None => Err(LinearError::Singular { n: k.nrows() }),
@@ -367,6 +389,12 @@ impl<F: Float> Factored<'_, F> {
     /// error |K x − b| / (|K|∞|x| + |b|) tells, checked against 1e-8 in f64, 1e-3 in f32).
     pub fn solve_in_place(&self, b: &mut [F]) -> Result<(), LinearError> {
         let n = self.n;
+        if let Some(index) = b.iter().position(|v| !v.is_finite()) {
+            return Err(LinearError::NonFinite {
+                what: "right-hand side",
+                index,
+            });
+        }
         let rhs_copy = b.to_vec();
         let rhs = MatMut::from_column_major_slice_mut(b, n, 1);
         match &self.factor {

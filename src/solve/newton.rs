@@ -125,6 +125,8 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
 ) -> Result<NewtonReport<F>, SolveError<S::Error>> {
     let mut u = u0;
     let mut ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+    // a NaN at the start state is the input's, not an iteration's
+    super::error::check_finite(&ev, lambda)?;
     let mut rnorm = norm(&ev.residual).as_f64();
     let mut history = vec![rnorm];
     let mut mu = 0.0f64;
@@ -191,6 +193,10 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
             };
             let du = match solved {
                 Ok(du) => du,
+                // damping cannot cure a NaN in K
+                Err(e @ super::linear::LinearError::NonFinite { .. }) => {
+                    return Err(SolveError::Linear(e))
+                }
                 Err(e) => {
                     if sys.metric().is_none() || mu > 1e6 {
                         return Err(SolveError::Linear(e));

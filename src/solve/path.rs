@@ -11,7 +11,7 @@
 //!
 //! The first point is found by damped Newton at a small load (see `newton`): a flat membrane has
 //! no transverse stiffness at λ = 0, so the path cannot start from the tangent there.
-use super::linear::LinearSolver;
+use super::linear::{LinearError, LinearSolver};
 use super::newton::{converged, inertia, newton, NewtonOptions};
 use super::{dot, norm, Equilibrium, Evaluation, SolveError};
 use crate::scalar::Float;
@@ -97,7 +97,10 @@ pub fn load_control<F: Float, S: Equilibrium<F>>(
             {
                 let dl = lambda - lambda_prev;
                 let trial: Vec<F> = u.iter().zip(&v).map(|(a, b)| *a + *b * dl).collect();
-                if sys.evaluate(&trial, lambda).is_ok() {
+                // a predictor that overflows is dropped (Newton starts from the last state)
+                let finite =
+                    |ev: &Evaluation<F>| ev.residual.iter().chain(&ev.load).all(|x| x.is_finite());
+                if sys.evaluate(&trial, lambda).is_ok_and(|ev| finite(&ev)) {
                     guess = trial;
                 }
             }
@@ -181,10 +184,10 @@ fn path_tangent<F: Float>(
     ev: &Evaluation<F>,
     psi: F,
     prev: Option<&Tangent<F>>,
-) -> Option<(Tangent<F>, Option<usize>)> {
-    let f = lin.factor(ev.tangent.as_ref(), ev.is_symmetric()).ok()?;
+) -> Result<(Tangent<F>, Option<usize>), LinearError> {
+    let f = lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
     let neg = f.inertia.map(|i| i.negative);
-    let v = f.solve(&ev.load).ok()?;
+    let v = f.solve(&ev.load)?;
     let len = (dot(&v, &v) + psi * psi).sqrt();
     let mut t = Tangent {
         du: v.iter().map(|x| *x / len).collect(),
@@ -198,7 +201,7 @@ fn path_tangent<F: Float>(
         t.du.iter_mut().for_each(|x| *x = -*x);
         t.dl = -t.dl;
     }
-    Some((t, neg))
+    Ok((t, neg))
 }
 
 /// One arc-length step of length ds from (u, λ) along t: returns the converged state.
@@ -221,6 +224,11 @@ fn corrector<F: Float, S: Equilibrium<F>>(
         let ev = sys.evaluate(&uk, lk).map_err(SolveError::Model)?;
         let rn = norm(&ev.residual).as_f64();
         history.push(rn);
+        if it == 0 {
+            // the predicted state: a NaN there may be an overflow (the path cuts the step) or a
+            // non-finite input (reported as such when cutting does not help)
+            super::error::check_finite(&ev, lk)?;
+        }
         if !rn.is_finite() {
             return Err(SolveError::Diverged {
                 iteration: it,
@@ -286,12 +294,14 @@ pub fn arc_length<F: Float, S: Equilibrium<F>>(
     } else {
         F::one()
     };
-    let Some((t, neg)) = path_tangent(&mut lin, &first.evaluation, psi, None) else {
-        let source = SolveError::Linear(super::linear::LinearError::Singular { n });
-        return Err(PathError {
-            converged: path,
-            source,
-        });
+    let (t, neg) = match path_tangent(&mut lin, &first.evaluation, psi, None) {
+        Ok(t) => t,
+        Err(e) => {
+            return Err(PathError {
+                converged: path,
+                source: SolveError::Linear(e),
+            })
+        }
     };
     path.steps.push(Step {
         u: first.u.clone(),
@@ -329,12 +339,20 @@ pub fn arc_length_from<F: Float, S: Equilibrium<F>>(
             })
         }
     };
-    let Some((t, neg)) = path_tangent(&mut lin, &ev, psi, None) else {
-        let source = SolveError::Linear(super::linear::LinearError::Singular { n: sys.n() });
+    if let Err(source) = super::error::check_finite(&ev, lambda0) {
         return Err(PathError {
             converged: path,
             source,
         });
+    }
+    let (t, neg) = match path_tangent(&mut lin, &ev, psi, None) {
+        Ok(t) => t,
+        Err(e) => {
+            return Err(PathError {
+                converged: path,
+                source: SolveError::Linear(e),
+            })
+        }
     };
     let mut path = path;
     path.steps.push(Step {
@@ -387,10 +405,20 @@ fn continue_path<F: Float, S: Equilibrium<F>>(
                 continue;
             }
         };
-        let Some((tn, neg)) = path_tangent(lin, &ev, psi, Some(&t)) else {
-            // exactly singular at the new point: step a little less
-            ds *= F::of(0.9);
-            continue;
+        let (tn, neg) = match path_tangent(lin, &ev, psi, Some(&t)) {
+            Ok(t) => t,
+            Err(e @ LinearError::NonFinite { .. }) => {
+                // a converged state with a NaN in K: no step size cures the input
+                return Err(PathError {
+                    converged: path,
+                    source: SolveError::Linear(e),
+                });
+            }
+            Err(_) => {
+                // exactly singular at the new point: step a little less
+                ds *= F::of(0.9);
+                continue;
+            }
         };
         let step = Step {
             u: un.clone(),
@@ -487,7 +515,7 @@ fn locate_limit<F: Float, S: Equilibrium<F>>(
     let mut at = |s: F| -> Option<(f64, Step<F>)> {
         let (u, lambda, iterations, ev) =
             corrector(sys, lin, &prev.u, prev.lambda, t, s, psi, &opts.newton).ok()?;
-        let (tn, neg) = path_tangent(lin, &ev, psi, Some(t))?;
+        let (tn, neg) = path_tangent(lin, &ev, psi, Some(t)).ok()?;
         let g = tn.dl.as_f64();
         Some((
             g,
@@ -544,7 +572,7 @@ pub fn locate_where<F: Float, S: Equilibrium<F>>(
         du: b.u.iter().zip(&a.u).map(|(x, y)| *x - *y).collect(),
         dl: b.lambda - a.lambda,
     };
-    let (t, _) = path_tangent(&mut lin, &ev, psi, Some(&chord))?;
+    let (t, _) = path_tangent(&mut lin, &ev, psi, Some(&chord)).ok()?;
     let ds_hi = (dot(&chord.du, &chord.du) + psi * psi * chord.dl * chord.dl).sqrt();
     let h0 = g(&a.u, a.lambda) - target;
     let h1 = g(&b.u, b.lambda) - target;

@@ -474,6 +474,8 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
                             dt = dt_step * 0.5;
                             cut = true;
                         }
+                        // a NaN that no step cut cured is the input's, not a snap
+                        Err(e) if super::error::is_non_finite(&e) => return Err(e),
                         Err(e) => {
                             // no equilibrium on the near branch just after t0: a snap
                             let before = self.out.points.len() - 1;
@@ -662,6 +664,7 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
             .sys
             .evaluate_step(u, F::of(lambda), history, F::of(dt))
             .map_err(SolveError::Model)?;
+        super::error::check_finite(&ev, F::of(lambda))?;
         let f = self.lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
         let neg = f.inertia.map(|i| i.negative);
         let minus_r: Vec<F> = match offset {
