@@ -6,8 +6,8 @@ use dualfem::mesh::{Meridian, TriMesh};
 use dualfem::model::{ElementError, Model};
 use dualfem::solve::linear::LinearError;
 use dualfem::solve::{
-    arc_length, load_control, ArcLengthOptions, Equilibrium, LinearSolver, NewtonOptions,
-    SolveError, Step,
+    arc_length, load_control, ArcLengthOptions, Equilibrium, Evolution, LinearSolver,
+    NewtonOptions, SolveError, Step,
 };
 use nalgebra::Vector3;
 
@@ -253,4 +253,575 @@ fn exact_solutions_refuse_invalid_constants() {
         ));
     }
     assert!(balloon_pressure_maximum(1.0, 0.1, 10.0, 0.1).is_ok());
+}
+
+/// The sheet of `bad_input`'s other tests: a 2 × 2 rectangle, node 0 held, pressure p.
+fn sheet_model(thickness: f64, pressure: f64) -> Model<f64, Tri3<f64>, Mooney<f64>, 9> {
+    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    let (elements, connectivity) = mesh.elements(thickness).unwrap();
+    Model {
+        x_ref: mesh.x_ref(),
+        elements,
+        connectivity,
+        material: Mooney::new(1.0, 0.1).unwrap(),
+        pressure,
+        constraints: vec![(0, 0.0), (1, 0.0), (2, 0.0)],
+    }
+}
+
+#[test]
+fn membrane_thickness_zero_negative_or_nan_is_refused() {
+    use dualfem::assemble::AssemblyError;
+    use dualfem::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error};
+    use dualfem::model::ElementError;
+    use nalgebra::SVector;
+    let tri = [
+        Vector3::zeros(),
+        Vector3::new(1.0, 0.0, 0.0),
+        Vector3::new(0.0, 1.0, 0.0),
+    ];
+    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
+    let pts = vec![(1.0, 0.0), (2.0, 0.0), (3.0, 0.0)];
+    for h in [0.0, -0.1, f64::NAN, f64::INFINITY, -0.0] {
+        let is_h = |t: f64| t == h || (t.is_nan() && h.is_nan());
+        assert!(
+            matches!(Tri3::new(tri, h), Err(Tri3Error::Thickness { thickness }) if is_h(thickness))
+        );
+        assert!(matches!(
+            Tri3::with_direction(tri, h, Vector3::new(1.0, 0.0, 0.0)),
+            Err(Tri3Error::Thickness { .. })
+        ));
+        assert!(matches!(
+            Axisym2::new(SVector::<f64, 4>::new(1.0, 0.0, 2.0, 0.0), h),
+            Err(Axisym2Error::Thickness { .. })
+        ));
+        assert!(matches!(
+            Meridian::new(pts.clone(), h),
+            Err(Axisym2Error::Thickness { .. })
+        ));
+        assert!(matches!(
+            mesh.elements(h),
+            Err((0, Tri3Error::Thickness { .. }))
+        ));
+        // bars: the cross-section area plays the thickness's part
+        assert!(matches!(
+            Bar2::new([Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0)], h),
+            Err(Bar2Error::Area { .. })
+        ));
+    }
+    // a thickness set directly past the constructor is caught when the model is assembled,
+    // naming the element, instead of silently flipping the internal force
+    let mut model = sheet_model(0.1, 0.1);
+    model.elements[3].thickness = -0.1;
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::Element(ElementError::Tri3 {
+            element: 3,
+            source: Tri3Error::Thickness { .. }
+        }))
+    ));
+    let mut mer = Meridian::new(pts, 0.1).unwrap();
+    mer.elements[1].thickness = f64::NAN;
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: NeoHookean::new(1.0).unwrap(),
+        pressure: 0.0,
+        constraints: vec![(0, 0.0)],
+    };
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::Element(ElementError::Axisym2 {
+            element: 1,
+            source: Axisym2Error::Thickness { .. }
+        }))
+    ));
+}
+
+#[test]
+fn mass_density_zero_negative_or_nan_is_refused() {
+    use dualfem::dynamics::{MassAssembler, ModalError};
+    use dualfem::membrane::mass::{
+        axisym2_mass, axisym2_mass_closed_form, tri3_mass, tri3_mass_closed_form,
+    };
+    use dualfem::membrane::Axisym2;
+    use nalgebra::SVector;
+    let tri = Tri3::new(
+        [
+            Vector3::zeros(),
+            Vector3::new(1.0, 0.0, 0.0),
+            Vector3::new(0.0, 1.0, 0.0),
+        ],
+        0.1,
+    )
+    .unwrap();
+    let fr = Axisym2::new(SVector::<f64, 4>::new(1.0, 0.0, 2.0, 0.0), 0.1).unwrap();
+    let model = sheet_model(0.1, 0.0);
+    let asm = Assembler::new(&model).unwrap();
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
+    let u = vec![0.0; model.x_ref.len()];
+    for rho in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        let bad =
+            |e: Result<(), ModalError>| matches!(e, Err(ModalError::NonPositiveDensity { .. }));
+        assert!(bad(tri3_mass(&tri, rho).map(|_| ())));
+        assert!(bad(tri3_mass_closed_form(&tri, rho).map(|_| ())));
+        assert!(bad(axisym2_mass(&fr, rho).map(|_| ())));
+        assert!(bad(axisym2_mass_closed_form(&fr, rho).map(|_| ())));
+        assert!(bad(mass.mass(&model, rho, &u).map(|_| ())));
+    }
+    assert!(tri3_mass(&tri, 1.0).is_ok() && mass.mass(&model, 1.0, &u).is_ok());
+    // a displacement vector of the wrong length is an error, not a panic
+    assert!(matches!(
+        mass.mass(&model, 1.0, &u[1..]),
+        Err(ModalError::Element(ElementError::Unknowns { .. }))
+    ));
+}
+
+#[test]
+fn material_constants_are_read_through_accessors_of_validated_laws() {
+    use dualfem::material::{Fabric, Hookean};
+    let m = Mooney::new(1.75, 0.15).unwrap();
+    assert_eq!((m.c1(), m.c2()), (1.75, 0.15));
+    assert_eq!(NeoHookean::new(2.0).unwrap().c(), 2.0);
+    let h = Hookean::new(7e5, 0.33).unwrap();
+    assert_eq!((h.young(), h.nu()), (7e5, 0.33));
+    for (e, nu) in [
+        (0.0, 0.3),
+        (-1.0, 0.3),
+        (f64::NAN, 0.3),
+        (1.0, 0.5),
+        (1.0, f64::NAN),
+    ] {
+        assert!(Hookean::new(e, nu).is_err(), "E = {e}, nu = {nu}");
+    }
+    let f: Fabric<f64> = Fabric::new((1e4, 0.3), (1e5, 0.3), 0.4, 0.5).unwrap();
+    assert_eq!(f.angle(), 0.5);
+    assert!(f.mean().iter().all(|v| v.is_finite() && *v > 0.0));
+    assert!(Fabric::new((1e4, 0.3), (1e5, 0.3), 0.4, f64::NAN).is_err());
+    assert!(Fabric::new((1e4, 0.3), (1e5, 0.3), 1.5, 0.0).is_err());
+}
+
+#[test]
+fn degenerate_mesh_requests_are_mesh_errors() {
+    use dualfem::mesh::MeshError;
+    let count = |r: Result<TriMesh<f64>, MeshError>, name: &str| matches!(r, Err(MeshError::Count { name: n, .. }) if n == name);
+    let size = |r: Result<TriMesh<f64>, MeshError>| matches!(r, Err(MeshError::BadSize { .. }));
+    // spokes: fewer than two rings, no segments, more than a full turn, bad radius
+    assert!(count(TriMesh::spokes(10.0, 1, 0), "rings"));
+    assert!(count(TriMesh::spokes(10.0, 1, 1), "rings"));
+    assert!(count(TriMesh::spokes(10.0, 0, 4), "segments"));
+    assert!(count(TriMesh::spokes(10.0, 13, 4), "segments"));
+    for a in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(size(TriMesh::spokes(a, 1, 4)));
+        assert!(size(TriMesh::sector(a, 1.0, 2, 1)));
+        assert!(size(TriMesh::sector(1.0, a, 2, 1)));
+        assert!(size(TriMesh::rectangle(a, 1.0, 2, 2)));
+    }
+    assert!(
+        size(TriMesh::sector(1.0, 7.0, 2, 1)),
+        "more than a full turn"
+    );
+    assert!(count(TriMesh::sector(1.0, 1.0, 0, 1), "rings"));
+    assert!(count(TriMesh::sector(1.0, 1.0, 2, 0), "m"));
+    assert!(matches!(
+        TriMesh::<f64>::rectangle(1.0, 1.0, 0, 2),
+        Err(MeshError::NoCells { .. })
+    ));
+    // the valid ones still mesh: the paper's 8 triangles per segment, 2 rings band the pole
+    assert_eq!(
+        TriMesh::<f64>::spokes(10.0, 1, 4).unwrap().triangles.len(),
+        8
+    );
+    assert_eq!(
+        TriMesh::<f64>::spokes(10.0, 12, 2).unwrap().triangles.len(),
+        48
+    );
+    assert_eq!(
+        TriMesh::<f64>::sector(1.0, 1.0, 2, 1)
+            .unwrap()
+            .triangles
+            .len(),
+        4
+    );
+    // a triangle naming a node that does not exist
+    let mesh = TriMesh::<f64> {
+        nodes: vec![Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0)],
+        triangles: vec![[0, 1, 2]],
+    };
+    assert!(matches!(
+        mesh.elements(0.1),
+        Err((0, Tri3Error::Node { node: 2, nodes: 2 }))
+    ));
+}
+
+#[test]
+fn meridian_of_no_or_one_point_and_gauss_rules_out_of_range_are_refused() {
+    use dualfem::membrane::Axisym2Error;
+    use dualfem::shell::element::gauss_legendre;
+    use dualfem::shell::ShellError;
+    for pts in [vec![], vec![(1.0, 0.0)]] {
+        let n = pts.len();
+        assert!(matches!(
+            Meridian::<f64>::new(pts, 0.1),
+            Err(Axisym2Error::Meridian { points }) if points == n
+        ));
+    }
+    // no silent fallback to 6 points any more
+    for n in [0, 7, 100] {
+        assert_eq!(
+            gauss_legendre(n).err(),
+            Some(ShellError::GaussRule { n_xi: n, n_eta: n })
+        );
+    }
+    for n in 1..=6 {
+        let rule = gauss_legendre(n).unwrap();
+        assert_eq!(rule.len(), n);
+        let total: f64 = rule.iter().map(|(_, w)| w).sum();
+        assert!((total - 2.0).abs() < 1e-14, "{n}: weights sum to {total}");
+    }
+}
+
+#[test]
+fn out_of_range_indices_are_assembly_errors_not_panics() {
+    use dualfem::assemble::AssemblyError;
+    use dualfem::dynamics::MassAssembler;
+    use dualfem::model::DofMap;
+    use dualfem::parts::{bar_elements, Parts, PartsError};
+    let ndof = sheet_model(0.1, 0.1).x_ref.len();
+    // a constraint on a dof the model does not have
+    let mut model = sheet_model(0.1, 0.1);
+    model.constraints.push((ndof, 0.0));
+    assert_eq!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::ConstraintOutOfRange {
+            constraint: 3,
+            dof: ndof,
+            ndof
+        })
+    );
+    assert!(matches!(
+        DofMap::new(4, &[(4usize, 0.0f64)]),
+        Err(AssemblyError::ConstraintOutOfRange { dof: 4, .. })
+    ));
+    // the same dof held at two displacements; the same one twice is fine
+    assert!(matches!(
+        DofMap::new(4, &[(1usize, 0.0f64), (1, 0.5)]),
+        Err(AssemblyError::ConflictingConstraint { dof: 1, .. })
+    ));
+    assert_eq!(
+        DofMap::new(4, &[(1usize, 0.5f64), (1, 0.5)]).unwrap().free,
+        [0, 2, 3]
+    );
+    // a connectivity entry out of range
+    let mut model = sheet_model(0.1, 0.1);
+    model.connectivity[2][4] = ndof + 7;
+    assert_eq!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::DofOutOfRange {
+            element: 2,
+            dof: ndof + 7,
+            ndof
+        })
+    );
+    // elements and connectivity rows that do not pair up
+    let mut model = sheet_model(0.1, 0.1);
+    model.elements.pop();
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::ElementCount { .. })
+    ));
+    // a rotated frame on dofs the model does not have
+    let model = sheet_model(0.1, 0.1);
+    assert!(matches!(
+        Assembler::with_frames(&model, &[(3, ndof, 0.1)]).err(),
+        Some(AssemblyError::FrameOutOfRange { frame: 0, .. })
+    ));
+    assert!(matches!(
+        Assembler::with_frames(&model, &[(3, 4, f64::NAN)]).err(),
+        Some(AssemblyError::NonFinite { .. })
+    ));
+    // non-finite inputs are named before anything is built
+    let mut model = sheet_model(0.1, f64::NAN);
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::NonFinite {
+            what: "pressure",
+            ..
+        })
+    ));
+    model.pressure = 0.1;
+    model.constraints[1].1 = f64::INFINITY;
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::NonFinite { index: 1, .. })
+    ));
+    model.constraints[1].1 = 0.0;
+    model.x_ref[5] = f64::NAN;
+    assert!(matches!(
+        Assembler::new(&model).err(),
+        Some(AssemblyError::NonFinite { index: 5, .. })
+    ));
+    // a mass pattern on a numbering that is not the model's
+    let model = sheet_model(0.1, 0.1);
+    let small = DofMap::new::<f64>(6, &[]).unwrap();
+    assert!(matches!(
+        MassAssembler::new(&model, &small, &[]).err(),
+        Some(AssemblyError::DofOutOfRange { ndof: 6, .. })
+    ));
+    // a displacement vector of the wrong length
+    let asm = Assembler::new(&model).unwrap();
+    assert!(matches!(
+        asm.evaluate(&[0.0; 3], 1.0).err(),
+        Some(ElementError::Unknowns { got: 3, .. })
+    ));
+    assert!(matches!(
+        asm.residual(&[0.0; 3], 1.0).err(),
+        Some(ElementError::Unknowns { got: 3, .. })
+    ));
+    // parts: a model that cannot be assembled, a bar between nodes that do not exist
+    let mut bad = sheet_model(0.1, 0.1);
+    bad.constraints.push((ndof + 1, 0.0));
+    let good = sheet_model(0.1, 0.1);
+    let built = Parts::builder()
+        .part("skin", &good)
+        .part("broken", &bad)
+        .build();
+    assert!(matches!(
+        built.err(),
+        Some(PartsError::Assembly { part, source: AssemblyError::ConstraintOutOfRange { .. } }) if part == "broken"
+    ));
+    let nodes = [Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0)];
+    assert!(matches!(
+        bar_elements("stringer", &nodes, &[[0, 1], [1, 2]], 0.5).err(),
+        Some(PartsError::Node {
+            element: 1,
+            node: 2,
+            nodes: 2,
+            ..
+        })
+    ));
+    let built = Parts::builder()
+        .part("skin", &good)
+        .nodal_loads(vec![(5, f64::NAN)])
+        .build();
+    assert!(matches!(built.err(), Some(PartsError::Load { dof: 5, .. })));
+}
+
+#[test]
+fn nan_in_the_tangent_is_non_finite_not_singular() {
+    use faer::sparse::{SparseColMat, Triplet};
+    let k = |v: f64| {
+        SparseColMat::<usize, f64>::try_new_from_triplets(
+            2,
+            2,
+            &[
+                Triplet::new(0, 0, 2.0),
+                Triplet::new(1, 1, v),
+                Triplet::new(0, 1, 0.5),
+                Triplet::new(1, 0, 0.5),
+            ],
+        )
+        .unwrap()
+    };
+    let mut lin = LinearSolver::new();
+    for v in [f64::NAN, f64::INFINITY] {
+        let m = k(v);
+        for sym in [true, false] {
+            assert!(matches!(
+                lin.factor(m.as_ref(), sym).err(),
+                Some(LinearError::NonFinite {
+                    what: "matrix",
+                    index: 1
+                })
+            ));
+        }
+        assert!(matches!(
+            lin.factor_symmetric(m.as_ref()).err(),
+            Some(LinearError::NonFinite { what: "matrix", .. })
+        ));
+    }
+    let m = k(3.0);
+    let f = lin.factor(m.as_ref(), true).unwrap();
+    assert!(matches!(
+        f.solve(&[1.0, f64::NAN]),
+        Err(LinearError::NonFinite {
+            what: "right-hand side",
+            index: 1
+        })
+    ));
+    assert!(f.solve(&[1.0, 1.0]).unwrap().iter().all(|x| x.is_finite()));
+    // through a model: constants so large that the tangent overflows
+    let mut model = sheet_model(0.1, 0.1);
+    model.material = Mooney::new(1e308, 1e308).unwrap();
+    let asm = Assembler::new(&model).unwrap();
+    let err = load_control(&asm, &[0.5], &NewtonOptions::for_precision::<f64>()).unwrap_err();
+    assert!(
+        matches!(
+            err.source,
+            SolveError::Linear(LinearError::NonFinite { .. })
+        ),
+        "{}",
+        err.source
+    );
+}
+
+/// A problem whose residual turns NaN above a load factor (as an overflowing law or a NaN input
+/// would make it): every solver must say so, keeping what converged below it.
+struct NanAbove<'a, S> {
+    inner: &'a S,
+    lambda: f64,
+}
+
+impl<S: Equilibrium<f64>> Equilibrium<f64> for NanAbove<'_, S> {
+    type Error = S::Error;
+    fn n(&self) -> usize {
+        self.inner.n()
+    }
+    fn evaluate(
+        &self,
+        u: &[f64],
+        lambda: f64,
+    ) -> Result<dualfem::solve::Evaluation<f64>, S::Error> {
+        let mut ev = self.inner.evaluate(u, lambda)?;
+        if lambda > self.lambda {
+            ev.residual[0] = f64::NAN;
+        }
+        Ok(ev)
+    }
+    fn metric(&self) -> Option<&faer::sparse::SparseColMat<usize, f64>> {
+        self.inner.metric()
+    }
+}
+
+impl<S: Evolution<f64>> Evolution<f64> for NanAbove<'_, S> {
+    type History = S::History;
+    fn initial_history(&self) -> S::History {
+        self.inner.initial_history()
+    }
+    fn evaluate_step(
+        &self,
+        u: &[f64],
+        lambda: f64,
+        history: &S::History,
+        dt: f64,
+    ) -> Result<dualfem::solve::Evaluation<f64>, S::Error> {
+        let mut ev = self.inner.evaluate_step(u, lambda, history, dt)?;
+        if lambda > self.lambda {
+            ev.residual[0] = f64::INFINITY;
+        }
+        Ok(ev)
+    }
+    fn advance(
+        &self,
+        u: &[f64],
+        lambda: f64,
+        history: &S::History,
+        dt: f64,
+    ) -> Result<S::History, S::Error> {
+        self.inner.advance(u, lambda, history, dt)
+    }
+}
+
+#[test]
+fn nan_residual_is_a_typed_error_in_every_solver_and_the_converged_part_is_kept() {
+    use dualfem::scenes::creep;
+    use dualfem::solve::{integrate, IntegrateError, LoadHistory, Scheme, TimeOptions};
+    // the inflated neo-Hookean balloon of `divergence_keeps_the_converged_part_of_the_path`
+    let n = 8;
+    let pts: Vec<(f64, f64)> = (0..=n)
+        .map(|i| {
+            let th = std::f64::consts::FRAC_PI_2 * i as f64 / n as f64;
+            (10.0 * th.sin(), 10.0 * th.cos())
+        })
+        .collect();
+    let mer = Meridian::new(pts, 0.1).unwrap();
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: NeoHookean::new(1.0).unwrap(),
+        pressure: 0.01,
+        constraints: vec![(0, 0.0), (2 * n + 1, 0.0)],
+    };
+    let asm = Assembler::new(&model).unwrap();
+    let sys = NanAbove {
+        inner: &asm,
+        lambda: 0.5,
+    };
+    let opts = NewtonOptions::for_precision::<f64>();
+    // Newton at a NaN state
+    let mut lin = LinearSolver::new();
+    assert!(matches!(
+        dualfem::solve::newton(&sys, &mut lin, vec![0.0; sys.n()], 0.6, &opts).err(),
+        Some(SolveError::NonFinite {
+            what: "residual",
+            index: 0,
+            ..
+        })
+    ));
+    // load control keeps the two loads below 0.5
+    let err = load_control(&sys, &[0.2, 0.4, 0.6, 0.8], &opts).unwrap_err();
+    assert_eq!(err.converged.steps.len(), 2);
+    assert!(
+        matches!(err.source, SolveError::NonFinite { .. }),
+        "{}",
+        err.source
+    );
+    // arc length cuts its step at the NaN, then reports it with the path below 0.5
+    let stop = |_: &Step<f64>| false;
+    let mut aopts = ArcLengthOptions::new(0.1, 10.0, &stop);
+    aopts.max_steps = 200;
+    let err = arc_length(&sys, &aopts).unwrap_err();
+    assert!(
+        matches!(err.source, SolveError::NonFinite { .. }),
+        "{}",
+        err.source
+    );
+    assert!(!err.converged.steps.is_empty());
+    assert!(err
+        .converged
+        .steps
+        .iter()
+        .all(|s| s.lambda <= 0.5 && s.u.iter().all(|x| x.is_finite())));
+    // time integration: a typed error, not a snap; the points before the NaN are kept
+    let cap = creep::window::<f64>(6, (4, 3)).unwrap();
+    let casm = Assembler::new(&cap).unwrap();
+    let csys = NanAbove {
+        inner: &casm,
+        lambda: 500.0,
+    };
+    let load =
+        LoadHistory::new(vec![(0.0, 0.0), (0.0, 400.0), (10.0, 400.0), (20.0, 800.0)]).unwrap();
+    for scheme in [Scheme::Newton, Scheme::Paper] {
+        let mut topts = TimeOptions::new(scheme, 30.0);
+        topts.jump_increments = 2;
+        match integrate(&csys, &load, &topts) {
+            Err(IntegrateError::Solve(e)) => {
+                assert!(
+                    matches!(
+                        e.source,
+                        SolveError::NonFinite { .. }
+                            | SolveError::Linear(LinearError::NonFinite { .. })
+                    ),
+                    "{scheme:?}: {}",
+                    e.source
+                );
+                assert!(e.converged.points.len() > 2, "{scheme:?}");
+                assert!(
+                    e.converged.snaps.is_empty(),
+                    "{scheme:?}: a NaN is not a snap"
+                );
+                assert!(e
+                    .converged
+                    .points
+                    .iter()
+                    .all(|p| p.lambda <= 500.0 && p.u.iter().all(|x| x.is_finite())));
+            }
+            other => panic!(
+                "{scheme:?}: expected a NaN error, got {:?}",
+                other.map(|h| h.points.len())
+            ),
+        }
+    }
 }
