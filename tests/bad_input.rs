@@ -651,7 +651,8 @@ fn nan_in_the_tangent_is_non_finite_not_singular() {
         })
     ));
     assert!(f.solve(&[1.0, 1.0]).unwrap().iter().all(|x| x.is_finite()));
-    // through a model: constants so large that the tangent overflows
+    // through a model: constants so large that the element arithmetic overflows (∞ · 0 in
+    // the load of the supports): reported as non-finite, not as a singular tangent
     let mut model = sheet_model(0.1, 0.1);
     model.material = Mooney::new(1e308, 1e308).unwrap();
     let asm = Assembler::new(&model).unwrap();
@@ -659,7 +660,7 @@ fn nan_in_the_tangent_is_non_finite_not_singular() {
     assert!(
         matches!(
             err.source,
-            SolveError::Linear(LinearError::NonFinite { .. })
+            SolveError::NonFinite { .. } | SolveError::Linear(LinearError::NonFinite { .. })
         ),
         "{}",
         err.source
