@@ -5,7 +5,12 @@ use nalgebra::Matrix2;
 
 /// Mooney solid, W = C₁(I₁ − 3) + C₂(I₂ − 3) (Eq. 42), constants in kg/cm². Built by
 /// [`Mooney::new`] only, so that C₁ > 0 and C₂ ≥ 0 always hold; read them by [`Mooney::c1`],
-/// [`Mooney::c2`].
+/// [`Mooney::c2`]:
+///
+/// ```compile_fail
+/// // the fields are private: a negative C₁ cannot be set past the constructor
+/// let m = dualfem::material::Mooney { c1: -1.0f64, c2: 0.0 };
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Mooney<F> {
     /// C₁, kg/cm²

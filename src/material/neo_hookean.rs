@@ -4,7 +4,12 @@ use crate::scalar::{Float, Scalar};
 use nalgebra::Matrix2;
 
 /// Neo-Hookean solid, W = C (I₁ − 3) (Eq. 43), C in kg/cm² (C = μ/2). Built by
-/// [`NeoHookean::new`] only, so that C > 0 always holds; read it by [`NeoHookean::c`].
+/// [`NeoHookean::new`] only, so that C > 0 always holds; read it by [`NeoHookean::c`]:
+///
+/// ```compile_fail
+/// let mut m = dualfem::material::NeoHookean::new(1.0f64).unwrap();
+/// m.c = -1.0; // private
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NeoHookean<F> {
     /// C, kg/cm²
