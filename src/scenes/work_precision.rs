@@ -132,8 +132,8 @@ impl<F: Float> Element<F, Mooney<F>, 4> for Routed<F> {
                     .force_and_stiffness(&crate::model::UnitTension, &(x_ref + u))
                     .map_err(err)?;
                 Ok(mooney_axisym_hand(
-                    m.c1,
-                    m.c2,
+                    m.c1(),
+                    m.c2(),
                     self.element.thickness,
                     &self.element.x_ref,
                     &(x_ref + u),
@@ -209,7 +209,7 @@ fn with_tangent<F: Float, T>(
         Tangent::FiniteDifferences => Route::Production,
     };
     let m = routed(m, route);
-    let asm = Assembler::new(&m);
+    let asm = Assembler::new(&m)?;
     match t {
         Tangent::FiniteDifferences => f(&FdJacobian { inner: &asm, scale }),
         Tangent::Kernel(_) => f(&asm),

@@ -274,7 +274,7 @@ pub fn hinged_cap_paths() -> Result<Vec<AtlasCell>, SceneError> {
     let p = cap::Params::shallow(Edge::Hinged);
     let exact = hinged_exact(&p)?;
     let model = cap_model::<f64>(&p, 5, (4, 3))?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let dof = asm.dofs.equation[1].ok_or(SceneError::Path("apex w is fixed".into()))?;
     Ok(path_methods(&LimitScene {
         name: "hinged cap",
@@ -299,7 +299,7 @@ pub fn pmma_paths() -> Result<Vec<AtlasCell>, SceneError> {
         .map(|l| l.2)
         .ok_or(SceneError::Path("no maximum on the 24-element path".into()))?;
     let model = cap_model::<f64>(&p, 6, (4, 3))?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let dof = asm.dofs.equation[1].ok_or(SceneError::Path("apex w is fixed".into()))?;
     Ok(path_methods(&LimitScene {
         name: "PMMA window",
@@ -319,7 +319,7 @@ pub fn balloon_paths() -> Result<Vec<AtlasCell>, SceneError> {
     let (_, p_max) = balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness)
         .map_err(|e| SceneError::Path(e.to_string()))?;
     let model = balloon_model::<f64>(&p)?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let dof = asm.dofs.equation[2 * p.elements].ok_or(SceneError::Path("equator fixed".into()))?;
     Ok(path_methods(&LimitScene {
         name: "balloon",
@@ -338,7 +338,7 @@ pub fn balloon_paths() -> Result<Vec<AtlasCell>, SceneError> {
 pub fn flat_start(n: usize) -> Result<Vec<AtlasCell>, SceneError> {
     let p = disk::Params::hart_smith_crisp();
     let model = disk_axisym_model::<f64>(&p, n)?;
-    let asm = Assembler::new(&model);
+    let asm = Assembler::new(&model)?;
     let opts = NewtonOptions::for_precision::<f64>();
     let lambda = 0.02;
     let mut out = Vec::new();
@@ -459,11 +459,11 @@ where
 pub fn pressure_tangents() -> Result<Vec<AtlasCell>, SceneError> {
     let pd = disk::Params::hart_smith_crisp();
     let md = disk_axisym_model::<f64>(&pd, 25)?;
-    let mut ad = Assembler::new(&md);
+    let mut ad = Assembler::new(&md)?;
     let mut out = tangent_modes("disk (pressure tangent)", &mut ad, 1.0, 1.5);
     let pb = balloon::Params::standard();
     let mb = balloon_model::<f64>(&pb)?;
-    let mut ab = Assembler::new(&mb);
+    let mut ab = Assembler::new(&mb)?;
     out.extend(tangent_modes(
         "balloon (pressure tangent)",
         &mut ab,
@@ -564,7 +564,7 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
         let method = format!("Gauss {}×{}", g.0, g.1);
         // the unloaded tangent: zero or negative pivots are spurious zero-energy modes
         let model = cap_model::<f64>(&p, 5, g)?;
-        let asm = Assembler::new(&model);
+        let asm = Assembler::new(&model)?;
         let u0 = vec![0.0; asm.n()];
         let spurious = match asm.evaluate(&u0, 0.0) {
             Ok(ev) => match LinearSolver::new().factor(ev.tangent.as_ref(), true) {

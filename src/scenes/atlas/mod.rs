@@ -86,7 +86,10 @@ pub const INACCURATE: f64 = 0.02;
 pub fn classify<E: std::error::Error>(e: &SolveError<E>) -> (Outcome, String) {
     let outcome = match e {
         SolveError::NotConverged { .. } | SolveError::StepTooSmall { .. } => Outcome::Stalled,
-        SolveError::Diverged { .. } => Outcome::Diverged,
+        SolveError::Diverged { .. } | SolveError::NonFinite { .. } => Outcome::Diverged,
+        SolveError::Linear(crate::solve::linear::LinearError::NonFinite { .. }) => {
+            Outcome::Diverged
+        }
         SolveError::Linear(_) => Outcome::Singular,
         SolveError::Model(_) => Outcome::Inverted,
         SolveError::Input(_) => Outcome::Stalled,
