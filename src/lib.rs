@@ -17,6 +17,7 @@ pub mod membrane;
 pub mod mesh;
 pub mod model;
 pub mod parts;
+pub mod quadrature;
 pub mod report;
 pub mod scalar;
 pub mod scenes;

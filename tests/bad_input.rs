@@ -183,8 +183,9 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
         h: 2.5,
     };
     let nodes = [0.30, 0.32, 0.34, 0.36].map(node);
-    // a Gauss rule outside 1 … 6 is refused, not silently replaced
-    for (a, b) in [(0, 3), (7, 3), (4, 0), (4, 9)] {
+    // a Gauss rule outside the implemented 1 … MAX_POINTS is refused, not silently replaced
+    let max = dualfem::quadrature::MAX_POINTS;
+    for (a, b) in [(0, 3), (max + 1, 3), (4, 0), (4, max + 3)] {
         assert_eq!(
             Shell4::new(nodes, a, b).err(),
             Some(ShellError::GaussRule { n_xi: a, n_eta: b })

@@ -146,10 +146,10 @@ fn constant_bending_state_of_a_plate() {
     }
     // the production route at every Gauss point (ξ-major order of the 4 × 3 rule)
     let strains = el.point_strain_vectors(&(x - el.x_ref()));
-    let rule = |n| dualfem::shell::element::gauss_legendre(n);
+    let rule = |n| dualfem::quadrature::gauss_legendre::<f64>(n).unwrap();
     let mut k = 0;
-    for (xi, _) in rule(4) {
-        for (eta, _) in rule(3) {
+    for (xi, _) in rule(4).points() {
+        for (eta, _) in rule(3).points() {
             let v = strains[k];
             k += 1;
             let expect = -eta * h / 2.0 * kappa;

@@ -613,7 +613,8 @@ mod tests {
     fn exact_disk_energy_balance() {
         let steps = 2000;
         let solve = |s: f64| inflated_disk_with_steps(C1, C2, A, H, 1.0 + s * s, steps).unwrap();
-        let (x, w) = gauss_legendre_10();
+        let g = crate::quadrature::gauss_legendre::<f64>(10).unwrap();
+        let (x, w) = (g.nodes(), g.weights());
         let ds = 0.5f64.sqrt(); // s panels [0, √.5], [√.5, √2], [√2, √4.5]
         let mut work = 0.0;
         for panel in 0..3 {
@@ -686,31 +687,5 @@ mod tests {
         for i in 1..=70 {
             assert!(pr(0.0, 1.0 + 0.1 * i as f64) <= pm * (1.0 + 1e-13));
         }
-    }
-
-    fn gauss_legendre_10() -> ([f64; 10], [f64; 10]) {
-        let xp = [
-            0.148_874_338_981_631_2,
-            0.433_395_394_129_247_2,
-            0.679_409_568_299_024_4,
-            0.865_063_366_688_984_5,
-            0.973_906_528_517_171_7,
-        ];
-        let wp = [
-            0.295_524_224_714_752_9,
-            0.269_266_719_309_996_4,
-            0.219_086_362_515_982,
-            0.149_451_349_150_580_6,
-            0.066_671_344_308_688_1,
-        ];
-        let mut x = [0.0; 10];
-        let mut w = [0.0; 10];
-        for i in 0..5 {
-            x[2 * i] = -xp[i];
-            x[2 * i + 1] = xp[i];
-            w[2 * i] = wp[i];
-            w[2 * i + 1] = wp[i];
-        }
-        (x, w)
     }
 }

@@ -22,12 +22,13 @@ use super::ExactError;
 
 /// Composite Gauss–Legendre nodes and weights on [−1, 1] (`panels` × 6 points).
 fn quadrature(panels: usize) -> Vec<(f64, f64)> {
-    let g = crate::shell::element::gauss_legendre(6);
+    let g =
+        crate::quadrature::GaussLegendre::<f64>::new(6).expect("the 6-point rule is implemented");
     let h = 2.0 / panels as f64;
     let mut out = Vec::with_capacity(6 * panels);
     for k in 0..panels {
         let mid = -1.0 + h * (k as f64 + 0.5);
-        for &(x, w) in &g {
+        for (x, w) in g.points() {
             out.push((mid + 0.5 * h * x, 0.5 * h * w));
         }
     }

@@ -511,31 +511,6 @@ impl CreepCompliance {
 mod tests {
     use super::*;
 
-    /// Gauss–Legendre nodes and weights on [−1, 1] (Newton on Pₙ).
-    fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-        (1..=n)
-            .map(|i| {
-                let mut x = (std::f64::consts::PI * (i as f64 - 0.25) / (n as f64 + 0.5)).cos();
-                let mut dp = 0.0;
-                for _ in 0..100 {
-                    let (mut p0, mut p1) = (1.0, x);
-                    for k in 2..=n {
-                        let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                        p0 = p1;
-                        p1 = p2;
-                    }
-                    dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                    let dx = p1 / dp;
-                    x -= dx;
-                    if dx.abs() < 1e-16 {
-                        break;
-                    }
-                }
-                (x, 2.0 / ((1.0 - x * x) * dp * dp))
-            })
-            .collect()
-    }
-
     /// ∫_a^b f on geometrically graded panels (first width h0, ratio q) from a towards b.
     fn graded(f: &impl Fn(f64) -> f64, a: f64, b: f64, h0: f64, gl: &[(f64, f64)]) -> f64 {
         let q = 1.3;
@@ -553,7 +528,10 @@ mod tests {
     /// Stieltjes ∫_{0⁻}^t E(t − s) dJ(s) = J₀E(t) + ∫₀^t E(t − s)J′(s) ds, by quadrature
     /// graded from both ends (J′ varies near s = 0, E(t − s) near s = t).
     fn stieltjes_e_dj(p: &PronySeries, c: &CreepCompliance, t: f64) -> f64 {
-        let gl = gauss_legendre(20);
+        let gl: Vec<(f64, f64)> = crate::quadrature::gauss_legendre(20)
+            .unwrap()
+            .points()
+            .collect();
         let tmin = p
             .terms()
             .iter()

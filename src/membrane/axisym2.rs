@@ -30,10 +30,10 @@ pub enum Axisym2Error {
     Collapsed { lambda_s: f64, lambda_theta: f64 },
 }
 
-/// Gauss points on [0, 1] (2 points) and their weights.
+/// The frustum's 2-point Gauss rule on [0, 1] (points, weights), from [`crate::quadrature`].
+#[inline]
 pub(crate) fn gauss2<F: Float>() -> [(F, F); 2] {
-    let d = F::of(0.5 / 3f64.sqrt());
-    [(F::HALF - d, F::HALF), (F::HALF + d, F::HALF)]
+    crate::quadrature::unit_rule::<F, 2>()
 }
 
 /// Reference geometry of one frustum.

@@ -24,6 +24,7 @@
 //!   diagonal). No strain or material formula is differentiated by hand.
 use crate::ad;
 use crate::material::{ConstitutiveLaw, StrainEnergy};
+use crate::quadrature::gauss_legendre;
 use crate::scalar::{inv2, Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use num_dual::Dual2SVec;
@@ -34,7 +35,7 @@ pub enum ShellError {
     /// The reference Jacobian is singular or inverted at a Gauss point, or a radius is negative.
     #[error("degenerate shell element geometry (det J₀ = {det:.3e}, R = {radius:.3e})")]
     Degenerate { det: f64, radius: f64 },
-    /// A Gauss rule outside the implemented 1 … 6 points per direction.
+    /// A Gauss rule outside the implemented 1 … [`MAX_GAUSS_POINTS`] points per direction.
     #[error(
         "Gauss rule {n_xi} × {n_eta}: 1 … {MAX_GAUSS_POINTS} points per direction are implemented"
     )]
@@ -47,8 +48,8 @@ pub enum ShellError {
     Inverted { det_f: f64, radius: f64 },
 }
 
-/// Largest Gauss–Legendre rule per direction of [`gauss_legendre`].
-pub const MAX_GAUSS_POINTS: usize = 6;
+/// Largest Gauss–Legendre rule per direction (that of [`crate::quadrature`]).
+pub const MAX_GAUSS_POINTS: usize = crate::quadrature::MAX_POINTS;
 
 /// A node of the reference meridian.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -63,53 +64,6 @@ pub struct ShellNode<F> {
     pub theta: F,
     /// Thickness h, in.
     pub h: F,
-}
-
-/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … 6 (n = 6 for anything above: callers
-/// validate n, as [`Shell4::new`] does).
-pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    match n {
-        1 => vec![(0.0, 2.0)],
-        2 => {
-            let a = 1.0 / 3f64.sqrt();
-            vec![(-a, 1.0), (a, 1.0)]
-        }
-        3 => {
-            let a = (0.6f64).sqrt();
-            vec![(-a, 5.0 / 9.0), (0.0, 8.0 / 9.0), (a, 5.0 / 9.0)]
-        }
-        4 => {
-            let (a, b) = (
-                (3.0 / 7.0 - 2.0 / 7.0 * (1.2f64).sqrt()).sqrt(),
-                (3.0 / 7.0 + 2.0 / 7.0 * (1.2f64).sqrt()).sqrt(),
-            );
-            let (wa, wb) = ((18.0 + 30f64.sqrt()) / 36.0, (18.0 - 30f64.sqrt()) / 36.0);
-            vec![(-b, wb), (-a, wa), (a, wa), (b, wb)]
-        }
-        5 => {
-            let (a, b) = (
-                1.0 / 3.0 * (5.0 - 2.0 * (10.0f64 / 7.0).sqrt()).sqrt(),
-                1.0 / 3.0 * (5.0 + 2.0 * (10.0f64 / 7.0).sqrt()).sqrt(),
-            );
-            let (wa, wb) = (
-                (322.0 + 13.0 * 70f64.sqrt()) / 900.0,
-                (322.0 - 13.0 * 70f64.sqrt()) / 900.0,
-            );
-            vec![(-b, wb), (-a, wa), (0.0, 128.0 / 225.0), (a, wa), (b, wb)]
-        }
-        _ => {
-            let p = [0.2386191860831969, 0.6612093864662645, 0.9324695142031521];
-            let w = [0.4679139345726910, 0.3607615730481386, 0.1713244923791704];
-            vec![
-                (-p[2], w[2]),
-                (-p[1], w[1]),
-                (-p[0], w[0]),
-                (p[0], w[0]),
-                (p[1], w[1]),
-                (p[2], w[2]),
-            ]
-        }
-    }
 }
 
 /// Cubic Lagrange shape functions at ξ and their derivatives (nodes −1, −1/3, 1/3, 1).
@@ -178,13 +132,13 @@ pub struct Shell4<F: Float> {
 impl<F: Float> Shell4<F> {
     /// Element with `n_xi` × `n_eta` Gauss points.
     pub fn new(nodes: [ShellNode<F>; 4], n_xi: usize, n_eta: usize) -> Result<Self, ShellError> {
-        let rule_ok = |n: usize| (1..=MAX_GAUSS_POINTS).contains(&n);
-        if !(rule_ok(n_xi) && rule_ok(n_eta)) {
-            return Err(ShellError::GaussRule { n_xi, n_eta });
-        }
+        let (gx, ge) = match (gauss_legendre::<f64>(n_xi), gauss_legendre::<f64>(n_eta)) {
+            (Ok(gx), Ok(ge)) => (gx, ge),
+            _ => return Err(ShellError::GaussRule { n_xi, n_eta }),
+        };
         let mut points = Vec::with_capacity(n_xi * n_eta);
-        for (xi, wx) in gauss_legendre(n_xi) {
-            for (eta, we) in gauss_legendre(n_eta) {
+        for (xi, wx) in gx.points() {
+            for (eta, we) in ge.points() {
                 points.push(Self::point(&nodes, xi, eta, wx * we)?);
             }
         }

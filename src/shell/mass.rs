@@ -10,18 +10,21 @@
 //! of shape functions by hand, for the tests. Quadrature: 6 × 3 Gauss points (exact for straight
 //! elements of constant thickness; the integrand of a curved element is a polynomial of degree 14
 //! in ξ, integrated to degree 11).
-use super::element::{cubic_shape, gauss_legendre};
+use super::element::cubic_shape;
 use super::Shell4;
 use crate::ad;
+use crate::quadrature::GaussLegendre;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 
 /// Reference quadrature data of the mass: (φ(ξ), η, weight 2π R det J₀ w_ξ w_η).
 fn mass_points<F: Float>(el: &Shell4<F>) -> Vec<([F; 4], F, F)> {
     let mut out = Vec::with_capacity(18);
-    for (xi, wx) in gauss_legendre(6) {
+    let rule = |n| GaussLegendre::<f64>::new(n).expect("6- and 3-point rules are implemented");
+    let (gx, ge) = (rule(6), rule(3));
+    for (xi, wx) in gx.points() {
         let (n, dn) = cubic_shape(xi);
-        for (eta, we) in gauss_legendre(3) {
+        for (eta, we) in ge.points() {
             let (phi, dphi, e) = (n.map(F::of), dn.map(F::of), F::of(eta));
             let mut dx_dxi = Vector2::zeros();
             let mut dx_deta = Vector2::zeros();

@@ -1,6 +1,7 @@
 //! Pressure on a shell of revolution — Larsen & Popov Eq. (32), with the follower load stiffness
 //! of Eqs. (9)–(10) (non-symmetric) from AD, and a dead-load variant for comparison.
-use super::element::{cubic_shape, gauss_legendre};
+use super::element::cubic_shape;
+use crate::quadrature::GaussLegendre;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector};
 
@@ -8,8 +9,9 @@ use nalgebra::{SMatrix, SVector};
 fn pressure_points() -> &'static [(f64, [f64; 4], [f64; 4])] {
     static POINTS: std::sync::OnceLock<Vec<(f64, [f64; 4], [f64; 4])>> = std::sync::OnceLock::new();
     POINTS.get_or_init(|| {
-        gauss_legendre(5)
-            .into_iter()
+        GaussLegendre::<f64>::new(5)
+            .expect("the 5-point rule is implemented")
+            .points()
             .map(|(xi, w)| {
                 let (n, dn) = cubic_shape(xi);
                 (w, n, dn)
