@@ -755,11 +755,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     /// Whether assembled values are symmetric to round-off, max|K − Kᵀ| ≤ tol · max|K| (tol 1e-10
     /// in f64, 1e-5 in f32: the test of [`Evaluation::is_symmetric`]), with the transpose map.
     fn values_symmetric(&self, vals: &[F]) -> bool {
-        let tol = if std::mem::size_of::<F>() == 4 {
-            1e-5
-        } else {
-            1e-10
-        };
+        let tol = crate::scalar::tolerance::<F>(1e-5, 1e-10);
         let part = |(c, chunk): (usize, &[F])| -> (f64, f64) {
             let base = c * 4096;
             chunk
@@ -851,11 +847,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             .zip(&dr_dlambda_fixed)
             .map(|(a, b)| *a - *b)
             .collect();
-        let eps = if std::mem::size_of::<F>() == 4 {
-            f32::EPSILON as f64
-        } else {
-            f64::EPSILON
-        };
+        let eps = crate::scalar::epsilon::<F>();
         let roundoff = eps * magnitude.iter().map(|m| m * m).sum::<f64>().sqrt();
         Ok(Evaluation {
             residual: r,

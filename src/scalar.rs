@@ -31,6 +31,24 @@ impl<F> Float for F where
 {
 }
 
+/// The crate's one precision-dependent tolerance: `single` when `F` is f32, `double` when it is
+/// f64 (told apart by the machine epsilon of `F`, so any future precision with ε ≥ f32's takes
+/// `single`).
+#[inline]
+pub fn tolerance<F: Float>(single: f64, double: f64) -> f64 {
+    if epsilon::<F>() >= f64::from(f32::EPSILON) {
+        single
+    } else {
+        double
+    }
+}
+
+/// The machine epsilon of `F` as an f64 (2⁻²³ for f32, 2⁻⁵² for f64).
+#[inline]
+pub fn epsilon<F: Float>() -> f64 {
+    <F as num_traits::Float>::epsilon().as_f64()
+}
+
 /// A number an energy can be evaluated in: `F` itself or any dual number over `F`.
 pub trait Scalar<F: Float>: DualNum<Primitive = F> + Copy {}
 impl<F: Float, T: DualNum<Primitive = F> + Copy> Scalar<F> for T {}
@@ -69,4 +87,17 @@ pub fn det3<T: DualNum + Copy>(a: &Matrix3<T>) -> T {
     a[(0, 0)] * (a[(1, 1)] * a[(2, 2)] - a[(1, 2)] * a[(2, 1)])
         - a[(0, 1)] * (a[(1, 0)] * a[(2, 2)] - a[(1, 2)] * a[(2, 0)])
         + a[(0, 2)] * (a[(1, 0)] * a[(2, 1)] - a[(1, 1)] * a[(2, 0)])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tolerance_and_epsilon_follow_the_precision() {
+        assert_eq!(tolerance::<f32>(1e-5, 1e-10), 1e-5);
+        assert_eq!(tolerance::<f64>(1e-5, 1e-10), 1e-10);
+        assert_eq!(epsilon::<f32>(), f32::EPSILON as f64);
+        assert_eq!(epsilon::<f64>(), f64::EPSILON);
+    }
 }

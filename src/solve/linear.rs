@@ -338,11 +338,7 @@ impl LinearSolver {
         if !dmax.is_finite() {
             return Ok(None);
         }
-        let eps = if std::mem::size_of::<F>() == 4 {
-            1e-6
-        } else {
-            1e-13
-        } * dmax;
+        let eps = crate::scalar::tolerance::<F>(1e-6, 1e-13) * dmax;
         let zero = d.iter().filter(|x| x.abs() <= eps).count();
         if zero > 0 {
             // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
@@ -400,11 +396,7 @@ impl<F: Float> Factored<'_, F> {
         let err = kx.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         let xmax = b.iter().fold(0.0f64, |m, v| m.max(v.as_f64().abs()));
         let bmax = rhs_copy.iter().fold(0.0f64, |m, v| m.max(v.as_f64().abs()));
-        let tol = if std::mem::size_of::<F>() == 4 {
-            1e-3
-        } else {
-            1e-8
-        };
+        let tol = crate::scalar::tolerance::<F>(1e-3, 1e-8);
         if err <= tol * (kmax * xmax * (n as f64).sqrt() + bmax) {
             Ok(())
         } else {

@@ -100,10 +100,6 @@ pub fn asymmetry<F: Float>(k: &SparseColMat<usize, F>) -> f64 {
 
 /// Whether a tangent is symmetric to round-off in precision F.
 pub(crate) fn is_symmetric<F: Float>(k: &SparseColMat<usize, F>) -> bool {
-    let tol = if std::mem::size_of::<F>() == 4 {
-        1e-5
-    } else {
-        1e-10
-    };
+    let tol = crate::scalar::tolerance::<F>(1e-5, 1e-10);
     asymmetry(k) <= tol
 }

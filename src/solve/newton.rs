@@ -28,11 +28,7 @@ pub struct NewtonOptions {
 impl NewtonOptions {
     /// Defaults for precision F: 1e-9 in f64, 2e-5 in f32.
     pub fn for_precision<F: Float>() -> Self {
-        let tolerance = if std::mem::size_of::<F>() == 4 {
-            2e-5
-        } else {
-            1e-9
-        };
+        let tolerance = crate::scalar::tolerance::<F>(2e-5, 1e-9);
         Self {
             tolerance,
             max_iterations: 60,
