@@ -482,17 +482,11 @@ pub fn shift_invert_modes<F: Float>(
     // eigenvalue of multiplicity ≤ b — the pairs of a rotationally symmetric mesh); each
     // extension continues from a fresh random block
     const BLOCK: usize = 3;
-    let mut seed = 0u64;
+    // the crate's one seeded generator (PCG64), so the starts are the same on every machine
+    let mut gen = crate::verify::rng(0);
     let mut fresh = || -> Vec<f64> {
         (0..n)
-            .map(|_| {
-                // SplitMix64
-                seed = seed.wrapping_add(0x9E37_79B9_7F4A_7C15);
-                let mut z = seed;
-                z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-                z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-                ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-            })
+            .map(|_| rand::Rng::random_range(&mut gen, -0.5..0.5))
             .collect()
     };
     let mut kw: Vec<Vec<f64>> = Vec::new();
