@@ -9,8 +9,9 @@ use dualfem::scenes::creep::{self, CreepRun, Outcome, E_INF, TERMS};
 use dualfem::solve::{
     integrate, Evolution, IntegrateError, LoadHistory, Scheme, TimeInputError, TimeOptions,
 };
-use dualfem::verify::{self, fd_jacobian, relative_difference, Check, States};
-use nalgebra::{SMatrix, SVector, Vector3};
+use dualfem::verify::{self, relative_difference, Check, States};
+use nalgebra::{SVector, Vector3};
+use num_dual::DualSVec;
 use rand::Rng;
 
 fn pmma() -> Prony<f64, 4> {
@@ -52,18 +53,19 @@ fn prony_ad_matches_hand_recursion_and_finite_differences() {
         let report = Check::residual(|x| m.stress(&x, &state, dt))
             .name(format!("Prony step, Δt = {dt} h, committed state {k}"))
             .hand(|x| hand(x).0, |x| hand(x).1)
+            .candidate("response", |x| {
+                let (_, sigma, c) = m.response(x, &state, dt);
+                (sigma, c)
+            })
             .states(States::perturb(e, SVector::repeat(1e-2)))
             .count(4)
             .seed(k as u64)
             .run();
         assert!(report.passed(), "{report}");
-        // the production response (ψ, σ, ∂σ/∂e) is that AD route, and advance is the recursion
-        // (to 1e-10: the hand formula's 1 − e^{−Δt/τ} cancels for Δt ≪ τ, ε τ/Δt ≈ 4e-12 at
-        // Δt = 0.5 h, τ = 2·10⁴ h, where the production code uses expm1)
-        let (_, sigma, c) = m.response(&e, &state, dt);
-        let (s_hand, c_hand, h_hand) = hand(&e);
-        assert!((sigma - s_hand).amax() < 1e-10 * s_hand.amax());
-        assert!(relative_difference(&c, &c_hand) < 1e-10);
+        // the production response (σ, ∂σ/∂e, candidate "response" above) is that AD route, and
+        // advance is the recursion (to 1e-10: the hand formula's 1 − e^{−Δt/τ} cancels for
+        // Δt ≪ τ, ε τ/Δt ≈ 4e-12 at Δt = 0.5 h, τ = 2·10⁴ h, where the production code uses expm1)
+        let (_, _, h_hand) = hand(&e);
         let next = m.advance(&e, &state, dt);
         for j in 0..4 {
             assert!((next.hereditary[j] - h_hand[j]).amax() <= 1e-10 * h_hand[j].amax());
@@ -164,31 +166,54 @@ fn shell_production_tangent_with_history_matches_reference_route_and_fd() {
     });
     // nodes run toward larger φ: the normal (−z′, r′) points outward
     let el = Shell4::new(nodes, 4, 3).unwrap();
-    let mut rng = verify::rng(7);
-    for k in 0..6 {
-        let q = SVector::<f64, 12>::from_fn(|i, _| {
-            let s = rng.random_range(-1.0..1.0);
-            if i % 3 == 2 {
-                0.05 * s
-            } else {
-                0.2 * s
+    let x_ref = el.x_ref();
+    // Check::step: the committed Prony records of the 12 points and Δt are the parameters, the
+    // displacements q the dofs. Reference residual, all AD: f(q) = Σ_p w_p (∂e_p/∂x)ᵀ σ(e_p; state_p,
+    // Δt), ∂e_p/∂x by an inner forward-AD gradient of σ̄·e_p(v) at v = x.
+    let mut k = 0;
+    let report = Check::step(
+        |g: &mut verify::Rng| {
+            let q = SVector::<f64, 12>::from_fn(|i, _| {
+                let s = g.random_range(-1.0..1.0);
+                if i % 3 == 2 {
+                    0.05 * s
+                } else {
+                    0.2 * s
+                }
+            });
+            let history: Vec<PronyState<f64, 4>> =
+                (0..el.n_points()).map(|p| sample(g, p).0).collect();
+            let dt = [0.0, 5.0, 500.0][k % 3];
+            k += 1;
+            ((history, dt), q)
+        },
+        |(history, dt): &(Vec<PronyState<f64, 4>>, f64), q| {
+            let x = x_ref.map(DualSVec::from_re) + q;
+            let mut f = SVector::<DualSVec<f64, 12>, 12>::zeros();
+            for (p, state) in history.iter().enumerate() {
+                let s = m
+                    .stress(&el.point_strain(p, &x), state, *dt)
+                    .map(DualSVec::from_re);
+                let (_, g) = num_dual::gradient(|v| el.point_strain(p, &v).dot(&s), &x);
+                f += g.map(|v| v * el.point_weight(p));
             }
-        });
-        let history: Vec<PronyState<f64, 4>> =
-            (0..el.n_points()).map(|p| sample(&mut rng, p).0).collect();
-        let dt = [0.0, 5.0, 500.0][k % 3];
-        let x = el.x_ref() + q;
-        let (_, f, kt) = el.force_and_stiffness_step(&m, &q, &history, dt);
-        let (_, f_ref, k_ref) = el.force_and_stiffness_reference(&m, &x, &history, dt);
-        assert!((f - f_ref).amax() < 1e-10 * f_ref.amax(), "force {k}");
-        assert!(relative_difference(&kt, &k_ref) < 1e-10, "tangent {k}");
-        let fd: SMatrix<f64, 12, 12> = fd_jacobian(
-            |q| el.force_and_stiffness_step(&m, q, &history, dt).1,
-            &q,
-            1e-6,
-        );
-        assert!(relative_difference(&kt, &fd) < 1e-6, "tangent vs FD {k}");
-    }
+            f
+        },
+    )
+    .name("shell with Prony history")
+    .candidate("production", |(history, dt), q| {
+        let (_, f, kt) = el.force_and_stiffness_step(&m, q, history, *dt);
+        (f, kt)
+    })
+    .candidate("reference", |(history, dt), q| {
+        let (_, f, kt) = el.force_and_stiffness_reference(&m, &(x_ref + q), history, *dt);
+        (f, kt)
+    })
+    .count(6)
+    .seed(7)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
 }
 
 #[test]

@@ -8,19 +8,23 @@ use dualfem::material::{
 use dualfem::membrane::{Axisym2, Tri3};
 use dualfem::scenes::aluminium;
 use dualfem::solve::{newton, Equilibrium, Evolution, LinearSolver, NewtonOptions};
+use dualfem::verify::{rng as seeded, Check, Rng};
 use nalgebra::{SMatrix, SVector, Vector3};
+use num_dual::DualSVec;
+use rand::Rng as _;
 
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
+/// The two draws these tests make from the crate's one seeded generator (`verify::rng`, PCG64).
+trait Draw {
+    /// uniform in [0, 1)
+    fn next(&mut self) -> f64;
+    /// uniform in [−1, 1)
     fn sym(&mut self) -> f64 {
         2.0 * self.next() - 1.0
+    }
+}
+impl Draw for Rng {
+    fn next(&mut self) -> f64 {
+        self.random::<f64>()
     }
 }
 
@@ -33,23 +37,42 @@ fn aluminium_law() -> J2Plastic<f64> {
 }
 
 /// A committed plastic state reached by a random strain beyond yield.
-fn random_state(law: &J2Plastic<f64>, rng: &mut Lcg) -> PlasticState<f64> {
+fn random_state(law: &J2Plastic<f64>, rng: &mut Rng) -> PlasticState<f64> {
     let e = SVector::<f64, 3>::from_fn(|_, _| 0.012 * rng.sym());
     law.advance(&e, &law.initial_state(), 0.0)
 }
 
+/// The consistent tangent of a J2 step from a committed plastic state (Check::step: the
+/// committed state is the parameter, the strain at the end of the step the dofs): AD of
+/// `J2Plastic::stress` = the hand-derived closed form (1e-10) = central differences at the frozen
+/// committed state (1e-6), on 40 random committed states and strains, most of them plastic.
 #[test]
 fn j2_consistent_tangent_ad_equals_hand_and_fd() {
     let law = aluminium_law();
-    let mut rng = Lcg(7);
-    let mut worst_hand: f64 = 0.0;
-    let mut worst_fd: f64 = 0.0;
+    let (report, states) = Check::step(
+        |g: &mut Rng| {
+            let state = random_state(&law, g);
+            let e = state.plastic_strain + SVector::<f64, 3>::from_fn(|_, _| 0.01 * g.sym());
+            (state, e)
+        },
+        |state: &PlasticState<f64>, e: SVector<DualSVec<f64, 3>, 3>| law.stress(&e, state),
+    )
+    .name("J2 plane-stress step")
+    .hand_tangent(|state, e| law.hand_tangent(e, state))
+    .candidate("response", |state, e| {
+        let (_, s, c) = law.response(e, state, 0.0);
+        (s, c)
+    })
+    .count(40)
+    .seed(7)
+    .fd_step(1e-7)
+    .run_with_parameters();
+    eprintln!("{report}");
+    report.assert_passed();
     let mut plastic = 0;
-    for _ in 0..40 {
-        let state = random_state(&law, &mut rng);
-        let e = state.plastic_strain + SVector::<f64, 3>::from_fn(|_, _| 0.01 * rng.sym());
-        let (_, sig, ad) = law.response(&e, &state, 0.0);
-        let up = law.update(&e, &state);
+    for (state, e) in states.iter().zip(&report.sampled) {
+        let e = SVector::<f64, 3>::from_column_slice(e);
+        let up = law.update(&e, state);
         if up.dgamma > 0.0 {
             plastic += 1;
             // the yield condition holds to round-off at the end of the step
@@ -60,28 +83,8 @@ fn j2_consistent_tangent_ad_equals_hand_and_fd() {
                 law.kappa(up.alpha)
             );
         }
-        let hand = law.hand_tangent(&e, &state);
-        worst_hand = worst_hand.max(rel(&ad, &hand));
-        let mut fd = SMatrix::<f64, 3, 3>::zeros();
-        for j in 0..3 {
-            let h = 1e-7;
-            let (mut ep, mut em) = (e, e);
-            ep[j] += h;
-            em[j] -= h;
-            let col =
-                (law.response(&ep, &state, 0.0).1 - law.response(&em, &state, 0.0).1) / (2.0 * h);
-            fd.set_column(j, &col);
-        }
-        worst_fd = worst_fd.max(rel(&fd, &ad));
-        assert!(sig.iter().all(|v| v.is_finite()));
     }
-    eprintln!("J2: {plastic}/40 plastic, AD vs hand {worst_hand:.2e}, AD vs FD {worst_fd:.2e}");
     assert!(plastic >= 20, "only {plastic} plastic samples");
-    assert!(
-        worst_hand < 1e-10,
-        "AD vs hand consistent tangent {worst_hand:e}"
-    );
-    assert!(worst_fd < 1e-6, "AD vs FD {worst_fd:e}");
 }
 
 #[test]
@@ -114,7 +117,7 @@ fn j2_uniaxial_stress_is_bilinear() {
     }
 }
 
-fn random_triangle(rng: &mut Lcg) -> (Tri3<f64>, SVector<f64, 9>) {
+fn random_triangle(rng: &mut Rng) -> (Tri3<f64>, SVector<f64, 9>) {
     let x_ref = [
         Vector3::new(0.0, 0.0, 0.0),
         Vector3::new(1.0 + 0.2 * rng.sym(), 0.1 * rng.sym(), 0.0),
@@ -127,7 +130,7 @@ fn random_triangle(rng: &mut Lcg) -> (Tri3<f64>, SVector<f64, 9>) {
 
 #[test]
 fn triangle_law_route_equals_energy_route_and_reference() {
-    let mut rng = Lcg(11);
+    let mut rng = seeded(11);
     let mooney = Mooney::new(1.75, 0.15).unwrap();
     for _ in 0..10 {
         let (t, xr) = random_triangle(&mut rng);
@@ -147,53 +150,74 @@ fn triangle_law_route_equals_energy_route_and_reference() {
     }
 }
 
+/// The all-AD internal force of a triangle under a law σ(e; state) written over the scalar,
+/// f(u) = A₀h₀ (∂e/∂u)ᵀ σ(e(u)): ∂e/∂u by an inner forward-AD gradient of σ̄·e(v) at v = u
+/// (σ̄ = σ(e(u)) held), so that the harness' outer AD gives the consistent element tangent with no
+/// chain rule written by hand.
+fn tri_force_all_ad(
+    t: &Tri3<f64>,
+    xr: &SVector<f64, 9>,
+    u: &SVector<DualSVec<f64, 9>, 9>,
+    sigma: impl Fn(&SVector<DualSVec<f64, 9>, 3>) -> SVector<DualSVec<f64, 9>, 3>,
+) -> SVector<DualSVec<f64, 9>, 9> {
+    let s = sigma(&t.strain(xr, u)).map(DualSVec::from_re);
+    let (_, f) = num_dual::gradient(|v| t.strain(xr, &v).dot(&s), u);
+    f.map(|v| v * (t.area * t.thickness))
+}
+
+/// A committed state of a random triangle: the reference, the nodes and one plastic record.
+type TriHistory = (Tri3<f64>, SVector<f64, 9>, [PlasticState<f64>; 1]);
+
+/// The plastic triangle's step from a committed state (Check::step, the committed history the
+/// parameter): production (the law's AD chained with the exact kinematics) and the reference
+/// route (AD of e(u) composed with the law) = the all-AD force's Jacobian (1e-11) = central
+/// differences at the frozen history (1e-6).
 #[test]
 fn triangle_plastic_production_equals_reference_and_fd() {
     let law = aluminium_law();
-    let mut rng = Lcg(3);
-    let mut plastic = 0;
-    for _ in 0..10 {
-        let (t, xr) = random_triangle(&mut rng);
-        let u0 = SVector::<f64, 9>::from_fn(|_, _| 0.004 * rng.sym());
-        let mut hist = [law.initial_state()];
-        t.advance_history(&law, &xr, &u0, &[], 0.0, &mut hist);
-        let u = u0 + SVector::<f64, 9>::from_fn(|_, _| 0.006 * rng.sym());
+    let (report, hist) = Check::step(
+        |g: &mut Rng| {
+            let (t, xr) = random_triangle(g);
+            let u0 = SVector::<f64, 9>::from_fn(|_, _| 0.004 * g.sym());
+            let mut hist = [law.initial_state()];
+            t.advance_history(&law, &xr, &u0, &[], 0.0, &mut hist);
+            let u = u0 + SVector::<f64, 9>::from_fn(|_, _| 0.006 * g.sym());
+            ((t, xr, hist), u)
+        },
+        |(t, xr, hist): &TriHistory, u| tri_force_all_ad(t, xr, &u, |e| law.stress(e, &hist[0])),
+    )
+    .name("plastic triangle step")
+    .candidate("production", |(t, xr, hist), u| {
+        let (_, f, k) = t.force_and_stiffness_step(&law, xr, u, hist, 0.0).unwrap();
+        (f, k)
+    })
+    .candidate("reference", |(t, xr, hist), u| {
         let (_, f, k) = t
-            .force_and_stiffness_step(&law, &xr, &u, &hist, 0.0)
+            .force_and_stiffness_reference(&law, xr, u, hist, 0.0)
             .unwrap();
-        let (_, fr, kr) = t
-            .force_and_stiffness_reference(&law, &xr, &u, &hist, 0.0)
-            .unwrap();
-        assert!(rel(&f, &fr) < 1e-11, "force {:e}", rel(&f, &fr));
-        assert!(rel(&k, &kr) < 1e-11, "tangent {:e}", rel(&k, &kr));
-        let mut fd = SMatrix::<f64, 9, 9>::zeros();
-        for j in 0..9 {
-            let h = 1e-8;
-            let (mut up, mut um) = (u, u);
-            up[j] += h;
-            um[j] -= h;
-            let a = t
-                .force_and_stiffness_step(&law, &xr, &up, &hist, 0.0)
-                .unwrap()
-                .1;
-            let b = t
-                .force_and_stiffness_step(&law, &xr, &um, &hist, 0.0)
-                .unwrap()
-                .1;
-            fd.set_column(j, &((a - b) / (2.0 * h)));
-        }
-        assert!(rel(&fd, &k) < 1e-6, "FD {:e}", rel(&fd, &k));
-        let e = t.strain(&xr, &u);
-        if law.update(&e, &hist[0]).dgamma > 0.0 {
-            plastic += 1;
-        }
-    }
+        (f, k)
+    })
+    .count(10)
+    .seed(3)
+    .tolerances(1e-11, 1e-6)
+    .fd_step(1e-8)
+    .run_with_parameters();
+    eprintln!("{report}");
+    report.assert_passed();
+    let plastic = hist
+        .iter()
+        .zip(&report.sampled)
+        .filter(|((t, xr, h), u)| {
+            let u = SVector::<f64, 9>::from_column_slice(u);
+            law.update(&t.strain(xr, &u), &h[0]).dgamma > 0.0
+        })
+        .count();
     assert!(plastic >= 3, "only {plastic} plastic triangles");
 }
 
 #[test]
 fn frustum_law_route_equals_energy_route_and_reference() {
-    let mut rng = Lcg(5);
+    let mut rng = seeded(5);
     let mooney = Mooney::new(1.75, 0.15).unwrap();
     let law = aluminium_law();
     for _ in 0..10 {
@@ -470,34 +494,43 @@ fn plastic_path_converges_and_softens() {
 
 // ---------------------------------------------------------------- Voigt (§4.2)
 
+/// A Voigt step (Check::step: committed strain and Δt the parameters): σ = ∂ψ_el/∂e (an inner AD
+/// gradient of the elastic energy) + B (e − eₙ)/Δt; its AD Jacobian = the hand form
+/// D + B/Δt and the hand stress D e + B (e − eₙ)/Δt (1e-13) = the law's response = FD (1e-6).
 #[test]
 fn voigt_tangent_ad_equals_hand_and_fd() {
-    use dualfem::material::Voigt;
+    use dualfem::material::{StrainEnergy, Voigt, VoigtState};
     let el = LinearElastic::with_shear_factor(21.0, 0.3, 1.0).unwrap();
     let v = Voigt::new(el, 210.0, 0.3).unwrap();
-    let mut rng = Lcg(9);
-    for _ in 0..10 {
-        let en = SVector::<f64, 3>::from_fn(|_, _| 0.1 * rng.sym());
-        let st = v.advance(&en, &v.initial_state(), 1.0);
-        let e = SVector::<f64, 3>::from_fn(|_, _| 0.1 * rng.sym());
-        let dt = 0.05 + rng.next();
-        let (_, s, c) = v.response(&e, &st, dt);
-        let d = LinearElastic::unit_operator(0.3, 1.0).unwrap() * 21.0;
-        let hand_c = d + v.viscous_operator() / dt;
-        let hand_s = d * e + v.viscous_operator() * (e - en) / dt;
-        assert!(rel(&c, &hand_c) < 1e-13 && rel(&s, &hand_s) < 1e-13);
-        let mut fd = SMatrix::<f64, 3, 3>::zeros();
-        for j in 0..3 {
-            let (mut ep, mut em) = (e, e);
-            ep[j] += 1e-6;
-            em[j] -= 1e-6;
-            fd.set_column(
-                j,
-                &((v.response(&ep, &st, dt).1 - v.response(&em, &st, dt).1) / 2e-6),
-            );
-        }
-        assert!(rel(&fd, &c) < 1e-6);
-    }
+    let d = LinearElastic::unit_operator(0.3, 1.0).unwrap() * 21.0;
+    let b = *v.viscous_operator();
+    let report = Check::step(
+        |g: &mut Rng| {
+            let en = SVector::<f64, 3>::from_fn(|_, _| 0.1 * g.sym());
+            let st = v.advance(&en, &v.initial_state(), 1.0);
+            let e = SVector::<f64, 3>::from_fn(|_, _| 0.1 * g.sym());
+            ((st, 0.05 + g.next()), e)
+        },
+        |(st, dt): &(VoigtState<f64>, f64), e| {
+            let (_, elastic) = num_dual::gradient(|x| StrainEnergy::energy(&el, &x), &e);
+            elastic + v.viscous_stress(&e, st, *dt)
+        },
+    )
+    .name("Voigt step")
+    .hand(
+        |(st, dt), e| d * e + b * (e - st.strain) / *dt,
+        |(_, dt), _| d + b / *dt,
+    )
+    .candidate("response", |(st, dt), e| {
+        let (_, s, c) = v.response(e, st, *dt);
+        (s, c)
+    })
+    .count(10)
+    .seed(9)
+    .tolerances(1e-13, 1e-6)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
     assert!(Voigt::new(el, 0.0, 0.3).is_err());
     assert!(Voigt::new(el, 1.0, 0.5).is_err());
 }
@@ -586,31 +619,33 @@ fn fabric(angle: f64) -> dualfem::material::Fabric<f64> {
     dualfem::material::Fabric::new((500.0, 0.3), (20_000.0, 0.25), 0.2, angle).unwrap()
 }
 
+/// The fabric law on random fibre angles (Check::energy_at: the angle the parameter): the AD
+/// Hessian of W = Eq. (58)'s rotated stiffness by hand, its gradient = (Eq. 58) e (1e-13), = FD
+/// (1e-8; W is quadratic, so FD has no truncation error).
 #[test]
 fn fabric_rotated_stiffness_ad_equals_eq58_and_fd() {
-    let mut rng = Lcg(21);
-    for k in 0..8 {
-        let f = fabric(0.4 * k as f64 - 1.3);
-        let e = SVector::<f64, 3>::from_fn(|_, _| 0.01 * rng.sym());
-        let (_, s, c) = f.response(&e, &(), 0.0);
-        assert!(
-            rel(&c, &f.rotated_stiffness()) < 1e-13,
-            "Eq. 58 {:e}",
-            rel(&c, &f.rotated_stiffness())
-        );
-        assert!(rel(&(c * e), &s) < 1e-13);
-        let mut fd = SMatrix::<f64, 3, 3>::zeros();
-        for j in 0..3 {
-            let (mut ep, mut em) = (e, e);
-            ep[j] += 1e-6;
-            em[j] -= 1e-6;
-            fd.set_column(
-                j,
-                &((f.response(&ep, &(), 0.0).1 - f.response(&em, &(), 0.0).1) / 2e-6),
-            );
-        }
-        assert!(rel(&fd, &c) < 1e-8);
-    }
+    let report = Check::energy_at(
+        |g: &mut Rng| {
+            let f = fabric(1.6 * g.sym());
+            (f, SVector::<f64, 3>::from_fn(|_, _| 0.01 * g.sym()))
+        },
+        |f: &dualfem::material::Fabric<f64>, e| f.energy(&e),
+    )
+    .name("fabric (Eq. 58)")
+    .hand(
+        |f, e| f.rotated_stiffness() * e,
+        |f, _| f.rotated_stiffness(),
+    )
+    .candidate("response", |f, e| {
+        let (_, s, c) = f.response(e, &(), 0.0);
+        (s, c)
+    })
+    .count(8)
+    .seed(21)
+    .tolerances(1e-13, 1e-8)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
 }
 
 #[test]

@@ -13,11 +13,94 @@ use dualfem::membrane::mass::{
 use dualfem::membrane::{Axisym2, Tri3};
 use dualfem::shell::mass::{shell_kinetic_energy, shell_mass, shell_mass_closed_form};
 use dualfem::shell::{Shell4, ShellNode};
+use dualfem::verify::{Check, Rng};
 use faer::sparse::{SparseColMat, Triplet};
 use nalgebra::{Matrix3, SVector, Vector3};
+use rand::Rng as _;
 
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs().max(1e-300)
+}
+
+fn sym(g: &mut Rng) -> f64 {
+    g.random_range(-1.0..1.0)
+}
+
+/// The consistent masses as Hessians of the kinetic energy in the velocities (Check::energy_at:
+/// the element — and for the shell its current rotations — the parameter, the velocities the
+/// dofs): AD Hessian of T = the closed form (1e-14 membranes, 1e-13 shell) = the kernel's own AD
+/// mass; the closed form's M v = ∂T/∂v; FD of ∂T/∂v (exact for the quadratic T but round-off,
+/// 1e-6).
+#[test]
+fn element_masses_ad_equal_closed_forms_and_fd_on_random_elements() {
+    let rho = 1.3e-6;
+    let report = Check::energy_at(
+        |g: &mut Rng| {
+            let x = [
+                Vector3::new(sym(g), sym(g), sym(g)) * 0.2,
+                Vector3::new(2.0 + sym(g), 0.4 * sym(g), 0.3 * sym(g)),
+                Vector3::new(0.7 * sym(g), 2.0 + sym(g), 0.5 * sym(g)),
+            ];
+            let tri = Tri3::new(x, 0.05 + 0.05 * sym(g).abs()).unwrap();
+            (tri, SVector::<f64, 9>::from_fn(|_, _| sym(g)))
+        },
+        |tri: &Tri3<f64>, v| tri3_kinetic_energy(tri, rho, &v),
+    )
+    .name("triangle mass")
+    .hand(
+        |tri, v| tri3_mass_closed_form(tri, rho) * v,
+        |tri, _| tri3_mass_closed_form(tri, rho),
+    )
+    .candidate_tangent("kernel", |tri, _| tri3_mass(tri, rho))
+    .count(10)
+    .tolerances(1e-14, 1e-6)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
+
+    let report = Check::energy_at(
+        |g: &mut Rng| {
+            let x = SVector::<f64, 4>::new(0.5 + sym(g).abs(), sym(g), 2.0 + sym(g), sym(g));
+            (
+                Axisym2::new(x, 0.02).unwrap(),
+                SVector::from_fn(|_, _| sym(g)),
+            )
+        },
+        |el: &Axisym2<f64>, v| axisym2_kinetic_energy(el, rho, &v),
+    )
+    .name("frustum mass")
+    .hand(
+        |el, v| axisym2_mass_closed_form(el, rho) * v,
+        |el, _| axisym2_mass_closed_form(el, rho),
+    )
+    .candidate_tangent("kernel", |el, _| axisym2_mass(el, rho))
+    .count(10)
+    .tolerances(1e-14, 1e-6)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
+
+    // the shell: a cylinder element at random current rotations (the rotational entries turn
+    // with the director)
+    let el = cylinder_element(3.0, 1.2, 0.15);
+    let report = Check::energy_at(
+        |g: &mut Rng| {
+            let u = SVector::<f64, 12>::from_fn(|k, _| if k % 3 == 2 { 0.5 * sym(g) } else { 0.0 });
+            (u, SVector::from_fn(|_, _| sym(g)))
+        },
+        |u: &SVector<f64, 12>, v| shell_kinetic_energy(&el, 1.1e-4, u, &v),
+    )
+    .name("shell mass")
+    .hand(
+        |u, v| shell_mass_closed_form(&el, 1.1e-4, u) * v,
+        |u, _| shell_mass_closed_form(&el, 1.1e-4, u),
+    )
+    .candidate_tangent("kernel", |u, _| shell_mass(&el, 1.1e-4, u))
+    .count(10)
+    .tolerances(1e-13, 1e-6)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
 }
 
 #[test]
@@ -30,8 +113,6 @@ fn tri3_mass_ad_equals_closed_form_total_mass_and_rigid_rotation() {
     let (rho, h) = (1.3e-6, 0.07);
     let tri = Tri3::new(x, h).unwrap();
     let m = tri3_mass(&tri, rho);
-    let mc = tri3_mass_closed_form(&tri, rho);
-    assert!((m - mc).amax() <= 1e-14 * mc.amax(), "AD vs closed form");
     assert!((m - m.transpose()).amax() == 0.0);
     // total mass: a unit translation in each direction
     let mass = rho * h * tri.area;
@@ -66,8 +147,6 @@ fn axisym2_mass_ad_equals_closed_form_total_mass_and_expansion_energy() {
     let (rho, h) = (1.0e-6, 0.02);
     let el = Axisym2::new(SVector::<f64, 4>::new(0.8, 0.1, 1.7, -0.4), h).unwrap();
     let m = axisym2_mass(&el, rho);
-    let mc = axisym2_mass_closed_form(&el, rho);
-    assert!((m - mc).amax() <= 1e-14 * mc.amax());
     let (r0, r1, l) = (0.8, 1.7, el.length);
     // total mass ρ h 2π L (R₀ + R₁)/2: unit axial translation
     let vz = SVector::<f64, 4>::new(0.0, 1.0, 0.0, 1.0);
@@ -96,16 +175,7 @@ fn cylinder_element(r0: f64, length: f64, h: f64) -> Shell4<f64> {
 fn shell_mass_ad_equals_hand_total_mass_and_rigid_section_rotation() {
     let (r0, len, h, rho) = (3.0, 1.2, 0.15, 1.1e-4);
     let el = cylinder_element(r0, len, h);
-    // at a rotated state the rotational entries turn with the director
-    let mut u = SVector::<f64, 12>::zeros();
-    for i in 0..4 {
-        u[3 * i + 2] = 0.1 * (i as f64 + 1.0);
-    }
-    for state in [SVector::zeros(), u] {
-        let m = shell_mass(&el, rho, &state);
-        let mh = shell_mass_closed_form(&el, rho, &state);
-        assert!((m - mh).amax() <= 1e-13 * mh.amax(), "AD vs hand");
-    }
+    // AD = hand at rotated states: element_masses_ad_equal_closed_forms_and_fd_on_random_elements
     let m = shell_mass(&el, rho, &SVector::zeros());
     // total mass ρ 2π R₀ h L
     let vz = SVector::<f64, 12>::from_fn(|i, _| if i % 3 == 1 { 1.0 } else { 0.0 });

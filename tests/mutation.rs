@@ -19,7 +19,10 @@
 //! - a gross mutation (> 100 × fd_tol) is also a DISAGREE against FD, with flagged ⊆ T; a
 //!   residual-only mutation leaves both tangent legs passing.
 //!
-//! The unmutated kernel ("hand") passes in the same run.
+//! The unmutated kernel ("hand") passes in the same run. Kernels covered: the Mooney and
+//! neo-Hookean triangles, the Mooney material S and D, the triangle and frustum pressure, the
+//! frustum, the shell (K_I + K_G, finite rotation, pressure), the Hookean bar, the J2 consistent
+//! tangent, the fabric's Eq. (58), the triangle and shell consistent masses.
 use dualfem::material::{MembraneEnergy, Mooney, NeoHookean};
 use dualfem::membrane::hand::*;
 use dualfem::membrane::pressure::{axisym_load, triangle_load};
@@ -778,4 +781,292 @@ fn shell_mutants_are_caught() {
     let report = catch_all(check, original, mutants);
     let t = &report.candidate("transposed L").unwrap().tangent_vs_ad;
     assert!(t.sym_rel.unwrap() <= t.tol && t.antisym_rel.unwrap() > 1e-2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// the Hookean bar (Oden & Kubitza §6.1), closed-form force and stiffness
+
+#[test]
+fn bar_mutants_are_caught() {
+    use dualfem::material::Hookean;
+    use dualfem::membrane::bar::hand_force_and_stiffness;
+    use dualfem::membrane::Bar2;
+    let e = 703_000.0;
+    let m = Hookean::new(e, 0.3).unwrap();
+    let (a, b) = (Vector3::new(0.3, -0.2, 0.5), Vector3::new(4.1, 1.3, -0.7));
+    let bar = Bar2::new([a, b], 0.8).unwrap();
+    let x_ref = SVector::<f64, 6>::from_fn(|i, _| [a, b][i / 3][i % 3]);
+    let original: Kernel<6, 6> = Rc::new(move |x| {
+        let (_, f, k) = hand_force_and_stiffness(e, &bar, x);
+        (f, k)
+    });
+    // K = K_M + K_G with K_G = (N/L₀)[[I, −I], [−I, I]]; N/L₀ = f_b·d/|d|² from the output
+    let kg = |x: &SVector<f64, 6>, f: &SVector<f64, 6>| {
+        let d = x.fixed_rows::<3>(3) - x.fixed_rows::<3>(0);
+        let n = f.fixed_rows::<3>(3).dot(&d) / d.norm_squared();
+        SMatrix::<f64, 6, 6>::from_fn(|i, j| {
+            let s = if (i < 3) == (j < 3) { 1.0 } else { -1.0 };
+            if i % 3 == j % 3 {
+                s * n
+            } else {
+                0.0
+            }
+        })
+    };
+    let o = |f: fn(&SVector<f64, 6>, Pair<6, 6>, SMatrix<f64, 6, 6>) -> Pair<6, 6>| {
+        let o = original.clone();
+        move |x: &SVector<f64, 6>| {
+            let (r, k) = o(x);
+            let g = kg(x, &r);
+            f(x, (r, k), g)
+        }
+    };
+    let check = Check::energy(|x| bar.energy(&m, &x))
+        .name("Hookean bar (closed form)")
+        .states(States::positions(x_ref, 3))
+        .fd_step(1e-5);
+    let mutants = vec![
+        mutant(
+            "drop K_G (N/L0 on the diagonal)",
+            Some(same_direction),
+            None,
+            o(|_, (r, k), g| (r, k - g)),
+        ),
+        mutant(
+            "2 x K_M (EA/L0^3 d d^T)",
+            Some(|_, _| true),
+            None,
+            o(|_, (r, k), g| (r, k * 2.0 - g)),
+        ),
+        mutant(
+            "sign of node blocks (0,1), (1,0)",
+            Some(|i, j| matches!(block(i, j, 3), (0, 1) | (1, 0))),
+            None,
+            o(|_, (r, mut k), _| {
+                for (a, b) in [(0, 3), (3, 0)] {
+                    let blk = -k.fixed_view::<3, 3>(a, b);
+                    k.fixed_view_mut::<3, 3>(a, b).copy_from(&blk);
+                }
+                (r, k)
+            }),
+        ),
+        mutant(
+            "residual: 2 x force on node 1",
+            None,
+            Some(|i| i / 3 == 1),
+            o(|_, (mut r, k), _| {
+                for i in 3..6 {
+                    r[i] *= 2.0;
+                }
+                (r, k)
+            }),
+        ),
+    ];
+    catch_all(check, original, mutants);
+}
+
+// ---------------------------------------------------------------------------------------------
+// material laws with hand forms: the J2 consistent tangent, the fabric's Eq. (58)
+
+#[test]
+fn j2_consistent_tangent_mutants_are_caught() {
+    use dualfem::material::{ConstitutiveLaw, J2Plastic};
+    use dualfem::scenes::aluminium;
+    let law: J2Plastic<f64> = aluminium::Params::paper().plastic().unwrap();
+    // a committed plastic state; the steps from it go on yielding
+    let state = law.advance(
+        &SVector::from([0.012, -0.004, 0.003]),
+        &law.initial_state(),
+        0.0,
+    );
+    let centre = state.plastic_strain + SVector::from([0.006, -0.002, 0.0015]);
+    assert!(law.update(&centre, &state).dgamma > 0.0);
+    let original: Kernel<3, 3> =
+        Rc::new(move |e| (law.stress(e, &state), law.hand_tangent(e, &state)));
+    let o = |f: fn(Pair<3, 3>) -> Pair<3, 3>| {
+        let o = original.clone();
+        move |e: &SVector<f64, 3>| f(o(e))
+    };
+    let elastic = {
+        let t = SMatrix::<f64, 3, 3>::from_diagonal(&SVector::from([1.0, 1.0, 2.0]));
+        t * law.elastic_matrix() * t
+    };
+    let check = Check::residual(move |e| law.stress(&e, &state))
+        .name("J2 consistent tangent (plane stress)")
+        .states(States::perturb(centre, SVector::repeat(1e-3)))
+        .accept(move |e| law.update(e, &state).dgamma > 0.0)
+        .fd_step(1e-7);
+    let mutants = vec![
+        mutant(
+            "elastic tangent on a plastic step",
+            Some(|_, _| true),
+            None,
+            move |e| (law.stress(e, &state), elastic),
+        ),
+        mutant(
+            "2 x C(2,2) (the shear convention)",
+            Some(|i, j| (i, j) == (2, 2)),
+            None,
+            o(|(s, mut c)| {
+                c[(2, 2)] *= 2.0;
+                (s, c)
+            }),
+        ),
+        mutant(
+            "sign of C(0,1), C(1,0)",
+            Some(|i, j| matches!((i, j), (0, 1) | (1, 0))),
+            None,
+            o(|(s, mut c)| {
+                c[(0, 1)] = -c[(0, 1)];
+                c[(1, 0)] = -c[(1, 0)];
+                (s, c)
+            }),
+        ),
+        mutant(
+            "residual: 2 x sigma_3",
+            None,
+            Some(|i| i == 2),
+            o(|(mut s, c)| {
+                s[2] *= 2.0;
+                (s, c)
+            }),
+        ),
+    ];
+    catch_all(check, original, mutants);
+}
+
+#[test]
+fn fabric_eq58_mutants_are_caught() {
+    use dualfem::material::Fabric;
+    let f = Fabric::new((500.0, 0.3), (20_000.0, 0.25), 0.2, 0.7).unwrap();
+    let c = f.rotated_stiffness();
+    let original: Kernel<3, 3> = Rc::new(move |e| (c * e, c));
+    let mutated = |m: SMatrix<f64, 3, 3>| move |e: &SVector<f64, 3>| (c * e, m);
+    let (mut shear2, mut coupling, mut normal) = (c, c, c);
+    shear2[(2, 2)] *= 2.0;
+    for (i, j) in [(0, 2), (2, 0), (1, 2), (2, 1)] {
+        coupling[(i, j)] = -coupling[(i, j)];
+    }
+    normal[(0, 1)] *= 2.0;
+    normal[(1, 0)] *= 2.0;
+    let check = Check::energy(|e| f.energy(&e))
+        .name("fabric, Eq. (58) at 0.7 rad")
+        .states(States::perturb(SVector::zeros(), SVector::repeat(0.01)))
+        .tolerances(1e-13, 1e-8);
+    let mutants = vec![
+        mutant(
+            "2 x E1212",
+            Some(|i, j| (i, j) == (2, 2)),
+            None,
+            mutated(shear2),
+        ),
+        mutant(
+            "sign of the shear couplings E1112, E2212",
+            Some(|i, j| (i == 2) != (j == 2)),
+            None,
+            mutated(coupling),
+        ),
+        mutant(
+            "2 x E1122",
+            Some(|i, j| matches!((i, j), (0, 1) | (1, 0))),
+            None,
+            mutated(normal),
+        ),
+    ];
+    catch_all(check, original, mutants);
+}
+
+// ---------------------------------------------------------------------------------------------
+// consistent masses (Oden & Kubitza Eq. 19) as Hessians of the kinetic energy in the velocities
+
+#[test]
+fn mass_closed_form_mutants_are_caught() {
+    use dualfem::membrane::mass::{tri3_kinetic_energy, tri3_mass_closed_form};
+    use dualfem::shell::mass::{shell_kinetic_energy, shell_mass_closed_form};
+    let rho = 1.3e-6;
+    let (tri, _) = triangle();
+    let m = tri3_mass_closed_form(&tri, rho);
+    let original: Kernel<9, 9> = Rc::new(move |v| (m * v, m));
+    let lumped = SMatrix::<f64, 9, 9>::from_fn(|i, j| {
+        if i == j {
+            (0..9).map(|k| m[(i, k)]).sum()
+        } else {
+            0.0
+        }
+    });
+    let check = Check::energy(|v| tri3_kinetic_energy(&tri, rho, &v))
+        .name("triangle consistent mass")
+        .states(States::perturb(SVector::zeros(), SVector::repeat(1.0)))
+        .tolerances(1e-14, 1e-6);
+    let mutants = vec![
+        mutant(
+            "lumped instead of consistent",
+            Some(same_direction),
+            None,
+            move |v: &SVector<f64, 9>| (m * v, lumped),
+        ),
+        mutant(
+            "2 x node block (1,1)",
+            Some(|i, j| block(i, j, 3) == (1, 1)),
+            None,
+            move |v: &SVector<f64, 9>| {
+                let mut k = m;
+                let b = k.fixed_view::<3, 3>(3, 3) * 2.0;
+                k.fixed_view_mut::<3, 3>(3, 3).copy_from(&b);
+                (m * v, k)
+            },
+        ),
+    ];
+    catch_all(check, original, mutants);
+
+    // the shell at a rotated state: the director turns with the section
+    // (a straight element of constant thickness, where the closed form is exact)
+    let el = Shell4::new(
+        [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0].map(|s| ShellNode {
+            r: 3.0,
+            z: 1.2 * s,
+            theta: std::f64::consts::PI,
+            h: 0.15,
+        }),
+        4,
+        3,
+    )
+    .unwrap();
+    let u = SVector::<f64, 12>::from_fn(|k, _| {
+        if k % 3 == 2 {
+            0.2 + 0.1 * k as f64
+        } else {
+            0.0
+        }
+    });
+    let ms = shell_mass_closed_form(&el, 1e-4, &u);
+    let m0 = shell_mass_closed_form(&el, 1e-4, &SVector::zeros());
+    let original: Kernel<12, 12> = Rc::new(move |v| (ms * v, ms));
+    let rotational = |i: usize, j: usize| i % 3 == 2 || j % 3 == 2;
+    let no_coupling = SMatrix::<f64, 12, 12>::from_fn(|i, j| {
+        if (i % 3 == 2) != (j % 3 == 2) {
+            0.0
+        } else {
+            ms[(i, j)]
+        }
+    });
+    let check = Check::energy(|v| shell_kinetic_energy(&el, 1e-4, &u, &v))
+        .name("shell consistent mass at a rotated state")
+        .states(States::perturb(SVector::zeros(), SVector::repeat(1.0)))
+        .tolerances(1e-13, 1e-6);
+    let mutants = vec![
+        mutant(
+            "director not turned (mass at alpha = 0)",
+            Some(rotational),
+            None,
+            move |v: &SVector<f64, 12>| (ms * v, m0),
+        ),
+        mutant(
+            "drop the translation-rotation coupling",
+            Some(|i, j| (i % 3 == 2) != (j % 3 == 2)),
+            None,
+            move |v: &SVector<f64, 12>| (ms * v, no_coupling),
+        ),
+    ];
+    catch_all(check, original, mutants);
 }

@@ -9,19 +9,13 @@ use dualfem::model::Model;
 use dualfem::parts::{bar_elements, tri_elements, Parts, PartsError};
 use dualfem::scenes::panel::{self, PanelError, Params};
 use dualfem::solve::{Equilibrium, Evaluation, Evolution};
-use dualfem::verify::relative_difference as rel;
+use dualfem::verify::{rng as seeded, Check, Rng};
 use nalgebra::{DMatrix, SVector, Vector3};
+use rand::Rng as _;
 
-/// Tiny deterministic generator: uniform in [−1, 1).
-struct Lcg(u64);
-impl Lcg {
-    fn next(&mut self) -> f64 {
-        self.0 = self
-            .0
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        ((self.0 >> 11) as f64 / (1u64 << 53) as f64) * 2.0 - 1.0
-    }
+/// Uniform in [−1, 1) from the crate's one seeded generator (`verify::rng`, PCG64).
+fn sym(g: &mut Rng) -> f64 {
+    g.random_range(-1.0..1.0)
 }
 
 fn dense(ev: &Evaluation<f64>) -> DMatrix<f64> {
@@ -133,8 +127,8 @@ fn parts_equal_one_model() {
         .build()
         .unwrap();
     assert_eq!(parts.n(), asm.n());
-    let mut rng = Lcg(7);
-    let u: Vec<f64> = (0..asm.n()).map(|_| 0.2 * rng.next()).collect();
+    let mut rng = seeded(7);
+    let u: Vec<f64> = (0..asm.n()).map(|_| 0.2 * sym(&mut rng)).collect();
     let lambda = 0.7;
     let one = asm.evaluate(&u, lambda).unwrap();
     compare(&parts.evaluate(&u, lambda).unwrap(), &one);
@@ -216,10 +210,7 @@ fn hookean_membrane_closed_forms() {
                 let (xx, yy) = nodes[c[i / 3]];
                 [l1 * xx, l2 * yy, 0.0][i % 3]
             });
-            let (w, fe, k) = t.force_and_stiffness(&m, &x).unwrap();
-            let (w2, fe2, k2) = t.force_and_stiffness_ad(&m, &x).unwrap();
-            assert!((w - w2).abs() < 1e-12 * w && rel(&k, &k2) < 1e-12);
-            assert!(rel(&fe, &fe2) < 1e-12);
+            let (w, fe, _) = t.force_and_stiffness(&m, &x).unwrap();
             energy += w;
             for (a, &node) in c.iter().enumerate() {
                 for i in 0..3 {
@@ -259,32 +250,79 @@ fn hookean_membrane_closed_forms() {
     assert!((w - exact).abs() < 1e-12 * exact);
 }
 
-/// The bar: AD (all-AD and production) = hand (1e-10) = central differences (1e-6) on random
-/// deformed states; closed form N = E A γ, |f| = N λ, Π = ½ E A L₀ γ².
+/// The Hookean membrane (Eqs. 53–56) on the triangle, random deformed states: the production
+/// route (material-level AD of W(C) chained with the exact kinematics) = the all-AD Hessian of Π
+/// (1e-12) = central differences (1e-6).
+#[test]
+fn hookean_triangle_production_equals_all_ad_and_fd() {
+    let m = Hookean::new(703_000.0, 0.3).unwrap();
+    let x0 = [
+        Vector3::new(0.0, 0.0, 0.0),
+        Vector3::new(1.0, 0.1, 0.0),
+        Vector3::new(0.2, 0.9, 0.0),
+    ];
+    let t = Tri3::new(x0, 0.127).unwrap();
+    let report = Check::energy(|x| t.energy(&m, &x))
+        .name("Hookean triangle")
+        .candidate("production", |x| {
+            let (_, f, k) = t.force_and_stiffness(&m, x).unwrap();
+            (f, k)
+        })
+        .candidate("all-AD", |x| {
+            let (_, f, k) = t.force_and_stiffness_ad(&m, x).unwrap();
+            (f, k)
+        })
+        .states(dualfem::verify::States::positions(
+            SVector::from_iterator(x0.iter().flatten().copied()),
+            3,
+        ))
+        .tolerances(1e-12, 1e-6)
+        .run();
+    eprintln!("{report}");
+    report.assert_passed();
+}
+
+/// The bar on 20 random bars and deformed states (Check::energy_at, the bar the parameter): the
+/// AD Hessian of Π = the hand-derived force and stiffness, the production route and the all-AD
+/// route (1e-10), and the hand energy = Π (1e-10); everything = central differences (1e-6);
+/// closed form N = E A γ, |f| = N λ, Π = ½ E A L₀ γ².
 #[test]
 fn bar_ad_hand_fd_and_closed_form() {
-    let mut rng = Lcg(42);
     let m = Hookean::new(703_000.0, 0.3).unwrap();
-    for _ in 0..20 {
-        let a = Vector3::new(rng.next(), rng.next(), rng.next()) * 10.0;
-        let b = a + Vector3::new(rng.next(), rng.next(), rng.next()) * 5.0;
-        let bar = Bar2::new([a, b], 1.0 + rng.next().abs()).unwrap();
-        let x = SVector::<f64, 6>::from_fn(|i, _| {
-            [a, b][i / 3][i % 3] + 2.0 * rng.next() // stretches from ~0 to ~3
-        });
-        let (w_ad, f_ad, k_ad) = bar.force_and_stiffness_ad(&m, &x);
-        let (w_p, f_p, k_p) = bar.force_and_stiffness(&m, &x);
-        let (w_h, f_h, k_h) = hand_force_and_stiffness(703_000.0, &bar, &x);
-        assert!((w_ad - w_h).abs() <= 1e-10 * w_h.abs().max(1e-300));
-        assert!((w_p - w_h).abs() <= 1e-10 * w_h.abs().max(1e-300));
-        assert!(rel(&f_ad, &f_h) < 1e-10 && rel(&f_p, &f_h) < 1e-10);
-        assert!(rel(&k_ad, &k_h) < 1e-10 && rel(&k_p, &k_h) < 1e-10);
-        let hstep = 1e-5 * x.amax();
-        let fd_f = dualfem::verify::fd_gradient(|x| bar.energy(&m, x), &x, hstep);
-        let fd_k = dualfem::verify::fd_jacobian(|x| bar.force_and_stiffness(&m, x).1, &x, hstep);
-        assert!(rel(&fd_f, &f_h) < 1e-6, "{}", rel(&fd_f, &f_h));
-        assert!(rel(&fd_k, &k_h) < 1e-6, "{}", rel(&fd_k, &k_h));
-    }
+    let report = Check::energy_at(
+        |g: &mut Rng| {
+            let a = Vector3::new(sym(g), sym(g), sym(g)) * 10.0;
+            let b = a + Vector3::new(sym(g), sym(g), sym(g)) * 5.0;
+            let bar = Bar2::new([a, b], 1.0 + sym(g).abs()).unwrap();
+            // stretches from ~0 to ~3
+            let x = SVector::<f64, 6>::from_fn(|i, _| [a, b][i / 3][i % 3] + 2.0 * sym(g));
+            (bar, x)
+        },
+        |bar: &Bar2<f64>, x| bar.energy(&m, &x),
+    )
+    .name("bar")
+    .candidate("hand", |bar, x| {
+        let (_, f, k) = hand_force_and_stiffness(703_000.0, bar, x);
+        (f, k)
+    })
+    .candidate_energy("hand", |bar, x| {
+        hand_force_and_stiffness(703_000.0, bar, x).0
+    })
+    .candidate("production", |bar, x| {
+        let (_, f, k) = bar.force_and_stiffness(&m, x);
+        (f, k)
+    })
+    .candidate("all-AD", |bar, x| {
+        let (_, f, k) = bar.force_and_stiffness_ad(&m, x);
+        (f, k)
+    })
+    .count(20)
+    .seed(42)
+    .tolerances(1e-10, 1e-6)
+    .fd_step(1e-5)
+    .run();
+    eprintln!("{report}");
+    report.assert_passed();
     // closed form: a bar along a skew axis stretched by λ
     let axis = Vector3::new(1.0, 2.0, -2.0) / 3.0;
     let (l0, area, e) = (4.0, 0.5, 703_000.0);

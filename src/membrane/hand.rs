@@ -468,13 +468,13 @@ pub fn mooney_axisym_hand<F: Float>(
     let two_l0 = two / l0sq;
     let da = [-dr * two_l0, -dz * two_l0, dr * two_l0, dz * two_l0];
 
-    let gp_off = half / num_traits::Float::sqrt(three);
     let mut energy = F::zero();
     let mut force = SVector::<F, 4>::zeros();
     let mut k = SMatrix::<F, 4, 4>::zeros();
     // accumulated coefficient of ∂²a (the same pattern at both Gauss points)
     let mut coef_aa = F::zero();
-    for xi in [half - gp_off, half + gp_off] {
+    // the frustum's 2-point rule on [0, 1] (weights ½, used as `half` below)
+    for (xi, _) in crate::quadrature::unit_rule::<F, 2>() {
         let n0 = one - xi;
         let rr = n0 * x_ref[0] + xi * x_ref[2];
         let r = n0 * x[0] + xi * x[2];
@@ -541,10 +541,10 @@ pub fn mooney_axisym_geometric_hand<F: Float>(
     let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
     let a = (dr * dr + dz * dz) / l0sq;
     let ia = one / a;
-    let gp_off = half / num_traits::Float::sqrt(F::of(3.0));
     let mut k = SMatrix::<F, 4, 4>::zeros();
     let mut coef_aa = F::zero();
-    for xi in [half - gp_off, half + gp_off] {
+    // the frustum's 2-point rule on [0, 1] (weights ½, used as `half` below)
+    for (xi, _) in crate::quadrature::unit_rule::<F, 2>() {
         let n0 = one - xi;
         let rr = n0 * x_ref[0] + xi * x_ref[2];
         let r = n0 * x[0] + xi * x[2];
@@ -660,8 +660,6 @@ mod tests {
         );
     }
 
-    const H: f64 = 1e-6;
-
     #[test]
     fn hand_stress_zero_at_identity_and_matches_energy() {
         let mut rng = TestRng::new(7);
@@ -682,37 +680,26 @@ mod tests {
                 rng.range(0.5, 2.5),
                 rng.range(-0.4, 0.4),
             );
-            let v = SVector::<f64, 3>::new(a11, a22, a12);
             let mat = Mooney { c1, c2 };
-            let cm = |v: &SVector<f64, 3>| Matrix2::new(v[0], v[2], v[2], v[1]);
-            // W as a function of the Voigt strain (E11, E22, 2E12) = (c11/2, c22/2, c12) + const
-            let we = |e: &SVector<f64, 3>| {
-                mat.energy::<f64>(&cm(&SVector::<f64, 3>::new(2.0 * e[0], 2.0 * e[1], e[2])))
-            };
+            let cm = |e: &SVector<f64, 3>| Matrix2::new(2.0 * e[0], e[2], e[2], 2.0 * e[1]);
+            // W as a function of the Voigt strain e = (E11, E22, 2E12) = (c11/2, c22/2, c12) + const:
+            // S = ∂W/∂e and D = ∂²W/∂e² against AD and FD, by the harness
             let e = SVector::<f64, 3>::new(a11 / 2.0, a22 / 2.0, a12);
-            let s = mooney_stress_hand(c1, c2, &cm(&v));
-            let sv = SVector::<f64, 3>::new(s[(0, 0)], s[(1, 1)], s[(0, 1)]);
-            assert_close(
-                &sv,
-                &crate::verify::fd_gradient(we, &e, H),
-                1e-7,
-                "S = 2 dW/dC",
-            );
-            let sfun = |e: &SVector<f64, 3>| {
-                let s = mooney_stress_hand(
-                    c1,
-                    c2,
-                    &cm(&SVector::<f64, 3>::new(2.0 * e[0], 2.0 * e[1], e[2])),
-                );
-                SVector::<f64, 3>::new(s[(0, 0)], s[(1, 1)], s[(0, 1)])
-            };
-            let d = mooney_material_tangent_hand(c1, c2, &cm(&v));
-            assert_close(
-                &d,
-                &crate::verify::fd_jacobian(sfun, &e, H),
-                1e-7,
-                "D = ds/dE",
-            );
+            let report = crate::verify::Check::energy(|e| {
+                mat.energy(&Matrix2::new(e[0] * 2.0, e[2], e[2], e[1] * 2.0))
+            })
+            .name("hand Mooney S and D")
+            .hand(
+                |e| {
+                    let s = mooney_stress_hand(c1, c2, &cm(e));
+                    SVector::<f64, 3>::new(s[(0, 0)], s[(1, 1)], s[(0, 1)])
+                },
+                |e| mooney_material_tangent_hand(c1, c2, &cm(e)),
+            )
+            .states(crate::verify::States::List(vec![e]))
+            .tolerances(1e-10, 1e-7)
+            .run();
+            assert!(report.passed(), "{report}");
         }
     }
 
@@ -728,7 +715,7 @@ mod tests {
                 rng.range(0.01, 0.2),
             );
 
-            let (e, f, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, &x);
+            let (e, _, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, &x);
             // energy agrees with the material crate's W
             let fm = {
                 let fd = deformation_gradient(&g, &x);
@@ -740,20 +727,33 @@ mod tests {
                 (e - ew).abs() <= 1e-12 * ew.abs().max(1.0),
                 "case {case}: energy {e} vs {ew}"
             );
-            let en = |y: &SVector<f64, 9>| mooney_triangle_hand(c1, c2, h0, a0, &g, y).0;
-            assert_close(
-                &f,
-                &crate::verify::fd_gradient(en, &x, H),
-                1e-6,
-                "mooney force",
-            );
-            let fo = |y: &SVector<f64, 9>| mooney_triangle_hand(c1, c2, h0, a0, &g, y).1;
-            assert_close(
-                &k,
-                &crate::verify::fd_jacobian(fo, &x, H),
-                1e-6,
-                "mooney stiffness",
-            );
+            // force and stiffness against the AD Hessian of Π = A₀h₀W(C) (Tri3 on the same
+            // reference triangle) and central differences, by the harness
+            let tri =
+                crate::membrane::Tri3::new(xr.map(|p| Vector3::new(p[0], p[1], 0.0)), h0).unwrap();
+            assert!((tri.area - a0).abs() < 1e-14 * a0);
+            let states = || crate::verify::States::List(vec![x]);
+            let mooney = Mooney { c1, c2 };
+            let report = crate::verify::Check::energy(|y| tri.energy(&mooney, &y))
+                .name("hand Mooney triangle")
+                .candidate("hand", |y| {
+                    let (_, f, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, y);
+                    (f, k)
+                })
+                .candidate_energy("hand", |y| mooney_triangle_hand(c1, c2, h0, a0, &g, y).0)
+                .states(states())
+                .run();
+            assert!(report.passed(), "case {case}:\n{report}");
+            let neo = NeoHookean { c: c1 };
+            let report = crate::verify::Check::energy(|y| tri.energy(&neo, &y))
+                .name("hand neo-Hookean triangle")
+                .candidate("hand", |y| {
+                    let (_, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, y);
+                    (f, k)
+                })
+                .states(states())
+                .run();
+            assert!(report.passed(), "case {case}:\n{report}");
             assert_close(&k, &k.transpose(), 1e-14, "mooney K symmetric");
 
             let (e, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, &x);
@@ -766,15 +766,6 @@ mod tests {
             assert!((e - em).abs() <= 1e-13 * em.abs());
             assert_close(&f, &fmo, 1e-13, "neo-Hookean = Mooney(C2=0) force");
             assert_close(&k, &km, 1e-13, "neo-Hookean = Mooney(C2=0) stiffness");
-            let en = |y: &SVector<f64, 9>| neo_hookean_triangle_hand(c1, h0, a0, &g, y).0;
-            assert_close(&f, &crate::verify::fd_gradient(en, &x, H), 1e-6, "nh force");
-            let fo = |y: &SVector<f64, 9>| neo_hookean_triangle_hand(c1, h0, a0, &g, y).1;
-            assert_close(
-                &k,
-                &crate::verify::fd_jacobian(fo, &x, H),
-                1e-6,
-                "nh stiffness",
-            );
         }
     }
 
@@ -808,14 +799,15 @@ mod tests {
             let (_, _, xr) = reference_triangle(&mut rng);
             let x = deformed_triangle(&mut rng, &xr, 0.2);
             let p = rng.range(-3.0, 3.0);
-            let (q, l) = pressure_triangle_hand(p, &x);
-            let qf = |y: &SVector<f64, 9>| pressure_triangle_hand(p, y).0;
-            assert_close(
-                &l,
-                &crate::verify::fd_jacobian(qf, &x, H),
-                1e-7,
-                "pressure stiffness",
-            );
+            let (q, _) = pressure_triangle_hand(p, &x);
+            let report =
+                crate::verify::Check::residual(|y| crate::membrane::pressure::triangle_load(p, &y))
+                    .name("hand triangle pressure")
+                    .candidate("hand", |y| pressure_triangle_hand(p, y))
+                    .states(crate::verify::States::List(vec![x]))
+                    .tolerances(1e-10, 1e-7)
+                    .run();
+            assert!(report.passed(), "{report}");
 
             // total load = p A n with A from Heron's formula and n ⟂ both edges
             let node = |n: usize| Vector3::new(x[3 * n], x[3 * n + 1], x[3 * n + 2]);
@@ -853,23 +845,19 @@ mod tests {
                 rng.range(-1.0, 1.0),
             );
             let p = rng.range(-3.0, 3.0);
-            let (q, l) = pressure_axisym_hand(p, &x);
-            let qf = |y: &SVector<f64, 4>| pressure_axisym_hand(p, y).0;
-            assert_close(
-                &l,
-                &crate::verify::fd_jacobian(qf, &x, H),
-                1e-7,
-                "axisym pressure stiffness",
-            );
+            let (q, _) = pressure_axisym_hand(p, &x);
+            let report =
+                crate::verify::Check::residual(|y| crate::membrane::pressure::axisym_load(p, &y))
+                    .name("hand frustum pressure")
+                    .candidate("hand", |y| pressure_axisym_hand(p, y))
+                    .states(crate::verify::States::List(vec![x]))
+                    .tolerances(1e-10, 1e-7)
+                    .run();
+            assert!(report.passed(), "{report}");
             // independent check by 3-point Gauss quadrature (exact for quadratics)
             let mut qq = SVector::<f64, 4>::zeros();
             let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
-            let s = (0.6f64).sqrt();
-            for (xi, w) in [
-                (0.5 - 0.5 * s, 5.0 / 18.0),
-                (0.5, 8.0 / 18.0),
-                (0.5 + 0.5 * s, 5.0 / 18.0),
-            ] {
+            for (xi, w) in crate::quadrature::unit_rule::<f64, 3>() {
                 let r = (1.0 - xi) * x[0] + xi * x[2];
                 for (a, na) in [(0, 1.0 - xi), (1, xi)] {
                     qq[2 * a] += 2.0 * std::f64::consts::PI * p * w * na * r * (-dz);
@@ -917,28 +905,26 @@ mod tests {
                 rng.range(0.0, 3.0),
                 rng.range(0.01, 0.2),
             );
-            let (e, f, k) = mooney_axisym_hand(c1, c2, h0, &xr, &x);
-            let en = |y: &SVector<f64, 4>| mooney_axisym_hand(c1, c2, h0, &xr, y).0;
-            assert_close(
-                &f,
-                &crate::verify::fd_gradient(en, &x, H),
-                1e-6,
-                "axisym force",
-            );
-            let fo = |y: &SVector<f64, 4>| mooney_axisym_hand(c1, c2, h0, &xr, y).1;
-            assert_close(
-                &k,
-                &crate::verify::fd_jacobian(fo, &x, H),
-                1e-6,
-                "axisym stiffness",
-            );
+            let (e, _, k) = mooney_axisym_hand(c1, c2, h0, &xr, &x);
+            // against the AD Hessian of the frustum's energy (Axisym2, same reference) and FD
+            let el = crate::membrane::Axisym2::new(xr, h0).unwrap();
+            let m = Mooney { c1, c2 };
+            let report = crate::verify::Check::energy(|y| el.energy(&m, &y))
+                .name("hand frustum")
+                .candidate("hand", |y| {
+                    let (_, f, k) = mooney_axisym_hand(c1, c2, h0, &xr, y);
+                    (f, k)
+                })
+                .states(crate::verify::States::List(vec![x]))
+                .run();
+            assert!(report.passed(), "case {case}:\n{report}");
             assert_close(&k, &k.transpose(), 1e-15, "axisym K symmetric");
 
             // energy against the material crate with C = diag(λs², λθ²)
             let l0 = ((xr[2] - xr[0]).powi(2) + (xr[3] - xr[1]).powi(2)).sqrt();
             let ls2 = ((x[2] - x[0]).powi(2) + (x[3] - x[1]).powi(2)) / (l0 * l0);
             let mut ew = 0.0;
-            for xi in [0.5 - 0.5 / 3f64.sqrt(), 0.5 + 0.5 / 3f64.sqrt()] {
+            for (xi, _) in crate::quadrature::unit_rule::<f64, 2>() {
                 let rr = (1.0 - xi) * xr[0] + xi * xr[2];
                 let r = (1.0 - xi) * x[0] + xi * x[2];
                 let c = Matrix2::new(ls2, 0.0, 0.0, (r / rr).powi(2));

@@ -269,6 +269,24 @@ impl<F: Float> Shell4<F> {
         self.points.len()
     }
 
+    /// The strains e = (E_ss, E_θθ, E_st) at quadrature point `ip` (the order of the history
+    /// records) of the current nodal (r, z, α) `x`, over any scalar (Eqs. 18–20).
+    ///
+    /// # Panics
+    /// If `ip` ≥ [`Self::n_points`].
+    pub fn point_strain<T: Scalar<F>>(&self, ip: usize, x: &SVector<T, 12>) -> SVector<T, 3> {
+        let p = &self.points[ip];
+        SVector::from(Self::point_strains(p, &self.kinematics(p, x)))
+    }
+
+    /// The quadrature weight 2π R det J₀ w_ξ w_η of point `ip` (Π_e = Σ W(e_ip) weight_ip).
+    ///
+    /// # Panics
+    /// If `ip` ≥ [`Self::n_points`].
+    pub fn point_weight(&self, ip: usize) -> F {
+        self.points[ip].weight
+    }
+
     /// Element energy Π_e (Eqs. 28–30 integrated) of a hyperelastic law, generic over the scalar;
     /// x holds the current nodal (r, z, α).
     pub fn energy<W: StrainEnergy<F, 3>, T: Scalar<F>>(&self, m: &W, x: &SVector<T, 12>) -> T {

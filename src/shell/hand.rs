@@ -41,12 +41,13 @@
 //! Requirements: R > 0 and det J0 ≠ 0 at every Gauss point (no pole node exactly on the
 //! integration points; Gauss points are interior so a pole at ξ = ±1 is allowed). The rules
 //! support 1..=[`MAX_GAUSS`] points per direction.
+use crate::quadrature::GaussLegendre;
 use crate::scalar::Float;
 use nalgebra::{Matrix2, SMatrix, SVector};
 use num_traits::Float as NumFloat;
 
 /// Largest number of Gauss–Legendre points per direction accepted by the kernels.
-pub const MAX_GAUSS: usize = 16;
+pub const MAX_GAUSS: usize = crate::quadrature::MAX_POINTS;
 
 /// Reference data of one node of the cubic shell element: midsurface point (r, z), normal angle
 /// θ (director (cos θ, sin θ), counter-clockwise from the r axis) and thickness h.
@@ -62,54 +63,13 @@ pub struct ShellNodeHand<F> {
     pub h: F,
 }
 
-/// A Gauss–Legendre rule on [−1, 1] stored in fixed arrays (first `n` entries used).
-#[derive(Clone, Copy)]
-struct GaussRule<F> {
-    n: usize,
-    x: [F; MAX_GAUSS],
-    w: [F; MAX_GAUSS],
-}
-
-/// n-point Gauss–Legendre rule on [−1, 1], computed in f64 by Newton's method on P_n (to full
-/// f64 accuracy) and converted to `F`. Exact for polynomials of degree ≤ 2n − 1.
-fn gauss_legendre<F: Float>(n: usize) -> GaussRule<F> {
-    assert!(
-        (1..=MAX_GAUSS).contains(&n),
-        "Gauss rule with {n} points: supported 1..={MAX_GAUSS}"
-    );
-    let mut rule = GaussRule {
-        n,
-        x: [F::zero(); MAX_GAUSS],
-        w: [F::zero(); MAX_GAUSS],
-    };
-    // P_n(x) and P_n'(x) by the three-term recurrence
-    let legendre = |x: f64| {
-        let (mut p0, mut p1) = (1.0f64, x);
-        for k in 2..=n {
-            let kf = k as f64;
-            let p2 = ((2.0 * kf - 1.0) * x * p1 - (kf - 1.0) * p0) / kf;
-            p0 = p1;
-            p1 = p2;
-        }
-        let (pn, pm) = if n == 1 { (x, 1.0) } else { (p1, p0) };
-        (pn, n as f64 * (x * pn - pm) / (x * x - 1.0))
-    };
-    for i in 0..n {
-        // Tricomi's initial guess, roots in decreasing order
-        let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-        for _ in 0..100 {
-            let (p, dp) = legendre(x);
-            let dx = p / dp;
-            x -= dx;
-            if dx.abs() <= 1e-16 {
-                break;
-            }
-        }
-        let (_, dp) = legendre(x);
-        rule.x[i] = F::of(x);
-        rule.w[i] = F::of(2.0 / ((1.0 - x * x) * dp * dp));
-    }
-    rule
+/// The crate's Gauss–Legendre rule ([`crate::quadrature`]) of `n` points.
+///
+/// # Panics
+/// Outside 1 ..= [`MAX_GAUSS`] points (the hand kernels exist for verification and benchmarks;
+/// the production element refuses such a rule with a typed error).
+fn gauss_legendre<F: Float>(n: usize) -> GaussLegendre<F> {
+    GaussLegendre::new(n).unwrap_or_else(|e| panic!("{e}"))
 }
 
 /// Cubic Lagrange shape functions on the nodes ξ = −1, −1/3, 1/3, 1 and their ξ-derivatives.
@@ -327,11 +287,11 @@ impl<F: Float> ShellHandElement<F> {
         let ge = gauss_legendre::<F>(n_eta);
         let two_pi = F::of(2.0 * std::f64::consts::PI);
         let mut points = Vec::with_capacity(n_xi * n_eta);
-        for a in 0..gx.n {
-            for b in 0..ge.n {
+        for a in 0..gx.len() {
+            for b in 0..ge.len() {
                 points.push((
-                    two_pi * gx.w[a] * ge.w[b],
-                    ref_point(&nodes, gx.x[a], ge.x[b], true),
+                    two_pi * gx.weights()[a] * ge.weights()[b],
+                    ref_point(&nodes, gx.nodes()[a], ge.nodes()[b], true),
                 ));
             }
         }
@@ -544,11 +504,11 @@ fn kernel<F: Float>(
     let trig = node_trig(nodes, q);
     let two_pi = F::of(2.0 * std::f64::consts::PI);
     let mut acc = Acc::new();
-    for a in 0..gx.n {
-        for b in 0..ge.n {
-            let pt = point(nodes, &trig, q, gx.x[a], ge.x[b], hoop);
+    for a in 0..gx.len() {
+        for b in 0..ge.len() {
+            let pt = point(nodes, &trig, q, gx.nodes()[a], ge.nodes()[b], hoop);
             // dV = 2π R det J0 dξ dη
-            let c = two_pi * gx.w[a] * ge.w[b] * pt.r_det;
+            let c = two_pi * gx.weights()[a] * ge.weights()[b] * pt.r_det;
             acc.add(&pt, &trig, c, young, nu, kappa, want);
         }
     }
@@ -672,10 +632,10 @@ pub fn shell_finite_rotation_stiffness_hand<F: Float>(
     let trig = node_trig(nodes, q);
     let two_pi = F::of(2.0 * std::f64::consts::PI);
     let mut k_rot = SMatrix::<F, 12, 12>::zeros();
-    for a in 0..gx.n {
-        for b in 0..ge.n {
-            let pt = point(nodes, &trig, q, gx.x[a], ge.x[b], true);
-            let c = two_pi * gx.w[a] * ge.w[b] * pt.r_det;
+    for a in 0..gx.len() {
+        for b in 0..ge.len() {
+            let pt = point(nodes, &trig, q, gx.nodes()[a], ge.nodes()[b], true);
+            let c = two_pi * gx.weights()[a] * ge.weights()[b] * pt.r_det;
             let (e, am) = strains(&pt);
             let (s, _) = material(young, nu, kappa, &e);
             let sig = am.tr_mul(&SVector::<F, 3>::new(s[0], s[1], s[2]));
@@ -761,9 +721,9 @@ pub fn shell_pressure_hand<F: Float>(
     let mut l = SMatrix::<F, 12, 12>::zeros();
     let xr: [F; 4] = core::array::from_fn(|i| nodes[i].r + q[3 * i]);
     let xz: [F; 4] = core::array::from_fn(|i| nodes[i].z + q[3 * i + 1]);
-    for g in 0..rule.n {
-        let (phi, dphi) = cubic(rule.x[g]);
-        let c = two_pi_p * rule.w[g];
+    for g in 0..rule.len() {
+        let (phi, dphi) = cubic(rule.nodes()[g]);
+        let c = two_pi_p * rule.weights()[g];
         let (mut r, mut dr, mut dz) = (F::zero(), F::zero(), F::zero());
         for j in 0..4 {
             r += phi[j] * xr[j];
@@ -854,7 +814,6 @@ mod tests {
         );
     }
 
-    const H: f64 = 1e-6;
     const YOUNG: f64 = 2.0e3;
     const NU: f64 = 0.3;
     const KAPPA: f64 = 5.0 / 6.0;
@@ -870,9 +829,9 @@ mod tests {
     ) -> f64 {
         let (gx, ge) = (gauss_legendre::<f64>(n_xi), gauss_legendre::<f64>(n_eta));
         let mut pi = 0.0;
-        for a in 0..gx.n {
-            for b in 0..ge.n {
-                let (xi, eta) = (gx.x[a], ge.x[b]);
+        for a in 0..gx.len() {
+            for b in 0..ge.len() {
+                let (xi, eta) = (gx.nodes()[a], ge.nodes()[b]);
                 let (phi, dphi) = cubic(xi);
                 let (mut x0, mut j0, mut x, mut jc) = (
                     Vector2::<f64>::zeros(),
@@ -913,7 +872,13 @@ mod tests {
                 let s_tt = d * (e_tt + NU * e_ss);
                 let s_st = 2.0 * KAPPA * g * e_st;
                 let w = 0.5 * (s_ss * e_ss + s_tt * e_tt + 2.0 * s_st * e_st);
-                pi += 2.0 * std::f64::consts::PI * gx.w[a] * ge.w[b] * x0[0] * j0.determinant() * w;
+                pi += 2.0
+                    * std::f64::consts::PI
+                    * gx.weights()[a]
+                    * ge.weights()[b]
+                    * x0[0]
+                    * j0.determinant()
+                    * w;
             }
         }
         pi
@@ -932,27 +897,6 @@ mod tests {
                 shell_kernel_hand(&nodes, e, nu, k, 4, 3, &q)
             );
         }
-    }
-
-    #[test]
-    fn gauss_rules_are_exact() {
-        for n in 1..=MAX_GAUSS {
-            let g = gauss_legendre::<f64>(n);
-            for k in 0..2 * n {
-                let num: f64 = (0..n).map(|i| g.w[i] * g.x[i].powi(k as i32)).sum();
-                let exact = if k % 2 == 0 {
-                    2.0 / (k as f64 + 1.0)
-                } else {
-                    0.0
-                };
-                assert!(
-                    (num - exact).abs() < 1e-14,
-                    "n {n}, x^{k}: {num} vs {exact}"
-                );
-            }
-        }
-        let g = gauss_legendre::<f64>(2);
-        assert!((g.x[0].abs() - 1.0 / 3f64.sqrt()).abs() < 1e-15 && (g.w[0] - 1.0).abs() < 1e-15);
     }
 
     #[test]
@@ -1007,6 +951,44 @@ mod tests {
         }
     }
 
+    /// The harness on one hand element: reference Π(q) = Shell4::energy at x = X + q (AD), the
+    /// hand R_E and K_I + K_G as the candidate, the hand energy against Π; states q + δ with
+    /// translations up to 0.02·LEN and rotations up to 0.03 rad about the given q.
+    fn ad_element_check(
+        nodes: &[ShellNodeHand<f64>; 4],
+        nx: usize,
+        ne: usize,
+        q: &SVector<f64, 12>,
+        energy: &dyn Fn(&SVector<f64, 12>) -> f64,
+        force: &dyn Fn(&SVector<f64, 12>) -> SVector<f64, 12>,
+    ) -> crate::verify::Report {
+        use crate::shell::{LinearElastic, Shell4, ShellNode};
+        let el = Shell4::new(
+            nodes.map(|n| ShellNode {
+                r: n.r,
+                z: n.z,
+                theta: n.theta,
+                h: n.h,
+            }),
+            nx,
+            ne,
+        )
+        .unwrap();
+        let m = LinearElastic::with_shear_factor(YOUNG, NU, KAPPA).unwrap();
+        let x_ref = el.x_ref();
+        let amp = SVector::<f64, 12>::from_fn(|j, _| if j % 3 == 2 { 0.03 } else { 0.02 * LEN });
+        crate::verify::Check::energy(move |q| el.energy(&m, &(x_ref.map(Into::into) + q)))
+            .name(format!("hand shell {nx}×{ne}"))
+            .hand(force, |y| {
+                let (ki, kg) = shell_stiffness_hand(nodes, YOUNG, NU, KAPPA, nx, ne, y);
+                ki + kg
+            })
+            .candidate_energy("hand", energy)
+            .states(crate::verify::States::perturb(*q, amp))
+            .count(3)
+            .run()
+    }
+
     #[test]
     fn force_and_stiffness_match_finite_differences() {
         let mut rng = TestRng::new(2718);
@@ -1018,21 +1000,12 @@ mod tests {
             let fo = |y: &SVector<f64, 12>| {
                 shell_equilibrating_load_hand(&nodes, YOUNG, NU, KAPPA, nx, ne, y)
             };
-            let f = fo(&q);
-            assert_close(
-                &f,
-                &crate::verify::fd_gradient(en, &q, H),
-                1e-6,
-                "R_E = dΠ/dq",
-            );
+            // R_E and K_I + K_G against the AD Hessian of the element energy (written once,
+            // Shell4::energy) and central differences, by the harness, at this state and rule
+            let report = ad_element_check(&nodes, nx, ne, &q, &en, &fo);
+            assert!(report.passed(), "case {case}:\n{report}");
             let (ki, kg) = shell_stiffness_hand(&nodes, YOUNG, NU, KAPPA, nx, ne, &q);
             let k = ki + kg;
-            assert_close(
-                &k,
-                &crate::verify::fd_jacobian(fo, &q, H),
-                1e-6,
-                "K_I + K_G = dR_E/dq",
-            );
             assert_close(&ki, &ki.transpose(), 1e-13, "K_I symmetric");
             assert_close(&kg, &kg.transpose(), 1e-13, "K_G symmetric");
             // K_I is positive semidefinite (a Gram matrix with SPD C)
@@ -1047,8 +1020,12 @@ mod tests {
                 let trig = node_trig(&nodes, &q);
                 for a in 0..nx {
                     for b in 0..ne {
-                        let pt = point(&nodes, &trig, &q, gx.x[a], ge.x[b], true);
-                        let c = 2.0 * std::f64::consts::PI * gx.w[a] * ge.w[b] * pt.r_det;
+                        let pt = point(&nodes, &trig, &q, gx.nodes()[a], ge.nodes()[b], true);
+                        let c = 2.0
+                            * std::f64::consts::PI
+                            * gx.weights()[a]
+                            * ge.weights()[b]
+                            * pt.r_det;
                         let (e, am) = strains(&pt);
                         let (s, _) = material(YOUNG, NU, KAPPA, &e);
                         let sig = am.tr_mul(&SVector::<f64, 3>::new(s[0], s[1], s[2]));
@@ -1132,18 +1109,27 @@ mod tests {
             let q = random_q(&mut rng);
             let p = rng.range(-3.0, 3.0);
             let (load, l) = shell_pressure_hand(&nodes, p, &q);
-            let qf = |y: &SVector<f64, 12>| shell_pressure_hand(&nodes, p, y).0;
-            assert_close(
-                &l,
-                &crate::verify::fd_jacobian(qf, &q, H),
-                1e-7,
-                "L = dQ/dq",
-            );
+            // Q and L = ∂Q/∂q against AD of the load written once (shell_load at x = X + q)
+            // and central differences, by the harness
+            let x_ref =
+                SVector::<f64, 12>::from_fn(|k, _| [nodes[k / 3].r, nodes[k / 3].z, 0.0][k % 3]);
+            let report = crate::verify::Check::residual(|y| {
+                crate::shell::pressure::shell_load(p, &(x_ref.map(Into::into) + y))
+            })
+            .name("hand shell pressure")
+            .hand(
+                |y| shell_pressure_hand(&nodes, p, y).0,
+                |y| shell_pressure_hand(&nodes, p, y).1,
+            )
+            .states(crate::verify::States::List(vec![q]))
+            .tolerances(1e-10, 1e-7)
+            .run();
+            assert!(report.passed(), "{report}");
             // independent evaluation with a 12-point rule (the 5-point rule is exact)
             let g = gauss_legendre::<f64>(12);
             let mut qq = SVector::<f64, 12>::zeros();
-            for k in 0..g.n {
-                let (phi, dphi) = cubic(g.x[k]);
+            for k in 0..g.len() {
+                let (phi, dphi) = cubic(g.nodes()[k]);
                 let mut pos = Vector2::<f64>::zeros();
                 let mut tan = Vector2::<f64>::zeros();
                 for j in 0..4 {
@@ -1152,7 +1138,7 @@ mod tests {
                     tan += xj * dphi[j];
                 }
                 for i in 0..4 {
-                    let c = 2.0 * std::f64::consts::PI * p * g.w[k] * phi[i] * pos[0];
+                    let c = 2.0 * std::f64::consts::PI * p * g.weights()[k] * phi[i] * pos[0];
                     qq[3 * i] += c * -tan[1];
                     qq[3 * i + 1] += c * tan[0];
                 }

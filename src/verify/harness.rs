@@ -78,6 +78,9 @@ pub struct Check<'a, const M: usize, const N: usize> {
     energy_candidates: Vec<(String, ScalarFn<'a, N>)>,
     states: Option<States<'a, N>>,
     accept: Option<Predicate<'a, N>>,
+    /// Called with the state index before anything is evaluated at that state (the parameters
+    /// of a [`super::Parametric`] check: committed history, Δt, configuration).
+    pub(super) prepare: Option<Box<dyn Fn(usize) + 'a>>,
     options: Options,
 }
 
@@ -131,6 +134,7 @@ impl<'a, const M: usize, const N: usize> Check<'a, M, N> {
             energy_candidates: Vec::new(),
             states: None,
             accept: None,
+            prepare: None,
             options: Options::default(),
         }
     }
@@ -245,6 +249,11 @@ impl<'a, const M: usize, const N: usize> Check<'a, M, N> {
         self
     }
 
+    /// The options as set so far.
+    pub(super) fn options_ref(&self) -> Options {
+        self.options
+    }
+
     fn sample(&mut self) -> Vec<SVector<f64, N>> {
         let o = self.options;
         let states = self.states.as_mut().expect(
@@ -299,6 +308,9 @@ impl<'a, const M: usize, const N: usize> Check<'a, M, N> {
         let mut has_res = vec![false; self.candidates.len()];
         let (mut fd_error, mut ad_asym) = (0.0f64, 0.0f64);
         for (s, x) in xs.iter().enumerate() {
+            if let Some(prepare) = self.prepare.as_ref() {
+                prepare(s);
+            }
             let (r_ad, k_ad) = (self.reference)(x);
             let h = o.fd_step * x.amax().max(1.0);
             let k_h = fd_jacobian(|y| (self.residual_f64)(y), x, h);

@@ -11,7 +11,11 @@
 //! |---|---|---|
 //! | [`Check::energy`] (conservative) | r = ∇Π (AD) | K = ∇²Π (AD Hessian, symmetric) |
 //! | [`Check::residual`] (follower load, …) | r = R(x) | K = ∂R/∂x (AD Jacobian, any symmetry) |
-//! | history-dependent step | r = R(x; state_n) with the committed state captured by the closure | the consistent (algorithmic) tangent ∂R/∂x of the step |
+//! | [`Check::step`] (history-dependent step) | r = R(x; p_s), p_s = (state_n, Δt) sampled with x | the consistent (algorithmic) tangent ∂R/∂x of the step at the committed state |
+//! | [`Check::energy_at`] (energy with parameters; consistent mass) | r = ∇ₓΠ(x; p_s) | ∇ₓ²Π at p_s; M = ∂²T/∂v² with the configuration as p |
+//!
+//! The last two sample pairs (p_s, x_s) — see [`Parametric`] for their equations; a fixed
+//! committed state can also simply be captured by a [`Check::residual`] closure.
 //!
 //! # The numbers
 //! For each state x_s (s = 1 … n) and a pair of matrices A (candidate) and B (reference):
@@ -60,10 +64,12 @@
 //! ```
 mod fd;
 mod harness;
+mod parametric;
 mod states;
 
 pub use fd::{fd_gradient, fd_jacobian, relative_difference};
 pub use harness::{
     Candidate, CandidateReport, Check, Comparison, Kind, Options, Report, Verdict, Worst,
 };
+pub use parametric::Parametric;
 pub use states::{rng, Deform, Rng, States};
