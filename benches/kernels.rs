@@ -39,6 +39,23 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
                 .unwrap()
         })
     });
+    // the same Hessian by other num-dual routes (kept for the measurement; slower, see README)
+    g.bench_function("ad_element_level_blocks3", |b| {
+        b.iter(|| {
+            dualfem::ad::energy_hessian_blocks::<F, 9, 3>(
+                |y| tri.energy(black_box(&m), &y),
+                black_box(&x),
+            )
+        })
+    });
+    g.bench_function("ad_element_level_nested", |b| {
+        b.iter(|| {
+            dualfem::ad::energy_hessian_nested::<F, 9>(
+                |y| tri.energy(black_box(&m), &y),
+                black_box(&x),
+            )
+        })
+    });
     // the constants go through black_box for both routes alike
     let (c1, c2) = (F::of(1.75), F::of(0.15));
     g.bench_function("hand", |b| {
@@ -100,6 +117,23 @@ fn shell_group<F: Float>(c: &mut Criterion, name: &str) {
     });
     g.bench_function("ad_element_level", |b| {
         b.iter(|| el.force_and_stiffness_ad(black_box(&m), black_box(&x)))
+    });
+    // the same Hessian by other num-dual routes (kept for the measurement; slower, see README)
+    g.bench_function("ad_element_level_blocks4", |b| {
+        b.iter(|| {
+            dualfem::ad::energy_hessian_blocks::<F, 12, 4>(
+                |y| el.energy(black_box(&m), &y),
+                black_box(&x),
+            )
+        })
+    });
+    g.bench_function("ad_element_level_nested", |b| {
+        b.iter(|| {
+            dualfem::ad::energy_hessian_nested::<F, 12>(
+                |y| el.energy(black_box(&m), &y),
+                black_box(&x),
+            )
+        })
     });
     // both routes with their per-element data (Gauss rule, reference kinematics) built once,
     // outside the timed loop; construction is timed separately below

@@ -423,3 +423,50 @@ fn fd_noise_is_told_apart_from_a_real_disagreement() {
     assert_eq!(hand.tangent_vs_fd.verdict(), verify::Verdict::Inconclusive);
     assert!(!report.passed());
 }
+
+/// The other exact num-dual routes to an element Hessian (hyper-dual row blocks, the Jacobian of
+/// the AD gradient) equal the second-order route, on the triangle and the shell, 1e-12.
+#[test]
+fn alternative_all_ad_routes_equal_the_second_order_route() {
+    use dualfem::ad::{energy_hessian_blocks, energy_hessian_nested};
+    let mut g = verify::rng(5);
+    let x0 = reference_triangle(&mut g);
+    let tri = Tri3::new(x0, 0.1).unwrap();
+    let m = Mooney::new(1.75, 0.15).unwrap();
+    let report = Check::energy(|x| tri.energy(&m, &x))
+        .name("triangle: all-AD routes")
+        .candidate("hyper-dual blocks of 3", |x| {
+            let (_, f, k) = energy_hessian_blocks::<f64, 9, 3>(|y| tri.energy(&m, &y), x);
+            (f, k)
+        })
+        .candidate("hyper-dual blocks of 4", |x| {
+            let (_, f, k) = energy_hessian_blocks::<f64, 9, 4>(|y| tri.energy(&m, &y), x);
+            (f, k)
+        })
+        .candidate("Jacobian of the gradient", |x| {
+            let (_, f, k) = energy_hessian_nested::<f64, 9>(|y| tri.energy(&m, &y), x);
+            (f, k)
+        })
+        .states(States::positions(flat(&x0), 3))
+        .count(5)
+        .tolerances(1e-12, 1e-6)
+        .run();
+    show(&report);
+    let (el, nodes) = shell::cap_element(0.2, 1.0);
+    let ms = dualfem::shell::LinearElastic::with_shear_factor(1e6, 0.3, 5.0 / 6.0).unwrap();
+    let report = Check::energy(|x| el.energy(&ms, &x))
+        .name("shell: all-AD routes")
+        .candidate("hyper-dual blocks of 5", |x| {
+            let (_, f, k) = energy_hessian_blocks::<f64, 12, 5>(|y| el.energy(&ms, &y), x);
+            (f, k)
+        })
+        .candidate("Jacobian of the gradient", |x| {
+            let (_, f, k) = energy_hessian_nested::<f64, 12>(|y| el.energy(&ms, &y), x);
+            (f, k)
+        })
+        .states(shell::states(&nodes))
+        .count(3)
+        .tolerances(1e-12, 1e-6)
+        .run();
+    show(&report);
+}
