@@ -9,6 +9,7 @@ pub mod material;
 pub mod membrane;
 pub mod model;
 pub mod parts;
+pub mod quadrature;
 pub mod report;
 pub mod scalar;
 pub mod scenes;

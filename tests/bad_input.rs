@@ -183,8 +183,9 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
         h: 2.5,
     };
     let nodes = [0.30, 0.32, 0.34, 0.36].map(node);
-    // a Gauss rule outside 1 … 6 is refused, not silently replaced
-    for (a, b) in [(0, 3), (7, 3), (4, 0), (4, 9)] {
+    // a Gauss rule outside the implemented 1 … MAX_POINTS is refused, not silently replaced
+    let max = dualfem::quadrature::MAX_POINTS;
+    for (a, b) in [(0, 3), (max + 1, 3), (4, 0), (4, max + 3)] {
         assert_eq!(
             Shell4::new(nodes, a, b).err(),
             Some(ShellError::GaussRule { n_xi: a, n_eta: b })
@@ -458,8 +459,7 @@ fn degenerate_mesh_requests_are_mesh_errors() {
 #[test]
 fn meridian_of_no_or_one_point_and_gauss_rules_out_of_range_are_refused() {
     use dualfem::membrane::Axisym2Error;
-    use dualfem::shell::element::gauss_legendre;
-    use dualfem::shell::ShellError;
+    use dualfem::quadrature::{gauss_legendre, GaussRuleError, MAX_POINTS};
     for pts in [vec![], vec![(1.0, 0.0)]] {
         let n = pts.len();
         assert!(matches!(
@@ -467,17 +467,17 @@ fn meridian_of_no_or_one_point_and_gauss_rules_out_of_range_are_refused() {
             Err(Axisym2Error::Meridian { points }) if points == n
         ));
     }
-    // no silent fallback to 6 points any more
-    for n in [0, 7, 100] {
+    // no silent fallback to another rule
+    for n in [0, MAX_POINTS + 1, 100] {
         assert_eq!(
-            gauss_legendre(n).err(),
-            Some(ShellError::GaussRule { n_xi: n, n_eta: n })
+            gauss_legendre::<f64>(n).err(),
+            Some(GaussRuleError { points: n })
         );
     }
-    for n in 1..=6 {
-        let rule = gauss_legendre(n).unwrap();
+    for n in 1..=MAX_POINTS {
+        let rule = gauss_legendre::<f64>(n).unwrap();
         assert_eq!(rule.len(), n);
-        let total: f64 = rule.iter().map(|(_, w)| w).sum();
+        let total: f64 = rule.points().map(|(_, w)| w).sum();
         assert!((total - 2.0).abs() < 1e-14, "{n}: weights sum to {total}");
     }
 }

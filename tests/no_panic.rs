@@ -140,8 +140,8 @@ proptest! {
     fn shell_cap_never_panics(
         h in maybe_bad(0.5, 3.0),
         n in cells(),
-        n_xi in prop_oneof![6 => 1usize..7, 1 => 0usize..9],
-        n_eta in prop_oneof![6 => 1usize..7, 1 => 0usize..9],
+        n_xi in prop_oneof![6 => 1usize..7, 1 => 0usize..36],
+        n_eta in prop_oneof![6 => 1usize..7, 1 => 0usize..36],
         young in maybe_bad(1e4, 1e6),
         nu in maybe_bad(-0.5, 0.49),
         extra in supports(),
@@ -149,7 +149,7 @@ proptest! {
         lambda in maybe_bad(0.1, 1.0),
     ) {
         let mesh = CapMesh::<f64>::spherical(31.57, h, 0.6, n, 1.0, Edge::Clamped, n_xi, n_eta);
-        let rule = |k: usize| (1..=6).contains(&k);
+        let rule = |k: usize| (1..=dualfem::shell::element::MAX_GAUSS_POINTS).contains(&k);
         prop_assert_eq!(mesh.is_ok(), valid(h) && n > 0 && rule(n_xi) && rule(n_eta));
         let Ok(mesh) = mesh else { return Ok(()) };
         let material = LinearElastic::new(young, nu);

@@ -47,10 +47,10 @@ pub(crate) fn check_thickness<F: Float>(thickness: F) -> Result<(), Axisym2Error
     }
 }
 
-/// Gauss points on [0, 1] (2 points) and their weights.
+/// The frustum's 2-point Gauss rule on [0, 1] (points, weights), from [`crate::quadrature`].
+#[inline]
 pub(crate) fn gauss2<F: Float>() -> [(F, F); 2] {
-    let d = F::of(0.5 / 3f64.sqrt());
-    [(F::HALF - d, F::HALF), (F::HALF + d, F::HALF)]
+    crate::quadrature::unit_rule::<F, 2>()
 }
 
 /// Reference geometry of one frustum.

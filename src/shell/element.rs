@@ -24,6 +24,7 @@
 //!   diagonal). No strain or material formula is differentiated by hand.
 use crate::ad;
 use crate::material::{ConstitutiveLaw, StrainEnergy};
+use crate::quadrature::gauss_legendre;
 use crate::scalar::{inv2, Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use num_dual::Dual2SVec;
@@ -34,7 +35,7 @@ pub enum ShellError {
     /// The reference Jacobian is singular or inverted at a Gauss point, or a radius is negative.
     #[error("degenerate shell element geometry (det J₀ = {det:.3e}, R = {radius:.3e})")]
     Degenerate { det: f64, radius: f64 },
-    /// A Gauss rule outside the implemented 1 … 6 points per direction.
+    /// A Gauss rule outside the implemented 1 … [`MAX_GAUSS_POINTS`] points per direction.
     #[error(
         "Gauss rule {n_xi} × {n_eta}: 1 … {MAX_GAUSS_POINTS} points per direction are implemented"
     )]
@@ -64,8 +65,8 @@ pub(crate) fn check_nodes<F: Float>(nodes: &[ShellNode<F>]) -> Result<(), ShellE
     Ok(())
 }
 
-/// Largest Gauss–Legendre rule per direction of [`gauss_legendre`].
-pub const MAX_GAUSS_POINTS: usize = 6;
+/// Largest Gauss–Legendre rule per direction (that of [`crate::quadrature`]).
+pub const MAX_GAUSS_POINTS: usize = crate::quadrature::MAX_POINTS;
 
 /// A node of the reference meridian.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,54 +81,6 @@ pub struct ShellNode<F> {
     pub theta: F,
     /// Thickness h, in.
     pub h: F,
-}
-
-/// Gauss–Legendre points and weights on [−1, 1] for n = 1 … [`MAX_GAUSS_POINTS`]; any other n
-/// is [`ShellError::GaussRule`] (with n in both directions).
-pub fn gauss_legendre(n: usize) -> Result<Vec<(f64, f64)>, ShellError> {
-    Ok(match n {
-        1 => vec![(0.0, 2.0)],
-        2 => {
-            let a = 1.0 / 3f64.sqrt();
-            vec![(-a, 1.0), (a, 1.0)]
-        }
-        3 => {
-            let a = (0.6f64).sqrt();
-            vec![(-a, 5.0 / 9.0), (0.0, 8.0 / 9.0), (a, 5.0 / 9.0)]
-        }
-        4 => {
-            let (a, b) = (
-                (3.0 / 7.0 - 2.0 / 7.0 * (1.2f64).sqrt()).sqrt(),
-                (3.0 / 7.0 + 2.0 / 7.0 * (1.2f64).sqrt()).sqrt(),
-            );
-            let (wa, wb) = ((18.0 + 30f64.sqrt()) / 36.0, (18.0 - 30f64.sqrt()) / 36.0);
-            vec![(-b, wb), (-a, wa), (a, wa), (b, wb)]
-        }
-        5 => {
-            let (a, b) = (
-                1.0 / 3.0 * (5.0 - 2.0 * (10.0f64 / 7.0).sqrt()).sqrt(),
-                1.0 / 3.0 * (5.0 + 2.0 * (10.0f64 / 7.0).sqrt()).sqrt(),
-            );
-            let (wa, wb) = (
-                (322.0 + 13.0 * 70f64.sqrt()) / 900.0,
-                (322.0 - 13.0 * 70f64.sqrt()) / 900.0,
-            );
-            vec![(-b, wb), (-a, wa), (0.0, 128.0 / 225.0), (a, wa), (b, wb)]
-        }
-        6 => {
-            let p = [0.2386191860831969, 0.6612093864662645, 0.9324695142031521];
-            let w = [0.4679139345726910, 0.3607615730481386, 0.1713244923791704];
-            vec![
-                (-p[2], w[2]),
-                (-p[1], w[1]),
-                (-p[0], w[0]),
-                (p[0], w[0]),
-                (p[1], w[1]),
-                (p[2], w[2]),
-            ]
-        }
-        _ => return Err(ShellError::GaussRule { n_xi: n, n_eta: n }),
-    })
 }
 
 /// Cubic Lagrange shape functions at ξ and their derivatives (nodes −1, −1/3, 1/3, 1).
@@ -196,14 +149,14 @@ pub struct Shell4<F: Float> {
 impl<F: Float> Shell4<F> {
     /// Element with `n_xi` × `n_eta` Gauss points.
     pub fn new(nodes: [ShellNode<F>; 4], n_xi: usize, n_eta: usize) -> Result<Self, ShellError> {
-        let rule_ok = |n: usize| (1..=MAX_GAUSS_POINTS).contains(&n);
-        if !(rule_ok(n_xi) && rule_ok(n_eta)) {
-            return Err(ShellError::GaussRule { n_xi, n_eta });
-        }
+        let (gx, ge) = match (gauss_legendre::<f64>(n_xi), gauss_legendre::<f64>(n_eta)) {
+            (Ok(gx), Ok(ge)) => (gx, ge),
+            _ => return Err(ShellError::GaussRule { n_xi, n_eta }),
+        };
         check_nodes(&nodes)?;
         let mut points = Vec::with_capacity(n_xi * n_eta);
-        for (xi, wx) in gauss_legendre(n_xi)? {
-            for (eta, we) in gauss_legendre(n_eta)? {
+        for (xi, wx) in gx.points() {
+            for (eta, we) in ge.points() {
                 points.push(Self::point(&nodes, xi, eta, wx * we)?);
             }
         }
@@ -332,6 +285,24 @@ impl<F: Float> Shell4<F> {
     /// Number of quadrature points: the history records a law with internal variables keeps.
     pub fn n_points(&self) -> usize {
         self.points.len()
+    }
+
+    /// The strains e = (E_ss, E_θθ, E_st) at quadrature point `ip` (the order of the history
+    /// records) of the current nodal (r, z, α) `x`, over any scalar (Eqs. 18–20).
+    ///
+    /// # Panics
+    /// If `ip` ≥ [`Self::n_points`].
+    pub fn point_strain<T: Scalar<F>>(&self, ip: usize, x: &SVector<T, 12>) -> SVector<T, 3> {
+        let p = &self.points[ip];
+        SVector::from(Self::point_strains(p, &self.kinematics(p, x)))
+    }
+
+    /// The quadrature weight 2π R det J₀ w_ξ w_η of point `ip` (Π_e = Σ W(e_ip) weight_ip).
+    ///
+    /// # Panics
+    /// If `ip` ≥ [`Self::n_points`].
+    pub fn point_weight(&self, ip: usize) -> F {
+        self.points[ip].weight
     }
 
     /// Element energy Π_e (Eqs. 28–30 integrated) of a hyperelastic law, generic over the scalar;
