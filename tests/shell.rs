@@ -2,6 +2,9 @@
 //! rule, locking), the linear closed form, and the scenes against the exact shallow-shell
 //! solution and the paper.
 use dualfem::assemble::Assembler;
+use dualfem::exact::reissner_cap::{
+    CapWindow, ReissnerCap, ReissnerOptions, ShellModel, SphericalCap,
+};
 use dualfem::exact::shallow_cap::{cap_limit_load, CapEdge, CapOptions};
 use dualfem::model::Model;
 use dualfem::scenes::cap::{self, Method, Params};
@@ -328,30 +331,91 @@ fn clamped_limit_loads_match_the_exact_shallow_shell_solution() {
     }
 }
 
+/// Independent reference for the PMMA window (Larsen & Popov example 2): the finite-rotation
+/// axisymmetric shell equations of `dualfem::exact::reissner_cap` (shooting in the meridian arc
+/// length, continuation in the apex deflection; no finite element), degenerate ("solid-shell")
+/// continuum — the same kinematic and material hypotheses as the cubic element, integrated
+/// exactly through the thickness — at N = 400 RK4 steps and 8 Gauss points through the
+/// thickness. Recomputed, with its convergence, by
+/// `cargo test --release --test shell pmma_reference_converged -- --ignored`.
+const PMMA_UPPER_REF: f64 = 1923.5009;
+/// Lower limit (minimum after the snap), psi, and its apex deflection, in (same source).
+const PMMA_LOWER_REF: f64 = 1433.5134;
+const PMMA_LOWER_W_REF: f64 = 7.105;
+
+fn pmma_reference(steps: usize, n_zeta: usize) -> CapWindow {
+    let p = Params::pmma();
+    let cap = SphericalCap {
+        radius: p.radius,
+        thickness: p.thickness,
+        alpha: p.alpha_deg.to_radians(),
+        young: p.young,
+        nu: p.nu,
+        shear_factor: 5.0 / 6.0,
+    };
+    let opts = ReissnerOptions {
+        model: ShellModel::Degenerate { n_zeta },
+        steps,
+    };
+    ReissnerCap::new(cap, opts)
+        .unwrap()
+        .window(9.0, 12)
+        .unwrap()
+}
+
 #[test]
 fn pmma_window_against_the_paper() {
-    // upper critical pressure within 2.5 % of the paper's 1885 psi (ours: 1923.5, mesh-converged);
-    // the paper's lower 1780 psi is not a limit point of the converged path (ours: 1434 psi at
-    // w = 7.1 in): the load-reversal scheme with coarse increments re-stabilises spuriously there
     let p = Params::pmma();
     let pcl = p.p_classical();
+    // 1. the independent reference, cheap resolution (N = 50, 4 thickness points), must
+    //    reproduce the recorded converged values to its own discretisation error
+    let cheap = pmma_reference(50, 4);
+    let lo = cheap.lower.unwrap();
+    eprintln!("cheap reference: {cheap:?}");
+    assert!(
+        (cheap.upper.p - PMMA_UPPER_REF).abs() < CHEAP_TOL * PMMA_UPPER_REF,
+        "{cheap:?}"
+    );
+    assert!(
+        (lo.p - PMMA_LOWER_REF).abs() < CHEAP_TOL * PMMA_LOWER_REF,
+        "{cheap:?}"
+    );
+    assert!((lo.w - PMMA_LOWER_W_REF).abs() < 0.01);
+    // 2. the FE (6 cubic elements) against the reference. Both discretise the same continuum
+    //    (plane sections, inextensible director, plane-stress St Venant–Kirchhoff, follower
+    //    pressure on the mid-surface), so the tolerance is the FE's discretisation error, not a
+    //    modelling difference: measured 7e-6 (upper) and 1.2e-4 (lower, 1433.68 psi), allowed
+    //    1e-4 and 5e-4; the reference's own error is < 2e-6. (Classical thin-shell theory, the
+    //    h/R → 0 limit, is 4.5 % / 7.0 % higher here, h/R = 0.079: an O(h/R) modelling difference,
+    //    coefficient ≈ 0.6 / 0.9, halving with h/R; see `thin_shell_difference_shrinks_with_h_over_r`.)
     let r = cap::run::<f64>(&p, 6, GAUSS, Method::ArcLength).unwrap();
-    let upper = r
-        .limits
-        .iter()
-        .find(|l| l.0 == CriticalKind::LimitMaximum)
-        .unwrap()
-        .2
-        * pcl;
-    let lower = r
-        .limits
-        .iter()
-        .find(|l| l.0 == CriticalKind::LimitMinimum)
-        .unwrap()
-        .2
-        * pcl;
+    let limit = |kind| r.limits.iter().find(|l| l.0 == kind).unwrap();
+    let upper = limit(CriticalKind::LimitMaximum).2 * pcl;
+    let (_, w_lower, q_lower) = *limit(CriticalKind::LimitMinimum);
+    let lower = q_lower * pcl;
+    eprintln!(
+        "FE: upper {upper}, lower {lower} at w = {}",
+        w_lower * p.thickness
+    );
+    assert!(
+        (upper - PMMA_UPPER_REF).abs() < 1e-4 * PMMA_UPPER_REF,
+        "{upper}"
+    );
+    assert!(
+        (lower - PMMA_LOWER_REF).abs() < 5e-4 * PMMA_LOWER_REF,
+        "{lower}"
+    );
+    assert!((w_lower * p.thickness - PMMA_LOWER_W_REF).abs() < 0.01);
+    // 3. the paper (Larsen & Popov, Fig. 4): upper critical pressure 1885 psi with 6 elements,
+    //    2 % below the converged value
     assert!((upper - 1885.0).abs() < 0.025 * 1885.0, "{upper}");
-    assert!((lower - 1433.7).abs() < 1.0, "{lower}");
+    // 4. the paper's scheme (one correction per load step Δp = 0.01 p_cl ≈ 35 psi, reversal on
+    //    a sign change of det K) reports a "lower critical pressure". A true limit point would be
+    //    found within a step or two of Δp (the unbalanced force drifts by less than one
+    //    increment per step); the scheme's minimum is instead more than 10 Δp above the
+    //    independent lower limit, and within 3 Δp of the paper's own 1780 psi: the paper's lower
+    //    critical pressure is this artifact of the scheme, not a limit point of the shell.
+    let dp = 0.01 * pcl;
     let rev = cap::run::<f64>(&p, 6, GAUSS, Method::LoadReversal { dq: 0.01 }).unwrap();
     let spurious = rev
         .limits
@@ -360,7 +424,100 @@ fn pmma_window_against_the_paper() {
         .unwrap()
         .2
         * pcl;
-    assert!(spurious > 1800.0, "{spurious}");
+    eprintln!("load reversal: minimum {spurious} psi, Δp = {dp}");
+    assert!(spurious - PMMA_LOWER_REF > 10.0 * dp, "{spurious}");
+    assert!(spurious < PMMA_UPPER_REF, "{spurious}");
+    assert!((spurious - 1780.0).abs() < 3.0 * dp, "{spurious}");
+}
+
+/// Relative discretisation error allowed to the cheap reference (N = 50, 4 thickness points)
+/// against the converged one: measured 3.9e-7 (upper) and 1.5e-6 (lower) in
+/// `pmma_reference_converged` (N = 50/100/200/400: lower 1433.515571 / .513489 / .513368 /
+/// .513361 psi; 6 and 8 thickness points agree to 1e-10).
+const CHEAP_TOL: f64 = 1e-5;
+
+/// The converged reference and its convergence (N = RK4 steps, n_ζ = thickness Gauss points).
+#[test]
+#[ignore]
+fn pmma_reference_converged() {
+    let mut last = None;
+    for (steps, nz) in [(50, 4), (100, 6), (200, 6), (400, 6), (400, 8)] {
+        let t = std::time::Instant::now();
+        let w = pmma_reference(steps, nz);
+        let lo = w.lower.unwrap();
+        eprintln!(
+            "N = {steps}, n_zeta = {nz}: upper {:.6} psi at w = {:.4}, lower {:.6} psi at w = {:.4} ({:?})",
+            w.upper.p, w.upper.w, lo.p, lo.w, t.elapsed()
+        );
+        last = Some(w);
+    }
+    let w = last.unwrap();
+    assert!((w.upper.p - PMMA_UPPER_REF).abs() < 1e-7 * PMMA_UPPER_REF);
+    assert!((w.lower.unwrap().p - PMMA_LOWER_REF).abs() < 1e-7 * PMMA_LOWER_REF);
+}
+
+/// The modelling difference between classical thin-shell theory (`ShellModel::Thin`) and the
+/// degenerate continuum the element discretises, at fixed λ as h/R decreases (h/R = 0.08 is
+/// the PMMA cap), and the FE at the thinnest cap against both.
+#[test]
+#[ignore]
+fn thin_shell_difference_shrinks_with_h_over_r() {
+    let base = Params::pmma();
+    let mut prev: Option<(f64, f64)> = None;
+    for scale in [1.0, 0.5, 0.25] {
+        let h = base.thickness * scale;
+        // λ ∝ α √(R/h) fixed
+        let alpha = base.alpha_deg.to_radians() * scale.sqrt();
+        let cap = SphericalCap {
+            radius: base.radius,
+            thickness: h,
+            alpha,
+            young: base.young,
+            nu: base.nu,
+            shear_factor: 5.0 / 6.0,
+        };
+        let run = |model| {
+            ReissnerCap::new(cap, ReissnerOptions { model, steps: 200 })
+                .unwrap()
+                .window(3.6 * h, 12)
+                .unwrap()
+        };
+        let deg = run(ShellModel::Degenerate { n_zeta: 6 });
+        let thin = run(ShellModel::Thin);
+        let pcl = cap.p_classical();
+        let (du, dl) = (
+            thin.upper.p / deg.upper.p - 1.0,
+            thin.lower.unwrap().p / deg.lower.unwrap().p - 1.0,
+        );
+        eprintln!(
+            "h/R = {:.4}: degenerate q = {:.6} / {:.6}, thin q = {:.6} / {:.6}, thin/deg − 1 = {du:.3e} / {dl:.3e}",
+            h / cap.radius,
+            deg.upper.p / pcl,
+            deg.lower.unwrap().p / pcl,
+            thin.upper.p / pcl,
+            thin.lower.unwrap().p / pcl
+        );
+        // O(h/R): halving h/R halves the difference (measured ratios 0.47–0.53)
+        if let Some((pu, pl)) = prev {
+            for ratio in [du / pu, dl / pl] {
+                assert!((0.4..0.6).contains(&ratio), "{ratio}");
+            }
+        }
+        prev = Some((du, dl));
+        if scale == 0.25 {
+            let p = Params {
+                thickness: h,
+                alpha_deg: alpha.to_degrees(),
+                ..Params::pmma()
+            };
+            let r = cap::run::<f64>(&p, 12, GAUSS, Method::ArcLength).unwrap();
+            let fe: Vec<f64> = r.limits.iter().map(|l| l.2).collect();
+            eprintln!("FE 12 el: q = {fe:?}");
+            // the FE follows the degenerate continuum, not the thin shell, at this h/R too
+            assert!((fe[0] * pcl / deg.upper.p - 1.0).abs() < 1e-4);
+            assert!((fe[1] * pcl / deg.lower.unwrap().p - 1.0).abs() < 1e-4);
+        }
+    }
 }
 
 #[test]

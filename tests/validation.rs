@@ -54,6 +54,9 @@ fn balloon_runs_in_f32_and_f64_alike() {
     }
 }
 
+/// Agreement of the shooting and the Ritz solutions of the inflated disk (relative).
+const RITZ_TOL: f64 = 1e-8;
+
 #[test]
 fn disk_axisymmetric_model_is_within_0_1_percent_of_the_exact_solution() {
     // judged, as the issue asks, by the pressure at a given pole stretch (5.5)
@@ -69,8 +72,19 @@ fn disk_axisymmetric_model_is_within_0_1_percent_of_the_exact_solution() {
     // the profile at 0.097 kg/cm² exists and is clamped at the rim
     let last = r.profile.last().unwrap();
     assert!((last.0 - p.radius).abs() < 1e-12 && last.1.abs() < 1e-12);
-    // Mooney with C₂ = C₁/9.5 gives 0.0927 kg/cm² at λ = 5.5; the experiment's 0.097 is 4.6 % above
-    assert!((e.pressure - 0.0927).abs() < 1e-4);
+    // the shooting solution itself against an independent discretisation of the same
+    // boundary-value problem: the spectral Ritz solution of `dualfem::exact::disk_ritz`
+    // (potential energy, even Chebyshev basis, Newton in the pole stretch; N = 24 modes: its
+    // change from N = 16 is 6e-9, the two agree to 1e-11, see `disk_ritz_converges`). Mooney with C₂ = C₁/9.5 gives
+    // 0.0927 kg/cm² at λ = 5.5; the experiment's 0.097 is 4.6 % above.
+    let ritz = exact::disk_ritz::disk_ritz(p.c1, p.c2, p.radius, p.thickness, 5.5, 24, 40).unwrap();
+    assert!(
+        (e.pressure - ritz.pressure).abs() < RITZ_TOL * ritz.pressure,
+        "shooting {} vs Ritz {}",
+        e.pressure,
+        ritz.pressure
+    );
+    assert!((e.pole_height - ritz.pole_height).abs() < RITZ_TOL * ritz.pole_height);
 }
 
 #[test]

@@ -28,8 +28,10 @@
 //! Units: any consistent set; the Oden–Kubitza scenes use kg/cm² and cm, so tensions come
 //! out in kg/cm and pressures in kg/cm².
 pub mod balloon;
+pub mod disk_ritz;
 pub mod inflated_disk;
 pub mod pressurised_membrane;
+pub mod reissner_cap;
 pub mod shallow_cap;
 pub mod shear_lag;
 pub mod vibration;

@@ -64,6 +64,11 @@ impl Params {
     /// sign change of det K) with Δp ≈ 35 psi gives 1948 psi and then a spurious re-stabilisation
     /// at 1878 psi, where the drift of the unbalanced force flips det K back: the paper's "lower
     /// critical pressure" is most likely such an artifact, not a limit point of the shell.
+    ///
+    /// Independent reference ([`crate::exact::reissner_cap`], shooting on the same continuum, no
+    /// finite element): 1923.5009 psi at w = 2.2918 in and 1433.5134 psi at w = 7.1052 in; the
+    /// 6-element FE is within 7e-6 and 1.2e-4 of it. Classical thin-shell theory gives
+    /// 2010.1 / 1533.3 psi (+4.5 % / +7.0 %: an O(h/R) modelling difference at h/R = 0.079).
     pub fn pmma() -> Self {
         Self {
             radius: 31.57,
