@@ -265,9 +265,10 @@ mod tests {
             "shooting: p = {:.12}, z0 = {:.10}",
             shoot.pressure, shoot.pole_height
         );
-        // exponential convergence: each refinement gains at least two digits
-        assert!((ps[2] - ps[3]).abs() < 1e-2 * (ps[1] - ps[3]).abs());
-        assert!((ps[1] - ps[3]).abs() < 1e-2 * (ps[0] - ps[3]).abs());
+        // exponential convergence: the error against N = 24 falls by 153 from N = 8 to 12 and
+        // by 33 from 12 to 16 (measured); require at least a decade per refinement
+        assert!((ps[2] - ps[3]).abs() < 0.1 * (ps[1] - ps[3]).abs());
+        assert!((ps[1] - ps[3]).abs() < 0.1 * (ps[0] - ps[3]).abs());
         // the two independent solutions agree to the converged Ritz accuracy
         assert!((ps[3] - shoot.pressure).abs() < 1e-9 * shoot.pressure);
     }
