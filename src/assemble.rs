@@ -489,7 +489,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         let metric = self
             .metric
             .as_ref()
-            .map(|g| g.val().len() * std::mem::size_of::<F>())
+            .map(|g| std::mem::size_of_val(g.val()))
             .unwrap_or(0);
         pattern
             + 4 * (self.scatter.len()

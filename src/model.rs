@@ -36,7 +36,7 @@ pub enum ElementError {
         element: usize,
         source: Axisym2Error,
     },
-    /// A bar's data are invalid (an area or length set past [`Bar2::new`]).
+    /// A bar's data are invalid (an area or length set past [`crate::membrane::bar::Bar2::new`]).
     #[error("element {element}: {source}")]
     Bar2 { element: usize, source: Bar2Error },
     /// A displacement vector of the wrong length was passed: the model has `expected` unknowns.

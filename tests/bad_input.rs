@@ -149,8 +149,7 @@ fn divergence_keeps_the_converged_part_of_the_path() {
     let asm = Assembler::new(&model).unwrap();
     let loads = [0.3, 0.6, 0.9, 1.2, 1.5];
     let err = load_control(&asm, &loads, &NewtonOptions::for_precision::<f64>())
-        .err()
-        .expect("no equilibrium above the maximum");
+        .expect_err("no equilibrium above the maximum");
     assert_eq!(
         err.converged.steps.len(),
         3,

@@ -400,7 +400,7 @@ fn stiffened_panel_against_kuhn() {
     for (a, b) in r32.exterior.iter().zip(&runs[1].exterior) {
         let gamma = b.1 / p.young;
         let tol = 4.0 * f32::EPSILON as f64 * p.length / (l0 * gamma);
-        assert!((a.1 as f64 - b.1).abs() < tol * b.1, "{a:?} {b:?}");
+        assert!((a.1 - b.1).abs() < tol * b.1, "{a:?} {b:?}");
     }
 }
 

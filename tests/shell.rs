@@ -578,8 +578,8 @@ fn general_meridian_open_cylinder_under_internal_pressure() {
     // a shell of revolution from explicit meridian nodes: an open cylinder R = 100, h = 0.1,
     // L = 20√(Rh), supported (u = w = 0, hinged) at z = L only, free at z = 0. Far from the
     // support the membrane solution δ = pR²/(Eh) holds (no axial stress); checked at the free end.
-    let (r, h, e, p) = (100.0, 0.1, 1e6, 1e-2);
-    let len = 20.0 * (r * h as f64).sqrt();
+    let (r, h, e, p) = (100.0f64, 0.1f64, 1e6, 1e-2);
+    let len = 20.0 * (r * h).sqrt();
     let n = 12;
     let nodes: Vec<ShellNode<f64>> = (0..=3 * n)
         .map(|k| ShellNode {

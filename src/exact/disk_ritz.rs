@@ -1,5 +1,5 @@
 //! Inflated clamped Mooney disk by a spectral Ritz method — an independent cross-check of the
-//! shooting solution [`crate::exact::inflated_disk`] (different formulation, different
+//! shooting solution [`crate::exact::inflated_disk::inflated_disk`] (different formulation, different
 //! discretisation, no shared code beyond the problem data).
 //!
 //! # Formulation

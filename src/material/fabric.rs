@@ -46,7 +46,7 @@ impl<F: Float> Fabric<F> {
             }
         }
         let k = fraction;
-        if !(k.as_f64() >= 0.0 && k.as_f64() <= 1.0) || !angle.as_f64().is_finite() {
+        if !((0.0..=1.0).contains(&k.as_f64()) && angle.as_f64().is_finite()) {
             return Err(MaterialError::NonPositive {
                 name: "k (fibre fraction in [0, 1]) or alpha",
                 value: k.as_f64(),

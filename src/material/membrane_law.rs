@@ -6,7 +6,7 @@
 //! local reference frame with tensor shear (Eq. 6: C = I + 2E), and σ = ∂ψ/∂e = (S₁₁, S₂₂, 2S₁₂)
 //! (Eq. 40, S = 2∂W/∂C). For an energy, ψ(e) = W(I + 2E) and (σ, ∂σ/∂e) are its gradient and
 //! Hessian by material-level AD (`Dual2SVec<F, 3>`) — the same AD the triangle always did in C.
-//! The crate's own energies ([`Mooney`](super::Mooney), [`NeoHookean`](super::NeoHookean)) are
+//! The crate's own energies ([`super::Mooney`], [`super::NeoHookean`]) are
 //! laws directly; any other [`MembraneEnergy`] becomes one by [`Membrane`]`(w)`. (Rust's
 //! coherence rules forbid a blanket `impl ConstitutiveLaw for W: MembraneEnergy` beside the
 //! history laws.)

@@ -8,7 +8,7 @@ use super::{norm, Equilibrium, Evaluation, SolveError};
 use crate::scalar::Float;
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
-/// The problem without its damping metric: [`super::newton`] then runs plain Newton (a singular
+/// The problem without its damping metric: [`super::newton()`] then runs plain Newton (a singular
 /// tangent is an error instead of a damped step).
 pub struct Undamped<'a, S>(pub &'a S);
 

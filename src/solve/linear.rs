@@ -100,7 +100,8 @@ pub enum Factorization {
 
 enum Factor<F: Float> {
     Ldlt(Vec<F>),
-    Lu(Lu<usize, F>),
+    // boxed: faer's LU is large beside the L D Lᵀ values
+    Lu(Box<Lu<usize, F>>),
 }
 
 /// A factored tangent, ready for any number of right-hand sides.
@@ -251,7 +252,7 @@ impl LinearSolver {
         let lu = Lu::try_new_with_symbolic(symbolic, k).map_err(|_| LinearError::Singular { n })?;
         Ok(Factored {
             solver: self,
-            factor: Factor::Lu(lu),
+            factor: Factor::Lu(Box::new(lu)),
             inertia: None,
             n,
             matrix: k,

@@ -114,7 +114,7 @@ impl LoadHistory {
     /// Validated history; the first point must be at t = 0 with the model unloaded there or not.
     pub fn new(points: Vec<(f64, f64)>) -> Result<Self, TimeInputError> {
         match points.first() {
-            Some(&(t, _)) if t == 0.0 => {}
+            Some(&(0.0, _)) => {}
             first => {
                 return Err(TimeInputError::Start(
                     points.len(),
