@@ -612,6 +612,63 @@ fn hbl_balloon_against_closed_form() {
     assert!(Hbl::<f64>::new([1.0, 0.1, 0.1, 0.1], [f64::NAN, 0.1]).is_err());
 }
 
+/// The hand derivatives ∂W/∂I₁, ∂W/∂I₂ of HBL (`Hbl::invariant_derivatives`, the balloon's
+/// closed form uses them) through the harness: on C = diag(a, b) the energy is W(I₁(a, b),
+/// I₂(a, b)) with I₁ = a + b + 1/(ab), I₂ = 1/a + 1/b + ab, so the hand gradient is
+/// r = W₁∇I₁ + W₂∇I₂ and the hand Hessian K = W₁₁∇I₁∇I₁ᵀ + W₂₂∇I₂∇I₂ᵀ + W₁∇²I₁ + W₂∇²I₂ with
+/// W₁₁ = B₃b₁²e^{b₁(I₁−3)}, W₂₂ = B₄b₂²e^{b₂(I₂−3)} (typed from the energy of the module doc),
+/// against AD of the crate's energy and finite differences on random (a, b).
+#[test]
+fn hbl_invariant_derivatives_through_the_harness() {
+    use dualfem::material::{Hbl, MembraneEnergy};
+    use dualfem::verify::States;
+    use nalgebra::{Matrix2, Vector2};
+    use num_dual::Dual2SVec;
+    let (bb, k) = ([1.75, 0.15, 0.4, 0.05], [0.3, 0.2]);
+    let m = Hbl::<f64>::new(bb, k).unwrap();
+    let inv = |x: &SVector<f64, 2>| {
+        let (a, b) = (x[0], x[1]);
+        let i1 = a + b + 1.0 / (a * b);
+        let i2 = 1.0 / a + 1.0 / b + a * b;
+        let g1 = Vector2::new(1.0 - 1.0 / (a * a * b), 1.0 - 1.0 / (a * b * b));
+        let g2 = Vector2::new(b - 1.0 / (a * a), a - 1.0 / (b * b));
+        let h1 = Matrix2::new(
+            2.0 / (a.powi(3) * b),
+            1.0 / (a * a * b * b),
+            1.0 / (a * a * b * b),
+            2.0 / (a * b.powi(3)),
+        );
+        let h2 = Matrix2::new(2.0 / a.powi(3), 1.0, 1.0, 2.0 / b.powi(3));
+        (i1, i2, g1, g2, h1, h2)
+    };
+    let mut r = seeded(51);
+    let states: Vec<SVector<f64, 2>> = (0..12)
+        .map(|_| SVector::<f64, 2>::new(r.random_range(0.5..3.0), r.random_range(0.5..3.0)))
+        .collect();
+    let report = Check::energy(|x: SVector<Dual2SVec<f64, 2>, 2>| {
+        let zero = Dual2SVec::from(0.0);
+        m.energy(&Matrix2::new(x[0], zero, zero, x[1]))
+    })
+    .name("HBL W(I1, I2) on diag(a, b)")
+    .hand(
+        |x| {
+            let (i1, i2, g1, g2, ..) = inv(x);
+            let (w1, w2) = m.invariant_derivatives(i1, i2);
+            g1 * w1 + g2 * w2
+        },
+        |x| {
+            let (i1, i2, g1, g2, h1, h2) = inv(x);
+            let (w1, w2) = m.invariant_derivatives(i1, i2);
+            let w11 = bb[2] * k[0] * k[0] * (k[0] * (i1 - 3.0)).exp();
+            let w22 = bb[3] * k[1] * k[1] * (k[1] * (i2 - 3.0)).exp();
+            g1 * g1.transpose() * w11 + g2 * g2.transpose() * w22 + h1 * w1 + h2 * w2
+        },
+    )
+    .states(States::List(states))
+    .run();
+    assert!(report.passed(), "{report}");
+}
+
 // ---------------------------------------------------------------- fibre-reinforced fabric
 
 fn fabric(angle: f64) -> dualfem::material::Fabric<f64> {
