@@ -111,15 +111,27 @@ fn reduced_gauss_rules_fail_on_the_thin_cap_full_and_three_point_rules_converge(
 #[test]
 fn one_correction_creep_schemes_are_less_accurate_than_newton() {
     let c = cells::creep_schemes().unwrap();
-    let newton = cell(&c, "newton");
-    assert_eq!(newton.outcome, Outcome::Converged);
-    for m in ["paper", "paper-fix"] {
-        let x = cell(&c, m);
-        assert!(
-            x.outcome != Outcome::Converged || x.error.unwrap_or(1.0) > 0.01,
-            "{x:?}"
-        );
+    for scene in ["PMMA creep 1320 psi", "PMMA creep 1510 psi"] {
+        let at = |m: &str| {
+            c.iter()
+                .find(|x| x.scene == scene && x.method == m)
+                .unwrap_or_else(|| panic!("{scene} {m}"))
+        };
+        assert_eq!(at("newton").outcome, Outcome::Converged);
+        for m in ["paper", "paper-fix"] {
+            let x = at(m);
+            assert!(
+                x.outcome != Outcome::Converged || x.error.unwrap_or(1.0) > 0.01,
+                "{x:?}"
+            );
+        }
     }
+    // at 80 % our reading of the paper's fix oscillates under constant load
+    let fix = c
+        .iter()
+        .find(|x| x.scene == "PMMA creep 1510 psi" && x.method == "paper-fix")
+        .unwrap();
+    assert_eq!(fix.outcome, Outcome::Oscillating, "{fix:?}");
 }
 
 #[test]

@@ -649,12 +649,24 @@ pub fn reversals(points: &[(f64, f64)]) -> usize {
     n
 }
 
-/// The creep schemes on the PMMA window at 1320 psi (70 % of the paper's 1885 psi): the snap
-/// time of each against full Newton's; the one-correction scheme's oscillation counted as
-/// direction reversals of the apex deflection under constant load.
+/// The creep schemes on the PMMA window at the paper's 1320 and 1510 psi (70 % and 80 % of its
+/// 1885 psi): the snap time of each against full Newton's; the one-correction scheme's
+/// oscillation counted as direction reversals of the apex deflection under constant load.
 pub fn creep_schemes() -> Result<Vec<AtlasCell>, SceneError> {
+    let mut out = creep_schemes_at(1)?;
+    out.extend(creep_schemes_at(2)?);
+    Ok(out)
+}
+
+/// [`creep_schemes`] at the paper's `k`-th pressure.
+fn creep_schemes_at(k: usize) -> Result<Vec<AtlasCell>, SceneError> {
     let run = creep::CreepRun::default();
-    let pressure = creep::PAPER_PRESSURES[1];
+    let pressure = creep::PAPER_PRESSURES[k];
+    let scene = [
+        "PMMA creep 1130 psi",
+        "PMMA creep 1320 psi",
+        "PMMA creep 1510 psi",
+    ][k];
     let mut out = Vec::new();
     let mut t_ref = None;
     for scheme in [Scheme::Newton, Scheme::Paper, Scheme::PaperFix] {
@@ -700,7 +712,7 @@ pub fn creep_schemes() -> Result<Vec<AtlasCell>, SceneError> {
             )
         };
         out.push(AtlasCell {
-            scene: "PMMA creep",
+            scene,
             method: scheme.name().into(),
             outcome,
             reason,
