@@ -71,13 +71,14 @@ pub struct Curve {
     pub iterations: usize,
 }
 
-/// Trace one balloon with material `m` (the exact curve uses c1, c2).
-pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
+/// The balloon's model: a quarter meridian of `p.elements` frusta from the pole (on the axis) to
+/// the equator (in the symmetry plane), material `m`, follower pressure `pressure` × λ.
+/// Returns the model and the index (among all dofs) of the equator's radius.
+pub fn model<F: Float, M>(
     p: &Params,
     m: M,
-    exact: impl Fn(f64) -> f64,
-    name: &'static str,
-) -> Result<Curve, SceneError> {
+    pressure: f64,
+) -> Result<(Model<F, crate::membrane::Axisym2<F>, M, 4>, usize), SceneError> {
     let n = p.elements;
     let r = F::of(p.radius);
     let pts: Vec<(F, F)> = (0..=n)
@@ -87,18 +88,34 @@ pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
         })
         .collect();
     let mer = Meridian::new(pts, F::of(p.thickness))?;
-    let p_ref = 4.0 * p.thickness * p.c1 / p.radius;
     let model = Model {
         x_ref: mer.x_ref(),
         elements: mer.elements,
         connectivity: mer.connectivity,
         material: m,
-        pressure: F::of(p_ref),
+        pressure: F::of(pressure),
         // pole on the axis, equator in the symmetry plane
         constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
     };
+    Ok((model, 2 * n))
+}
+
+/// The reference pressure 4 C₁ H / R of the balloon's load factor.
+pub fn reference_pressure(p: &Params) -> f64 {
+    4.0 * p.thickness * p.c1 / p.radius
+}
+
+/// Trace one balloon with material `m` (the exact curve uses c1, c2).
+pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
+    p: &Params,
+    m: M,
+    exact: impl Fn(f64) -> f64,
+    name: &'static str,
+) -> Result<Curve, SceneError> {
+    let p_ref = reference_pressure(p);
+    let (model, equator) = model(p, m, p_ref)?;
     let asm = Assembler::new(&model)?;
-    let eq_dof = asm.dofs.equation[2 * n].expect("equator radius is free");
+    let eq_dof = asm.dofs.equation[equator].expect("equator radius is free");
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &crate::solve::Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);

@@ -658,27 +658,11 @@ pub fn balloon_breathing<
     c2_exact: f64,
     density: f64,
 ) -> Result<Vec<BreathingPoint>, SceneError> {
-    let n = p.elements;
-    let r = F::of(p.radius);
-    let pts: Vec<(F, F)> = (0..=n)
-        .map(|i| {
-            let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
-            (r * th.sin(), r * th.cos())
-        })
-        .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
-    let p_ref = 4.0 * p.thickness * p.c1 / p.radius;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: m,
-        pressure: F::of(p_ref),
-        constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
-    };
+    let p_ref = balloon::reference_pressure(p);
+    let (model, equator) = balloon::model(p, m, p_ref)?;
     let asm = Assembler::new(&model)?;
     let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
-    let eq_dof = asm.dofs.equation[2 * n].expect("equator radius is free");
+    let eq_dof = asm.dofs.equation[equator].expect("equator radius is free");
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);

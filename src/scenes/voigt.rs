@@ -16,7 +16,7 @@
 use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_maximum};
 use crate::material::{LinearElastic, Mooney, Voigt};
-use crate::membrane::mesh::{Meridian, TriMesh};
+use crate::membrane::mesh::TriMesh;
 use crate::membrane::Tri3;
 use crate::model::Model;
 use crate::scalar::Float;
@@ -185,15 +185,6 @@ pub fn balloon_creep<F: Float>(
     fraction: f64,
     t_end: f64,
 ) -> Result<(Creep, f64), SceneError> {
-    let n = p.elements;
-    let r = F::of(p.radius);
-    let pts: Vec<(F, F)> = (0..=n)
-        .map(|i| {
-            let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
-            (r * th.sin(), r * th.cos())
-        })
-        .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
     let young = 6.0 * (p.c1 + p.c2);
     let law = Voigt::new(
         Mooney::new(F::of(p.c1), F::of(p.c2))?,
@@ -203,16 +194,9 @@ pub fn balloon_creep<F: Float>(
     let (_, p_max) = balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness)
         .map_err(|e| SceneError::Path(e.to_string()))?;
     let pressure = fraction * p_max;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: law,
-        pressure: F::of(pressure),
-        constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
-    };
+    let (model, equator) = balloon::model(p, law, pressure)?;
     let asm = Assembler::new(&model)?;
-    let eq = asm.dofs.equation[2 * n].expect("equator radius is free");
+    let eq = asm.dofs.equation[equator].expect("equator radius is free");
     let history =
         LoadHistory::new(vec![(0.0, 1.0)]).map_err(|e| SceneError::Path(e.to_string()))?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, t_end);
