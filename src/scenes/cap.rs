@@ -137,13 +137,16 @@ pub enum Method {
     LoadReversal { dq: f64 },
 }
 
-/// Trace a cap of `n` elements with `gauss` = (n_ξ, n_η) points per element.
-pub fn run<F: Float>(
+/// The cap as a model of `n` shell elements with Gauss rule `gauss`, material `material`, the
+/// follower or dead pressure of `p`, and external pressure `pressure` at load factor 1 (a
+/// positive value pushes against the outward normal (−z′, r′)).
+pub fn model_with<F: Float, M>(
     p: &Params,
     n: usize,
     gauss: (usize, usize),
-    method: Method,
-) -> Result<CapPath, SceneError> {
+    material: M,
+    pressure: f64,
+) -> Result<Model<F, crate::shell::Shell4<F>, M, 12>, SceneError> {
     let mut mesh = CapMesh::<F>::spherical(
         F::of(p.radius),
         F::of(p.thickness),
@@ -157,16 +160,34 @@ pub fn run<F: Float>(
     mesh.elements
         .iter_mut()
         .for_each(|e| e.pressure = p.pressure);
-    let m = LinearElastic::new(F::of(p.young), F::of(p.nu))?;
-    // external pressure p_cl·q: pushes against the outward normal (−z′, r′)
-    let model = Model {
+    Ok(Model {
         x_ref: mesh.x_ref,
         elements: mesh.elements,
         connectivity: mesh.connectivity,
-        material: m,
-        pressure: F::of(-p.p_classical()),
+        material,
+        pressure: F::of(-pressure),
         constraints: mesh.constraints,
-    };
+    })
+}
+
+/// The elastic cap of `n` elements loaded by p_cl·λ (so that λ = q = p/p_cl).
+pub fn model<F: Float>(
+    p: &Params,
+    n: usize,
+    gauss: (usize, usize),
+) -> Result<Model<F, crate::shell::Shell4<F>, LinearElastic<F>, 12>, SceneError> {
+    let m = LinearElastic::new(F::of(p.young), F::of(p.nu))?;
+    model_with(p, n, gauss, m, p.p_classical())
+}
+
+/// Trace a cap of `n` elements with `gauss` = (n_ξ, n_η) points per element.
+pub fn run<F: Float>(
+    p: &Params,
+    n: usize,
+    gauss: (usize, usize),
+    method: Method,
+) -> Result<CapPath, SceneError> {
+    let model = model::<F>(p, n, gauss)?;
     let asm = Assembler::new(&model)?;
     let w_apex = asm.dofs.equation[1].expect("apex w is free");
     let h = p.thickness;

@@ -16,7 +16,7 @@ use crate::model::Model;
 use crate::scalar::Float;
 use crate::scenes::cap::Params;
 use crate::scenes::SceneError;
-use crate::shell::{CapMesh, Shell4};
+use crate::shell::Shell4;
 use crate::solve::{
     arc_length, integrate, ArcLengthOptions, CriticalKind, LoadHistory, Scheme, Step, TimeOptions,
 };
@@ -48,25 +48,7 @@ pub fn window<F: Float>(
     n: usize,
     gauss: (usize, usize),
 ) -> Result<Model<F, Shell4<F>, Prony<F, 4>, 12>, SceneError> {
-    let p = Params::pmma();
-    let mesh = CapMesh::<F>::spherical(
-        F::of(p.radius),
-        F::of(p.thickness),
-        F::of(p.alpha_deg.to_radians()),
-        n,
-        1.0,
-        p.edge,
-        gauss.0,
-        gauss.1,
-    )?;
-    Ok(Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: pmma_law()?,
-        pressure: F::of(-1.0),
-        constraints: mesh.constraints,
-    })
+    super::cap::model_with(&Params::pmma(), n, gauss, pmma_law()?, 1.0)
 }
 
 /// Apex displacement, in, positive inward (the apex w is global dof 1).
