@@ -123,8 +123,13 @@ fn disk_triangle_quadrant_converges_to_the_axisymmetric_answer() {
 
 #[test]
 fn sheet_edge_force_converges_monotonically_from_above() {
-    // 20 cm clamped square: converges to 16.77 kg (the paper: 16.32 kg, see the scene doc);
-    // above the uniaxial (sliding-grip) force 16.22 kg
+    // 20 cm clamped square against the independent Q9 reference of
+    // `exact::sheet_reference` (16.764585 kg ± 1e-6, extrapolated from graded Q9 meshes at
+    // observed order 4; the paper's 16.32 kg is for a geometry Fig. 9 does not give, see the
+    // scene doc). CST, n = 1, 2, 4, 8: 17.3617, 16.9716, 16.8291, 16.7836 kg, monotone from
+    // above and above the uniaxial (sliding-grip) force 16.22 kg. Tolerance: CST's own
+    // remaining error at n = 8, Richardson-estimated from n = 2, 4, 8 (observed order 1.65,
+    // |F∞ − F₈| ≈ 0.0213 kg; the actual error is 0.0190 kg), plus the reference's error.
     let p = sheet::Params::paper(20.0);
     let f: Vec<f64> = [1, 2, 4, 8]
         .iter()
@@ -132,7 +137,17 @@ fn sheet_edge_force_converges_monotonically_from_above() {
         .collect();
     assert!(f.windows(2).all(|w| w[0] > w[1]), "{f:?}");
     assert!(f[3] > sheet::uniaxial_force(&p));
-    assert!((f[3] - 16.78).abs() < 0.02, "{}", f[3]);
+    let cst = exact::sheet_reference::richardson([f[1], f[2], f[3]]).expect("asymptotic CST");
+    let tol = cst.error + exact::sheet_reference::EDGE_FORCE_ERR_KG;
+    let reference = exact::sheet_reference::EDGE_FORCE_KG;
+    assert!(
+        (f[3] - reference).abs() <= tol,
+        "CST n = 8: {} vs reference {reference} (tolerance {tol}, CST order {})",
+        f[3],
+        cst.order
+    );
+    // and from above: the CST (a compatible displacement model) is too stiff
+    assert!(f[3] > reference);
 }
 
 #[test]

@@ -34,6 +34,7 @@ pub mod pressurised_membrane;
 pub mod reissner_cap;
 pub mod shallow_cap;
 pub mod shear_lag;
+pub mod sheet_reference;
 pub mod vibration;
 pub mod viscoelastic;
 
