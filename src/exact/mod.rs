@@ -73,6 +73,15 @@ pub enum ExactError {
         /// Remaining edge residual |λ₂(a) − 1|.
         residual: f64,
     },
+    /// The sheet reference's Newton iteration failed at load factor `load` (no admissible step,
+    /// a tangent that is not positive definite, or no convergence within the iteration cap).
+    #[error("Newton failed at load factor {load}: largest free residual {residual}")]
+    NewtonFailed {
+        /// Fraction of the final grip displacement.
+        load: f64,
+        /// Largest free residual when it failed (NaN if not evaluated).
+        residual: f64,
+    },
     /// p(λ₀) has no interior local maximum on the scanned interval.
     #[error("no local pressure maximum for pole stretch in (1, {stretch_max}]")]
     NoMaximum {

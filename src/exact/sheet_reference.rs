@@ -508,8 +508,8 @@ pub fn solve_graded(
             let mut band = Band::new(nd, d.bandwidth());
             let (_, res) = d
                 .evaluate(&u, Some(&mut band))
-                .ok_or(ExactError::NotConverged {
-                    pole_stretch: s,
+                .ok_or(ExactError::NewtonFailed {
+                    load: s,
                     residual: f64::NAN,
                 })?;
             let mut rhs: Vec<f64> = res.iter().map(|v| -v).collect();
@@ -530,8 +530,8 @@ pub fn solve_graded(
             let rmax = rhs.iter().fold(0.0f64, |a, v| a.max(v.abs()));
             r = res;
             if !band.cholesky() {
-                return Err(ExactError::NotConverged {
-                    pole_stretch: s,
+                return Err(ExactError::NewtonFailed {
+                    load: s,
                     residual: rmax,
                 });
             }
@@ -551,16 +551,16 @@ pub fn solve_graded(
                 }
                 alpha *= 0.5;
                 if alpha < 1e-6 {
-                    return Err(ExactError::NotConverged {
-                        pole_stretch: s,
+                    return Err(ExactError::NewtonFailed {
+                        load: s,
                         residual: rmax,
                     });
                 }
             }
         }
         if !converged {
-            return Err(ExactError::NotConverged {
-                pole_stretch: s,
+            return Err(ExactError::NewtonFailed {
+                load: s,
                 residual: f64::NAN,
             });
         }
