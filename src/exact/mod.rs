@@ -34,6 +34,7 @@ pub mod pressurised_membrane;
 pub mod reissner_cap;
 pub mod shallow_cap;
 pub mod shear_lag;
+pub mod sheet_reference;
 pub mod vibration;
 pub mod viscoelastic;
 
@@ -70,6 +71,15 @@ pub enum ExactError {
         /// Pole stretch λ₀ of the failed shot.
         pole_stretch: f64,
         /// Remaining edge residual |λ₂(a) − 1|.
+        residual: f64,
+    },
+    /// The sheet reference's Newton iteration failed at load factor `load` (no admissible step,
+    /// a tangent that is not positive definite, or no convergence within the iteration cap).
+    #[error("Newton failed at load factor {load}: largest free residual {residual}")]
+    NewtonFailed {
+        /// Fraction of the final grip displacement.
+        load: f64,
+        /// Largest free residual when it failed (NaN if not evaluated).
         residual: f64,
     },
     /// p(λ₀) has no interior local maximum on the scanned interval.
