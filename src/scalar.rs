@@ -43,6 +43,17 @@ pub fn tolerance<F: Float>(single: f64, double: f64) -> f64 {
     }
 }
 
+/// The distance within which a node generated in precision `F` counts as lying on a boundary
+/// line or circle of a body of size `length`: 10⁻⁹·length in f64, 10⁻⁵·length in f32 (84 ε). Node
+/// coordinates computed in `F` (products, sines and cosines) are off by a few ε·length, so a
+/// tolerance below ε_F·length misses boundary nodes: in f32 the quarter disk's 10⁻⁹·a left the
+/// rim and the symmetry plane at 90° unsupported (227 unknowns instead of 176), a mechanism
+/// whose flat start the damped Newton could not get past.
+#[inline]
+pub fn node_tolerance<F: Float>(length: f64) -> f64 {
+    tolerance::<F>(1e-5, 1e-9) * length
+}
+
 /// The machine epsilon of `F` as an f64 (2⁻²³ for f32, 2⁻⁵² for f64).
 #[inline]
 pub fn epsilon<F: Float>() -> f64 {
@@ -99,5 +110,8 @@ mod tests {
         assert_eq!(tolerance::<f64>(1e-5, 1e-10), 1e-10);
         assert_eq!(epsilon::<f32>(), f32::EPSILON as f64);
         assert_eq!(epsilon::<f64>(), f64::EPSILON);
+        assert_eq!(node_tolerance::<f64>(2.0), 2e-9);
+        // above f32's rounding of a coordinate of that size, far below any mesh spacing
+        assert!(node_tolerance::<f32>(2.0) > 16.0 * 2.0 * epsilon::<f32>());
     }
 }

@@ -83,12 +83,46 @@ fn dead_load_tangent_loses_quadratic_convergence_symmetrised_keeps_it_on_closed_
 #[test]
 fn f32_agrees_with_f64_on_the_thin_flat_membrane() {
     let c = cells::precision().unwrap();
-    // the axisymmetric model; the f32 triangle sector still stalls at its damped start (see
-    // the atlas)
-    for x in c.iter().filter(|x| x.method.starts_with("f32 axisym")) {
+    // the axisymmetric model and the 512-triangle quarter disk, both converged in f32
+    let f32_cells: Vec<_> = c.iter().filter(|x| x.method.starts_with("f32 ")).collect();
+    assert_eq!(f32_cells.len(), 2, "{c:?}");
+    assert!(
+        f32_cells.iter().any(|x| x.method == "f32 sector90-512"),
+        "{c:?}"
+    );
+    for x in f32_cells {
         assert_eq!(x.outcome, Outcome::Converged, "{x:?}");
-        // pressure at pole stretch 3 of the natural-rubber disk, f32 against f64
-        assert!(x.error.unwrap() < 1e-4, "{x:?}");
+        // pressure at pole stretch 3 of the natural-rubber disk, f32 against f64. At that state
+        // (λ ≈ 1.5) the f32 residual of the converged f64 solution is 2.5e-6 against |λq| = 1.1
+        // (≈ 19 ε_f32): f32's floor. The pressure of a located stretch carries that relative
+        // error times a condition of order one (p against λ_pole is smooth and monotonic there):
+        // 1e-5 is 4× the floor; measured 4.6e-8 (axisym-50) and 5.9e-7 (sector90-512, 5 ε).
+        assert!(x.error.unwrap() < 1e-5, "{x:?}");
+    }
+}
+
+#[test]
+fn f32_triangle_disks_are_supported_as_in_f64() {
+    // node coordinates in f32 are off by ~ε·a from the rim and the symmetry planes: the support
+    // classification must see them there, or the f32 model is another problem (a free rim:
+    // 227 unknowns instead of 176 on the quarter disk), which stalled on its flat start
+    use dualfem::scenes::disk::{run, Discretization, Params};
+    let p = Params::natural_rubber();
+    for d in [
+        Discretization::Sector {
+            degrees: 90.0,
+            rings: 8,
+            m: 2,
+        },
+        Discretization::Spokes { rings: 4 },
+    ] {
+        let (a, b) = (run::<f32>(&p, d).unwrap(), run::<f64>(&p, d).unwrap());
+        assert_eq!(a.unknowns, b.unknowns, "{d:?}");
+        let (pa, pb) = (
+            a.pressure_at_compare.unwrap(),
+            b.pressure_at_compare.unwrap(),
+        );
+        assert!(((pa - pb) / pb).abs() < 1e-5, "{d:?}: {pa} against {pb}");
     }
 }
 

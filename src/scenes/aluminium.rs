@@ -111,7 +111,7 @@ pub fn model<F: Float, L: ConstitutiveLaw<F, 3>>(
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let tol = 1e-9 * p.side;
+    let tol = crate::scalar::node_tolerance::<F>(p.side);
     let mut constraints = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {
         let (xx, yy) = (x.x.as_f64(), x.y.as_f64());

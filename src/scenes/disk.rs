@@ -215,7 +215,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
                 .elements(h)
                 .map_err(|(e, err)| SceneError::Tri(e, err))?;
             let ne = elements.len();
-            let tol = 1e-9 * p.radius;
+            let tol = crate::scalar::node_tolerance::<F>(p.radius);
             let mut constraints = Vec::new();
             let mut ring1 = Vec::new();
             let r1 = mesh
@@ -251,7 +251,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
                     frames.push((3 * i, 3 * i + 1, F::of(beta)));
                     constraints.push((3 * i + 1, F::zero()));
                 }
-                if (r - r1).abs() <= 1e-6 * p.radius {
+                if (r - r1).abs() <= tol.max(1e-6 * p.radius) {
                     ring1.push(i);
                 }
             }

@@ -31,6 +31,9 @@ pub enum SceneError {
     /// A modal analysis failed.
     #[error(transparent)]
     Modal(#[from] crate::dynamics::ModalError),
+    /// The stiffened panel could not be built or solved.
+    #[error(transparent)]
+    Panel(#[from] panel::PanelError),
     /// The path or a solve failed (message carries the solver's numbers).
     #[error("{0}")]
     Path(String),

@@ -223,7 +223,7 @@ pub fn prestressed_disk<F: Float>(
                 .elements(h)
                 .map_err(|(e, err)| SceneError::Tri(e, err))?;
             let ne = elements.len();
-            let tol = 1e-9 * p.radius;
+            let tol = crate::scalar::node_tolerance::<F>(p.radius);
             let mut constraints = Vec::new();
             for (i, x) in mesh.nodes.iter().enumerate() {
                 if x.x.hypot(x.y).as_f64() >= p.radius - tol {
@@ -548,7 +548,7 @@ pub fn inflated_disk_sector<F: Float>(
         .elements(h)
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
     let ne = elements.len();
-    let tol = 1e-9 * p.radius;
+    let tol = crate::scalar::node_tolerance::<F>(p.radius);
     let mut constraints = Vec::new();
     let mut frames = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {

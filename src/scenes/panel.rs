@@ -132,7 +132,7 @@ pub fn run<F: Float>(p: &Params, nx: usize, ny: usize) -> Result<PanelRun, Panel
     }
     let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny)?;
     let node = |i: usize, j: usize| j * (nx + 1) + i;
-    let tol = 1e-9 * p.length;
+    let tol = crate::scalar::node_tolerance::<F>(p.length);
     let mut constraints = Vec::new();
     for (k, x) in mesh.nodes.iter().enumerate() {
         constraints.push((3 * k + 2, F::zero())); // plane stress in the panel's plane

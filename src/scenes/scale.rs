@@ -101,7 +101,7 @@ pub fn build<F: Float>(
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| ScaleError::Tri(e, err))?;
-    let tol = 1e-9 * p.side;
+    let tol = crate::scalar::node_tolerance::<F>(p.side);
     let c = p.side / 2.0;
     let mut constraints = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {

@@ -65,7 +65,7 @@ pub fn run<F: Float>(p: &Params, n: usize) -> Result<EdgeForce, SceneError> {
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
     let ne = elements.len();
-    let tol = 1e-9 * p.side;
+    let tol = crate::scalar::node_tolerance::<F>(p.side);
     let mut constraints = Vec::new();
     let mut grip = Vec::new();
     let pull = F::of((p.stretch - 1.0) * p.side / 2.0);

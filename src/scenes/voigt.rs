@@ -114,7 +114,7 @@ pub fn sheet_creep<F: Float>(p: &SheetParams, stress: f64) -> Result<Creep, Scen
     let (elements, connectivity) = mesh
         .elements(F::of(p.thickness))
         .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let tol = 1e-9 * p.length;
+    let tol = crate::scalar::node_tolerance::<F>(p.length);
     let mut constraints = Vec::new();
     let mut right = Vec::new();
     for (i, x) in mesh.nodes.iter().enumerate() {

@@ -10,7 +10,7 @@ use crate::membrane::{Axisym2, Axisym2Error};
 use crate::model::{Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::scenes::atlas::models::{balloon_model, disk_axisym_model};
-use crate::scenes::{balloon, cap, creep, disk, sheet, SceneError};
+use crate::scenes::{balloon, cap, creep, disk, modes, panel, sheet, voigt, SceneError};
 use crate::shell::Edge;
 use crate::solve::{
     arc_length, locate_where, ArcLengthOptions, CriticalKind, Equilibrium, FdJacobian,
@@ -319,6 +319,20 @@ pub fn disk() -> Result<SceneStudy, SceneError> {
                 r.model,
                 prod.name(),
                 "f64",
+                rel(v, reference),
+                t,
+                r.iterations,
+            ));
+        }
+    }
+    // the quarter-disk triangles in f32 (positions X + u lose digits on the flat start)
+    let quarter = disk::Discretization::study()[4];
+    if let Ok((r, t)) = timed(|| disk::run::<f32>(&p, quarter)) {
+        if let Some(v) = r.pressure_at_compare {
+            rows.push(row(
+                r.model,
+                prod.name(),
+                "f32",
                 rel(v, reference),
                 t,
                 r.iterations,
@@ -657,6 +671,152 @@ pub fn creep() -> Result<SceneStudy, SceneError> {
     })
 }
 
+/// The natural-rubber disk (§6.5, h/a ≈ 10⁻³): the pressure at pole stretch 3 against the
+/// converged 400-frustum value, axisymmetric meshes and the quarter-disk triangles, f64 and f32.
+pub fn natural_rubber_disk() -> Result<SceneStudy, SceneError> {
+    let p = disk::Params::natural_rubber();
+    let at = |r: disk::DiskPath| match r.pressure_at_compare {
+        Some(v) => Ok((v, r.model, r.iterations)),
+        None => Err(SceneError::Path(format!(
+            "{} never reached the stretch",
+            r.model
+        ))),
+    };
+    let (reference, _, _) = at(disk::run::<f64>(&p, disk::Discretization::Axisym(400))?)?;
+    let mut rows = Vec::new();
+    let prod = Tangent::Kernel(Route::Production);
+    let models = [6, 12, 25, 50, 100]
+        .map(disk::Discretization::Axisym)
+        .into_iter()
+        .chain([disk::Discretization::study()[4]]);
+    for d in models {
+        let ((v, model, it), t) = timed(|| at(disk::run::<f64>(&p, d)?))?;
+        rows.push(row(model, prod.name(), "f64", rel(v, reference), t, it));
+        if let Ok(((v, model, it), t)) = timed(|| at(disk::run::<f32>(&p, d)?)) {
+            rows.push(row(model, prod.name(), "f32", rel(v, reference), t, it));
+        }
+    }
+    Ok(SceneStudy {
+        scene: "natural_rubber_disk",
+        quantity: "pressure at pole stretch 3",
+        against: "converged axisym-400",
+        reference: format!(
+            "pressure at pole stretch {} against the converged axisym-400 value {reference:.6e} kg/cm²",
+            p.compare_stretch
+        ),
+        rows,
+    })
+}
+
+/// The stiffened panel (Oden & Kubitza §6.1, Kuhn's shear-lag case): the edge-bar
+/// stress at x = L − 2b against the converged 192 × 32 mesh.
+pub fn panel() -> Result<SceneStudy, SceneError> {
+    let p = panel::Params::paper();
+    let x = p.length - 2.0 * p.half_width;
+    let stress = |nx: usize, ny: usize| -> Result<(f64, String, usize), SceneError> {
+        let r = panel::run::<f64>(&p, nx, ny)?;
+        Ok((panel::stress_at(&r.exterior, x), r.model, r.iterations))
+    };
+    let (reference, ref_model, _) = stress(192, 32)?;
+    let mut rows = Vec::new();
+    for (nx, ny) in [(6, 1), (12, 2), (24, 4), (48, 8), (96, 16)] {
+        let ((s, model, it), t) = timed(|| stress(nx, ny))?;
+        rows.push(row(model, "production AD", "f64", rel(s, reference), t, it));
+    }
+    Ok(SceneStudy {
+        scene: "panel",
+        quantity: "edge-bar stress at x = L − 2b",
+        against: "converged 192 × 32",
+        reference: format!(
+            "edge-bar stress at x = L − 2b against the converged {ref_model} value {reference:.5} kg/cm²"
+        ),
+        rows,
+    })
+}
+
+/// Kelvin–Voigt creep of the sheet under a dead stress E·10⁻⁴: the worst strain error along
+/// the history against the large-strain uniaxial reference (RK4, 10⁴ steps per τ), relative to
+/// the final strain P/E, by steps per decade.
+pub fn voigt_creep() -> Result<SceneStudy, SceneError> {
+    let base = voigt::SheetParams::standard();
+    let stress = base.young * 1e-4;
+    let mut rows = Vec::new();
+    for spd in [2.0, 5.0, 10.0, 20.0, 60.0, 200.0] {
+        let sp = voigt::SheetParams {
+            steps_per_decade: spd,
+            ..base.clone()
+        };
+        let (c, t) = timed(|| voigt::sheet_creep::<f64>(&sp, stress))?;
+        let times: Vec<f64> = c.points.iter().map(|q| q.0).collect();
+        let exact = sp.large_strain(stress, &times);
+        let worst = c
+            .points
+            .iter()
+            .zip(&exact)
+            .map(|(q, e)| (q.1 - e).abs() / (stress / sp.young))
+            .fold(0.0, f64::max);
+        rows.push(row(
+            "sheet".into(),
+            &format!("Newton {spd}/decade"),
+            "f64",
+            worst,
+            t,
+            c.iterations,
+        ));
+    }
+    Ok(SceneStudy {
+        scene: "voigt_creep",
+        quantity: "worst strain along the history",
+        against: "large-strain RK4 reference",
+        reference: format!(
+            "worst |E₁₁ − E_ref|/(P/E) over the history to t = {} s, against the large-strain uniaxial Kelvin–Voigt ODE by RK4 (10⁴ steps per τ)",
+            base.t_end
+        ),
+        rows,
+    })
+}
+
+/// The prestressed clamped disk: the worst of its lowest transverse frequencies against the
+/// closed form, axisymmetric meshes and whole-disk triangle meshes.
+pub fn prestressed_modes() -> Result<SceneStudy, SceneError> {
+    let p = modes::PrestressParams::standard();
+    let wanted = 4;
+    let worst = |r: &modes::PrestressRun| {
+        r.rows
+            .iter()
+            .map(|m| rel(m.omega, m.omega_exact))
+            .fold(0.0, f64::max)
+    };
+    let mut rows = Vec::new();
+    let models = [8, 16, 32, 64]
+        .map(modes::PrestressModel::Axisym)
+        .into_iter()
+        .chain([4, 8].map(|rings| modes::PrestressModel::Disk { rings }));
+    for m in models {
+        let (r, t) = timed(|| modes::prestressed_disk::<f64>(&p, m, wanted))?;
+        // a mesh that resolves none of the wanted modes has no error to show
+        if !r.rows.is_empty() {
+            rows.push(row(
+                r.model.clone(),
+                "production AD",
+                "f64",
+                worst(&r),
+                t,
+                0,
+            ));
+        }
+    }
+    Ok(SceneStudy {
+        scene: "prestressed_modes",
+        quantity: "worst of the lowest transverse frequencies",
+        against: "exact closed form",
+        reference: format!(
+            "worst relative error of the lowest {wanted} transverse frequencies (of those the model resolves) against the closed-form prestressed-membrane frequencies"
+        ),
+        rows,
+    })
+}
+
 /// Every scene study.
 pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
     Ok(vec![
@@ -666,5 +826,9 @@ pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
         shallow_cap()?,
         pmma()?,
         creep()?,
+        natural_rubber_disk()?,
+        panel()?,
+        voigt_creep()?,
+        prestressed_modes()?,
     ])
 }

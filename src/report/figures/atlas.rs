@@ -156,11 +156,12 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
     Ok(())
 }
 
-/// The kind of a model name (`axisym-25` → `axisym`, `5el` → `shell`).
+/// The kind of a model name (`axisym-25` → `axisym`, `5el` → `shell`, `sheet` → `sheet`).
 fn model_kind(model: &str) -> String {
     match model.find('-') {
         Some(i) => model[..i].to_string(),
-        None => "shell".into(),
+        None if model.ends_with("el") => "shell".into(),
+        None => model.into(),
     }
 }
 
