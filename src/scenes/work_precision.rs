@@ -277,7 +277,16 @@ fn disk_axisym<F: Float>(
 /// The disk: axisymmetric meshes in f64 and f32, triangle sectors, and the four tangents.
 pub fn disk() -> Result<SceneStudy, SceneError> {
     let p = disk::Params::hart_smith_crisp();
-    let (reference, _) = disk_axisym::<f64>(&p, 400, Tangent::Kernel(Route::Production))?;
+    // the exact membrane solution (shooting; an independent Ritz solution agrees to 1e-8)
+    let reference = crate::exact::inflated_disk::inflated_disk(
+        p.c1,
+        p.c2,
+        p.radius,
+        p.thickness,
+        p.compare_stretch,
+    )
+    .map_err(|e| SceneError::Path(e.to_string()))?
+    .pressure;
     let mut rows = Vec::new();
     let prod = Tangent::Kernel(Route::Production);
     for n in [6, 12, 25, 50, 100, 200] {
@@ -342,9 +351,9 @@ pub fn disk() -> Result<SceneStudy, SceneError> {
     Ok(SceneStudy {
         scene: "disk",
         quantity: "pressure at pole stretch 5.5",
-        against: "converged axisym-400",
+        against: "exact membrane solution",
         reference: format!(
-            "pressure at pole stretch {} against the converged axisym-400 value {reference:.6} kg/cm²",
+            "pressure at pole stretch {} against the exact membrane solution {reference:.6} kg/cm²",
             p.compare_stretch
         ),
         rows,
