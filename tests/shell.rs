@@ -438,7 +438,7 @@ const CHEAP_TOL: f64 = 1e-5;
 
 /// The converged reference and its convergence (N = RK4 steps, n_ζ = thickness Gauss points).
 #[test]
-#[ignore]
+#[ignore = "converged reference study (400 RK4 steps, 8 thickness points), tens of seconds in release"]
 fn pmma_reference_converged() {
     let mut last = None;
     for (steps, nz) in [(50, 4), (100, 6), (200, 6), (400, 6), (400, 8)] {
@@ -460,7 +460,7 @@ fn pmma_reference_converged() {
 /// degenerate continuum the element discretises, at fixed λ as h/R decreases (h/R = 0.08 is
 /// the PMMA cap), and the FE at the thinnest cap against both.
 #[test]
-#[ignore]
+#[ignore = "thin-shell against degenerate-continuum study over three h/R, tens of seconds in release"]
 fn thin_shell_difference_shrinks_with_h_over_r() {
     let base = Params::pmma();
     let mut prev: Option<(f64, f64)> = None;

@@ -93,7 +93,7 @@ pub fn stability_atlas(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
 
 /// Write the work–precision CSV (all scenes) and one chart per scene.
 pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), FigureError> {
-    let mut t = Table::new(&[
+    let header = [
         "scene",
         "model",
         "method",
@@ -101,19 +101,25 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         "error",
         "wall_ms",
         "iterations",
-    ]);
+    ];
+    // one table of all scenes, and each scene's rows beside its chart
+    let mut t = Table::new(&header);
     for s in studies {
+        let mut own = Table::new(&header);
         for r in &s.rows {
-            t.push(vec![
-                s.scene.into(),
-                r.model.clone().into(),
-                r.method.clone().into(),
-                r.precision.into(),
-                r.error.into(),
-                r.wall_ms.into(),
-                r.iterations.into(),
-            ])?;
+            for table in [&mut t, &mut own] {
+                table.push(vec![
+                    s.scene.into(),
+                    r.model.clone().into(),
+                    r.method.clone().into(),
+                    r.precision.into(),
+                    r.error.into(),
+                    r.wall_ms.into(),
+                    r.iterations.into(),
+                ])?;
+            }
         }
+        write_csv(&dir.join(format!("work_precision_{}.csv", s.scene)), &own)?;
     }
     write_csv(&dir.join("work_precision.csv"), &t)?;
     for s in studies {
