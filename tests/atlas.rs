@@ -132,13 +132,13 @@ fn reduced_gauss_rules_fail_on_the_thin_cap_full_and_three_point_rules_converge(
     for m in ["Gauss 4×3", "Gauss 3×3"] {
         assert_eq!(cell(&c, m).outcome, Outcome::Converged, "{:?}", cell(&c, m));
     }
-    // two or one points along the meridian, or one through the thickness: no first step
+    // two or one points along the meridian, or one through the thickness: no first step; the
+    // outcome comes from the solver's typed error (a Newton that stopped, with its iterations)
     for m in ["Gauss 2×3", "Gauss 1×3", "Gauss 4×1"] {
         let x = cell(&c, m);
-        assert!(
-            matches!(x.outcome, Outcome::Singular | Outcome::Stalled),
-            "{x:?}"
-        );
+        assert_eq!(x.outcome, Outcome::Stalled, "{x:?}");
+        assert!(x.iterations >= 1, "{x:?}");
+        assert!(x.reason.contains("after 0 converged steps"), "{x:?}");
     }
 }
 

@@ -231,8 +231,7 @@ where
     let m = model(p, n, law, F::one())?;
     let asm = Assembler::new(&m)?;
     let centre = asm.dofs.equation[2].expect("centre deflection is free");
-    let history = LoadHistory::new(vec![(0.0, 0.0), (p_end, p_end)])
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let history = LoadHistory::new(vec![(0.0, 0.0), (p_end, p_end)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, p_end);
     opts.first_step = p.first_step.min(p_end);
     opts.steps_per_decade = p.steps_per_decade;
@@ -242,7 +241,7 @@ where
         Load::Dead => {
             let q0 = asm
                 .evaluate(&vec![F::zero(); asm.n()], F::zero())
-                .map_err(|e| SceneError::Path(e.to_string()))?
+                .map_err(SceneError::from)?
                 .load;
             let unloaded = model(p, n, m.material.clone(), F::zero())?;
             let asm0 = Assembler::new(&unloaded)?;
@@ -319,8 +318,7 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
     let m = model(p, n, p.elastic::<F>()?, F::one())?;
     let asm = Assembler::new(&m)?;
     let centre = asm.dofs.equation[2].expect("centre deflection is free");
-    let history = LoadHistory::new(vec![(0.0, 0.0), (p_max, p_max)])
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let history = LoadHistory::new(vec![(0.0, 0.0), (p_max, p_max)]).map_err(SceneError::from)?;
     let sy = p.yield_stress;
     let stop = |q: &crate::solve::TimePoint<F>| {
         von_mises(&asm, &q.u, F::of(q.lambda))
@@ -332,7 +330,7 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
     opts.steps_per_decade = p.steps_per_decade;
     opts.max_increment = f64::INFINITY;
     opts.stop = Some(&stop);
-    let run = integrate(&asm, &history, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let run = integrate(&asm, &history, &opts).map_err(SceneError::from)?;
     let k = run.points.len() - 1;
     if k < 2 || !stop(&run.points[k]) {
         return Err(SceneError::Path(format!(
@@ -360,8 +358,7 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
             break;
         }
         let l2 = l1 - g1 * (l1 - l0) / (g1 - g0);
-        let r = newton(&asm, &mut lin, u.clone(), F::of(l2), &opts_n)
-            .map_err(|e| SceneError::Path(e.to_string()))?;
+        let r = newton(&asm, &mut lin, u.clone(), F::of(l2), &opts_n).map_err(SceneError::from)?;
         u = r.u;
         (l0, g0) = (l1, g1);
         l1 = l2;

@@ -120,7 +120,7 @@ pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
     let stop = |s: &crate::solve::Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);
     opts.max_step_ratio = 2.0;
-    let path = arc_length(&asm, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let path = arc_length(&asm, &opts).map_err(SceneError::from)?;
     let points = path
         .steps
         .iter()

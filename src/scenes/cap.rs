@@ -201,7 +201,7 @@ pub fn run<F: Float>(
         }
         Method::LoadReversal { dq } => load_reversal(&asm, F::of(dq), 20_000, &stop),
     }
-    .map_err(|e| SceneError::Path(e.to_string()))?;
+    .map_err(SceneError::from)?;
     let points = std::iter::once((0.0, 0.0))
         .chain(path.steps.iter().map(|s| (wh(&s.u), s.lambda.as_f64())))
         .collect();

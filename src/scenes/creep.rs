@@ -68,7 +68,7 @@ pub fn instantaneous_upper_critical<F: Float>(
     let stop = |s: &Step<F>| apex_w(&asm, &s.u) > 4.0 * Params::pmma().thickness;
     let mut opts = ArcLengthOptions::new(F::of(20.0), F::of(1e5), &stop);
     opts.max_step_ratio = 3.0;
-    let path = arc_length(&asm, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let path = arc_length(&asm, &opts).map_err(SceneError::from)?;
     path.critical
         .iter()
         .find(|c| c.kind == CriticalKind::LimitMaximum)
@@ -103,8 +103,9 @@ pub struct CreepCurve {
     pub steps: usize,
     /// Rejected (cut) steps.
     pub rejected: usize,
-    /// Why a one-correction history stopped before its end (None: it ran to its end).
-    pub stopped: Option<String>,
+    /// Why a one-correction history stopped before its end, the solver's typed error (None: it
+    /// ran to its end).
+    pub stopped: Option<crate::solve::SolveError<crate::model::ElementError>>,
 }
 
 /// Options of a creep run.
@@ -149,7 +150,7 @@ pub fn creep<F: Float>(
     let model = window::<F>(run.elements, run.gauss)?;
     let asm = Assembler::new(&model)?;
     let h = Params::pmma().thickness;
-    let load = LoadHistory::step_and_hold(pressure).map_err(|e| SceneError::Path(e.to_string()))?;
+    let load = LoadHistory::step_and_hold(pressure).map_err(SceneError::from)?;
     let stop = |p: &crate::solve::TimePoint<F>| apex_w(&asm, &p.u) > SNAPPED_W_OVER_H * h;
     let mut opts = TimeOptions::new(scheme, run.t_end);
     opts.steps_per_decade = run.steps_per_decade;
@@ -161,10 +162,9 @@ pub fn creep<F: Float>(
     let (hist, stopped) = match integrate(&asm, &load, &opts) {
         Ok(h) => (h, None),
         Err(crate::solve::IntegrateError::Solve(e)) if scheme != Scheme::Newton => {
-            let reason = e.source.to_string();
-            (e.converged, Some(reason))
+            (e.converged, Some(e.source))
         }
-        Err(e) => return Err(SceneError::Path(e.to_string())),
+        Err(e) => return Err(e.into()),
     };
     let points: Vec<(f64, f64)> = hist
         .points

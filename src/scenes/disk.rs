@@ -9,7 +9,7 @@
 use crate::assemble::Assembler;
 use crate::material::Mooney;
 use crate::membrane::mesh::{Meridian, TriMesh};
-use crate::model::Model;
+use crate::model::{ElementError, Model};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
 use crate::solve::{
@@ -134,7 +134,7 @@ pub struct DiskPath {
     pub iterations: usize,
 }
 
-fn trace_path<F: Float, S: Equilibrium<F>>(
+fn trace_path<F: Float, S: Equilibrium<F, Error = ElementError>>(
     sys: &S,
     first: F,
     pole_stretch: &dyn Fn(&[F]) -> f64,
@@ -143,7 +143,7 @@ fn trace_path<F: Float, S: Equilibrium<F>>(
     let stop = |s: &Step<F>| pole_stretch(&s.u) >= max_stretch;
     let mut opts = ArcLengthOptions::new(first, F::of(1e6), &stop);
     opts.max_step_ratio = 4.0;
-    arc_length(sys, &opts).map_err(|e| SceneError::Path(e.to_string()))
+    arc_length(sys, &opts).map_err(SceneError::from)
 }
 
 /// Trace one disk model.

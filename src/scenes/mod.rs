@@ -34,9 +34,76 @@ pub enum SceneError {
     /// The stiffened panel could not be built or solved.
     #[error(transparent)]
     Panel(#[from] panel::PanelError),
-    /// The path or a solve failed (message carries the solver's numbers).
+    /// A solve failed: the solver's typed error (the residual history of a stalled Newton, the
+    /// pivot of a singular tangent, the element that inverted …).
+    #[error(transparent)]
+    Solve(#[from] crate::solve::SolveError<crate::model::ElementError>),
+    /// A path or a time history stopped after `steps` converged steps (the solver's typed error).
+    #[error("stopped after {steps} converged steps: {source}")]
+    Stopped {
+        /// Converged steps (path steps or time points) before the failure.
+        steps: usize,
+        /// The failure.
+        #[source]
+        source: crate::solve::SolveError<crate::model::ElementError>,
+    },
+    /// A model evaluation failed outside a solve (an inverted element at the start state …).
+    #[error(transparent)]
+    Element(#[from] crate::model::ElementError),
+    /// An exact reference solution could not be computed.
+    #[error(transparent)]
+    Exact(#[from] crate::exact::ExactError),
+    /// The shallow-cap reference could not be computed.
+    #[error(transparent)]
+    ShallowCap(#[from] crate::exact::shallow_cap::CapError),
+    /// The linear-viscoelastic reference could not be computed.
+    #[error(transparent)]
+    Viscoelastic(#[from] crate::exact::viscoelastic::ViscoError),
+    /// A time integration's options were rejected before anything ran.
+    #[error(transparent)]
+    TimeInput(#[from] crate::solve::TimeInputError),
+    /// The scene's own check failed: a path that never reached the compared quantity, a limit
+    /// point that was not found.
     #[error("{0}")]
     Path(String),
+}
+
+impl<F: crate::scalar::Float, H: std::fmt::Debug>
+    From<crate::solve::IntegrateError<F, H, crate::model::ElementError>> for SceneError
+{
+    /// The typed solver error of a failed integration (its converged part is dropped: scenes
+    /// that keep it match on [`crate::solve::IntegrateError`] themselves).
+    fn from(e: crate::solve::IntegrateError<F, H, crate::model::ElementError>) -> Self {
+        match e {
+            crate::solve::IntegrateError::Input(i) => SceneError::TimeInput(i),
+            crate::solve::IntegrateError::Solve(b) => SceneError::Stopped {
+                steps: b.converged.points.len().saturating_sub(1),
+                source: b.source,
+            },
+        }
+    }
+}
+
+impl<F: crate::scalar::Float> From<crate::solve::PathError<F, crate::model::ElementError>>
+    for SceneError
+{
+    /// The typed solver error of a path that stopped part-way, with its converged step count.
+    fn from(e: crate::solve::PathError<F, crate::model::ElementError>) -> Self {
+        SceneError::Stopped {
+            steps: e.converged.steps.len(),
+            source: e.source,
+        }
+    }
+}
+
+impl SceneError {
+    /// The solver's typed error, if a solve is what failed.
+    pub fn solve_error(&self) -> Option<&crate::solve::SolveError<crate::model::ElementError>> {
+        match self {
+            SceneError::Solve(e) | SceneError::Stopped { source: e, .. } => Some(e),
+            _ => None,
+        }
+    }
 }
 pub mod aluminium;
 pub mod atlas;

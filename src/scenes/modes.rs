@@ -14,7 +14,7 @@ use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
 use crate::membrane::mesh::{Meridian, MeshError, TriMesh};
-use crate::model::{Element, Model};
+use crate::model::{Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
 use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
@@ -399,7 +399,7 @@ pub struct InflatedModes {
 }
 
 /// Trace the disk by arc length to the largest pressure and locate each pressure on the path.
-fn inflated_states<F: Float, S: Equilibrium<F>>(
+fn inflated_states<F: Float, S: Equilibrium<F, Error = ElementError>>(
     sys: &S,
     p_ref: f64,
     pressures: &[f64],
@@ -408,7 +408,7 @@ fn inflated_states<F: Float, S: Equilibrium<F>>(
     let stop = |s: &Step<F>| s.lambda.as_f64() >= 1.02 * top;
     let mut opts = ArcLengthOptions::new(F::of(0.02), F::of(1e6), &stop);
     opts.max_step_ratio = 4.0;
-    let path = arc_length(sys, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let path = arc_length(sys, &opts).map_err(SceneError::from)?;
     let nopts = NewtonOptions::for_precision::<F>();
     pressures
         .iter()
@@ -427,9 +427,7 @@ fn stiffness_variants<F: Float, E: Element<F, M, N>, M: Sync, const N: usize>(
     u: &[F],
     lambda: F,
 ) -> Result<(SparseColMat<usize, F>, SparseColMat<usize, F>, f64), SceneError> {
-    let ev = asm
-        .evaluate(u, lambda)
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let ev = asm.evaluate(u, lambda).map_err(SceneError::from)?;
     let x = asm.positions(u, lambda);
     let model = asm.model;
     let l = pattern.assemble_blocks(|idx| -> Result<_, SceneError> {
@@ -667,7 +665,7 @@ pub fn balloon_breathing<
     let stop = |s: &Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);
     opts.max_step_ratio = 2.0;
-    let path = arc_length(&asm, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let path = arc_length(&asm, &opts).map_err(SceneError::from)?;
     let rho = F::of(density);
     let eopts = EigenOptions::new(8.min(asm.n()));
     let mut out = Vec::with_capacity(path.steps.len());

@@ -99,11 +99,11 @@ pub fn run<F: Float>(p: &Params, n: usize) -> Result<EdgeForce, SceneError> {
         .map(|k| F::of(k as f64 / p.steps as f64))
         .collect();
     let path = load_control(&asm, &loads, &NewtonOptions::for_precision::<F>())
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+        .map_err(SceneError::from)?;
     let last = path.steps.last().expect("at least one step");
     let forces = asm
         .nodal_forces(&last.u, last.lambda)
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+        .map_err(SceneError::from)?;
     // the quarter's grip carries half the total force
     let edge: f64 = grip.iter().map(|&i| forces[3 * i].as_f64()).sum::<f64>() * 2.0;
     Ok(EdgeForce {

@@ -156,13 +156,12 @@ pub fn sheet_creep<F: Float>(p: &SheetParams, stress: f64) -> Result<Creep, Scen
         system: &asm,
         load: q,
     };
-    let history =
-        LoadHistory::new(vec![(0.0, 1.0)]).map_err(|e| SceneError::Path(e.to_string()))?;
+    let history = LoadHistory::new(vec![(0.0, 1.0)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, p.t_end);
     opts.first_step = p.first_step;
     opts.steps_per_decade = p.steps_per_decade;
     opts.max_increment = f64::INFINITY;
-    let run = integrate(&sys, &history, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let run = integrate(&sys, &history, &opts).map_err(SceneError::from)?;
     let points = run
         .points
         .iter()
@@ -191,19 +190,18 @@ pub fn balloon_creep<F: Float>(
         F::of(tau * young),
         F::of(0.3),
     )?;
-    let (_, p_max) = balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness)
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let (_, p_max) =
+        balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness).map_err(SceneError::from)?;
     let pressure = fraction * p_max;
     let (model, equator) = balloon::model(p, law, pressure)?;
     let asm = Assembler::new(&model)?;
     let eq = asm.dofs.equation[equator].expect("equator radius is free");
-    let history =
-        LoadHistory::new(vec![(0.0, 1.0)]).map_err(|e| SceneError::Path(e.to_string()))?;
+    let history = LoadHistory::new(vec![(0.0, 1.0)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, t_end);
     opts.first_step = tau * 1e-3;
     opts.steps_per_decade = 40.0;
     opts.max_increment = f64::INFINITY;
-    let run = integrate(&asm, &history, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
+    let run = integrate(&asm, &history, &opts).map_err(SceneError::from)?;
     let points = run
         .points
         .iter()
@@ -213,8 +211,8 @@ pub fn balloon_creep<F: Float>(
         })
         .collect();
     // the equilibrium stretch below the maximum: bisection on p(λ) = pressure
-    let (l_max, _) = balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness)
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let (l_max, _) =
+        balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness).map_err(SceneError::from)?;
     let (mut lo, mut hi) = (1.0, l_max);
     for _ in 0..200 {
         let mid = 0.5 * (lo + hi);

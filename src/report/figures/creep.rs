@@ -97,8 +97,11 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                     Outcome::Neither => format!("{p:.0} psi ({:.0} %)", frac * 100.0),
                 };
                 let label = match (&c.stopped, c.points.last()) {
-                    (Some(_), Some(&(t_stop, _))) => {
+                    (Some(crate::solve::SolveError::Model(_)), Some(&(t_stop, _))) => {
                         format!("{label}; shell inverted at {t_stop:.0} h")
+                    }
+                    (Some(_), Some(&(t_stop, _))) => {
+                        format!("{label}; solve failed at {t_stop:.0} h")
                     }
                     _ => label,
                 };
@@ -205,8 +208,7 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
 pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let pcr = p_critical()?;
     let run = CreepRun::default();
-    let prony =
-        PronySeries::new(E_INF, TERMS.to_vec()).map_err(|e| SceneError::Path(e.to_string()))?;
+    let prony = PronySeries::new(E_INF, TERMS.to_vec()).map_err(SceneError::from)?;
     let mut t = Table::new(&[
         "method",
         "load_fraction",
@@ -235,10 +237,7 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 _ => gradual_pts.push((f, ts)),
             }
         }
-        if let Some(tq) = prony
-            .quasi_elastic_life(f)
-            .map_err(|e| SceneError::Path(e.to_string()))?
-        {
+        if let Some(tq) = prony.quasi_elastic_life(f).map_err(SceneError::from)? {
             t.push(vec![
                 "quasi-elastic".into(),
                 f.into(),

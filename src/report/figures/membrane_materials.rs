@@ -11,7 +11,7 @@ use std::path::Path;
 pub const ALUMINIUM_MESHES: [usize; 4] = [4, 8, 16, 32];
 
 fn exact(e: crate::exact::ExactError) -> FigureError {
-    FigureError::Scene(SceneError::Path(e.to_string()))
+    FigureError::Scene(SceneError::Exact(e))
 }
 
 /// §6.2, Fig. 8: centre deflection against pressure, elastic and elasto-plastic on a mesh

@@ -366,7 +366,7 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             Style::Line,
         ));
         let (lm, _) = balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness)
-            .map_err(|e| crate::scenes::SceneError::Path(e.to_string()))?;
+            .map_err(crate::scenes::SceneError::from)?;
         if lm.is_finite() {
             s.push(Series::new(
                 format!("{name} pressure maximum (exact)"),

@@ -49,7 +49,7 @@ pub fn hinged_exact(p: &cap::Params) -> Result<f64, SceneError> {
         modes: 40,
     };
     Ok(cap_limit_load(p.lambda(), &opts)
-        .map_err(|e| SceneError::Path(e.to_string()))?
+        .map_err(SceneError::from)?
         .q_limit)
 }
 
@@ -316,8 +316,8 @@ pub fn pmma_paths() -> Result<Vec<AtlasCell>, SceneError> {
 /// The Mooney balloon through its pressure maximum, 32 frusta, against the closed form.
 pub fn balloon_paths() -> Result<Vec<AtlasCell>, SceneError> {
     let p = balloon::Params::standard();
-    let (_, p_max) = balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness)
-        .map_err(|e| SceneError::Path(e.to_string()))?;
+    let (_, p_max) =
+        balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness).map_err(SceneError::from)?;
     let model = balloon_model::<f64>(&p)?;
     let asm = Assembler::new(&model)?;
     let dof = asm.dofs.equation[2 * p.elements].ok_or(SceneError::Path("equator fixed".into()))?;
@@ -528,9 +528,9 @@ pub fn precision() -> Result<Vec<AtlasCell>, SceneError> {
             Err(e) => AtlasCell {
                 scene: "thin disk",
                 method: format!("f32 {}", r64.model),
-                outcome: outcome_of_message(&e.to_string()),
+                outcome: outcome_of(&e),
                 reason: e.to_string(),
-                iterations: 0,
+                iterations: scene_iterations(&e),
                 wall_ms: ms(t),
                 error: None,
             },
@@ -539,18 +539,20 @@ pub fn precision() -> Result<Vec<AtlasCell>, SceneError> {
     Ok(out)
 }
 
-/// Outcome of a scene's failure, from the solver message it carries (scenes report paths as
-/// text).
-pub fn outcome_of_message(msg: &str) -> Outcome {
-    if msg.contains("did not converge") || msg.contains("fell below") {
-        Outcome::Stalled
-    } else if msg.contains("diverged") {
-        Outcome::Diverged
-    } else if msg.contains("element") {
-        Outcome::Inverted
-    } else {
-        Outcome::Singular
+/// Outcome of a scene's failure, from its typed error: a failed solve is classified by
+/// [`classify`]; a model that could not be evaluated outside a solve is `inverted`; a scene
+/// check that failed (a path that never reached its target) is `stalled`.
+pub fn outcome_of(e: &SceneError) -> Outcome {
+    match (e.solve_error(), e) {
+        (Some(s), _) => classify(s).0,
+        (None, SceneError::Element(_)) => Outcome::Inverted,
+        (None, _) => Outcome::Stalled,
     }
+}
+
+/// Iterations a failed scene spent in its last solve before giving up.
+fn scene_iterations(e: &SceneError) -> usize {
+    e.solve_error().map_or(0, failed_iterations)
 }
 
 /// The hinged shallow cap (5 elements) with full and reduced Gauss rules (n_ξ along the
@@ -621,9 +623,9 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
             Err(e) => AtlasCell {
                 scene: "hinged cap (Gauss)",
                 method,
-                outcome: outcome_of_message(&e.to_string()),
+                outcome: outcome_of(&e),
                 reason: e.to_string(),
-                iterations: 0,
+                iterations: scene_iterations(&e),
                 wall_ms: ms(t),
                 error: None,
             },
@@ -691,10 +693,7 @@ fn creep_schemes_at(k: usize) -> Result<Vec<AtlasCell>, SceneError> {
                 format!("w(t) reversed direction {rev} times under constant load"),
             )
         } else if let Some(s) = &c.stopped {
-            (
-                outcome_of_message(s),
-                format!("{s} (w(t) reversed {rev} times)"),
-            )
+            (classify(s).0, format!("{s} (w(t) reversed {rev} times)"))
         } else if time.is_none() {
             (Outcome::Stalled, "neither snap nor passage".into())
         } else if error.is_some_and(|e| e > INACCURATE) {

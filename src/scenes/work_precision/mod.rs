@@ -71,10 +71,6 @@ fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
-fn path_err(e: impl std::fmt::Display) -> SceneError {
-    SceneError::Path(e.to_string())
-}
-
 /// How a frustum forms its force and tangent.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Route {
@@ -230,9 +226,9 @@ pub trait Traced<F: Float> {
     ) -> Option<Step<F>>;
 }
 
-impl<F: Float, S: Equilibrium<F>> Traced<F> for S {
+impl<F: Float, S: Equilibrium<F, Error = ElementError>> Traced<F> for S {
     fn arc(&self, opts: &ArcLengthOptions<'_, F>) -> Result<crate::solve::Path<F>, SceneError> {
-        arc_length(self, opts).map_err(path_err)
+        Ok(arc_length(self, opts)?)
     }
     fn locate(
         &self,
@@ -285,7 +281,7 @@ pub fn disk() -> Result<SceneStudy, SceneError> {
         p.thickness,
         p.compare_stretch,
     )
-    .map_err(|e| SceneError::Path(e.to_string()))?
+    .map_err(SceneError::from)?
     .pressure;
     let mut rows = Vec::new();
     let prod = Tangent::Kernel(Route::Production);
@@ -403,8 +399,7 @@ fn balloon_max<F: Float>(p: &balloon::Params, t: Tangent) -> Result<(f64, usize)
 /// The balloon: meshes in f64 and f32 and the four tangents.
 pub fn balloon() -> Result<SceneStudy, SceneError> {
     let base = balloon::Params::standard();
-    let (_, exact) = balloon_pressure_maximum(base.c1, base.c2, base.radius, base.thickness)
-        .map_err(path_err)?;
+    let (_, exact) = balloon_pressure_maximum(base.c1, base.c2, base.radius, base.thickness)?;
     let prod = Tangent::Kernel(Route::Production);
     let mut rows = Vec::new();
     for n in [4, 8, 16, 32, 64] {
