@@ -451,10 +451,13 @@ pub fn balloon() -> Result<SceneStudy, SceneError> {
     })
 }
 
-/// The sheet: the grip force against the converged 24 × 24 quarter mesh.
+/// The sheet of §6.3 (20 cm, clamped grips): the grip force at stretch 2 against the
+/// independent Q9 reference [`crate::exact::sheet_reference::EDGE_FORCE_KG`] (Richardson
+/// extrapolated, ± 1.2·10⁻⁷ kg), CST meshes in f64 and f32.
 pub fn sheet() -> Result<SceneStudy, SceneError> {
-    let p = sheet::Params::paper(10.0);
-    let reference = sheet::run::<f64>(&p, 24)?.edge_force_kg;
+    use crate::exact::sheet_reference::{EDGE_FORCE_ERR_KG, EDGE_FORCE_KG};
+    let p = sheet::Params::paper(20.0);
+    let reference = EDGE_FORCE_KG;
     let mut rows = Vec::new();
     for n in [1, 2, 3, 4, 6, 8, 12] {
         let (r, t) = timed(|| sheet::run::<f64>(&p, n))?;
@@ -480,9 +483,9 @@ pub fn sheet() -> Result<SceneStudy, SceneError> {
     Ok(SceneStudy {
         scene: "sheet",
         quantity: "grip force at stretch 2",
-        against: "converged 4608 triangles",
+        against: "independent Q9 reference",
         reference: format!(
-            "grip force at stretch 2 against the converged 4608-triangle value {reference:.5} kg"
+            "grip force at stretch 2 against the independent extrapolated Q9 value {reference:.9} ± {EDGE_FORCE_ERR_KG:.0e} kg (exact::sheet_reference)"
         ),
         rows,
     })
