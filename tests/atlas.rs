@@ -81,6 +81,73 @@ fn dead_load_tangent_loses_quadratic_convergence_symmetrised_keeps_it_on_closed_
 }
 
 #[test]
+fn symmetrised_pressure_tangent_fails_on_a_tube_whose_loaded_end_is_free() {
+    let c = cells::pressure_tangents().unwrap();
+    let of = |m: &str| {
+        c.iter()
+            .find(|x| x.scene == "open tube (pressure tangent)" && x.method == m)
+            .unwrap()
+    };
+    let exact = of("exact pressure tangent");
+    assert_eq!(exact.outcome, Outcome::Converged);
+    assert!(exact.reason.starts_with("quadratic"), "{exact:?}");
+    // the symmetric part of the exact tangent is indefinite here (next test): Newton with it
+    // never converges, while even the dead-load tangent does, slowly
+    let sym = of("symmetrised pressure tangent");
+    assert_eq!(sym.outcome, Outcome::Stalled, "{sym:?}");
+    let none = of("no pressure tangent");
+    assert_eq!(none.outcome, Outcome::Converged, "{none:?}");
+    assert!(!none.reason.starts_with("quadratic"), "{none:?}");
+    assert!(none.iterations > 2 * exact.iterations, "{none:?}");
+}
+
+/// The open tube's tangent at λ = 0.3 from the converged λ = 0.2 state: its only asymmetry is
+/// the pressure's boundary term at the free end, K(r, z) − K(z, r) = ±2π p r (closed form, the
+/// load on the ring's own motion), and while the exact tangent is stable (every eigenvalue has
+/// a positive real part), its symmetric part — what a symmetrising code factors — is not.
+#[test]
+fn open_tube_asymmetry_is_the_free_end_term_and_its_symmetric_part_is_indefinite() {
+    use dualfem::assemble::Assembler;
+    use dualfem::scenes::atlas::models::{balloon_reference_pressure, open_tube_model};
+    use dualfem::solve::{load_control, Equilibrium, NewtonOptions};
+    let pb = dualfem::scenes::balloon::Params::standard();
+    let m = open_tube_model::<f64>(&pb, 32).unwrap();
+    let asm = Assembler::new(&m).unwrap();
+    let steps: Vec<f64> = (1..=10).map(|k| 0.02 * k as f64).collect();
+    let path = load_control(&asm, &steps, &NewtonOptions::for_precision::<f64>()).unwrap();
+    let u = &path.steps.last().unwrap().u;
+    let lambda = 0.3;
+    let k = asm.evaluate(u, lambda).unwrap().tangent.to_dense();
+    let n = k.nrows();
+    let k = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| k[(i, j)]);
+    let (er, ez) = (asm.dofs.equation[0].unwrap(), asm.dofs.equation[1].unwrap());
+    let r_end = pb.radius + u[er];
+    let boundary = 2.0 * std::f64::consts::PI * lambda * balloon_reference_pressure(&pb) * r_end;
+    let skew = k[(er, ez)] - k[(ez, er)];
+    assert!(
+        (skew.abs() - boundary).abs() < 1e-9 * boundary,
+        "{skew} against 2πpr = {boundary}"
+    );
+    for i in 0..n {
+        for j in 0..n {
+            if (i, j) != (er, ez) && (i, j) != (ez, er) {
+                let a = (k[(i, j)] - k[(j, i)]).abs();
+                assert!(a < 1e-9 * boundary, "({i}, {j}): {a}");
+            }
+        }
+    }
+    let lowest_real = k
+        .complex_eigenvalues()
+        .iter()
+        .map(|c| c.re)
+        .fold(f64::INFINITY, f64::min);
+    let sym = (&k + k.transpose()) * 0.5;
+    let lowest_sym = sym.symmetric_eigenvalues().min();
+    assert!(lowest_real > 0.05, "exact tangent: {lowest_real}");
+    assert!(lowest_sym < -0.01, "symmetric part: {lowest_sym}");
+}
+
+#[test]
 fn f32_agrees_with_f64_on_the_thin_flat_membrane() {
     let c = cells::precision().unwrap();
     // the axisymmetric model and the 512-triangle quarter disk, both converged in f32

@@ -1,7 +1,7 @@
 //! The runs of the stability atlas, one function per group of cells.
 use super::models::{
     balloon_model, balloon_reference_pressure, cap_model, disk_axisym_model,
-    disk_reference_pressure,
+    disk_reference_pressure, open_tube_model,
 };
 use super::{classify, convergence_rate, failed_iterations, AtlasCell, Outcome, INACCURATE};
 use crate::assemble::{Assembler, PressureTangent};
@@ -469,6 +469,14 @@ pub fn pressure_tangents() -> Result<Vec<AtlasCell>, SceneError> {
         &mut ab,
         0.4,
         0.5,
+    ));
+    let mt = open_tube_model::<f64>(&pb, 32)?;
+    let mut at = Assembler::new(&mt)?;
+    out.extend(tangent_modes(
+        "open tube (pressure tangent)",
+        &mut at,
+        0.2,
+        0.3,
     ));
     Ok(out)
 }

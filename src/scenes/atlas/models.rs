@@ -56,3 +56,33 @@ pub fn disk_axisym_model<F: Float>(
 pub fn disk_reference_pressure(p: &disk::Params) -> f64 {
     4.0 * p.c1 * p.thickness / p.radius
 }
+
+/// An open rubber tube (the balloon's R, H and Mooney constants) of length 2L = 4R under
+/// internal follower pressure, half of it modelled: `n` frusta from the free end (z = L, global
+/// node 0) to the symmetry plane (z = 0, held axially). The open end carries no load and moves
+/// freely in r and z, so the pressure's load stiffness keeps its boundary term
+/// p r (δz Δr − δr Δz) there and the assembled tangent is not symmetric — unlike a closed
+/// surface or one whose boundary is held. The pressure at λ = 1 is p_ref = 4HC₁/R.
+pub fn open_tube_model<F: Float>(
+    p: &balloon::Params,
+    n: usize,
+) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
+    let half_length = 2.0 * p.radius;
+    // from the free end down to the symmetry plane: the meridian runs in −z like the balloon's
+    // at its equator, so that the pressure acts outward
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| {
+            let z = half_length * (1.0 - i as f64 / n as f64);
+            (F::of(p.radius), F::of(z))
+        })
+        .collect();
+    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    Ok(Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: Mooney::new(F::of(p.c1), F::of(p.c2))?,
+        pressure: F::of(balloon_reference_pressure(p)),
+        constraints: vec![(2 * n + 1, F::zero())],
+    })
+}
