@@ -199,14 +199,19 @@ fn reduced_gauss_rules_fail_on_the_thin_cap_full_and_three_point_rules_converge(
     for m in ["Gauss 4×3", "Gauss 3×3"] {
         assert_eq!(cell(&c, m).outcome, Outcome::Converged, "{:?}", cell(&c, m));
     }
-    // two or one points along the meridian, or one through the thickness: no first step; the
-    // outcome comes from the solver's typed error (a Newton that stopped, with its iterations)
-    for m in ["Gauss 2×3", "Gauss 1×3", "Gauss 4×1"] {
+    // two or one points along the meridian: spurious zero-energy modes in the unloaded tangent
+    // (one per element with two points, 19 of 44 with one)
+    for (m, modes) in [("Gauss 2×3", 5), ("Gauss 1×3", 19)] {
         let x = cell(&c, m);
-        assert_eq!(x.outcome, Outcome::Stalled, "{x:?}");
-        assert!(x.iterations >= 1, "{x:?}");
-        assert!(x.reason.contains("after 0 converged steps"), "{x:?}");
+        assert_eq!(x.outcome, Outcome::Singular, "{x:?}");
+        assert!(x.reason.contains(&format!("{modes} eigenvalues")), "{x:?}");
     }
+    // one point through the thickness: no bending stiffness, no zero mode, but Newton stalls at
+    // the first step; the outcome comes from the solver's typed error
+    let x = cell(&c, "Gauss 4×1");
+    assert_eq!(x.outcome, Outcome::Stalled, "{x:?}");
+    assert!(x.iterations >= 1, "{x:?}");
+    assert!(x.reason.contains("after 0 converged steps"), "{x:?}");
 }
 
 #[test]

@@ -563,6 +563,25 @@ fn scene_iterations(e: &SceneError) -> usize {
     e.solve_error().map_or(0, failed_iterations)
 }
 
+/// The symmetric spectrum of an unloaded tangent: how many eigenvalues lie below
+/// 10⁻⁸ of the largest (zero-energy modes), and the smallest over the largest.
+struct Spectrum {
+    zero_modes: usize,
+    lowest_over_highest: f64,
+}
+
+fn unloaded_spectrum(k: &faer::sparse::SparseColMat<usize, f64>) -> Spectrum {
+    let d = k.to_dense();
+    let n = d.nrows();
+    let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| 0.5 * (d[(i, j)] + d[(j, i)]));
+    let e = m.symmetric_eigenvalues();
+    let top = e.amax();
+    Spectrum {
+        zero_modes: e.iter().filter(|x| x.abs() <= 1e-8 * top).count(),
+        lowest_over_highest: e.min() / top,
+    }
+}
+
 /// The hinged shallow cap (5 elements) with full and reduced Gauss rules (n_ξ along the
 /// meridian × n_η through the thickness) against the exact limit load.
 pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
@@ -572,26 +591,24 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
     for g in [(4, 3), (3, 3), (2, 3), (1, 3), (4, 1)] {
         let t = Instant::now();
         let method = format!("Gauss {}×{}", g.0, g.1);
-        // the unloaded tangent: zero or negative pivots are spurious zero-energy modes
+        // the unloaded tangent: eigenvalues at round-off level are spurious zero-energy modes
+        // (the LDLᵀ pivots do not show them: a round-off pivot passes as positive)
         let model = cap_model::<f64>(&p, 5, g)?;
         let asm = Assembler::new(&model)?;
         let u0 = vec![0.0; asm.n()];
-        let spurious = match asm.evaluate(&u0, 0.0) {
-            Ok(ev) => match LinearSolver::new().factor(ev.tangent.as_ref(), true) {
-                Ok(f) => f
-                    .inertia
-                    .filter(|i| i.zero + i.negative > 0)
-                    .map(|i| format!("{} zero or negative pivots", i.zero + i.negative)),
-                Err(e) => Some(e.to_string()),
-            },
-            Err(_) => None,
-        };
+        let spectrum = unloaded_spectrum(&asm.evaluate(&u0, 0.0)?.tangent);
+        let spurious = (spectrum.zero_modes > 0).then(|| {
+            format!(
+                "{} eigenvalues of the unloaded tangent below 1e-8 of its largest",
+                spectrum.zero_modes
+            )
+        });
         if let Some(why) = spurious {
             out.push(AtlasCell {
                 scene: "hinged cap (Gauss)",
                 method,
                 outcome: Outcome::Singular,
-                reason: format!("spurious zero-energy modes: the unloaded tangent: {why}"),
+                reason: format!("spurious zero-energy modes: {why}"),
                 iterations: 0,
                 wall_ms: ms(t),
                 error: None,
@@ -632,7 +649,10 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
                 scene: "hinged cap (Gauss)",
                 method,
                 outcome: outcome_of(&e),
-                reason: e.to_string(),
+                reason: format!(
+                    "{e}; unloaded tangent's smallest/largest eigenvalue {:.1e}",
+                    spectrum.lowest_over_highest
+                ),
                 iterations: scene_iterations(&e),
                 wall_ms: ms(t),
                 error: None,
