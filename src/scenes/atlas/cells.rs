@@ -564,7 +564,8 @@ fn scene_iterations(e: &SceneError) -> usize {
 }
 
 /// The symmetric spectrum of an unloaded tangent: how many eigenvalues lie below
-/// 10⁻⁸ of the largest (zero-energy modes), and the smallest over the largest.
+/// 10⁻¹² of the largest (zero-energy modes: round-off sits near 10⁻¹⁷ here, the softest true
+/// mode of the reduced rules near 10⁻⁸), and the smallest over the largest.
 struct Spectrum {
     zero_modes: usize,
     lowest_over_highest: f64,
@@ -577,7 +578,7 @@ fn unloaded_spectrum(k: &faer::sparse::SparseColMat<usize, f64>) -> Spectrum {
     let e = m.symmetric_eigenvalues();
     let top = e.amax();
     Spectrum {
-        zero_modes: e.iter().filter(|x| x.abs() <= 1e-8 * top).count(),
+        zero_modes: e.iter().filter(|x| x.abs() <= 1e-12 * top).count(),
         lowest_over_highest: e.min() / top,
     }
 }
@@ -599,7 +600,7 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
         let spectrum = unloaded_spectrum(&asm.evaluate(&u0, 0.0)?.tangent);
         let spurious = (spectrum.zero_modes > 0).then(|| {
             format!(
-                "{} eigenvalues of the unloaded tangent below 1e-8 of its largest",
+                "{} eigenvalues of the unloaded tangent below 1e-12 of its largest",
                 spectrum.zero_modes
             )
         });
