@@ -122,6 +122,33 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         write_csv(&dir.join(format!("work_precision_{}.csv", s.scene)), &own)?;
     }
     write_csv(&dir.join("work_precision.csv"), &t)?;
+    // per scene and target, the cheapest run that reaches it (or none)
+    let mut best = Table::new(&[
+        "scene",
+        "target",
+        "model",
+        "method",
+        "precision",
+        "error",
+        "wall_ms",
+        "reference",
+    ]);
+    for s in studies {
+        for target in work_precision::TARGETS {
+            let r = s.cheapest(target);
+            best.push(vec![
+                s.scene.into(),
+                target.into(),
+                r.map_or("not reached".into(), |r| r.model.clone()).into(),
+                r.map_or(String::new(), |r| r.method.clone()).into(),
+                r.map_or("", |r| r.precision).into(),
+                r.map_or(Cell::from(""), |r| r.error.into()),
+                r.map_or(Cell::from(""), |r| r.wall_ms.into()),
+                s.reference.clone().into(),
+            ])?;
+        }
+    }
+    write_csv(&dir.join("work_precision_cheapest.csv"), &best)?;
     for s in studies {
         // one series per (model kind, method, precision); the models along it in the order run
         // (refinement), or the step sizes of one method

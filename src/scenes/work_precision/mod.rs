@@ -71,6 +71,19 @@ fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
+/// Error targets of the cheapest-run summary: 1 % and 0.1 %.
+pub const TARGETS: [f64; 2] = [1e-2, 1e-3];
+
+impl SceneStudy {
+    /// The cheapest run (least wall time) whose error is at most `target`, if any reaches it.
+    pub fn cheapest(&self, target: f64) -> Option<&Row> {
+        self.rows
+            .iter()
+            .filter(|r| r.error <= target)
+            .min_by(|a, b| a.wall_ms.total_cmp(&b.wall_ms))
+    }
+}
+
 /// How a frustum forms its force and tangent.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Route {
