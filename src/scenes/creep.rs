@@ -88,6 +88,18 @@ pub enum Outcome {
     Neither,
 }
 
+impl Outcome {
+    /// The time of the snap or of the gradual passage, h; None for neither, and for a gradual
+    /// passage with no time (one completed within the loading increments at t = 0, so no
+    /// deflection rate beyond w = h at t > 0 to take the largest of).
+    pub fn time(self) -> Option<f64> {
+        match self {
+            Outcome::Snap(t) | Outcome::Gradual(t) if t.is_finite() => Some(t),
+            _ => None,
+        }
+    }
+}
+
 /// A computed creep history.
 #[derive(Debug, Clone)]
 pub struct CreepCurve {

@@ -16,13 +16,6 @@ pub const FRACTIONS: [f64; 3] = [0.6, 0.7, 0.8];
 /// are still cut, which only guards against a jump to the far branch within one step).
 pub const DT_STUDY: [f64; 7] = [2.5, 5.0, 10.0, 20.0, 40.0, 80.0, 160.0];
 
-fn outcome_time(o: Outcome) -> Option<f64> {
-    match o {
-        Outcome::Snap(t) | Outcome::Gradual(t) => Some(t),
-        Outcome::Neither => None,
-    }
-}
-
 fn outcome_kind(o: Outcome) -> &'static str {
     match o {
         Outcome::Snap(_) => "snap",
@@ -102,7 +95,7 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                     }
                     _ => label,
                 };
-                if let Some(ts) = outcome_time(c.outcome) {
+                if let Some(ts) = c.outcome.time() {
                     out.push(Comparison::new(
                         "creep_buckling",
                         format!(
@@ -162,7 +155,7 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 ..run
             };
             let c = creep::creep::<f64>(p, Scheme::Newton, &r)?;
-            if let Some(ts) = outcome_time(c.outcome) {
+            if let Some(ts) = c.outcome.time() {
                 conv.push(vec![
                     name.into(),
                     p.into(),
@@ -222,7 +215,7 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         let f = (55 + 5 * k) as f64 / 100.0;
         let p = f * pcr;
         let c = creep::creep::<f64>(p, Scheme::Newton, &run)?;
-        if let Some(ts) = outcome_time(c.outcome) {
+        if let Some(ts) = c.outcome.time() {
             t.push(vec![
                 "newton".into(),
                 f.into(),
@@ -247,7 +240,7 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 "snap".into(),
             ])?;
             quasi_pts.push((f, tq));
-            if let Some(ts) = outcome_time(c.outcome) {
+            if let Some(ts) = c.outcome.time() {
                 out.push(Comparison::new(
                     "creep_life",
                     format!("load fraction {f:.2}: newton life, h (reference: quasi-elastic)"),

@@ -640,17 +640,16 @@ pub fn pmma() -> Result<SceneStudy, SceneError> {
 /// per decade.
 pub fn creep() -> Result<SceneStudy, SceneError> {
     let pressure = creep::PAPER_PRESSURES[1];
-    let time_of = |c: &creep::CreepCurve| match c.outcome {
-        creep::Outcome::Snap(t) | creep::Outcome::Gradual(t) => Some(t),
-        creep::Outcome::Neither => None,
-    };
     let fine = creep::CreepRun {
         steps_per_decade: 80.0,
         ..creep::CreepRun::default()
     };
-    let reference = time_of(&creep::creep::<f64>(pressure, Scheme::Newton, &fine)?).ok_or(
-        SceneError::Path("the reference history did not snap".into()),
-    )?;
+    let reference = creep::creep::<f64>(pressure, Scheme::Newton, &fine)?
+        .outcome
+        .time()
+        .ok_or(SceneError::Path(
+            "the reference history did not snap".into(),
+        ))?;
     let mut rows = Vec::new();
     for scheme in [Scheme::Newton, Scheme::PaperFix, Scheme::Paper] {
         for spd in [5.0, 10.0, 20.0, 40.0] {
@@ -659,7 +658,7 @@ pub fn creep() -> Result<SceneStudy, SceneError> {
                 ..creep::CreepRun::default()
             };
             let (c, t) = timed(|| creep::creep::<f64>(pressure, scheme, &run))?;
-            if let Some(ts) = time_of(&c) {
+            if let Some(ts) = c.outcome.time() {
                 rows.push(row(
                     "6el".into(),
                     &format!("{} {spd}/decade", scheme.name()),
