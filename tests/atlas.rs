@@ -183,3 +183,44 @@ fn tangent_routes_agree_on_the_balloon() {
         assert!((e - at16[0]).abs() < 1e-9, "{at16:?}");
     }
 }
+
+#[test]
+fn aluminium_membrane_converges_second_order_in_the_mesh_first_order_in_the_load_step() {
+    use dualfem::scenes::work_precision::aluminium_membrane::{study_and_reference, STEP_MESH};
+    let (s, r) = study_and_reference().unwrap();
+    // CST deflection O(h²) (observed 2.15); backward-Euler return mapping O(Δp) (observed 0.99)
+    assert!((1.8..2.5).contains(&r.mesh.order), "{r:?}");
+    assert!((0.8..1.2).contains(&r.step.order), "{r:?}");
+    let mesh = |p: &str| -> Vec<f64> {
+        s.rows
+            .iter()
+            .filter(|x| x.precision == p && x.method.contains("load steps per decade"))
+            .map(|x| x.error)
+            .collect()
+    };
+    let (e64, e32) = (mesh("f64"), mesh("f32"));
+    assert_eq!(e64.len(), 4, "{:?}", s.rows);
+    assert!(e64.windows(2).all(|w| w[1] < w[0]), "{e64:?}");
+    // the coarsest mesh is off by more than 1 %, the finest is within 0.1 %
+    assert!(e64[0] > 1e-2 && e64[3] < 1e-3, "{e64:?}");
+    // f32 converges on every mesh and agrees with f64 to 1e-5 of the deflection
+    assert_eq!(e32.len(), 4, "{:?}", s.rows);
+    for (a, b) in e64.iter().zip(&e32) {
+        assert!((a - b).abs() < 1e-5, "{e64:?} {e32:?}");
+    }
+    // the mesh dominates: 6 to 192 steps per decade move the error by less than 3e-4, the
+    // mesh sequence by more than 1e-2
+    let steps: Vec<f64> = s
+        .rows
+        .iter()
+        .filter(|x| {
+            x.method
+                .starts_with(&format!("Newton on tri-{}", 8 * STEP_MESH * STEP_MESH))
+        })
+        .map(|x| x.error)
+        .collect();
+    assert_eq!(steps.len(), 6, "{:?}", s.rows);
+    let spread = steps.iter().cloned().fold(f64::MIN, f64::max)
+        - steps.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(spread < 3e-4 && e64[0] - e64[3] > 1e-2, "{steps:?}");
+}

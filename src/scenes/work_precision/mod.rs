@@ -19,6 +19,8 @@ use crate::solve::{
 use nalgebra::{SMatrix, SVector};
 use std::time::Instant;
 
+pub mod aluminium_membrane;
+
 /// One run.
 #[derive(Debug, Clone)]
 pub struct Row {
@@ -838,5 +840,6 @@ pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
         panel()?,
         voigt_creep()?,
         prestressed_modes()?,
+        aluminium_membrane::study()?,
     ])
 }
