@@ -224,3 +224,51 @@ fn aluminium_membrane_converges_second_order_in_the_mesh_first_order_in_the_load
         - steps.iter().cloned().fold(f64::MAX, f64::min);
     assert!(spread < 3e-4 && e64[0] - e64[3] > 1e-2, "{steps:?}");
 }
+
+#[test]
+fn newton_life_curve_is_within_a_tenth_of_a_percent_at_five_steps_per_decade() {
+    use dualfem::scenes::creep::{instantaneous_upper_critical, CreepRun, Outcome};
+    use dualfem::scenes::work_precision::creep_life::{life_curve, REFERENCE_STEPPING};
+    use dualfem::solve::Scheme;
+    let base = CreepRun::default();
+    let p_cr = instantaneous_upper_critical::<f64>(base.elements, base.gauss).unwrap();
+    let fine = life_curve(p_cr, Scheme::Newton, REFERENCE_STEPPING).unwrap();
+    let reference: Vec<f64> = fine.outcomes.iter().map(|o| o.1.time().unwrap()).collect();
+    let coarse = life_curve(p_cr, Scheme::Newton, 5.0).unwrap();
+    for c in [&fine, &coarse] {
+        assert!(
+            c.outcomes.iter().all(|o| matches!(o.1, Outcome::Snap(_))),
+            "{c:?}"
+        );
+    }
+    let e = coarse.worst_error(&reference).unwrap();
+    assert!(e < 1e-3, "{e} {coarse:?}");
+}
+
+#[test]
+fn one_correction_schemes_never_detect_a_snap_and_stay_above_one_percent_on_the_life_curve() {
+    use dualfem::scenes::creep::{instantaneous_upper_critical, CreepRun, Outcome};
+    use dualfem::scenes::work_precision::creep_life::{life_curve, REFERENCE_STEPPING, STEPPINGS};
+    use dualfem::solve::Scheme;
+    let base = CreepRun::default();
+    let p_cr = instantaneous_upper_critical::<f64>(base.elements, base.gauss).unwrap();
+    let fine = life_curve(p_cr, Scheme::Newton, REFERENCE_STEPPING).unwrap();
+    let reference: Vec<f64> = fine.outcomes.iter().map(|o| o.1.time().unwrap()).collect();
+    for scheme in [Scheme::Paper, Scheme::PaperFix] {
+        for spd in STEPPINGS {
+            let c = life_curve(p_cr, scheme, spd).unwrap();
+            // no equilibrium check: a gradual passage or none, never a snap
+            assert!(
+                c.outcomes.iter().all(|o| !matches!(o.1, Outcome::Snap(_))),
+                "{c:?}"
+            );
+            if let Some(e) = c.worst_error(&reference) {
+                assert!(e > 1e-2, "{e} {c:?}");
+            }
+            // the paper's scheme misses the passage at some fraction on every time grid
+            if scheme == Scheme::Paper {
+                assert!(!c.missed().is_empty(), "{c:?}");
+            }
+        }
+    }
+}

@@ -20,6 +20,7 @@ use nalgebra::{SMatrix, SVector};
 use std::time::Instant;
 
 pub mod aluminium_membrane;
+pub mod creep_life;
 
 /// One run.
 #[derive(Debug, Clone)]
@@ -841,5 +842,6 @@ pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
         voigt_creep()?,
         prestressed_modes()?,
         aluminium_membrane::study()?,
+        creep_life::study()?,
     ])
 }
