@@ -19,6 +19,9 @@ use crate::solve::{
 use nalgebra::{SMatrix, SVector};
 use std::time::Instant;
 
+pub mod aluminium_membrane;
+pub mod creep_life;
+
 /// One run.
 #[derive(Debug, Clone)]
 pub struct Row {
@@ -651,17 +654,16 @@ pub fn pmma() -> Result<SceneStudy, SceneError> {
 /// per decade.
 pub fn creep() -> Result<SceneStudy, SceneError> {
     let pressure = creep::PAPER_PRESSURES[1];
-    let time_of = |c: &creep::CreepCurve| match c.outcome {
-        creep::Outcome::Snap(t) | creep::Outcome::Gradual(t) => Some(t),
-        creep::Outcome::Neither => None,
-    };
     let fine = creep::CreepRun {
         steps_per_decade: 80.0,
         ..creep::CreepRun::default()
     };
-    let reference = time_of(&creep::creep::<f64>(pressure, Scheme::Newton, &fine)?).ok_or(
-        SceneError::Path("the reference history did not snap".into()),
-    )?;
+    let reference = creep::creep::<f64>(pressure, Scheme::Newton, &fine)?
+        .outcome
+        .time()
+        .ok_or(SceneError::Path(
+            "the reference history did not snap".into(),
+        ))?;
     let mut rows = Vec::new();
     for scheme in [Scheme::Newton, Scheme::PaperFix, Scheme::Paper] {
         for spd in [5.0, 10.0, 20.0, 40.0] {
@@ -670,7 +672,7 @@ pub fn creep() -> Result<SceneStudy, SceneError> {
                 ..creep::CreepRun::default()
             };
             let (c, t) = timed(|| creep::creep::<f64>(pressure, scheme, &run))?;
-            if let Some(ts) = time_of(&c) {
+            if let Some(ts) = c.outcome.time() {
                 rows.push(row(
                     "6el".into(),
                     &format!("{} {spd}/decade", scheme.name()),
@@ -850,5 +852,7 @@ pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
         panel()?,
         voigt_creep()?,
         prestressed_modes()?,
+        aluminium_membrane::study()?,
+        creep_life::study()?,
     ])
 }
