@@ -344,15 +344,7 @@ const PMMA_LOWER_REF: f64 = 1433.5134;
 const PMMA_LOWER_W_REF: f64 = 7.105;
 
 fn pmma_reference(steps: usize, n_zeta: usize) -> CapWindow {
-    let p = Params::pmma();
-    let cap = SphericalCap {
-        radius: p.radius,
-        thickness: p.thickness,
-        alpha: p.alpha_deg.to_radians(),
-        young: p.young,
-        nu: p.nu,
-        shear_factor: 5.0 / 6.0,
-    };
+    let cap = Params::pmma().spherical_cap();
     let opts = ReissnerOptions {
         model: ShellModel::Degenerate { n_zeta },
         steps,

@@ -42,6 +42,18 @@ pub struct Params {
 }
 
 impl Params {
+    /// The same cap for the independent shooting solution [`crate::exact::reissner_cap`]
+    /// (transverse shear factor 5/6).
+    pub fn spherical_cap(&self) -> crate::exact::reissner_cap::SphericalCap {
+        crate::exact::reissner_cap::SphericalCap {
+            radius: self.radius,
+            thickness: self.thickness,
+            alpha: self.alpha_deg.to_radians(),
+            young: self.young,
+            nu: self.nu,
+            shear_factor: 5.0 / 6.0,
+        }
+    }
     /// Fig. 3: R = 50 in, h = 0.1 in, α = 4.48°, E = 10⁶ psi, ν = 1/3.
     pub fn shallow(edge: Edge) -> Self {
         Self {

@@ -56,6 +56,9 @@ pub enum SceneError {
     /// The shallow-cap reference could not be computed.
     #[error(transparent)]
     ShallowCap(#[from] crate::exact::shallow_cap::CapError),
+    /// The shooting reference of a shell of revolution could not be computed.
+    #[error(transparent)]
+    Reissner(#[from] crate::exact::reissner_cap::ReissnerError),
     /// The linear-viscoelastic reference could not be computed.
     #[error(transparent)]
     Viscoelastic(#[from] crate::exact::viscoelastic::ViscoError),
