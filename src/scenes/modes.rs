@@ -373,6 +373,11 @@ pub struct PressureModes {
     pub omega: Vec<f64>,
     /// Kinds of those modes (all oscillatory for a stable state).
     pub kinds: Vec<ModeKind>,
+    /// Share of each mode's transverse motion that does not vary with the angle, Σ_k r_k W_k z̄_k²
+    /// / Σ_k r_k Σ_j w_j z_j² over the rings k (trapezoid weights w_j in θ, W_k their sum, z̄_k
+    /// the weighted ring mean of z): 1 for the axisymmetric model; near 1 for the segment's
+    /// m = 0 modes and near 0 for its m = 6, 12, … modes.
+    pub axisymmetric_share: Vec<f64>,
     /// ω without the pressure load stiffness (K_material + K_geometric only).
     pub omega_no_load_stiffness: Vec<f64>,
     /// ω with K replaced by (K + Kᵀ)/2.
@@ -514,6 +519,7 @@ pub fn inflated_disk_axisym<F: Float>(
             pole_height: x[1].as_f64(),
             omega: spec.modes.iter().map(|m| m.omega()).collect(),
             kinds: spec.modes.iter().map(|m| m.kind).collect(),
+            axisymmetric_share: vec![1.0; spec.modes.len()],
             omega_no_load_stiffness: no,
             omega_symmetrized: sym,
             asymmetry: spec.asymmetry,
@@ -527,6 +533,31 @@ pub fn inflated_disk_axisym<F: Float>(
         unknowns: asm.n(),
         pressures: out,
     })
+}
+
+/// [`PressureModes::axisymmetric_share`] of the nodal field `z` on [`TriMesh::sector`]`(a, β,
+/// rings, 1)` (the pole, then ring k = 1…rings with k + 1 nodes from θ = 0 to β).
+fn ring_axisymmetric_share(z: &[f64], rings: usize) -> f64 {
+    let (mut mean_part, mut whole) = (0.0, 0.0);
+    let mut start = 1;
+    for k in 1..=rings {
+        let ring = &z[start..=start + k];
+        let w = |j: usize| if j == 0 || j == k { 0.5 } else { 1.0 };
+        let (mut sum, mut sq) = (0.0, 0.0);
+        for (j, &v) in ring.iter().enumerate() {
+            sum += w(j) * v;
+            sq += w(j) * v * v;
+        }
+        // Σ_j w_j = k; the ring's area weight is its radius, ∝ k
+        mean_part += sum * sum;
+        whole += k as f64 * sq;
+        start += k + 1;
+    }
+    if whole > 0.0 {
+        mean_part / whole
+    } else {
+        0.0
+    }
 }
 
 /// The 30° segment of triangles between its two symmetry planes (`rings` rings, one node step
@@ -612,11 +643,25 @@ pub fn inflated_disk_sector<F: Float>(
         } else {
             (Vec::new(), Vec::new(), f64::NAN)
         };
+        let axisymmetric_share = spec
+            .modes
+            .iter()
+            .map(|md| {
+                let mut z = vec![0.0; mesh.nodes.len()];
+                for (i, &d) in asm.dofs.free.iter().enumerate() {
+                    if d % 3 == 2 {
+                        z[d / 3] = md.shape[i];
+                    }
+                }
+                ring_axisymmetric_share(&z, rings)
+            })
+            .collect();
         out.push(PressureModes {
             pressure: pr,
             pole_height: s.u[pole_z].as_f64(),
             omega: spec.modes.iter().map(|m| m.omega()).collect(),
             kinds: spec.modes.iter().map(|m| m.kind).collect(),
+            axisymmetric_share,
             omega_no_load_stiffness: no,
             omega_symmetrized: sym,
             asymmetry: spec.asymmetry,
