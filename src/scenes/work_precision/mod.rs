@@ -19,6 +19,10 @@ use crate::solve::{
 use nalgebra::{SMatrix, SVector};
 use std::time::Instant;
 
+pub mod balloon_modes;
+pub mod cap_limit_loads;
+pub mod inflated_disk_modes;
+
 /// One run.
 #[derive(Debug, Clone)]
 pub struct Row {
@@ -53,7 +57,7 @@ pub struct SceneStudy {
 
 /// Run `f` and time it, ms; runs shorter than 30 ms are repeated twice more and the fastest
 /// time kept (the machine is shared: the minimum is the cost, the rest is noise).
-fn timed<T>(f: impl Fn() -> Result<T, SceneError>) -> Result<(T, f64), SceneError> {
+pub(crate) fn timed<T>(f: impl Fn() -> Result<T, SceneError>) -> Result<(T, f64), SceneError> {
     let t = Instant::now();
     let out = f()?;
     let mut best = t.elapsed().as_secs_f64() * 1e3;
@@ -67,7 +71,7 @@ fn timed<T>(f: impl Fn() -> Result<T, SceneError>) -> Result<(T, f64), SceneErro
     Ok((out, best))
 }
 
-fn rel(a: f64, b: f64) -> f64 {
+pub(crate) fn rel(a: f64, b: f64) -> f64 {
     ((a - b) / b).abs()
 }
 
@@ -360,7 +364,7 @@ pub fn disk() -> Result<SceneStudy, SceneError> {
     })
 }
 
-fn row(
+pub(crate) fn row(
     model: String,
     method: &str,
     precision: &'static str,
@@ -493,7 +497,7 @@ pub fn sheet() -> Result<SceneStudy, SceneError> {
     })
 }
 
-fn cap_limit<F: Float>(
+pub(crate) fn cap_limit<F: Float>(
     p: &cap::Params,
     n: usize,
     g: (usize, usize),
@@ -529,11 +533,28 @@ fn method_name(m: cap::Method) -> String {
     }
 }
 
-/// A shell cap: meshes, Gauss rules, path methods and f32.
-fn cap_study(
+/// The worst relative limit-load error over `cases` (caps and their reference q) of one model and
+/// method, and the iterations of all the runs.
+pub(crate) fn cap_worst<F: Float>(
+    cases: &[(cap::Params, f64)],
+    n: usize,
+    g: (usize, usize),
+    m: cap::Method,
+) -> Result<(f64, usize), SceneError> {
+    let mut worst = (0.0f64, 0);
+    for (p, reference) in cases {
+        let (q, it) = cap_limit::<F>(p, n, g, m)?;
+        worst = (worst.0.max(rel(q, *reference)), worst.1 + it);
+    }
+    Ok(worst)
+}
+
+/// Shell caps: meshes, Gauss rules, path methods and f32; every row the worst error over `cases`
+/// (one cap or several, each with its reference limit load).
+pub(crate) fn cap_study(
     scene: &'static str,
-    p: &cap::Params,
-    (reference, what): (f64, String),
+    cases: &[(cap::Params, f64)],
+    what: String,
     labels: (&'static str, &'static str),
     meshes: &[usize],
     base_n: usize,
@@ -542,33 +563,19 @@ fn cap_study(
     let mut rows = Vec::new();
     let al = cap::Method::ArcLength;
     for &n in meshes {
-        let ((q, it), t) = timed(|| cap_limit::<f64>(p, n, (4, 3), al))?;
-        rows.push(row(
-            format!("{n}el"),
-            "arc length",
-            "f64",
-            rel(q, reference),
-            t,
-            it,
-        ));
+        let ((e, it), t) = timed(|| cap_worst::<f64>(cases, n, (4, 3), al))?;
+        rows.push(row(format!("{n}el"), "arc length", "f64", e, t, it));
     }
-    if let Ok(((q, it), t)) = timed(|| cap_limit::<f32>(p, base_n, (4, 3), al)) {
-        rows.push(row(
-            format!("{base_n}el"),
-            "arc length",
-            "f32",
-            rel(q, reference),
-            t,
-            it,
-        ));
+    if let Ok(((e, it), t)) = timed(|| cap_worst::<f32>(cases, base_n, (4, 3), al)) {
+        rows.push(row(format!("{base_n}el"), "arc length", "f32", e, t, it));
     }
     for g in [(3, 3), (2, 3), (4, 2)] {
-        if let Ok(((q, it), t)) = timed(|| cap_limit::<f64>(p, base_n, g, al)) {
+        if let Ok(((e, it), t)) = timed(|| cap_worst::<f64>(cases, base_n, g, al)) {
             rows.push(row(
                 format!("{base_n}el"),
                 &format!("arc length, Gauss {}×{}", g.0, g.1),
                 "f64",
-                rel(q, reference),
+                e,
                 t,
                 it,
             ));
@@ -576,15 +583,8 @@ fn cap_study(
     }
     for &dq in dqs {
         let m = cap::Method::LoadReversal { dq };
-        if let Ok(((q, it), t)) = timed(|| cap_limit::<f64>(p, base_n, (4, 3), m)) {
-            rows.push(row(
-                format!("{base_n}el"),
-                &method_name(m),
-                "f64",
-                rel(q, reference),
-                t,
-                it,
-            ));
+        if let Ok(((e, it), t)) = timed(|| cap_worst::<f64>(cases, base_n, (4, 3), m)) {
+            rows.push(row(format!("{base_n}el"), &method_name(m), "f64", e, t, it));
         }
     }
     Ok(SceneStudy {
@@ -602,12 +602,9 @@ pub fn shallow_cap() -> Result<SceneStudy, SceneError> {
     let exact = crate::scenes::atlas::cells::hinged_exact(&p)?;
     cap_study(
         "shallow_cap",
-        &p,
-        (
-            exact,
-            format!(
-                "hinged-cap limit load q = p/p_cl against the exact shallow-shell value {exact:.5}"
-            ),
+        &[(p, exact)],
+        format!(
+            "hinged-cap limit load q = p/p_cl against the exact shallow-shell value {exact:.5}"
         ),
         ("hinged-cap limit load q", "exact shallow-shell"),
         &[2, 3, 4, 5, 8, 12],
@@ -622,13 +619,8 @@ pub fn pmma() -> Result<SceneStudy, SceneError> {
     let (reference, _) = cap_limit::<f64>(&p, 24, (4, 3), cap::Method::ArcLength)?;
     cap_study(
         "pmma",
-        &p,
-        (
-            reference,
-            format!(
-                "upper critical q = p/p_cl against the converged 24-element value {reference:.5}"
-            ),
-        ),
+        &[(p, reference)],
+        format!("upper critical q = p/p_cl against the converged 24-element value {reference:.5}"),
         ("upper critical load q", "converged 24 el"),
         &[2, 3, 4, 6, 12],
         6,
@@ -839,5 +831,8 @@ pub fn all() -> Result<Vec<SceneStudy>, SceneError> {
         panel()?,
         voigt_creep()?,
         prestressed_modes()?,
+        inflated_disk_modes::study()?,
+        balloon_modes::study()?,
+        cap_limit_loads::study()?,
     ])
 }
