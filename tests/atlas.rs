@@ -183,3 +183,106 @@ fn tangent_routes_agree_on_the_balloon() {
         assert!((e - at16[0]).abs() < 1e-9, "{at16:?}");
     }
 }
+
+#[test]
+fn inflated_disk_modes_converge_at_second_order_the_segment_stays_above_half_a_percent() {
+    use dualfem::scenes::modes::{inflated_disk_axisym, inflated_disk_sector};
+    use dualfem::scenes::work_precision::inflated_disk_modes::{
+        axisymmetric_omegas, params, reference, worst, MODES, SEGMENT_MODES,
+    };
+    let ip = params();
+    let reference = reference(&ip).unwrap();
+    let wanted = MODES * ip.pressures.len();
+    let err = |n: usize| {
+        let (e, compared) = worst(&inflated_disk_axisym::<f64>(&ip, n).unwrap(), &reference);
+        assert_eq!(compared, wanted);
+        e
+    };
+    let e: Vec<f64> = [25, 50, 100].into_iter().map(err).collect();
+    // second order in the frustum length: measured 4.00 and 4.04 per halving (axisym-800's own
+    // error, about 2e-6, is a fiftieth of axisym-100's)
+    for w in e.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((1.8..2.2).contains(&order), "{e:?}");
+    }
+    // 0.1 % from 50 frusta (measured 8.7e-4), 1 % from 25 (3.5e-3)
+    assert!(e[1] < 1e-3 && e[0] < 1e-2, "{e:?}");
+    // f32 against f64 at 50 frusta: measured 1.0e-5 at most (p = 0.08, mode 1), 5× that allowed
+    let a = axisymmetric_omegas(&inflated_disk_axisym::<f32>(&ip, 50).unwrap());
+    let b = axisymmetric_omegas(&inflated_disk_axisym::<f64>(&ip, 50).unwrap());
+    for (x, y) in a.iter().flatten().zip(b.iter().flatten()) {
+        assert!(((x - y) / y).abs() < 5e-5, "{x} against {y}");
+    }
+    // the 30° segment: its lowest four m = 0 modes are told from its m = 6 modes without doubt,
+    // and it converges but stays above 0.5 % at 16 rings (measured 3.8e-2 at 8, 9.7e-3 at 16)
+    let mut seg = Vec::new();
+    for rings in [8, 16] {
+        let r = inflated_disk_sector::<f64>(&ip, rings, SEGMENT_MODES).unwrap();
+        for pm in &r.pressures {
+            let m0: Vec<f64> = pm
+                .axisymmetric_share
+                .iter()
+                .cloned()
+                .filter(|&s| s > 0.5)
+                .take(MODES)
+                .collect();
+            assert!(m0.iter().all(|&s| s > 0.99), "{:?}", pm.axisymmetric_share);
+            assert!(
+                pm.axisymmetric_share.iter().any(|&s| s < 0.01),
+                "{:?}",
+                pm.axisymmetric_share
+            );
+        }
+        let (e, compared) = worst(&r, &reference);
+        assert_eq!(compared, wanted);
+        seg.push(e);
+    }
+    assert!(seg[1] < seg[0] / 3.0 && seg[1] > 5e-3, "{seg:?}");
+}
+
+#[test]
+fn balloon_breathing_converges_at_second_order_and_f32_adds_nothing_at_32_frusta() {
+    use dualfem::scenes::balloon::Params;
+    use dualfem::scenes::work_precision::balloon_modes::{breathing, omega0_sq, worst};
+    let base = Params::standard();
+    let w0 = omega0_sq(&base);
+    let at = |n: usize| Params {
+        elements: n,
+        ..base.clone()
+    };
+    let e: Vec<f64> = [8, 16, 32]
+        .into_iter()
+        .map(|n| worst(&breathing::<f64>(&at(n)).unwrap(), w0))
+        .collect();
+    // measured 5.86e-3, 1.46e-3, 3.61e-4: ratios 4.02 and 4.04
+    for w in e.windows(2) {
+        let order = (w[0] / w[1]).log2();
+        assert!((1.9..2.1).contains(&order), "{e:?}");
+    }
+    assert!(e[2] < 1e-3, "{e:?}");
+    // f32: the same error to 1 % of it (measured 3.609e-4 against 3.610e-4)
+    let e32 = worst(&breathing::<f32>(&at(32)).unwrap(), w0);
+    assert!(((e32 - e[2]) / e[2]).abs() < 1e-2, "{e32} against {}", e[2]);
+}
+
+#[test]
+fn clamped_cap_limit_loads_sit_a_shallow_shell_floor_above_a_tenth_of_a_percent() {
+    use dualfem::scenes::work_precision::cap_limit_loads::{
+        cases, shallow_shell_floor, worst_arc_length_error,
+    };
+    let cases = cases().unwrap();
+    // the converged FE against the shallow-shell exact: measured 2.22e-3, 3.14e-3, 1.05e-3 at
+    // λ = 3.5, 5.5, 8 — above 0.1 % at each, so 0.1 % is no target against this reference
+    let floor = shallow_shell_floor(&cases).unwrap();
+    assert!(floor.iter().all(|&f| f > 1e-3), "{floor:?}");
+    let worst_floor = floor.iter().cloned().fold(0.0, f64::max);
+    // 24 elements are that floor to 1 % of it (measured 3.135e-3 against 3.14e-3): converged
+    let e24 = worst_arc_length_error(&cases, 24).unwrap();
+    assert!(
+        ((e24 - worst_floor) / worst_floor).abs() < 1e-2,
+        "{e24} {worst_floor}"
+    );
+    // 1 % from 6 elements (measured 5.4e-3), not with 4 (4.8e-2)
+    assert!(worst_arc_length_error(&cases, 6).unwrap() < 1e-2);
+    assert!(worst_arc_length_error(&cases, 4).unwrap() > 1e-2);
+}
