@@ -343,7 +343,9 @@ fn one_correction_schemes_never_detect_a_snap_and_stay_above_one_percent_on_the_
             }
         }
     }
+}
 
+#[test]
 fn inflated_disk_modes_converge_at_second_order_the_segment_stays_above_half_a_percent() {
     use dualfem::scenes::modes::{inflated_disk_axisym, inflated_disk_sector};
     use dualfem::scenes::work_precision::inflated_disk_modes::{
