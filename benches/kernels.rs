@@ -11,31 +11,35 @@ use dualfem::shell::{LinearElastic, Shell4, ShellNode};
 use nalgebra::{SVector, Vector3};
 use std::hint::black_box;
 
-fn setup<F: Float>() -> (Tri3<F>, SVector<F, 9>) {
+/// The triangle, its reference positions X and the deformed positions x.
+fn setup<F: Float>() -> (Tri3<F>, SVector<F, 9>, SVector<F, 9>) {
     let v = |a: f64, b: f64, c: f64| Vector3::new(F::of(a), F::of(b), F::of(c));
     let tri = Tri3::new(
         [v(0.0, 0.0, 0.0), v(1.0, 0.1, 0.0), v(0.2, 0.9, 0.0)],
         F::of(0.127),
     )
     .unwrap();
+    let x_ref =
+        SVector::<F, 9>::from_fn(|i, _| F::of([0.0, 0.0, 0.0, 1.0, 0.1, 0.0, 0.2, 0.9, 0.0][i]));
     let x =
         SVector::<F, 9>::from_fn(|i, _| F::of([0.0, 0.0, 0.0, 1.6, 0.2, 0.1, 0.3, 1.2, 0.2][i]));
-    (tri, x)
+    (tri, x_ref, x)
 }
 
 fn group<F: Float>(c: &mut Criterion, name: &str) {
-    let (tri, x) = setup::<F>();
+    let (tri, xr, x) = setup::<F>();
+    let u = x - xr;
     let m = Mooney::new(F::of(1.75), F::of(0.15)).unwrap();
     let mut g = c.benchmark_group(format!("mooney_triangle_{name}"));
     g.bench_function("ad_material_level", |b| {
         b.iter(|| {
-            tri.force_and_stiffness(black_box(&m), black_box(&x))
+            tri.force_and_stiffness(black_box(&m), black_box(&xr), black_box(&u))
                 .unwrap()
         })
     });
     g.bench_function("ad_element_level", |b| {
         b.iter(|| {
-            tri.force_and_stiffness_ad(black_box(&m), black_box(&x))
+            tri.force_and_stiffness_ad(black_box(&m), black_box(&xr), black_box(&u))
                 .unwrap()
         })
     });
@@ -43,16 +47,16 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
     g.bench_function("ad_element_level_blocks3", |b| {
         b.iter(|| {
             dualfem::ad::energy_hessian_blocks::<F, 9, 3>(
-                |y| tri.energy(black_box(&m), &y),
-                black_box(&x),
+                |y| tri.energy(black_box(&m), &xr, &y),
+                black_box(&u),
             )
         })
     });
     g.bench_function("ad_element_level_nested", |b| {
         b.iter(|| {
             dualfem::ad::energy_hessian_nested::<F, 9>(
-                |y| tri.energy(black_box(&m), &y),
-                black_box(&x),
+                |y| tri.energy(black_box(&m), &xr, &y),
+                black_box(&u),
             )
         })
     });
@@ -66,7 +70,8 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
                 tri.thickness,
                 tri.area,
                 black_box(&tri.g),
-                black_box(&x),
+                black_box(&xr),
+                black_box(&u),
             )
         })
     });

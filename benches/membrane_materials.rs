@@ -67,7 +67,7 @@ fn group<F: Float>(c: &mut Criterion, name: &str) {
         })
     });
     g.bench_function("energy_route", |b| {
-        b.iter(|| tri.force_and_stiffness(&mooney, black_box(&(xr + ub))))
+        b.iter(|| tri.force_and_stiffness(&mooney, black_box(&xr), black_box(&ub)))
     });
     g.finish();
     let mut g = c.benchmark_group(format!("j2_triangle_{name}"));

@@ -34,13 +34,16 @@ fn main() {
     let (c1, c2) = (1.75, 0.15);
     let mooney = Mooney::new(c1, c2).unwrap();
     let neo = NeoHookean::new(1.14).unwrap();
-    let positive = |x: &SVector<f64, 9>| dualfem::scalar::det2(&tri.right_cauchy_green(x)) > 0.0;
+    // states are positions x; the kernels take (X, u = x − X)
+    let positive =
+        |x: &SVector<f64, 9>| dualfem::scalar::det2(&tri.right_cauchy_green(&x0, &(x - x0))) > 0.0;
     reports.push((
         "Mooney triangle (O&K Eq. 48)",
-        Check::energy(|x| tri.energy(&mooney, &x))
+        Check::energy(|x| tri.energy(&mooney, &x0, &dualfem::verify::displacement(&x, &x0)))
             .name("Mooney triangle")
             .candidate("hand", |x| {
-                let (_, f, k) = mooney_triangle_hand(c1, c2, tri.thickness, tri.area, &tri.g, x);
+                let (_, f, k) =
+                    mooney_triangle_hand(c1, c2, tri.thickness, tri.area, &tri.g, &x0, &(x - x0));
                 (f, k)
             })
             .states(States::positions(x0, 3))
@@ -50,10 +53,17 @@ fn main() {
     ));
     reports.push((
         "neo-Hookean triangle (O&K Eq. 50)",
-        Check::energy(|x| tri.energy(&neo, &x))
+        Check::energy(|x| tri.energy(&neo, &x0, &dualfem::verify::displacement(&x, &x0)))
             .name("neo-Hookean triangle")
             .candidate("hand", |x| {
-                let (_, f, k) = neo_hookean_triangle_hand(1.14, tri.thickness, tri.area, &tri.g, x);
+                let (_, f, k) = neo_hookean_triangle_hand(
+                    1.14,
+                    tri.thickness,
+                    tri.area,
+                    &tri.g,
+                    &x0,
+                    &(x - x0),
+                );
                 (f, k)
             })
             .states(States::positions(x0, 3))
@@ -96,10 +106,10 @@ fn main() {
     let frustum_states = || States::perturb(xf * 1.6, SVector::from_element(0.2));
     reports.push((
         "Mooney frustum",
-        Check::energy(|x| frustum.energy(&mooney, &x))
+        Check::energy(|x| frustum.energy(&mooney, &dualfem::verify::displacement(&x, &xf)))
             .name("Mooney frustum")
             .candidate("hand", |x| {
-                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &xf, x);
+                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &xf, &(x - xf));
                 (f, k)
             })
             .states(frustum_states())

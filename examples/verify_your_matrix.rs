@@ -88,7 +88,8 @@ fn main() {
     println!("1. The energy, written once over the scalar (the crate's Tri3::energy), is the");
     println!("   reference: AD gives its gradient and Hessian, central differences check both.");
     println!("   The typed-in force and tangent are the candidate \"hand\".\n");
-    let report = Check::energy(|x| tri.energy(&mat, &x))
+    // the crate's energy takes (X, u = x − X); the states are positions x
+    let report = Check::energy(|x| tri.energy(&mat, &x0, &dualfem::verify::displacement(&x, &x0)))
         .name("neo-Hookean triangle, typed in")
         .hand(|x| my_force(&tri, x), |x| my_stiffness(&tri, x, false))
         .states(States::positions(x0, 3))
@@ -97,7 +98,7 @@ fn main() {
     assert!(report.passed());
 
     println!("2. The same matrix with a derivation slip: J = det C held constant in dS/dC.\n");
-    let slipped = Check::energy(|x| tri.energy(&mat, &x))
+    let slipped = Check::energy(|x| tri.energy(&mat, &x0, &dualfem::verify::displacement(&x, &x0)))
         .name("neo-Hookean triangle, with the slip")
         .hand(|x| my_force(&tri, x), |x| my_stiffness(&tri, x, true))
         .states(States::positions(x0, 3))

@@ -185,8 +185,10 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 9> for Tri3<F> {
         triangle_load_and_stiffness(F::one(), x)
     }
     fn metric_hessian(&self, x: &SVector<F, 9>) -> Option<SMatrix<F, 9, 9>> {
-        // W = tr C/2 is quadratic in x: its Hessian does not depend on x (no collapse check needed)
-        Some(crate::ad::energy_hessian(|x| self.energy(&UnitTension, &x), x).2)
+        // W = tr C/2 = 1 + tr E is quadratic in u with a Hessian that depends neither on u nor on
+        // the reference frame Q (∂²E/∂u² = ∂²(½HᵀH)/∂u²): taken at u = 0 about the current
+        // positions (no collapse check needed)
+        Some(crate::ad::energy_hessian(|u| self.energy(&UnitTension, x, &u), &SVector::zeros()).2)
     }
 }
 
@@ -250,7 +252,9 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 4> for Axisym2<F> {
         axisym_load_and_stiffness(F::one(), x)
     }
     fn metric_hessian(&self, x: &SVector<F, 4>) -> Option<SMatrix<F, 4, 4>> {
-        Some(crate::ad::energy_hessian(|x| self.energy(&UnitTension, &x), x).2)
+        // W = tr C/2 = 1 + tr E is quadratic in u: its Hessian is the same at every state
+        let _ = x;
+        Some(crate::ad::energy_hessian(|u| self.energy(&UnitTension, &u), &SVector::zeros()).2)
     }
 }
 

@@ -183,3 +183,122 @@ fn tangent_routes_agree_on_the_balloon() {
         assert!((e - at16[0]).abs() < 1e-9, "{at16:?}");
     }
 }
+
+/// The displacement field of the thin disk's test below: a pole deflection δ·a and a radial
+/// stretch κ, both vanishing at the clamped rim, (u_x, u_y, u_z) at (x, y) for a disk of radius a.
+fn near_flat_field(a: f64, x: f64, y: f64) -> [f64; 3] {
+    let (delta, kappa) = (1e-2, 1e-4);
+    let s = 1.0 - (x * x + y * y) / (a * a);
+    [kappa * x * s, kappa * y * s, delta * a * s]
+}
+
+/// The force error of an f32 element evaluation as an equivalent strain error: |f₃₂ − f₆₄|∞ over
+/// the force of a unit strain, |K₆₄|∞·ℓ (ℓ the element size, 1/max|g| or L).
+fn strain_equivalent<const N: usize>(
+    f32_: &nalgebra::SVector<f32, N>,
+    f64_: &nalgebra::SVector<f64, N>,
+    k64: &nalgebra::SMatrix<f64, N, N>,
+    size: f64,
+) -> f64 {
+    (f32_.cast::<f64>() - f64_).amax() / (k64.amax() * size)
+}
+
+/// Every route of the membrane kernels — production (material AD chained with the exact
+/// kinematics), the energy route (material AD in C), element-level AD, hand-derived — agrees in
+/// f32 with f64 on the thin flat natural-rubber disk (§6.5, a = 19.05 cm, h/a ≈ 10⁻³) near its
+/// reference state (pole deflection 10⁻² a, strains ≈ 10⁻⁴): the quarter disk of 128 triangles
+/// and 50 frusta, each element at the same (X, u) in both precisions (the f32 elements built
+/// from the f32 mesh, as the f32 scenes build them).
+///
+/// The f32 force error, taken as an equivalent strain error |Δf|/(|K|ℓ), is what the rounding of
+/// C = I + 2E (ε_f32 in each entry) inside the material leaves, common to every route: measured
+/// at most 0.45 / 0.70 / 0.70 / 0.55 ε_f32 (triangles: production, energy route, element AD,
+/// hand) and 0.51 / 0.55 / 0.43 ε_f32 (frusta: production, element AD, hand); bound 2 ε_f32.
+/// Before the energy, element-AD and hand routes took (X, u) they formed x = X + u, whose
+/// rounding (ε|X|) costs a strain error of order ε|X|/ℓ: measured 7.3 / 7.2 / 7.4 ε_f32 on the
+/// triangles and 26 / 26 ε_f32 on the frusta (production unchanged), which this bound fails.
+#[test]
+fn every_membrane_route_agrees_f32_with_f64_on_the_thin_flat_disk_near_its_reference() {
+    use dualfem::material::Mooney;
+    use dualfem::membrane::hand::{mooney_axisym_hand, mooney_triangle_hand};
+    use dualfem::membrane::mesh::TriMesh;
+    use dualfem::membrane::{Axisym2, Tri3};
+    use dualfem::scalar::Float;
+    use dualfem::scenes::atlas::models::disk_axisym_model;
+    use dualfem::scenes::disk::Params;
+    use nalgebra::{SMatrix, SVector};
+    type Routes<F, const N: usize> = Vec<(SVector<F, N>, SMatrix<F, N, N>)>;
+    fn tri_routes<F: Float>(
+        t: &Tri3<F>,
+        m: &Mooney<F>,
+        xr: &SVector<F, 9>,
+        u: &SVector<F, 9>,
+    ) -> Routes<F, 9> {
+        let (_, fp, kp) = t
+            .force_and_stiffness_step(m, xr, u, &[], F::zero())
+            .unwrap();
+        let (_, fe, ke) = t.force_and_stiffness(m, xr, u).unwrap();
+        let (_, fa, ka) = t.force_and_stiffness_ad(m, xr, u).unwrap();
+        let (_, fh, kh) = mooney_triangle_hand(m.c1(), m.c2(), t.thickness, t.area, &t.g, xr, u);
+        vec![(fp, kp), (fe, ke), (fa, ka), (fh, kh)]
+    }
+    fn frustum_routes<F: Float>(a: &Axisym2<F>, m: &Mooney<F>, u: &SVector<F, 4>) -> Routes<F, 4> {
+        let (_, fp, kp) = a.force_and_stiffness_step(m, u, &[], F::zero()).unwrap();
+        let (_, fa, ka) = a.force_and_stiffness(m, u).unwrap();
+        let (_, fh, kh) = mooney_axisym_hand(m.c1(), m.c2(), a.thickness, &a.x_ref, u);
+        vec![(fp, kp), (fa, ka), (fh, kh)]
+    }
+    let eps = f32::EPSILON as f64;
+    let p = Params::natural_rubber();
+    let a = p.radius;
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let mesh64 = TriMesh::<f64>::sector(a, quarter, 8, 2).unwrap();
+    let mesh32 = TriMesh::<f32>::sector(a as f32, quarter as f32, 8, 2).unwrap();
+    let (e64, conn) = mesh64.elements(p.thickness).unwrap();
+    let (e32, _) = mesh32.elements(p.thickness as f32).unwrap();
+    let (x64, x32) = (mesh64.x_ref(), mesh32.x_ref());
+    let (m64, m32) = (
+        Mooney::new(p.c1, p.c2).unwrap(),
+        Mooney::new(p.c1 as f32, p.c2 as f32).unwrap(),
+    );
+    let mut worst = [0.0f64; 4];
+    for (k, c) in conn.iter().enumerate() {
+        let xr = SVector::<f64, 9>::from_fn(|i, _| x64[c[i]]);
+        let xr32 = SVector::<f32, 9>::from_fn(|i, _| x32[c[i]]);
+        let u = SVector::<f64, 9>::from_fn(|i, _| {
+            let n = c[i] / 3;
+            near_flat_field(a, x64[3 * n], x64[3 * n + 1])[c[i] % 3]
+        });
+        let size = 1.0 / e64[k].g.amax();
+        let r64 = tri_routes(&e64[k], &m64, &xr, &u);
+        let r32 = tri_routes(&e32[k], &m32, &xr32, &u.cast::<f32>());
+        for (w, (a, b)) in worst.iter_mut().zip(r32.iter().zip(&r64)) {
+            *w = w.max(strain_equivalent(&a.0, &b.0, &b.1, size) / eps);
+        }
+    }
+    println!("triangles [production, energy route, element AD, hand]: {worst:.2?} ε_f32");
+    assert!(worst.iter().all(|&w| w < 2.0), "{worst:?}");
+    let (f64_, f32_) = (
+        disk_axisym_model::<f64>(&p, 50).unwrap(),
+        disk_axisym_model::<f32>(&p, 50).unwrap(),
+    );
+    let mut worst = [0.0f64; 3];
+    for (k, c) in f64_.connectivity.iter().enumerate() {
+        let u = SVector::<f64, 4>::from_fn(|i, _| {
+            let f = near_flat_field(a, f64_.x_ref[c[i] - c[i] % 2], 0.0);
+            if c[i] % 2 == 0 {
+                f[0]
+            } else {
+                f[2]
+            }
+        });
+        let el = &f64_.elements[k];
+        let r64 = frustum_routes(el, &f64_.material, &u);
+        let r32 = frustum_routes(&f32_.elements[k], &f32_.material, &u.cast::<f32>());
+        for (w, (a, b)) in worst.iter_mut().zip(r32.iter().zip(&r64)) {
+            *w = w.max(strain_equivalent(&a.0, &b.0, &b.1, el.length) / eps);
+        }
+    }
+    println!("frusta [production, element AD, hand]: {worst:.2?} ε_f32");
+    assert!(worst.iter().all(|&w| w < 2.0), "{worst:?}");
+}

@@ -62,12 +62,14 @@ fn collapsed_triangle_is_an_error_not_nan() {
     let m = Mooney::new(1.75, 0.15).unwrap();
     // all three nodes on a line: det C = 0
     let x = nalgebra::SVector::<f64, 9>::from_row_slice(&[0., 0., 0., 1., 0., 0., 2., 0., 0.]);
+    let xr = nalgebra::SVector::<f64, 9>::from_row_slice(&[0., 0., 0., 1., 0., 0., 0., 1., 0.]);
+    let u = x - xr;
     assert!(matches!(
-        t.force_and_stiffness(&m, &x),
+        t.force_and_stiffness(&m, &xr, &u),
         Err(Tri3Error::Collapsed { .. })
     ));
     assert!(matches!(
-        t.force_and_stiffness_ad(&m, &x),
+        t.force_and_stiffness_ad(&m, &xr, &u),
         Err(Tri3Error::Collapsed { .. })
     ));
 }

@@ -135,8 +135,7 @@ fn triangle_law_route_equals_energy_route_and_reference() {
     for _ in 0..10 {
         let (t, xr) = random_triangle(&mut rng);
         let u = SVector::<f64, 9>::from_fn(|_, _| 0.3 * rng.sym());
-        let x = xr + u;
-        let (w0, f0, k0) = t.force_and_stiffness(&mooney, &x).unwrap();
+        let (w0, f0, k0) = t.force_and_stiffness(&mooney, &xr, &u).unwrap();
         let (w1, f1, k1) = t
             .force_and_stiffness_step(&mooney, &xr, &u, &[], 0.0)
             .unwrap();
@@ -229,7 +228,7 @@ fn frustum_law_route_equals_energy_route_and_reference() {
         );
         let a = Axisym2::new(xr, 0.1).unwrap();
         let u = SVector::<f64, 4>::from_fn(|_, _| 0.2 * rng.sym());
-        let (w0, f0, k0) = a.force_and_stiffness(&mooney, &(xr + u)).unwrap();
+        let (w0, f0, k0) = a.force_and_stiffness(&mooney, &u).unwrap();
         let (w1, f1, k1) = a.force_and_stiffness_step(&mooney, &u, &[], 0.0).unwrap();
         let (_, f2, k2) = a
             .force_and_stiffness_reference(&mooney, &u, &[], 0.0)

@@ -340,11 +340,15 @@ fn check_triangle<'a, M: MembraneEnergy<f64>>(
         let (r, km, kg) = pp(x);
         (r, km + kg)
     });
-    let check = Check::energy(move |x| tri.energy(m, &x))
-        .name(name)
-        .states(States::positions(x_ref, 3))
-        .accept(move |x| dualfem::scalar::det2(&tri.right_cauchy_green(x)) > 0.0)
-        .count(8);
+    // states are positions x; the element takes (X, u = x − X)
+    let check =
+        Check::energy(move |x| tri.energy(m, &x_ref, &dualfem::verify::displacement(&x, &x_ref)))
+            .name(name)
+            .states(States::positions(x_ref, 3))
+            .accept(move |x| {
+                dualfem::scalar::det2(&tri.right_cauchy_green(&x_ref, &(x - x_ref))) > 0.0
+            })
+            .count(8);
     catch_all(check, original, triangle_mutants(parts, subtle))
 }
 
@@ -353,8 +357,15 @@ fn mooney_triangle_mutants_are_caught() {
     let (tri, x_ref) = triangle();
     let m = Mooney::new(1.75, 0.15).unwrap();
     let parts = Rc::new(|x: &SVector<f64, 9>| {
-        let (_, f, km, kg) =
-            mooney_triangle_parts_hand(1.75, 0.15, tri.thickness, tri.area, &tri.g, x);
+        let (_, f, km, kg) = mooney_triangle_parts_hand(
+            1.75,
+            0.15,
+            tri.thickness,
+            tri.area,
+            &tri.g,
+            &x_ref,
+            &(x - x_ref),
+        );
         (f, km, kg)
     });
     let report = check_triangle("Mooney triangle", &m, &tri, x_ref, parts, true);
@@ -369,8 +380,14 @@ fn neo_hookean_triangle_mutants_are_caught() {
     let (tri, x_ref) = triangle();
     let m = NeoHookean::new(1.14).unwrap();
     let parts = Rc::new(|x: &SVector<f64, 9>| {
-        let (_, f, km, kg) =
-            neo_hookean_triangle_parts_hand(1.14, tri.thickness, tri.area, &tri.g, x);
+        let (_, f, km, kg) = neo_hookean_triangle_parts_hand(
+            1.14,
+            tri.thickness,
+            tri.area,
+            &tri.g,
+            &x_ref,
+            &(x - x_ref),
+        );
         (f, km, kg)
     });
     check_triangle("neo-Hookean triangle", &m, &tri, x_ref, parts, false);
@@ -506,8 +523,9 @@ fn frustum_mutants_are_caught() {
     let (c1, c2, h0) = (1.75, 1.75 / 9.5, 0.02);
     let m = Mooney::new(c1, c2).unwrap();
     let parts = Rc::new(move |x: &SVector<f64, 4>| {
-        let (_, f, k) = mooney_axisym_hand(c1, c2, h0, &x_ref, x);
-        (f, k, mooney_axisym_geometric_hand(c1, c2, h0, &x_ref, x))
+        let u = x - x_ref;
+        let (_, f, k) = mooney_axisym_hand(c1, c2, h0, &x_ref, &u);
+        (f, k, mooney_axisym_geometric_hand(c1, c2, h0, &x_ref, &u))
     });
     let p = |f: fn(SVector<f64, 4>, SMatrix<f64, 4, 4>, SMatrix<f64, 4, 4>) -> Pair<4, 4>| {
         let parts = parts.clone();
@@ -548,7 +566,7 @@ fn frustum_mutants_are_caught() {
             }),
         ),
     ];
-    let check = Check::energy(|x| el.energy(&m, &x))
+    let check = Check::energy(|x| el.energy(&m, &dualfem::verify::displacement(&x, &x_ref)))
         .name("Mooney frustum")
         .states(frustum_states(x_ref))
         .count(10);

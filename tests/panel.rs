@@ -212,11 +212,15 @@ fn hookean_membrane_closed_forms() {
         let mut f = [[0.0f64; 3]; 4];
         let mut energy = 0.0;
         for (t, c) in tris.iter().zip(&conn) {
-            let x = SVector::<f64, 9>::from_fn(|i, _| {
+            let xr = SVector::<f64, 9>::from_fn(|i, _| {
                 let (xx, yy) = nodes[c[i / 3]];
-                [l1 * xx, l2 * yy, 0.0][i % 3]
+                [xx, yy, 0.0][i % 3]
             });
-            let (w, fe, _) = t.force_and_stiffness(&m, &x).unwrap();
+            let u = SVector::<f64, 9>::from_fn(|i, _| {
+                let (xx, yy) = nodes[c[i / 3]];
+                [(l1 - 1.0) * xx, (l2 - 1.0) * yy, 0.0][i % 3]
+            });
+            let (w, fe, _) = t.force_and_stiffness(&m, &xr, &u).unwrap();
             energy += w;
             for (a, &node) in c.iter().enumerate() {
                 for i in 0..3 {
@@ -236,8 +240,8 @@ fn hookean_membrane_closed_forms() {
     // the frustum takes the same energy unchanged: a flat annulus R ∈ [1, 2] expanded r = λR
     let fr = Axisym2::new(SVector::<f64, 4>::new(1.0, 0.0, 2.0, 0.0), h).unwrap();
     let l = 1.1f64;
-    let x = SVector::<f64, 4>::new(l, 0.0, 2.0 * l, 0.0);
-    let (w, force, _) = fr.force_and_stiffness(&m, &x).unwrap();
+    let u = SVector::<f64, 4>::new(l - 1.0, 0.0, 2.0 * (l - 1.0), 0.0);
+    let (w, force, _) = fr.force_and_stiffness(&m, &u).unwrap();
     let g = (l * l - 1.0) / 2.0;
     let area = std::f64::consts::PI * (4.0 - 1.0);
     let w_exact = area * h * e * g * g / (1.0 - nu);
@@ -268,14 +272,16 @@ fn hookean_triangle_production_equals_all_ad_and_fd() {
         Vector3::new(0.2, 0.9, 0.0),
     ];
     let t = Tri3::new(x0, 0.127).unwrap();
-    let report = Check::energy(|x| t.energy(&m, &x))
+    // states are positions x; the element takes (X, u = x − X)
+    let xr: SVector<f64, 9> = SVector::from_iterator(x0.iter().flatten().copied());
+    let report = Check::energy(|x| t.energy(&m, &xr, &dualfem::verify::displacement(&x, &xr)))
         .name("Hookean triangle")
         .candidate("production", |x| {
-            let (_, f, k) = t.force_and_stiffness(&m, x).unwrap();
+            let (_, f, k) = t.force_and_stiffness(&m, &xr, &(x - xr)).unwrap();
             (f, k)
         })
         .candidate("all-AD", |x| {
-            let (_, f, k) = t.force_and_stiffness_ad(&m, x).unwrap();
+            let (_, f, k) = t.force_and_stiffness_ad(&m, &xr, &(x - xr)).unwrap();
             (f, k)
         })
         .states(dualfem::verify::States::positions(

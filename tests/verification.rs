@@ -36,29 +36,35 @@ fn show(report: &Report) {
 fn check_triangle<M: MembraneEnergy<f64>>(
     name: &str,
     m: &M,
-    hand: impl Fn(&Tri3<f64>, &SVector<f64, 9>) -> (f64, SVector<f64, 9>, nalgebra::SMatrix<f64, 9, 9>),
+    hand: impl Fn(
+        &Tri3<f64>,
+        &SVector<f64, 9>,
+        &SVector<f64, 9>,
+    ) -> (f64, SVector<f64, 9>, nalgebra::SMatrix<f64, 9, 9>),
 ) {
     let mut rng = verify::rng(2024);
     for k in 0..3 {
         let x0 = reference_triangle(&mut rng);
         let tri = Tri3::new(x0, 0.127).unwrap();
-        let report = Check::energy(|x| tri.energy(m, &x))
+        // states are positions x; every route takes (X, u = x − X)
+        let xr = flat(&x0);
+        let report = Check::energy(|x| tri.energy(m, &xr, &dualfem::verify::displacement(&x, &xr)))
             .name(format!("{name} triangle, reference {k}"))
             .candidate("fast AD", |x| {
-                let (_, f, k) = tri.force_and_stiffness(m, x).unwrap();
+                let (_, f, k) = tri.force_and_stiffness(m, &xr, &(x - xr)).unwrap();
                 (f, k)
             })
             .candidate("element AD", |x| {
-                let (_, f, k) = tri.force_and_stiffness_ad(m, x).unwrap();
+                let (_, f, k) = tri.force_and_stiffness_ad(m, &xr, &(x - xr)).unwrap();
                 (f, k)
             })
             .candidate("hand", |x| {
-                let (_, f, k) = hand(&tri, x);
+                let (_, f, k) = hand(&tri, &xr, &(x - xr));
                 (f, k)
             })
-            .candidate_energy("hand", |x| hand(&tri, x).0)
+            .candidate_energy("hand", |x| hand(&tri, &xr, &(x - xr)).0)
             .states(States::positions(flat(&x0), 3))
-            .accept(|x| dualfem::scalar::det2(&tri.right_cauchy_green(x)) > 0.0)
+            .accept(|x| dualfem::scalar::det2(&tri.right_cauchy_green(&xr, &(x - xr))) > 0.0)
             .seed(100 + k)
             .count(8)
             .run();
@@ -69,16 +75,16 @@ fn check_triangle<M: MembraneEnergy<f64>>(
 #[test]
 fn mooney_triangle_ad_equals_hand_equals_fd() {
     let m = Mooney::new(1.75, 0.15).unwrap();
-    check_triangle("Mooney", &m, |t, x| {
-        mooney_triangle_hand(1.75, 0.15, t.thickness, t.area, &t.g, x)
+    check_triangle("Mooney", &m, |t, xr, u| {
+        mooney_triangle_hand(1.75, 0.15, t.thickness, t.area, &t.g, xr, u)
     });
 }
 
 #[test]
 fn neo_hookean_triangle_ad_equals_hand_equals_fd() {
     let m = NeoHookean::new(1.14).unwrap();
-    check_triangle("neo-Hookean", &m, |t, x| {
-        neo_hookean_triangle_hand(1.14, t.thickness, t.area, &t.g, x)
+    check_triangle("neo-Hookean", &m, |t, xr, u| {
+        neo_hookean_triangle_hand(1.14, t.thickness, t.area, &t.g, xr, u)
     });
 }
 
@@ -168,17 +174,19 @@ fn axisym_pressure_and_mooney_ad_equal_hand_equal_fd() {
     let (c1, c2) = (1.75, 1.75 / 9.5);
     let m = Mooney::new(c1, c2).unwrap();
     for (k, (el, x_ref)) in frusta().into_iter().enumerate() {
-        let report = Check::energy(|x| el.energy(&m, &x))
+        let report = Check::energy(|x| el.energy(&m, &dualfem::verify::displacement(&x, &x_ref)))
             .name(format!("Mooney frustum {k}"))
             .candidate("fast AD", |x| {
-                let (_, f, k) = el.force_and_stiffness(&m, x).unwrap();
+                let (_, f, k) = el.force_and_stiffness(&m, &(x - x_ref)).unwrap();
                 (f, k)
             })
             .candidate("hand", |x| {
-                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &x_ref, x);
+                let (_, f, k) = mooney_axisym_hand(c1, c2, 0.02, &x_ref, &(x - x_ref));
                 (f, k)
             })
-            .candidate_energy("hand", |x| mooney_axisym_hand(c1, c2, 0.02, &x_ref, x).0)
+            .candidate_energy("hand", |x| {
+                mooney_axisym_hand(c1, c2, 0.02, &x_ref, &(x - x_ref)).0
+            })
             .states(frustum_states(x_ref))
             .seed(50 + k as u64)
             .count(5)
@@ -280,8 +288,11 @@ fn f32_kernels_agree_with_f64() {
         area: tri.area as f32,
         thickness: tri.thickness as f32,
     };
-    let (_, f64_, k64) = tri.force_and_stiffness(&m64, &x).unwrap();
-    let (_, f32_, k32) = tri32.force_and_stiffness(&m32, &x.cast::<f32>()).unwrap();
+    let (xr, u) = (flat(&x0), x - flat(&x0));
+    let (_, f64_, k64) = tri.force_and_stiffness(&m64, &xr, &u).unwrap();
+    let (_, f32_, k32) = tri32
+        .force_and_stiffness(&m32, &xr.cast::<f32>(), &u.cast::<f32>())
+        .unwrap();
     assert!(rel(&f64_, &f32_.cast::<f64>()) < 1e-4);
     assert!(rel(&k64, &k32.cast::<f64>()) < 1e-4);
 }
@@ -390,7 +401,7 @@ fn position_sampler_keeps_stretches_in_bounds_and_elements_upright() {
     let (lo, hi) = deform.stretch;
     for k in 0..200 {
         let x = states.sample(&mut rng, k);
-        let c = tri.right_cauchy_green(&x);
+        let c = tri.right_cauchy_green(&flat(&x0), &(x - flat(&x0)));
         let eig = c.symmetric_eigenvalues();
         for l in eig.iter() {
             let l = l.sqrt();
@@ -410,8 +421,11 @@ fn fd_noise_is_told_apart_from_a_real_disagreement() {
         Vector3::new(0.2, 0.9, -0.1),
     ];
     let tri = Tri3::new(x0, 0.127).unwrap();
-    let report = Check::energy(|x| tri.energy(&m, &x))
-        .hand_tangent(|x| mooney_triangle_hand(1.75, 0.15, tri.thickness, tri.area, &tri.g, x).2)
+    let xr = flat(&x0);
+    let report = Check::energy(|x| tri.energy(&m, &xr, &dualfem::verify::displacement(&x, &xr)))
+        .hand_tangent(|x| {
+            mooney_triangle_hand(1.75, 0.15, tri.thickness, tri.area, &tri.g, &xr, &(x - xr)).2
+        })
         .states(States::positions(flat(&x0), 3))
         .fd_step(1e-13)
         .count(5)
@@ -433,18 +447,28 @@ fn alternative_all_ad_routes_equal_the_second_order_route() {
     let x0 = reference_triangle(&mut g);
     let tri = Tri3::new(x0, 0.1).unwrap();
     let m = Mooney::new(1.75, 0.15).unwrap();
-    let report = Check::energy(|x| tri.energy(&m, &x))
+    let xr = flat(&x0);
+    let report = Check::energy(|x| tri.energy(&m, &xr, &verify::displacement(&x, &xr)))
         .name("triangle: all-AD routes")
         .candidate("hyper-dual blocks of 3", |x| {
-            let (_, f, k) = energy_hessian_blocks::<f64, 9, 3>(|y| tri.energy(&m, &y), x);
+            let (_, f, k) = energy_hessian_blocks::<f64, 9, 3>(
+                |y| tri.energy(&m, &xr, &verify::displacement(&y, &xr)),
+                x,
+            );
             (f, k)
         })
         .candidate("hyper-dual blocks of 4", |x| {
-            let (_, f, k) = energy_hessian_blocks::<f64, 9, 4>(|y| tri.energy(&m, &y), x);
+            let (_, f, k) = energy_hessian_blocks::<f64, 9, 4>(
+                |y| tri.energy(&m, &xr, &verify::displacement(&y, &xr)),
+                x,
+            );
             (f, k)
         })
         .candidate("Jacobian of the gradient", |x| {
-            let (_, f, k) = energy_hessian_nested::<f64, 9>(|y| tri.energy(&m, &y), x);
+            let (_, f, k) = energy_hessian_nested::<f64, 9>(
+                |y| tri.energy(&m, &xr, &verify::displacement(&y, &xr)),
+                x,
+            );
             (f, k)
         })
         .states(States::positions(flat(&x0), 3))

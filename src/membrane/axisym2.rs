@@ -1,7 +1,9 @@
 //! The 2-node axisymmetric membrane element (a conical frustum): the reduced model for
 //! axisymmetric scenes, using the same [`MembraneEnergy`] as the triangle, unchanged.
 //!
-//! Dofs x = (r₀, z₀, r₁, z₁), the current meridian positions of the two nodes. With linear
+//! Dofs u = (u_r₀, u_z₀, u_r₁, u_z₁), the displacements of the two nodes from their reference
+//! meridian positions (R₀, Z₀, R₁, Z₁); every route forms its strains from u ([`strain`]), never
+//! from the positions x = X + u (which lose u's low digits in f32 where |X| ≫ |u|). With linear
 //! interpolation along ξ ∈ [0, 1] the principal stretches are λ_s = ℓ/L (meridional, constant) and
 //! λ_θ = r(ξ)/R(ξ) (hoop); C = diag(λ_s², λ_θ²) and Π_e = 2π h₀ ∫ W(C) R dS, integrated with
 //! two Gauss points (exact for the pressure term; the energy converges at second order in h).
@@ -14,9 +16,10 @@
 //! [`Axisym2::force_and_stiffness_step`] chains the law's AD with these exact kinematics;
 //! [`Axisym2::force_and_stiffness_reference`] takes e(u) and its derivatives by AD.
 use crate::ad;
+use crate::material::membrane_law::cauchy_green;
 use crate::material::{ConstitutiveLaw, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
-use nalgebra::{Matrix2, SMatrix, SVector};
+use nalgebra::{SMatrix, SVector};
 use num_dual::Dual2SVec;
 
 /// Why a frustum element cannot be built or evaluated.
@@ -88,62 +91,52 @@ impl<F: Float> Axisym2<F> {
         })
     }
 
-    /// Principal stretches (λ_s, λ_θ) at ξ.
+    /// Principal stretches (λ_s, λ_θ) = (1 + δ_s, 1 + δ_θ) at ξ from the displacements u, with
+    /// δ_θ = ρ = u_r/R and δ_s = 2E_ss/(1 + √(1 + 2E_ss)) (= λ_s − 1 without the cancellation).
     #[inline]
-    pub fn stretches<T: Scalar<F>>(&self, x: &SVector<T, 4>, xi: F) -> (T, T) {
-        let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
-        let lambda_s = (dr * dr + dz * dz).sqrt() / self.length;
-        let r = x[0] * (F::one() - xi) + x[2] * xi;
+    pub fn stretches<T: Scalar<F>>(&self, u: &SVector<T, 4>, xi: F) -> (T, T) {
+        let e = self.strain(u, xi);
+        let two_e_ss = e[0] * F::TWO;
+        let delta_s = two_e_ss / ((two_e_ss + F::one()).sqrt() + F::one());
         let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
-        (lambda_s, r / big_r)
+        let rho = (u[0] * (F::one() - xi) + u[2] * xi) / big_r;
+        (delta_s + F::one(), rho + F::one())
     }
 
-    /// Element energy Π_e = 2π h₀ L Σ_g w_g R(ξ_g) W(diag(λ_s², λ_θ²)).
+    /// Element energy Π_e = 2π h₀ L Σ_g w_g R(ξ_g) W(C), C = I + 2E = diag(λ_s², λ_θ²) with the
+    /// strains E formed from the displacements u ([`Self::strain`]).
     #[inline]
-    pub fn energy<T: Scalar<F>, M: MembraneEnergy<F>>(&self, m: &M, x: &SVector<T, 4>) -> T {
+    pub fn energy<T: Scalar<F>, M: MembraneEnergy<F>>(&self, m: &M, u: &SVector<T, 4>) -> T {
         let mut e = T::zero();
         for (xi, w) in gauss2::<F>() {
-            let (ls, lt) = self.stretches(x, xi);
             let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
-            let c = Matrix2::new(ls * ls, T::zero(), T::zero(), lt * lt);
-            e += m.energy(&c) * (w * big_r);
+            e += m.energy(&cauchy_green::<F, T>(&self.strain(u, xi))) * (w * big_r);
         }
         e * (F::TWO * F::PI() * self.thickness * self.length)
     }
 
-    /// Energy, internal force and tangent by AD of the element energy (`Dual2SVec<F, 4>`).
+    /// Energy, internal force and tangent by AD of the element energy in the displacements
+    /// (`Dual2SVec<F, 4>`; ∂/∂u = ∂/∂x).
     pub fn force_and_stiffness<M: MembraneEnergy<F>>(
         &self,
         m: &M,
-        x: &SVector<F, 4>,
+        u: &SVector<F, 4>,
     ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
-        for (xi, _) in gauss2::<F>() {
-            let (ls, lt) = self.stretches(x, xi);
-            if !(ls.as_f64() > 0.0 && lt.as_f64() > 0.0) {
-                return Err(Axisym2Error::Collapsed {
-                    lambda_s: ls.as_f64(),
-                    lambda_theta: lt.as_f64(),
-                });
-            }
-        }
-        Ok(ad::energy_hessian(|x| self.energy(m, &x), x))
+        self.admissible(u)?;
+        Ok(ad::energy_hessian(|u| self.energy(m, &u), u))
     }
 
-    /// Membrane strains e = (E_ss, E_θθ, 0) at ξ from the displacements u (any scalar).
+    /// Membrane strains e = (E_ss, E_θθ, 0) at ξ from the displacements u (any scalar), by
+    /// [`strain`].
     #[inline]
     pub fn strain<T: Scalar<F>>(&self, u: &SVector<T, 4>, xi: F) -> SVector<T, 3> {
-        let (dr0, dz0) = (self.x_ref[2] - self.x_ref[0], self.x_ref[3] - self.x_ref[1]);
-        let (du, dw) = (u[2] - u[0], u[3] - u[1]);
-        let l2 = self.length * self.length;
-        let e_ss = (du * dr0 + dw * dz0 + (du * du + dw * dw) * F::HALF) / l2;
-        let big_r = self.x_ref[0] * (F::one() - xi) + self.x_ref[2] * xi;
-        let rho = (u[0] * (F::one() - xi) + u[2] * xi) / big_r;
-        SVector::from([e_ss, rho + rho * rho * F::HALF, T::zero()])
+        strain(&self.x_ref, u, xi)
     }
 
-    fn check_law(&self, x: &SVector<F, 4>) -> Result<(), Axisym2Error> {
+    /// Both stretches positive at both Gauss points, else [`Axisym2Error::Collapsed`].
+    pub fn admissible(&self, u: &SVector<F, 4>) -> Result<(), Axisym2Error> {
         for (xi, _) in gauss2::<F>() {
-            let (ls, lt) = self.stretches(x, xi);
+            let (ls, lt) = self.stretches(u, xi);
             if !(ls.as_f64() > 0.0 && lt.as_f64() > 0.0) {
                 return Err(Axisym2Error::Collapsed {
                     lambda_s: ls.as_f64(),
@@ -165,7 +158,7 @@ impl<F: Float> Axisym2<F> {
         history: &[L::State],
         dt: F,
     ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
-        self.check_law(&(self.x_ref + u))?;
+        self.admissible(u)?;
         let virgin = m.initial_state();
         let l2 = self.length * self.length;
         let (dr, dz) = (
@@ -212,7 +205,7 @@ impl<F: Float> Axisym2<F> {
         history: &[L::State],
         dt: F,
     ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
-        self.check_law(&(self.x_ref + u))?;
+        self.admissible(u)?;
         let virgin = m.initial_state();
         let scale = F::TWO * F::PI() * self.thickness * self.length;
         let (mut energy, mut force, mut k) = (F::zero(), SVector::zeros(), SMatrix::zeros());
@@ -254,4 +247,24 @@ impl<F: Float> Axisym2<F> {
             out[ip] = m.advance(&self.strain(u, xi), history.get(ip).unwrap_or(&virgin), dt);
         }
     }
+}
+
+/// The frustum's kinematics in displacement form, shared by every route (production, element
+/// AD, the hand kernel of [`crate::membrane::hand`]): the membrane strains e = (E_ss, E_θθ, 0) at
+/// ξ of the frustum with reference nodes `x_ref` = (R₀, Z₀, R₁, Z₁) and displacements u,
+/// E_ss = (ΔX·Δu + ½|Δu|²)/L² and E_θθ = ρ + ½ρ², ρ = u_r(ξ)/R(ξ). The positions X + u are never
+/// formed (their rounding would cost u its low digits where |X| ≫ |u|, as in f32).
+#[inline]
+pub fn strain<F: Float, T: Scalar<F>>(
+    x_ref: &SVector<F, 4>,
+    u: &SVector<T, 4>,
+    xi: F,
+) -> SVector<T, 3> {
+    let (dr0, dz0) = (x_ref[2] - x_ref[0], x_ref[3] - x_ref[1]);
+    let (du, dw) = (u[2] - u[0], u[3] - u[1]);
+    let l2 = dr0 * dr0 + dz0 * dz0;
+    let e_ss = (du * dr0 + dw * dz0 + (du * du + dw * dw) * F::HALF) / l2;
+    let big_r = x_ref[0] * (F::one() - xi) + x_ref[2] * xi;
+    let rho = (u[0] * (F::one() - xi) + u[2] * xi) / big_r;
+    SVector::from([e_ss, rho + rho * rho * F::HALF, T::zero()])
 }

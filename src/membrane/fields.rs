@@ -47,9 +47,12 @@ pub fn membrane_fields<M: MembraneEnergy<f64>>(
         Vec::with_capacity(2 * ne),
         Vec::with_capacity(3 * ne),
     );
+    let x_ref_all = mesh.x_ref();
     for (e, t) in elements.iter().zip(&mesh.triangles) {
-        let x = SVector::<f64, 9>::from_fn(|k, _| positions[3 * t[k / 3] + k % 3]);
-        let c = e.right_cauchy_green(&x);
+        let dof = |k: usize| 3 * t[k / 3] + k % 3;
+        let x_ref = SVector::<f64, 9>::from_fn(|k, _| x_ref_all[dof(k)]);
+        let u = SVector::<f64, 9>::from_fn(|k, _| displacement[dof(k)]);
+        let c = e.right_cauchy_green(&x_ref, &u);
         let v = SVector::<f64, 3>::new(c[(0, 0)], c[(1, 1)], c[(0, 1)]);
         let (_, dw, _) = crate::ad::material_hessian(
             |v: SVector<Dual2SVec<f64, 3>, 3>| {

@@ -16,6 +16,11 @@
 //! Conventions (shared with the AD kernels):
 //! - flat triangle: dofs `x = (x0,y0,z0, x1,y1,z1, x2,y2,z2)`, `g[(n,a)] = ∂N_n/∂X_a` in 2-D local
 //!   reference coordinates, F = Σ_n x_n ⊗ g_n (3×2), C = FᵀF (2×2), Π = A0·h0·W(C);
+//! - displacement form: the element kernels take the reference positions X and the displacements
+//!   u and share the elements' own kinematics ([`crate::membrane::tri3::kinematics`],
+//!   [`crate::membrane::axisym2::strain`]): F = Q + H and C = I + 2E with E formed from u, never
+//!   x = X + u (whose rounding costs u its low digits in f32 where |X| ≫ |u|); derivatives in u
+//!   are derivatives in x;
 //! - incompressible plane stress: C33 = 1/det C, I1 = tr C + 1/det C, I2 = det C + tr C/det C;
 //! - Voigt order for in-plane tensors: (11, 22, 12), strain vector (E11, E22, 2E12);
 //! - pressure loads are *external* loads (they enter the residual with a minus sign);
@@ -97,28 +102,17 @@ fn neo_hookean_voigt<F: Float>(c: F, c11: F, c22: F, c12: F) -> Voigt<F> {
     )
 }
 
-/// Deformation gradient F = Σ_n x_n ⊗ g_n (3×2) of the flat triangle, as `f[i][a]`.
-#[inline(always)]
-fn deformation_gradient<F: Float>(g: &SMatrix<F, 3, 2>, x: &SVector<F, 9>) -> [[F; 2]; 3] {
-    let mut f = [[F::zero(); 2]; 3];
-    for (i, fi) in f.iter_mut().enumerate() {
-        for (a, fia) in fi.iter_mut().enumerate() {
-            *fia = x[i] * g[(0, a)] + x[3 + i] * g[(1, a)] + x[6 + i] * g[(2, a)];
-        }
-    }
-    f
-}
-
 /// The triangle kernel shared by both materials: kinematics, f = s·Bᵀ, K = BᵀDB + geometric part.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // index loops mirror the B-matrix formulas
 fn triangle_kernel<F: Float>(
     scale: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
     material: impl FnOnce(F, F, F) -> Voigt<F>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>) {
-    let (w, force, k, _) = triangle_kernel_parts(scale, g, x, material, true);
+    let (w, force, k, _) = triangle_kernel_parts(scale, g, x_ref, u, material, true);
     (w, force, k)
 }
 
@@ -129,13 +123,16 @@ fn triangle_kernel<F: Float>(
 fn triangle_kernel_parts<F: Float>(
     scale: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
     material: impl FnOnce(F, F, F) -> Voigt<F>,
     with_geo: bool,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, [[F; 3]; 3]) {
-    let f = deformation_gradient(g, x);
-    let dot = |a: usize, b: usize| f[0][a] * f[0][b] + f[1][a] * f[1][b] + f[2][a] * f[2][b];
-    let (w, s, d) = material(dot(0, 0), dot(1, 1), dot(0, 1));
+    // the triangle's one kinematics (displacement form): F = Q + H, C = I + 2E from u
+    let (fm, e) = crate::membrane::tri3::kinematics(g, x_ref, u);
+    let f: [[F; 2]; 3] = std::array::from_fn(|i| [fm[(i, 0)], fm[(i, 1)]]);
+    let (two, one) = (F::of(2.0), F::one());
+    let (w, s, d) = material(one + two * e[0], one + two * e[1], two * e[2]);
 
     // B (3×9): δ(E11, E22, 2E12) = B δx, column 3n+i
     let mut b = [[F::zero(); 9]; 3];
@@ -213,12 +210,14 @@ pub fn mooney_triangle_parts_hand<F: Float>(
     h0: F,
     area0: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
     let (w, f, k_m, geo) = triangle_kernel_parts(
         area0 * h0,
         g,
-        x,
+        x_ref,
+        u,
         |c11, c22, c12| mooney_voigt(c1, c2, c11, c22, c12),
         false,
     );
@@ -231,12 +230,14 @@ pub fn neo_hookean_triangle_parts_hand<F: Float>(
     h0: F,
     area0: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>, SMatrix<F, 9, 9>) {
     let (w, f, k_m, geo) = triangle_kernel_parts(
         area0 * h0,
         g,
-        x,
+        x_ref,
+        u,
         |c11, c22, c12| neo_hookean_voigt(c, c11, c22, c12),
         false,
     );
@@ -310,9 +311,10 @@ pub fn mooney_triangle_hand<F: Float>(
     h0: F,
     area0: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>) {
-    triangle_kernel(area0 * h0, g, x, |c11, c22, c12| {
+    triangle_kernel(area0 * h0, g, x_ref, u, |c11, c22, c12| {
         mooney_voigt(c1, c2, c11, c22, c12)
     })
 }
@@ -332,9 +334,10 @@ pub fn neo_hookean_triangle_hand<F: Float>(
     h0: F,
     area0: F,
     g: &SMatrix<F, 3, 2>,
-    x: &SVector<F, 9>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<F, 9>,
 ) -> (F, SVector<F, 9>, SMatrix<F, 9, 9>) {
-    triangle_kernel(area0 * h0, g, x, |c11, c22, c12| {
+    triangle_kernel(area0 * h0, g, x_ref, u, |c11, c22, c12| {
         neo_hookean_voigt(c, c11, c22, c12)
     })
 }
@@ -429,7 +432,9 @@ pub fn pressure_axisym_hand<F: Float>(
 }
 
 /// Energy, internal force and stiffness of an axisymmetric 2-node incompressible Mooney membrane
-/// (conical frustum), dofs (r0, z0, r1, z1), reference nodes `x_ref = (R0, Z0, R1, Z1)`.
+/// (conical frustum), dofs (r0, z0, r1, z1), reference nodes `x_ref = (R0, Z0, R1, Z1)`, at the
+/// displacements u (a = λs², b = λθ² formed from u by the frustum's kinematics
+/// [`crate::membrane::axisym2::strain`], a = 1 + 2E_ss, b = 1 + 2E_θθ).
 ///
 /// Uses the Mooney energy of Oden & Kubitza Eq. (42) with the incompressible invariants
 /// Eqs. (44)–(45) for C = diag(λs², λθ²); the axisymmetric element is not in the paper and was
@@ -451,7 +456,7 @@ pub fn mooney_axisym_hand<F: Float>(
     c2: F,
     h0: F,
     x_ref: &SVector<F, 4>,
-    x: &SVector<F, 4>,
+    u: &SVector<F, 4>,
 ) -> (F, SVector<F, 4>, SMatrix<F, 4, 4>) {
     let one = F::one();
     let two = F::of(2.0);
@@ -460,9 +465,12 @@ pub fn mooney_axisym_hand<F: Float>(
     let (dr_ref, dz_ref) = (x_ref[2] - x_ref[0], x_ref[3] - x_ref[1]);
     let l0sq = dr_ref * dr_ref + dz_ref * dz_ref;
     let l0 = num_traits::Float::sqrt(l0sq);
-    let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
+    // current Δr, Δz from the displacements (ΔX + Δu, never x = X + u)
+    let (dr, dz) = (dr_ref + (u[2] - u[0]), dz_ref + (u[3] - u[1]));
+    // the frustum's one kinematics: a = 1 + 2E_ss, b = 1 + 2E_θθ from u
+    let strain = |xi: F| crate::membrane::axisym2::strain(x_ref, u, xi);
     // meridional stretch squared, constant over the element
-    let a = (dr * dr + dz * dz) / l0sq;
+    let a = one + two * strain(F::zero())[0];
     let ia = one / a;
     let ia2 = ia * ia;
     let two_l0 = two / l0sq;
@@ -477,9 +485,10 @@ pub fn mooney_axisym_hand<F: Float>(
     for (xi, _) in crate::quadrature::unit_rule::<F, 2>() {
         let n0 = one - xi;
         let rr = n0 * x_ref[0] + xi * x_ref[2];
-        let r = n0 * x[0] + xi * x[2];
         let ir2 = one / (rr * rr);
-        let b = r * r * ir2;
+        let b = one + two * strain(xi)[1];
+        // r/R = λθ = √b
+        let r = num_traits::Float::sqrt(b) * rr;
         let ib = one / b;
         let ib2 = ib * ib;
         let iab = ia * ib;
@@ -530,7 +539,7 @@ pub fn mooney_axisym_geometric_hand<F: Float>(
     c2: F,
     h0: F,
     x_ref: &SVector<F, 4>,
-    x: &SVector<F, 4>,
+    u: &SVector<F, 4>,
 ) -> SMatrix<F, 4, 4> {
     let one = F::one();
     let two = F::of(2.0);
@@ -538,8 +547,8 @@ pub fn mooney_axisym_geometric_hand<F: Float>(
     let (dr_ref, dz_ref) = (x_ref[2] - x_ref[0], x_ref[3] - x_ref[1]);
     let l0sq = dr_ref * dr_ref + dz_ref * dz_ref;
     let l0 = num_traits::Float::sqrt(l0sq);
-    let (dr, dz) = (x[2] - x[0], x[3] - x[1]);
-    let a = (dr * dr + dz * dz) / l0sq;
+    let strain = |xi: F| crate::membrane::axisym2::strain(x_ref, u, xi);
+    let a = one + two * strain(F::zero())[0];
     let ia = one / a;
     let mut k = SMatrix::<F, 4, 4>::zeros();
     let mut coef_aa = F::zero();
@@ -547,9 +556,8 @@ pub fn mooney_axisym_geometric_hand<F: Float>(
     for (xi, _) in crate::quadrature::unit_rule::<F, 2>() {
         let n0 = one - xi;
         let rr = n0 * x_ref[0] + xi * x_ref[2];
-        let r = n0 * x[0] + xi * x[2];
         let ir2 = one / (rr * rr);
-        let b = r * r * ir2;
+        let b = one + two * strain(xi)[1];
         let ib = one / b;
         let iab = ia * ib;
         let wa = c1 * (one - ia * iab) + c2 * (b - ia * ia);
@@ -609,6 +617,11 @@ mod tests {
         let g =
             SMatrix::<f64, 3, 2>::new(-g1[0] - g2[0], -g1[1] - g2[1], g1[0], g1[1], g2[0], g2[1]);
         (g, 0.5 * det, xr)
+    }
+
+    /// The reference positions of [`reference_triangle`]'s nodes in 3-D (z = 0).
+    fn flat_reference(xr: &[[f64; 2]; 3]) -> SVector<f64, 9> {
+        SVector::from_fn(|j, _| if j % 3 == 2 { 0.0 } else { xr[j / 3][j % 3] })
     }
 
     /// Rotation matrix from an axis-angle vector (Rodrigues).
@@ -708,6 +721,7 @@ mod tests {
         let mut rng = TestRng::new(12345);
         for case in 0..8 {
             let (g, a0, xr) = reference_triangle(&mut rng);
+            let x0 = flat_reference(&xr);
             let x = deformed_triangle(&mut rng, &xr, 0.1);
             let (c1, c2, h0) = (
                 rng.range(0.5, 10.0),
@@ -715,11 +729,11 @@ mod tests {
                 rng.range(0.01, 0.2),
             );
 
-            let (e, _, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, &x);
+            let (e, _, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, &x0, &(x - x0));
             // energy agrees with the material crate's W
             let fm = {
-                let fd = deformation_gradient(&g, &x);
-                let dot = |a: usize, b: usize| (0..3).map(|i| fd[i][a] * fd[i][b]).sum::<f64>();
+                let fd = crate::membrane::tri3::gradient(&g, &x);
+                let dot = |a: usize, b: usize| fd.column(a).dot(&fd.column(b));
                 Matrix2::new(dot(0, 0), dot(0, 1), dot(1, 0), dot(1, 1))
             };
             let ew = a0 * h0 * Mooney::new(c1, c2).unwrap().energy::<f64>(&fm);
@@ -734,35 +748,41 @@ mod tests {
             assert!((tri.area - a0).abs() < 1e-14 * a0);
             let states = || crate::verify::States::List(vec![x]);
             let mooney = Mooney::new(c1, c2).unwrap();
-            let report = crate::verify::Check::energy(|y| tri.energy(&mooney, &y))
-                .name("hand Mooney triangle")
-                .candidate("hand", |y| {
-                    let (_, f, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, y);
-                    (f, k)
-                })
-                .candidate_energy("hand", |y| mooney_triangle_hand(c1, c2, h0, a0, &g, y).0)
-                .states(states())
-                .run();
+            let report = crate::verify::Check::energy(|y| {
+                tri.energy(&mooney, &x0, &crate::verify::displacement(&y, &x0))
+            })
+            .name("hand Mooney triangle")
+            .candidate("hand", |y| {
+                let (_, f, k) = mooney_triangle_hand(c1, c2, h0, a0, &g, &x0, &(y - x0));
+                (f, k)
+            })
+            .candidate_energy("hand", |y| {
+                mooney_triangle_hand(c1, c2, h0, a0, &g, &x0, &(y - x0)).0
+            })
+            .states(states())
+            .run();
             assert!(report.passed(), "case {case}:\n{report}");
             let neo = NeoHookean::new(c1).unwrap();
-            let report = crate::verify::Check::energy(|y| tri.energy(&neo, &y))
-                .name("hand neo-Hookean triangle")
-                .candidate("hand", |y| {
-                    let (_, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, y);
-                    (f, k)
-                })
-                .states(states())
-                .run();
+            let report = crate::verify::Check::energy(|y| {
+                tri.energy(&neo, &x0, &crate::verify::displacement(&y, &x0))
+            })
+            .name("hand neo-Hookean triangle")
+            .candidate("hand", |y| {
+                let (_, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, &x0, &(y - x0));
+                (f, k)
+            })
+            .states(states())
+            .run();
             assert!(report.passed(), "case {case}:\n{report}");
             assert_close(&k, &k.transpose(), 1e-14, "mooney K symmetric");
 
-            let (e, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, &x);
+            let (e, f, k) = neo_hookean_triangle_hand(c1, h0, a0, &g, &x0, &(x - x0));
             let ew = a0 * h0 * NeoHookean::new(c1).unwrap().energy::<f64>(&fm);
             assert!(
                 (e - ew).abs() <= 1e-12 * ew.abs().max(1.0),
                 "case {case}: nh energy {e} vs {ew}"
             );
-            let (em, fmo, km) = mooney_triangle_hand(c1, 0.0, h0, a0, &g, &x);
+            let (em, fmo, km) = mooney_triangle_hand(c1, 0.0, h0, a0, &g, &x0, &(x - x0));
             assert!((e - em).abs() <= 1e-13 * em.abs());
             assert_close(&f, &fmo, 1e-13, "neo-Hookean = Mooney(C2=0) force");
             assert_close(&k, &km, 1e-13, "neo-Hookean = Mooney(C2=0) stiffness");
@@ -774,6 +794,7 @@ mod tests {
         let mut rng = TestRng::new(99);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
+            let x0 = flat_reference(&xr);
             let rot = rotation([
                 rng.range(-2.0, 2.0),
                 rng.range(-2.0, 2.0),
@@ -784,7 +805,7 @@ mod tests {
                 let p = rot * Vector3::new(xr[n][0], xr[n][1], 0.0) + Vector3::new(0.3, -0.2, 1.1);
                 x.fixed_rows_mut::<3>(3 * n).copy_from(&p);
             }
-            let (e, f, k) = mooney_triangle_hand(2.0, 0.5, 0.1, a0, &g, &x);
+            let (e, f, k) = mooney_triangle_hand(2.0, 0.5, 0.1, a0, &g, &x0, &(x - x0));
             assert!(e.abs() < 1e-13 && max_abs(&f) < 1e-13, "e {e}, f {f}");
             // rigid translations are in the kernel of K
             let t = SVector::<f64, 9>::from_fn(|j, _| if j % 3 == 0 { 1.0 } else { 0.0 });
@@ -905,18 +926,20 @@ mod tests {
                 rng.range(0.0, 3.0),
                 rng.range(0.01, 0.2),
             );
-            let (e, _, k) = mooney_axisym_hand(c1, c2, h0, &xr, &x);
+            let (e, _, k) = mooney_axisym_hand(c1, c2, h0, &xr, &(x - xr));
             // against the AD Hessian of the frustum's energy (Axisym2, same reference) and FD
             let el = crate::membrane::Axisym2::new(xr, h0).unwrap();
             let m = Mooney::new(c1, c2).unwrap();
-            let report = crate::verify::Check::energy(|y| el.energy(&m, &y))
-                .name("hand frustum")
-                .candidate("hand", |y| {
-                    let (_, f, k) = mooney_axisym_hand(c1, c2, h0, &xr, y);
-                    (f, k)
-                })
-                .states(crate::verify::States::List(vec![x]))
-                .run();
+            let report = crate::verify::Check::energy(|y| {
+                el.energy(&m, &crate::verify::displacement(&y, &xr))
+            })
+            .name("hand frustum")
+            .candidate("hand", |y| {
+                let (_, f, k) = mooney_axisym_hand(c1, c2, h0, &xr, &(y - xr));
+                (f, k)
+            })
+            .states(crate::verify::States::List(vec![x]))
+            .run();
             assert!(report.passed(), "case {case}:\n{report}");
             assert_close(&k, &k.transpose(), 1e-15, "axisym K symmetric");
 
@@ -944,7 +967,7 @@ mod tests {
         // undeformed and rigidly translated in z: no energy, no force
         let (xr, _) = random_axisym(&mut rng, false);
         let x = xr + SVector::<f64, 4>::new(0.0, 0.7, 0.0, 0.7);
-        let (e, f, _) = mooney_axisym_hand(2.0, 0.3, 0.1, &xr, &x);
+        let (e, f, _) = mooney_axisym_hand(2.0, 0.3, 0.1, &xr, &(x - xr));
         assert!(e.abs() < 1e-13 && max_abs(&f) < 1e-13);
     }
 
@@ -960,16 +983,30 @@ mod tests {
         let mut rng = TestRng::new(5);
         for _ in 0..5 {
             let (g, a0, xr) = reference_triangle(&mut rng);
+            let x0 = flat_reference(&xr);
             let x = deformed_triangle(&mut rng, &xr, 0.1);
-            let (e, f, k) = mooney_triangle_hand(3.0, 0.5, 0.1, a0, &g, &x);
-            let (e32, f32_, k32) =
-                mooney_triangle_hand(3.0f32, 0.5, 0.1, a0 as f32, &cast(&g), &cast(&x));
+            let (e, f, k) = mooney_triangle_hand(3.0, 0.5, 0.1, a0, &g, &x0, &(x - x0));
+            let (e32, f32_, k32) = mooney_triangle_hand(
+                3.0f32,
+                0.5,
+                0.1,
+                a0 as f32,
+                &cast(&g),
+                &cast(&x0),
+                &cast(&(x - x0)),
+            );
             assert!((e32 as f64 - e).abs() < 1e-4 * e.abs().max(1e-3));
             assert_close(&back(&f32_), &f, 1e-3, "f32 force");
             assert_close(&back(&k32), &k, 1e-3, "f32 stiffness");
-            let (_, f32_, k32) =
-                neo_hookean_triangle_hand(3.0f32, 0.1, a0 as f32, &cast(&g), &cast(&x));
-            let (_, f, k) = neo_hookean_triangle_hand(3.0, 0.1, a0, &g, &x);
+            let (_, f32_, k32) = neo_hookean_triangle_hand(
+                3.0f32,
+                0.1,
+                a0 as f32,
+                &cast(&g),
+                &cast(&x0),
+                &cast(&(x - x0)),
+            );
+            let (_, f, k) = neo_hookean_triangle_hand(3.0, 0.1, a0, &g, &x0, &(x - x0));
             assert_close(&back(&f32_), &f, 1e-3, "f32 nh force");
             assert_close(&back(&k32), &k, 1e-3, "f32 nh stiffness");
             let (q32, l32) = pressure_triangle_hand(1.5f32, &cast(&x));
@@ -980,8 +1017,8 @@ mod tests {
             assert!(s32.iter().all(|v| v.abs() < 1e-5));
         }
         let (xr, x) = random_axisym(&mut rng, false);
-        let (_, f, k) = mooney_axisym_hand(3.0, 0.5, 0.1, &xr, &x);
-        let (_, f32_, k32) = mooney_axisym_hand(3.0f32, 0.5, 0.1, &cast(&xr), &cast(&x));
+        let (_, f, k) = mooney_axisym_hand(3.0, 0.5, 0.1, &xr, &(x - xr));
+        let (_, f32_, k32) = mooney_axisym_hand(3.0f32, 0.5, 0.1, &cast(&xr), &cast(&(x - xr)));
         assert_close(&back(&f32_), &f, 1e-3, "f32 axisym force");
         assert_close(&back(&k32), &k, 1e-3, "f32 axisym stiffness");
         let (q, l) = pressure_axisym_hand(1.5, &x);

@@ -5,11 +5,16 @@
 //! gradient is the 3×2 matrix F = Σ_N x_N ⊗ g_N, the in-plane Cauchy–Green tensor C = FᵀF
 //! (Eq. 6: C_αβ = δ_αβ + 2γ_αβ), and the element energy Π_e = A₀ h₀ W(C).
 //!
+//! Every route works in displacement form (see [`kinematics`]): F = Q + H with Q = ∂X/∂y and
+//! H = ∂u/∂y, and C = I + 2E with E = ½(QᵀH + HᵀQ + HᵀH) formed from u, so that f32 loses no digit
+//! to |X| ≫ |u| or to C − I on a large flat membrane near its reference state. Every route takes
+//! the reference positions X and the displacements u; forces and tangents are ∂/∂u = ∂/∂x.
+//!
 //! Two AD routes give the same force and tangent:
 //! - [`Tri3::force_and_stiffness_ad`]: Π_e written once over `Dual2SVec<F, 9>` — the reference;
 //! - [`Tri3::force_and_stiffness`]: AD of W with respect to the 3 components of C only
-//!   (`Dual2SVec<F, 3>`, ~100× cheaper), chained with the exact quadratic kinematics C(x):
-//!   f = A₀h₀ Bᵀ∂W/∂v, K = A₀h₀ (Bᵀ ∂²W/∂v² B + Σ_k ∂W/∂v_k ∂²v_k/∂x²), v = (C₁₁, C₂₂, C₁₂).
+//!   (`Dual2SVec<F, 3>`, ~100× cheaper), chained with the exact quadratic kinematics C(u):
+//!   f = A₀h₀ Bᵀ∂W/∂v, K = A₀h₀ (Bᵀ ∂²W/∂v² B + Σ_k ∂W/∂v_k ∂²v_k/∂u²), v = (C₁₁, C₂₂, C₁₂).
 //!   The chain rule is generic in W (no material formula is written by hand), so any energy works.
 //!
 //! Any [`ConstitutiveLaw`] on the membrane strain vector e = (E₁₁, E₂₂, E₁₂) (Green–Lagrange, local
@@ -21,6 +26,7 @@
 //! - [`Tri3::force_and_stiffness_reference`]: e(u) and its derivatives by AD in the 9 dofs
 //!   (`Dual2SVec<F, 9>`), composed with the law's response by the chain rule only.
 use crate::ad;
+use crate::material::membrane_law::cauchy_green;
 use crate::material::{ConstitutiveLaw, MembraneEnergy};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, Matrix3x2, SMatrix, SVector, Vector3};
@@ -133,31 +139,48 @@ impl<F: Float> Tri3<F> {
         })
     }
 
-    /// Deformation gradient F = Σ_N x_N ⊗ g_N (3×2) of the current positions x (9).
+    /// The linear map Σ_N v_N ⊗ g_N (3×2) of nine nodal values v: the deformation gradient of
+    /// positions, Q = ∂X/∂y of the reference positions, H = ∂u/∂y of the displacements.
     #[inline]
-    pub fn deformation_gradient<T: Scalar<F>>(&self, x: &SVector<T, 9>) -> Matrix3x2<T> {
-        Matrix3x2::from_fn(|i, alpha| {
-            x[i] * self.g[(0, alpha)]
-                + x[3 + i] * self.g[(1, alpha)]
-                + x[6 + i] * self.g[(2, alpha)]
-        })
+    pub fn deformation_gradient<T: Scalar<F>>(&self, v: &SVector<T, 9>) -> Matrix3x2<T> {
+        gradient(&self.g, v)
     }
 
-    /// In-plane right Cauchy–Green tensor C = FᵀF (Eq. 6).
+    /// The kinematics of every route (see [`kinematics`]): F = Q + H and e = (E₁₁, E₂₂, E₁₂).
     #[inline]
-    pub fn right_cauchy_green<T: Scalar<F>>(&self, x: &SVector<T, 9>) -> Matrix2<T> {
-        let f = self.deformation_gradient(x);
-        f.transpose() * f
+    pub fn kinematics<T: Scalar<F>>(
+        &self,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<T, 9>,
+    ) -> (Matrix3x2<T>, SVector<T, 3>) {
+        kinematics(&self.g, x_ref, u)
     }
 
-    /// Element strain energy Π_e = A₀ h₀ W(C), generic over the scalar (Eq. 34).
+    /// In-plane right Cauchy–Green tensor C = I + 2E (Eq. 6), E from the displacements.
     #[inline]
-    pub fn energy<T: Scalar<F>, M: MembraneEnergy<F>>(&self, m: &M, x: &SVector<T, 9>) -> T {
-        m.energy(&self.right_cauchy_green(x)) * (self.area * self.thickness)
+    pub fn right_cauchy_green<T: Scalar<F>>(
+        &self,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<T, 9>,
+    ) -> Matrix2<T> {
+        cauchy_green::<F, T>(&self.strain(x_ref, u))
     }
 
-    fn check(&self, c: &Matrix2<F>) -> Result<(), Tri3Error> {
-        let det_c = crate::scalar::det2(c);
+    /// Element strain energy Π_e = A₀ h₀ W(C), generic over the scalar (Eq. 34), with
+    /// C = I + 2E and E formed from the displacements u (the reference positions `x_ref`).
+    #[inline]
+    pub fn energy<T: Scalar<F>, M: MembraneEnergy<F>>(
+        &self,
+        m: &M,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<T, 9>,
+    ) -> T {
+        m.energy(&self.right_cauchy_green(x_ref, u)) * (self.area * self.thickness)
+    }
+
+    /// det C > 0 with C = FᵀF of the current deformation gradient F = Q + H.
+    fn check(&self, f: &Matrix3x2<F>) -> Result<(), Tri3Error> {
+        let det_c = crate::scalar::det2(&(f.transpose() * f));
         if det_c.as_f64() > 0.0 && det_c.is_finite() {
             Ok(())
         } else {
@@ -167,15 +190,17 @@ impl<F: Float> Tri3<F> {
         }
     }
 
-    /// Internal force ∂Π_e/∂x and tangent ∂²Π_e/∂x² by AD of the whole element energy
-    /// (`Dual2SVec<F, 9>`): the reference route, Eq. (48)/(50) without any hand algebra.
+    /// Internal force ∂Π_e/∂u (= ∂Π_e/∂x) and tangent ∂²Π_e/∂u² by AD of the whole element
+    /// energy in the displacements (`Dual2SVec<F, 9>`): the reference route, Eq. (48)/(50)
+    /// without any hand algebra.
     pub fn force_and_stiffness_ad<M: MembraneEnergy<F>>(
         &self,
         m: &M,
-        x: &SVector<F, 9>,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
-        self.check(&self.right_cauchy_green(x))?;
-        Ok(ad::energy_hessian(|x| self.energy(m, &x), x))
+        self.check(&self.kinematics(x_ref, u).0)?;
+        Ok(ad::energy_hessian(|u| self.energy(m, x_ref, &u), u))
     }
 
     /// Internal force and tangent by material-level AD chained with the exact kinematics (the
@@ -184,11 +209,12 @@ impl<F: Float> Tri3<F> {
     pub fn force_and_stiffness<M: MembraneEnergy<F>>(
         &self,
         m: &M,
-        x: &SVector<F, 9>,
+        x_ref: &SVector<F, 9>,
+        u: &SVector<F, 9>,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
-        let f = self.deformation_gradient(x);
-        let c = f.transpose() * f;
-        self.check(&c)?;
+        let (f, e) = self.kinematics(x_ref, u);
+        self.check(&f)?;
+        let c = cauchy_green::<F, F>(&e);
         // v = (C11, C22, C12); W as a function of v, the off-diagonal entered symmetrically.
         let v = SVector::<F, 3>::new(c[(0, 0)], c[(1, 1)], c[(0, 1)]);
         let (w, dw, d2w) = ad::material_hessian(
@@ -197,7 +223,7 @@ impl<F: Float> Tri3<F> {
         );
         let scale = self.area * self.thickness;
         let (f0, f1) = (f.column(0).into_owned(), f.column(1).into_owned());
-        // B = ∂v/∂x (3×9): ∂C11/∂x_N = 2 g_N0 F₀, ∂C22/∂x_N = 2 g_N1 F₁, ∂C12/∂x_N = g_N0 F₁ + g_N1 F₀
+        // B = ∂v/∂u (3×9): ∂C11/∂u_N = 2 g_N0 F₀, ∂C22/∂u_N = 2 g_N1 F₁, ∂C12/∂u_N = g_N0 F₁ + g_N1 F₀
         let mut b = SMatrix::<F, 3, 9>::zeros();
         for n in 0..3 {
             let (ga, gb) = (self.g[(n, 0)], self.g[(n, 1)]);
@@ -230,21 +256,10 @@ impl<F: Float> Tri3<F> {
     }
 
     /// Green–Lagrange strain e = (E₁₁, E₂₂, E₁₂) in the local reference frame from the reference
-    /// positions and the displacements (any scalar in u): with Q = Σ X_N ⊗ g_N (orthonormal
-    /// columns) and H = Σ u_N ⊗ g_N, E = ½(QᵀH + HᵀQ + HᵀH).
+    /// positions and the displacements (any scalar in u), by [`kinematics`].
     #[inline]
     pub fn strain<T: Scalar<F>>(&self, x_ref: &SVector<F, 9>, u: &SVector<T, 9>) -> SVector<T, 3> {
-        let q = self.deformation_gradient(x_ref);
-        let h = self.deformation_gradient(u);
-        let (h0, h1) = (h.column(0), h.column(1));
-        let qh = |a: usize, hc: &nalgebra::Matrix3x1<T>| {
-            hc[0] * q[(0, a)] + hc[1] * q[(1, a)] + hc[2] * q[(2, a)]
-        };
-        let (h0, h1) = (h0.into_owned(), h1.into_owned());
-        let e11 = qh(0, &h0) + h0.dot(&h0) * F::HALF;
-        let e22 = qh(1, &h1) + h1.dot(&h1) * F::HALF;
-        let e12 = (qh(0, &h1) + qh(1, &h0) + h0.dot(&h1)) * F::HALF;
-        SVector::from([e11, e22, e12])
+        self.kinematics(x_ref, u).1
     }
 
     /// Internal force and algorithmic tangent of any law at the end of a step of length `dt` from
@@ -259,11 +274,8 @@ impl<F: Float> Tri3<F> {
         history: &[L::State],
         dt: F,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
-        // displacement form: F = Q + H with Q = ∂X/∂y and H = ∂u/∂y, never x = X + u (whose
-        // rounding would cost u its low digits where |X| ≫ |u|, as in f32)
-        let f = self.deformation_gradient(x_ref) + self.deformation_gradient(u);
-        self.check(&(f.transpose() * f))?;
-        let e = self.strain(x_ref, u);
+        let (f, e) = self.kinematics(x_ref, u);
+        self.check(&f)?;
         let virgin;
         let state = match history.first() {
             Some(s) => s,
@@ -318,7 +330,7 @@ impl<F: Float> Tri3<F> {
         history: &[L::State],
         dt: F,
     ) -> Result<(F, SVector<F, 9>, SMatrix<F, 9, 9>), Tri3Error> {
-        self.check(&self.right_cauchy_green(&(x_ref + u)))?;
+        self.check(&self.kinematics(x_ref, u).0)?;
         let mut e = SVector::<F, 3>::zeros();
         let mut de = SMatrix::<F, 3, 9>::zeros();
         let mut d2e = [SMatrix::<F, 9, 9>::zeros(); 3];
@@ -355,4 +367,36 @@ impl<F: Float> Tri3<F> {
         let virgin = m.initial_state();
         out[0] = m.advance(&e, history.first().unwrap_or(&virgin), dt);
     }
+}
+
+/// The linear map Σ_N v_N ⊗ g_N (3×2) of nine nodal values v (positions or displacements).
+#[inline]
+pub fn gradient<F: Float, T: Scalar<F>>(g: &SMatrix<F, 3, 2>, v: &SVector<T, 9>) -> Matrix3x2<T> {
+    Matrix3x2::from_fn(|i, alpha| {
+        v[i] * g[(0, alpha)] + v[3 + i] * g[(1, alpha)] + v[6 + i] * g[(2, alpha)]
+    })
+}
+
+/// The triangle's kinematics in displacement form, shared by every route (production, element
+/// AD, the hand kernels of [`crate::membrane::hand`]): with Q = Σ X_N ⊗ g_N (orthonormal
+/// columns, the reference frame) and H = Σ u_N ⊗ g_N, the deformation gradient F = Q + H and the
+/// Green–Lagrange strain e = (E₁₁, E₂₂, E₁₂), E = ½(QᵀH + HᵀQ + HᵀH) (Eq. 6, C = I + 2E). The
+/// positions x = X + u are never formed: their rounding would cost u its low digits where
+/// |X| ≫ |u| (f32 on a large flat membrane near its reference state), and C − I would cancel
+/// what is left.
+#[inline]
+pub fn kinematics<F: Float, T: Scalar<F>>(
+    g: &SMatrix<F, 3, 2>,
+    x_ref: &SVector<F, 9>,
+    u: &SVector<T, 9>,
+) -> (Matrix3x2<T>, SVector<T, 3>) {
+    let q = gradient(g, x_ref);
+    let h = gradient(g, u);
+    let (h0, h1) = (h.column(0).into_owned(), h.column(1).into_owned());
+    let qh = |a: usize, hc: &Vector3<T>| hc[0] * q[(0, a)] + hc[1] * q[(1, a)] + hc[2] * q[(2, a)];
+    let e11 = qh(0, &h0) + h0.dot(&h0) * F::HALF;
+    let e22 = qh(1, &h1) + h1.dot(&h1) * F::HALF;
+    let e12 = (qh(0, &h1) + qh(1, &h0) + h0.dot(&h1)) * F::HALF;
+    let f = Matrix3x2::from_fn(|i, a| h[(i, a)] + q[(i, a)]);
+    (f, SVector::from([e11, e22, e12]))
 }

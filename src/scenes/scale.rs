@@ -205,12 +205,12 @@ fn kernels_only(model: &crate::model::Model<f64, Tri3<f64>, Mooney<f64>, 9>, ful
         .zip(&model.connectivity)
         .with_min_len(256)
         .map(|(e, conn)| {
-            let x = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]] + full[conn[i]]);
-            let (w, f, k) = e.force_and_stiffness(&model.material, &x).unwrap_or((
-                0.0,
-                SVector::zeros(),
-                nalgebra::SMatrix::zeros(),
-            ));
+            let x_ref = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]]);
+            let u = SVector::<f64, 9>::from_fn(|i, _| full[conn[i]]);
+            let x = x_ref + u;
+            let (w, f, k) = e
+                .force_and_stiffness(&model.material, &x_ref, &u)
+                .unwrap_or((0.0, SVector::zeros(), nalgebra::SMatrix::zeros()));
             let (q, l) = triangle_load_and_stiffness(model.pressure, &x);
             w + f[0] + k[(0, 0)] + q[0] + l[(0, 1)]
         })

@@ -56,9 +56,11 @@
 //!
 //! let x_ref = [Vector3::zeros(), Vector3::x(), Vector3::y()];
 //! let (tri, mat) = (Tri3::new(x_ref, 0.1).unwrap(), NeoHookean::new(1.0).unwrap());
-//! let report = Check::energy(|x| tri.energy(&mat, &x))
-//!     .hand_tangent(|x| neo_hookean_triangle_hand(1.0, 0.1, tri.area, &tri.g, x).2)
-//!     .states(States::positions(SVector::from_iterator(x_ref.iter().flatten().copied()), 3))
+//! let x0 = SVector::from_iterator(x_ref.iter().flatten().copied());
+//! // the states are positions x; the element takes (X, u = x − X)
+//! let report = Check::energy(|x| tri.energy(&mat, &x0, &dualfem::verify::displacement(&x, &x0)))
+//!     .hand_tangent(|x| neo_hookean_triangle_hand(1.0, 0.1, tri.area, &tri.g, &x0, &(x - x0)).2)
+//!     .states(States::positions(x0, 3))
 //!     .run();
 //! assert!(report.passed(), "{report}");
 //! ```
@@ -72,4 +74,4 @@ pub use harness::{
     Candidate, CandidateReport, Check, Comparison, Kind, Options, Report, Verdict, Worst,
 };
 pub use parametric::Parametric;
-pub use states::{rng, Deform, Rng, States};
+pub use states::{displacement, rng, Deform, Rng, States};

@@ -185,3 +185,13 @@ fn deform_positions<const N: usize>(
     }
     x
 }
+
+/// u = x − X over any scalar: the displacements of a state sampled as positions x
+/// ([`States::positions`]), for the element routes that take the reference positions and the
+/// displacements (X, u) — the derivatives in u are the derivatives in x.
+pub fn displacement<T: crate::scalar::Scalar<f64>, const N: usize>(
+    x: &SVector<T, N>,
+    x_ref: &SVector<f64, N>,
+) -> SVector<T, N> {
+    x.zip_map(x_ref, |a, b| a - b)
+}

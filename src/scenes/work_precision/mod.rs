@@ -80,9 +80,10 @@ fn path_err(e: impl std::fmt::Display) -> SceneError {
 pub enum Route {
     /// The production route: material-level AD chained with the exact kinematics (from u).
     Production,
-    /// AD of the whole element energy (`Dual2SVec<F, 4>`) in the positions x.
+    /// AD of the whole element energy (`Dual2SVec<F, 4>`) in the displacements u.
     ElementAd,
-    /// The paper's hand-derived matrices (`membrane::hand`), load stiffness included.
+    /// The paper's hand-derived matrices (`membrane::hand`, strains from u), load stiffness
+    /// included.
     Hand,
 }
 
@@ -122,21 +123,16 @@ impl<F: Float> Element<F, Mooney<F>, 4> for Routed<F> {
         };
         match self.route {
             Route::Production => self.element.internal(index, m, x_ref, u, history, dt),
-            Route::ElementAd => self
-                .element
-                .force_and_stiffness(m, &(x_ref + u))
-                .map_err(err),
+            Route::ElementAd => self.element.force_and_stiffness(m, u).map_err(err),
             Route::Hand => {
                 // the same admissibility check as the AD routes
-                self.element
-                    .force_and_stiffness(&crate::model::UnitTension, &(x_ref + u))
-                    .map_err(err)?;
+                self.element.admissible(u).map_err(err)?;
                 Ok(mooney_axisym_hand(
                     m.c1(),
                     m.c2(),
                     self.element.thickness,
                     &self.element.x_ref,
-                    &(x_ref + u),
+                    u,
                 ))
             }
         }
