@@ -863,7 +863,8 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
                 continue;
             };
             s.r.add(i, f[a] - q[a] * p);
-            // kernels work on positions x: an error ε|x| in x costs |K||x|ε in force
+            // an error ε|x| in x costs |K||x|ε in force: a bound (the triangle, frustum and shell
+            // kernels work from u, only the pressure load sees x; see `Evaluation::roundoff`)
             let kx: f64 = (0..N).map(|b| (kt[(a, b)] * xe[b]).as_f64().abs()).sum();
             s.magnitude
                 .add(i, f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx);

@@ -34,8 +34,12 @@ pub struct Evaluation<F: Float> {
     /// Stored strain energy.
     pub energy: F,
     /// Round-off floor of the residual: machine ε times the norm of the summed magnitudes of the
-    /// element contributions and of |K||x| (kernels see positions x, so an ε|x| error in x costs
-    /// |K||x|ε in force; R is a sum of terms much larger than itself near equilibrium).
+    /// element contributions and of |K||x| (an ε|x| error in x costs |K||x|ε in force; R is a sum
+    /// of terms much larger than itself near equilibrium). A bound, not an estimate: the triangle,
+    /// frustum and shell kernels work from the displacements u, so there only the follower
+    /// pressure load sees x; what the membranes lose is of order ε|K|ℓ (ℓ an element size: the
+    /// rounding of C = I + 2E in the material). On the thin flat disk in f32 the converged |R|
+    /// lies 30–100× below it (quarter disk of triangles) and 13–330× below it (50 frusta).
     pub roundoff: f64,
     /// Norm over the free dofs of the summed magnitudes of the element internal forces: the
     /// force scale of the convergence test where the load is small (near λ = 0 on a path).
