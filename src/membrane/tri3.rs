@@ -6,9 +6,11 @@
 //! (Eq. 6: C_αβ = δ_αβ + 2γ_αβ), and the element energy Π_e = A₀ h₀ W(C).
 //!
 //! Every route works in displacement form (see [`kinematics`]): F = Q + H with Q = ∂X/∂y and
-//! H = ∂u/∂y, and C = I + 2E with E = ½(QᵀH + HᵀQ + HᵀH) formed from u, so that f32 loses no digit
-//! to |X| ≫ |u| or to C − I on a large flat membrane near its reference state. Every route takes
-//! the reference positions X and the displacements u; forces and tangents are ∂/∂u = ∂/∂x.
+//! H = ∂u/∂y, and C = I + 2E with E = ½(QᵀH + HᵀQ + HᵀH) formed from u, so that the kinematics
+//! lose no digit to |X| ≫ |u| or to C − I on a large flat membrane near its reference state in f32
+//! (what remains is the material's own rounding of C = I + 2E, the same in every route). Every
+//! route takes the reference positions X and the displacements u; forces and tangents are
+//! ∂/∂u = ∂/∂x.
 //!
 //! Two AD routes give the same force and tangent:
 //! - [`Tri3::force_and_stiffness_ad`]: Π_e written once over `Dual2SVec<F, 9>` — the reference;
