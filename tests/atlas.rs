@@ -242,7 +242,7 @@ fn one_correction_creep_schemes_are_less_accurate_than_newton() {
 
 #[test]
 fn tangent_routes_agree_on_the_balloon() {
-    let s = dualfem::scenes::work_precision::balloon().unwrap();
+    let s = dualfem::scenes::work_precision::balloon::study().unwrap();
     let at16: Vec<f64> = s
         .rows
         .iter()

@@ -13,7 +13,8 @@
 //! Rows that fail are left out: Gauss 2 × 3 (no first step on the thin cap, as in the stability
 //! atlas) and the load-reversal step Δq = 0.005, which at λ = 5.5 jumps past the snap onto an
 //! inverted state (det F < 0 at a Gauss point after 200 steps).
-use super::{cap_limit, cap_study, cap_worst, rel, SceneStudy};
+use super::caps::{cap_limit, cap_study, cap_worst};
+use super::{rel, SceneStudy};
 use crate::exact::shallow_cap::clamped_cap_limit_load;
 use crate::scenes::{cap, SceneError};
 
