@@ -41,15 +41,9 @@ pub fn disk_axisym_model<F: Float>(
     let pts: Vec<(F, F)> = (0..=n)
         .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
         .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
-    Ok(Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: Mooney::new(F::of(p.c1), F::of(p.c2))?,
-        pressure: F::of(disk_reference_pressure(p)),
-        constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
-    })
+    let constraints = vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())];
+    let pressure = disk_reference_pressure(p);
+    mooney_meridian(pts, p.thickness, (p.c1, p.c2), pressure, constraints)
 }
 
 /// p_ref = 4C₁H/a of the disk, kg/cm².
@@ -76,13 +70,32 @@ pub fn open_tube_model<F: Float>(
             (F::of(p.radius), F::of(z))
         })
         .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    let pressure = balloon_reference_pressure(p);
+    mooney_meridian(
+        pts,
+        p.thickness,
+        (p.c1, p.c2),
+        pressure,
+        vec![(2 * n + 1, F::zero())],
+    )
+}
+
+/// Mooney frusta along the meridian `pts` (r, z), wall thickness `thickness`, constants
+/// (C₁, C₂), the follower pressure `pressure` at λ = 1, the dofs `constraints` held.
+fn mooney_meridian<F: Float>(
+    pts: Vec<(F, F)>,
+    thickness: f64,
+    (c1, c2): (f64, f64),
+    pressure: f64,
+    constraints: Vec<(usize, F)>,
+) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
+    let mer = Meridian::new(pts, F::of(thickness))?;
     Ok(Model {
         x_ref: mer.x_ref(),
         elements: mer.elements,
         connectivity: mer.connectivity,
-        material: Mooney::new(F::of(p.c1), F::of(p.c2))?,
-        pressure: F::of(balloon_reference_pressure(p)),
-        constraints: vec![(2 * n + 1, F::zero())],
+        material: Mooney::new(F::of(c1), F::of(c2))?,
+        pressure: F::of(pressure),
+        constraints,
     })
 }

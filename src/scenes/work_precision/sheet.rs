@@ -10,25 +10,21 @@ pub fn study() -> Result<SceneStudy, SceneError> {
     let p = sheet::Params::paper(20.0);
     let reference = EDGE_FORCE_KG;
     let mut rows = Vec::new();
-    for n in [1, 2, 3, 4, 6, 8, 12] {
-        let (r, t) = timed(|| sheet::run::<f64>(&p, n))?;
-        rows.push(row(
+    let to_row = |(r, t): (sheet::EdgeForce, f64), precision| {
+        row(
             format!("tri-{}", r.elements),
             "production AD",
-            "f64",
+            precision,
             rel(r.edge_force_kg, reference),
             t,
             r.iterations,
-        ));
-        if let Ok((r, t)) = timed(|| sheet::run::<f32>(&p, n)) {
-            rows.push(row(
-                format!("tri-{}", r.elements),
-                "production AD",
-                "f32",
-                rel(r.edge_force_kg, reference),
-                t,
-                r.iterations,
-            ));
+        )
+    };
+    for n in [1, 2, 3, 4, 6, 8, 12] {
+        rows.push(to_row(timed(|| sheet::run::<f64>(&p, n))?, "f64"));
+        // an f32 run that fails has no row
+        if let Ok(run) = timed(|| sheet::run::<f32>(&p, n)) {
+            rows.push(to_row(run, "f32"));
         }
     }
     Ok(SceneStudy {
