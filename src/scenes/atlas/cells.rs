@@ -455,7 +455,9 @@ where
 }
 
 /// Pressure tangents on the disk (25 frusta, λ 1 → 1.5) and the balloon (32 frusta,
-/// λ 0.4 → 0.5, below its maximum).
+/// λ 0.4 → 0.5, below its maximum), whose boundaries are held or closed (the assembled tangent
+/// is symmetric), and on the open tube (32 frusta, λ 0.2 → 0.3), whose loaded end is free (it
+/// is not: the free-end term 2πpr).
 pub fn pressure_tangents() -> Result<Vec<AtlasCell>, SceneError> {
     let pd = disk::Params::hart_smith_crisp();
     let md = disk_axisym_model::<f64>(&pd, 25)?;
