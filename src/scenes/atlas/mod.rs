@@ -1,10 +1,9 @@
 //! The stability atlas: scenes × methods, each cell a real run whose outcome is what the code
-//! detected — the solver's typed error (`stalled`, `diverged`, `singular`, `inverted`) or spurious
-//! zero-energy modes of the unloaded tangent (`singular`), a jump
-//! of load control to a far branch (`wrong-branch`: the converged increment far larger than the
-//! tangent predictor's), a history that reverses direction (`oscillating`), a converged answer
-//! far from the reference (`inaccurate`), or `converged`. Pure data; the figure is drawn by
-//! `report::figures::atlas`.
+//! detected — the solver's typed error (`stalled`, `diverged`, `singular`, `inverted`),
+//! spurious zero-energy modes of the unloaded tangent (`singular`), a jump of load control to a
+//! far branch (`wrong-branch`: the converged increment far larger than the tangent predictor's),
+//! a history that reverses direction (`oscillating`), a converged answer far from the reference
+//! (`inaccurate`), or `converged`. Pure data; the figure is drawn by `report::figures::atlas`.
 pub mod cells;
 pub mod models;
 
