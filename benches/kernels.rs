@@ -152,7 +152,7 @@ fn shell_group<F: Float>(c: &mut Criterion, name: &str) {
     g.finish();
     let mut g = c.benchmark_group(format!("shell_construction_{name}"));
     g.bench_function("ad_element_new", |b| {
-        b.iter(|| Shell4::new(black_box(el.nodes), 4, 3).unwrap())
+        b.iter(|| Shell4::new(black_box(*el.nodes()), 4, 3).unwrap())
     });
     g.bench_function("hand_element_new", |b| {
         b.iter(|| ShellHandElement::new(black_box(hand), 4, 3))

@@ -56,7 +56,7 @@ fn large_rigid_rotation_of_the_meridian_leaves_meridional_strains_zero() {
     let (c, s) = (0.9f64.cos(), 0.9f64.sin());
     let (r0, z0) = (4.0, 2.0);
     let x = SVector::<f64, 12>::from_fn(|k, _| {
-        let nd = &el.nodes[k / 3];
+        let nd = &el.nodes()[k / 3];
         let (dr, dz) = (nd.r - r0, nd.z - z0);
         match k % 3 {
             0 => r0 + c * dr - s * dz + 20.0, // shift out to keep r > 0
@@ -123,7 +123,7 @@ fn constant_bending_state_of_a_plate() {
     )
     .unwrap();
     let x = SVector::<f64, 12>::from_fn(|k, _| {
-        let r = el.nodes[k / 3].r;
+        let r = el.nodes()[k / 3].r;
         match k % 3 {
             0 => r,
             1 => kappa * r * r / 2.0,
@@ -625,7 +625,7 @@ fn graded_meridian_gives_the_same_limit_load() {
     let lengths: Vec<f64> = mesh
         .elements
         .iter()
-        .map(|e| (e.nodes[3].z - e.nodes[0].z).hypot(e.nodes[3].r - e.nodes[0].r))
+        .map(|e| (e.nodes()[3].z - e.nodes()[0].z).hypot(e.nodes()[3].r - e.nodes()[0].r))
         .collect();
     assert!((lengths[0] / lengths[5] - 3.0).abs() < 0.05, "{lengths:?}");
     let model = Model {

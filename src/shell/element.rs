@@ -137,10 +137,19 @@ pub enum PressureKind {
 }
 
 /// One cubic shell-of-revolution element with its quadrature.
+///
+/// Its nodes are read through [`Shell4::nodes`] and cannot be edited after construction (the
+/// Gauss-point data are computed from them once):
+/// ```compile_fail
+/// fn thin_out(el: &mut dualfem::shell::Shell4<f64>) {
+///     el.nodes[0].h = 0.0;
+/// }
+/// ```
 #[derive(Debug, Clone)]
 pub struct Shell4<F: Float> {
-    /// Reference nodes.
-    pub nodes: [ShellNode<F>; 4],
+    /// Reference nodes (private: the Gauss-point data are precomputed from them in
+    /// [`Shell4::new`], so editing them would leave the element inconsistent).
+    nodes: [ShellNode<F>; 4],
     /// Follower or dead pressure.
     pub pressure: PressureKind,
     points: Vec<Point<F>>,
@@ -165,6 +174,11 @@ impl<F: Float> Shell4<F> {
             pressure: PressureKind::Follower,
             points,
         })
+    }
+
+    /// The reference nodes.
+    pub fn nodes(&self) -> &[ShellNode<F>; 4] {
+        &self.nodes
     }
 
     /// Reference data at (ξ, η) with quadrature weight w.

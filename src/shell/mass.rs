@@ -31,7 +31,7 @@ fn mass_points<F: Float>(el: &Shell4<F>) -> Vec<([F; 4], F, F)> {
             let mut dx_deta = Vector2::zeros();
             let mut radius = F::zero();
             for i in 0..4 {
-                let nd = &el.nodes[i];
+                let nd = &el.nodes()[i];
                 let a = nd.h * F::HALF;
                 let d = Vector2::new(nd.theta.cos(), nd.theta.sin());
                 dx_dxi += (Vector2::new(nd.r, nd.z) + d * (e * a)) * dphi[i];
@@ -57,7 +57,7 @@ pub fn shell_kinetic_energy<F: Float, T: Scalar<F>>(
     for (phi, eta, w) in mass_points(el) {
         let (mut vr, mut vz) = (T::zero(), T::zero());
         for i in 0..4 {
-            let nd = &el.nodes[i];
+            let nd = &el.nodes()[i];
             let ang = nd.theta + u[3 * i + 2];
             let a = nd.h * F::HALF * eta;
             vr += (v[3 * i] - v[3 * i + 2] * (a * ang.sin())) * phi[i];
@@ -99,7 +99,7 @@ pub fn shell_mass_closed_form<F: Float>(
                 0 => Vector2::new(phi[i], F::zero()),
                 1 => Vector2::new(F::zero(), phi[i]),
                 _ => {
-                    let nd = &el.nodes[i];
+                    let nd = &el.nodes()[i];
                     let ang = nd.theta + u[3 * i + 2];
                     Vector2::new(-ang.sin(), ang.cos()) * (phi[i] * eta * nd.h * F::HALF)
                 }
