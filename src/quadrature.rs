@@ -37,9 +37,27 @@ pub fn gauss_legendre<F: Float>(n: usize) -> Result<GaussLegendre<F>, GaussRuleE
     GaussLegendre::new(n)
 }
 
+/// The n-point rule in f64 for any n ≥ 1, as (ξᵢ, wᵢ) pairs on [−1, 1] (ascending): for the
+/// reference solutions in `exact` whose spectral quadratures need more points than the fixed
+/// [`GaussLegendre`] holds. The same nodes and weights as [`gauss_legendre`] for n ≤ [`MAX_POINTS`].
+pub fn gauss_legendre_f64(n: usize) -> Result<Vec<(f64, f64)>, GaussRuleError> {
+    if n == 0 {
+        return Err(GaussRuleError { points: n });
+    }
+    let (mut x, mut w) = (vec![0.0; n], vec![0.0; n]);
+    rule_into(n, &mut x, &mut w);
+    Ok(x.into_iter().zip(w).collect())
+}
+
 /// Nodes and weights in f64, ascending and exactly symmetric.
 fn rule_f64(n: usize) -> ([f64; MAX_POINTS], [f64; MAX_POINTS]) {
     let (mut x, mut w) = ([0.0f64; MAX_POINTS], [0.0f64; MAX_POINTS]);
+    rule_into(n, &mut x, &mut w);
+    (x, w)
+}
+
+/// The n-point rule written into the first n entries of `x` and `w`.
+fn rule_into(n: usize, x: &mut [f64], w: &mut [f64]) {
     match n {
         1 => w[0] = 2.0,
         2 => {
@@ -85,7 +103,6 @@ fn rule_f64(n: usize) -> ([f64; MAX_POINTS], [f64; MAX_POINTS]) {
             }
         }
     }
-    (x, w)
 }
 
 impl<F: Float> GaussLegendre<F> {
@@ -223,5 +240,30 @@ mod tests {
                 Some(GaussRuleError { points: n })
             );
         }
+    }
+
+    /// The unbounded f64 rule equals the fixed one where both exist, and beyond 32 points still
+    /// integrates ξᵏ exactly to degree 2n − 1 (n = 60: k ≤ 119, to 1e-13).
+    #[test]
+    fn unbounded_rule_matches_the_fixed_one_and_stays_exact_beyond_it() {
+        for n in 1..=MAX_POINTS {
+            let fixed = gauss_legendre::<f64>(n).unwrap();
+            let any = gauss_legendre_f64(n).unwrap();
+            assert!(any.iter().copied().eq(fixed.points()), "n = {n}");
+        }
+        let rule = gauss_legendre_f64(60).unwrap();
+        for k in 0..120 {
+            let sum: f64 = rule.iter().map(|(x, w)| w * x.powi(k)).sum();
+            let exact = if k % 2 == 0 {
+                2.0 / (k as f64 + 1.0)
+            } else {
+                0.0
+            };
+            assert!(
+                (sum - exact).abs() < 1e-13,
+                "k = {k}: {sum} against {exact}"
+            );
+        }
+        assert_eq!(gauss_legendre_f64(0), Err(GaussRuleError { points: 0 }));
     }
 }

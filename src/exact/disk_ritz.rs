@@ -31,6 +31,7 @@
 //! | 24 | 0.092714003387 | 9.8218134192 |
 //!
 //! and the shooting solution (4000 RK4 steps) gives 0.092714003387 and 9.8218134192.
+use crate::quadrature::gauss_legendre_f64;
 use nalgebra::{DMatrix, DVector, SVector};
 use num_dual::{Dual2SVec64, DualNum};
 
@@ -48,30 +49,6 @@ fn mooney<T: DualNum<Primitive = f64> + Copy>(c1: f64, c2: f64, l1: T, l2: T) ->
     let j2 = (l1 * l2) * (l1 * l2);
     (l1 * l1 + l2 * l2 + j2.recip() - 3.0) * c1
         + ((l1 * l1).recip() + (l2 * l2).recip() + j2 - 3.0) * c2
-}
-
-fn gauss_legendre_01(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            ((x + 1.0) / 2.0, 1.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
 }
 
 /// Basis values at x: φ_k = (1 − x²)T_k(2x² − 1) and dφ_k/dx.
@@ -122,11 +99,17 @@ pub fn disk_ritz(
         });
     }
     let n = modes;
-    let quad: Vec<(f64, f64, Vec<f64>, Vec<f64>)> = gauss_legendre_01(3 * n + 20)
+    // Gauss–Legendre on [0, 1]
+    let quad: Vec<(f64, f64, Vec<f64>, Vec<f64>)> = gauss_legendre_f64(3 * n + 20)
+        .map_err(|_| super::ExactError::InvalidInput {
+            name: "modes",
+            value: n as f64,
+        })?
         .into_iter()
-        .map(|(x, w)| {
+        .map(|(xi, wi)| {
+            let x = (xi + 1.0) / 2.0;
             let (v, d) = basis(n, x);
-            (x, w, v, d)
+            (x, wi / 2.0, v, d)
         })
         .collect();
     // unknowns u = (α_0..α_{n−1}, β_0..β_{n−1}, P)

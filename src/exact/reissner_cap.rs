@@ -101,6 +101,7 @@
 //! caps used here, λ ≤ 5.5), and each extremum of p(w) is located by successive parabolic
 //! interpolation through three solved points (p is stationary there, so the error in p is
 //! quadratic in that of w).
+use crate::quadrature::gauss_legendre_f64;
 use nalgebra::{Matrix3, SVector, Vector3};
 use num_dual::{Dual2SVec64, DualNum};
 
@@ -195,34 +196,6 @@ pub enum ReissnerError {
     },
 }
 
-/// Gauss–Legendre nodes and weights on [−1, 1] by Newton on Pₙ.
-fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            let mut dp = 0.0;
-            for _ in 0..100 {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                if n == 1 {
-                    p0 = 1.0;
-                }
-                dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-16 {
-                    break;
-                }
-            }
-            (x, 2.0 / ((1.0 - x * x) * dp * dp))
-        })
-        .collect()
-}
-
 type D5 = Dual2SVec64<5>;
 
 /// The shooting problem of one cap.
@@ -255,7 +228,8 @@ impl ReissnerCap {
         }
         let gauss = match opts.model {
             ShellModel::Degenerate { n_zeta } if (1..=8).contains(&n_zeta) => {
-                gauss_legendre(n_zeta)
+                gauss_legendre_f64(n_zeta)
+                    .map_err(|_| ReissnerError::InvalidInput("1..=8 Gauss points"))?
             }
             ShellModel::Degenerate { .. } => {
                 return Err(ReissnerError::InvalidInput("1..=8 Gauss points"))
@@ -451,9 +425,9 @@ impl ReissnerCap {
         }
     }
 
-    /// The equilibrium path p(w) at `n` equal steps of w up to `w_max`.
-    pub fn path(&self, w_max: f64, n: usize) -> Result<Vec<PathPoint>, ReissnerError> {
-        let pcl = self.cap.p_classical();
+    /// The shooting unknowns at `n` equal steps of the apex deflection w up to `w_max`, each
+    /// solve started from the extrapolation of the previous ones (continuation in w).
+    fn trace(&self, w_max: f64, n: usize) -> Result<Vec<(f64, Vector3<f64>)>, ReissnerError> {
         let mut xs: Vec<(f64, Vector3<f64>)> = vec![(0.0, Vector3::new(1.0, 1.0, 0.0))];
         for k in 1..=n {
             let w = w_max * k as f64 / n as f64;
@@ -461,7 +435,14 @@ impl ReissnerCap {
             let (x, _) = self.solve_at(w, &guess)?;
             xs.push((w, x));
         }
-        Ok(xs
+        Ok(xs)
+    }
+
+    /// The equilibrium path p(w) at `n` equal steps of w up to `w_max`.
+    pub fn path(&self, w_max: f64, n: usize) -> Result<Vec<PathPoint>, ReissnerError> {
+        let pcl = self.cap.p_classical();
+        Ok(self
+            .trace(w_max, n)?
             .iter()
             .map(|(w, x)| PathPoint {
                 w: *w,
@@ -474,13 +455,7 @@ impl ReissnerCap {
     /// steps up to `w_max` refined by parabolic interpolation.
     pub fn window(&self, w_max: f64, n: usize) -> Result<CapWindow, ReissnerError> {
         let pcl = self.cap.p_classical();
-        let mut xs: Vec<(f64, Vector3<f64>)> = vec![(0.0, Vector3::new(1.0, 1.0, 0.0))];
-        for k in 1..=n {
-            let w = w_max * k as f64 / n as f64;
-            let guess = predict(&xs, w);
-            let (x, _) = self.solve_at(w, &guess)?;
-            xs.push((w, x));
-        }
+        let xs = self.trace(w_max, n)?;
         let q: Vec<f64> = xs.iter().map(|(_, x)| x[2]).collect();
         let imax = (1..q.len() - 1)
             .find(|&i| q[i] >= q[i - 1] && q[i] >= q[i + 1])
