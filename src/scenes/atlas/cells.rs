@@ -273,19 +273,7 @@ fn path_methods<F: Float, S: Equilibrium<F>>(sc: &LimitScene<'_, S>) -> Vec<Atla
 pub fn hinged_cap_paths() -> Result<Vec<AtlasCell>, SceneError> {
     let p = cap::Params::shallow(Edge::Hinged);
     let exact = hinged_exact(&p)?;
-    let model = cap_model::<f64>(&p, 5, (4, 3))?;
-    let asm = Assembler::new(&model)?;
-    let dof = asm.dofs.equation[1].ok_or(SceneError::Path("apex w is fixed".into()))?;
-    Ok(path_methods(&LimitScene {
-        name: "hinged cap",
-        sys: &asm,
-        dof,
-        sign: -1.0 / p.thickness,
-        end: p.max_w_over_h,
-        reference: exact,
-        first: 0.02,
-        dq: 0.005,
-    }))
+    cap_paths("hinged cap", &p, 5, exact, 0.005)
 }
 
 /// The PMMA window (Larsen & Popov Fig. 4, instantaneous), 6 elements, against the converged
@@ -298,18 +286,30 @@ pub fn pmma_paths() -> Result<Vec<AtlasCell>, SceneError> {
         .find(|l| l.0 == CriticalKind::LimitMaximum)
         .map(|l| l.2)
         .ok_or(SceneError::Path("no maximum on the 24-element path".into()))?;
-    let model = cap_model::<f64>(&p, 6, (4, 3))?;
+    cap_paths("PMMA window", &p, 6, reference, 0.01)
+}
+
+/// Every path method through a cap of `n` elements (full Gauss rule), followed by its apex
+/// deflection w/h, against the limit load `reference`; `dq` is the load-reversal step.
+fn cap_paths(
+    name: &'static str,
+    p: &cap::Params,
+    n: usize,
+    reference: f64,
+    dq: f64,
+) -> Result<Vec<AtlasCell>, SceneError> {
+    let model = cap_model::<f64>(p, n, (4, 3))?;
     let asm = Assembler::new(&model)?;
     let dof = asm.dofs.equation[1].ok_or(SceneError::Path("apex w is fixed".into()))?;
     Ok(path_methods(&LimitScene {
-        name: "PMMA window",
+        name,
         sys: &asm,
         dof,
         sign: -1.0 / p.thickness,
         end: p.max_w_over_h,
         reference,
         first: 0.02,
-        dq: 0.01,
+        dq,
     }))
 }
 

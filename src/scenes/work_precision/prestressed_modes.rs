@@ -34,7 +34,7 @@ pub fn study() -> Result<SceneStudy, SceneError> {
     }
     Ok(SceneStudy {
         scene: "prestressed_modes",
-        quantity: "worst of the lowest transverse frequencies",
+        quantity: "worst of the lowest 4 transverse ω",
         against: "exact closed form",
         reference: format!(
             "worst relative error of the lowest {wanted} transverse frequencies (of those the model resolves) against the closed-form prestressed-membrane frequencies"
