@@ -138,6 +138,23 @@ impl<T> Shared<T> {
     }
 }
 
+/// A model an assembler borrows (the scenes' `Assembler::new(&model)`) or owns (the problems
+/// the model builder returns, which carry no borrow lifetime).
+enum Held<'m, T> {
+    Borrowed(&'m T),
+    Owned(Box<T>),
+}
+
+impl<T> std::ops::Deref for Held<'_, T> {
+    type Target = T;
+    fn deref(&self) -> &T {
+        match self {
+            Held::Borrowed(t) => t,
+            Held::Owned(t) => t,
+        }
+    }
+}
+
 /// R and the stored energy without the tangent.
 #[derive(Debug, Clone)]
 pub struct ResidualEvaluation<F> {
@@ -149,8 +166,8 @@ pub struct ResidualEvaluation<F> {
 
 /// A model with its dof numbering and tangent pattern: the [`Equilibrium`] the solvers see.
 pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
-    /// The model.
-    pub model: &'m Model<F, E, M, N>,
+    /// The model, borrowed or owned (see [`Self::owned`]); read it through [`Self::model`].
+    model: Held<'m, Model<F, E, M, N>>,
     /// Equation numbering.
     pub dofs: DofMap,
     /// CSC pattern of the free–free tangent (sorted rows in every column), unless the metric
@@ -370,6 +387,28 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         model: &'m Model<F, E, M, N>,
         frames: &[(usize, usize, F)],
     ) -> Result<Self, AssemblyError> {
+        Self::hold(Held::Borrowed(model), frames)
+    }
+
+    /// As [`Self::with_frames`] for a model the assembler keeps: no borrow lifetime, so the
+    /// assembler can be returned, stored and moved (what the model builder hands to users).
+    pub fn owned(
+        model: Model<F, E, M, N>,
+        frames: &[(usize, usize, F)],
+    ) -> Result<Assembler<'static, F, E, M, N>, AssemblyError>
+    where
+        F: 'static,
+        E: 'static,
+        M: 'static,
+    {
+        Assembler::hold(Held::Owned(Box::new(model)), frames)
+    }
+
+    fn hold(
+        held: Held<'m, Model<F, E, M, N>>,
+        frames: &[(usize, usize, F)],
+    ) -> Result<Self, AssemblyError> {
+        let model: &Model<F, E, M, N> = &held;
         check_model(model)?;
         let ndof = model.x_ref.len();
         for (frame, &(a, b, beta)) in frames.iter().enumerate() {
@@ -417,17 +456,18 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             virgin.extend(std::iter::repeat_n(e.initial_state(&model.material), len));
             history_offsets.push(virgin.len());
         }
+        let ndof = model.x_ref.len();
         let mut this = Self {
             history_offsets,
             virgin,
-            model,
+            model: held,
             dofs,
             metric: None,
             pattern: Some(symbolic),
             scatter,
             transpose,
             colors,
-            prescribed: vec![F::zero(); model.x_ref.len()],
+            prescribed: vec![F::zero(); ndof],
             rotations,
             element_rotations,
             pressure_tangent: PressureTangent::Exact,
@@ -435,6 +475,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         for &(d, v) in &this.dofs.fixed {
             this.prescribed[d] = F::of(v);
         }
+        let model = this.model();
         let x0 = &model.x_ref;
         let mut vals = vec![F::zero(); this.nnz()];
         for (idx, (e, conn)) in model.elements.iter().zip(&model.connectivity).enumerate() {
@@ -455,6 +496,11 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         let pattern = this.pattern.take().expect("set above");
         this.metric = Some(SparseColMat::new(pattern, vals));
         Ok(this)
+    }
+
+    /// The model assembled.
+    pub fn model(&self) -> &Model<F, E, M, N> {
+        &self.model
     }
 
     /// Choose the follower-pressure stiffness of the tangent (default [`PressureTangent::Exact`]).
@@ -537,7 +583,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     /// If `u` has fewer entries than the model has unknowns (the evaluations check this and
     /// return [`ElementError::Unknowns`] instead).
     pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
-        let mut full = vec![F::zero(); self.model.x_ref.len()];
+        let mut full = vec![F::zero(); self.model().x_ref.len()];
         for (i, &d) in self.dofs.free.iter().enumerate() {
             full[d] = u[i];
         }
@@ -616,7 +662,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         self.check_history(history)?;
         let full = self.full_displacement(u, lambda);
         let mut next = history.to_vec();
-        let model = self.model;
+        let model = self.model();
         let mut rest = next.as_mut_slice();
         let mut chunks = Vec::with_capacity(model.elements.len());
         for idx in 0..model.elements.len() {
@@ -655,27 +701,27 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
         self.check_unknowns(u)?;
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = self
-            .model
+            .model()
             .x_ref
             .iter()
             .zip(&full)
             .map(|(a, b)| *a + *b)
             .collect();
         let mut out = vec![F::zero(); x.len()];
-        let p = self.model.pressure * lambda;
+        let p = self.model().pressure * lambda;
         for (idx, (e, conn)) in self
             .model
             .elements
             .iter()
-            .zip(&self.model.connectivity)
+            .zip(&self.model().connectivity)
             .enumerate()
         {
             let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
-            let xr = SVector::<F, N>::from_fn(|i, _| self.model.x_ref[conn[i]]);
+            let xr = SVector::<F, N>::from_fn(|i, _| self.model().x_ref[conn[i]]);
             let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
             let (_, mut f, _) = e.internal(
                 idx,
-                &self.model.material,
+                &self.model().material,
                 &xr,
                 &ue,
                 self.element_history(&self.virgin, idx),
@@ -774,12 +820,12 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     ) -> Result<F, ElementError> {
         let mut energy = F::zero();
         if self.colors.is_empty() {
-            for idx in 0..self.model.elements.len() {
+            for idx in 0..self.model().elements.len() {
                 energy += work(idx)?;
             }
             return Ok(energy);
         }
-        let ne = self.model.elements.len();
+        let ne = self.model().elements.len();
         for color in &self.colors {
             let parts: Vec<Result<F, ElementError>> = color
                 .par_iter()
@@ -810,7 +856,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         dt: F,
         pressurised: bool,
     ) -> Result<Block<F, N>, ElementError> {
-        let model = self.model;
+        let model = self.model();
         let e = &model.elements[idx];
         let conn = &model.connectivity[idx];
         let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
@@ -853,7 +899,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         p: F,
         s: Sinks<F>,
     ) {
-        let conn = &self.model.connectivity[idx];
+        let conn = &self.model().connectivity[idx];
         let kt = k - l * p;
         let eq: [Option<usize>; N] = std::array::from_fn(|a| self.dofs.equation[conn[a]]);
         let xe: [F; N] = std::array::from_fn(|b| x[conn[b]]);
@@ -869,7 +915,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             s.magnitude
                 .add(i, f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx);
             s.internal.add(i, f[a].as_f64().abs());
-            s.q_ext.add(i, q[a] * self.model.pressure);
+            s.q_ext.add(i, q[a] * self.model().pressure);
             if constrained {
                 for b in 0..N {
                     if eq[b].is_none() {
@@ -932,7 +978,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     ) -> Result<Evaluation<F>, ElementError> {
         self.check_unknowns(u)?;
         self.check_history(history)?;
-        let model = self.model;
+        let model = self.model();
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = model
             .x_ref
@@ -1009,7 +1055,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     ) -> Result<ResidualEvaluation<F>, ElementError> {
         self.check_unknowns(u)?;
         self.check_history(history)?;
-        let model = self.model;
+        let model = self.model();
         let full = self.full_displacement(u, lambda);
         let x: Vec<F> = model
             .x_ref

@@ -158,10 +158,10 @@ where
         &self.name
     }
     fn ndof(&self) -> usize {
-        self.assembler.model.x_ref.len()
+        self.assembler.model().x_ref.len()
     }
     fn n_elements(&self) -> usize {
-        self.assembler.model.elements.len()
+        self.assembler.model().elements.len()
     }
     fn dofs(&self) -> &DofMap {
         &self.assembler.dofs
@@ -169,7 +169,7 @@ where
     fn pattern(&self) -> SymbolicSparseColMat<usize> {
         let eq = &self.assembler.dofs.equation;
         let mut pairs = Vec::new();
-        for conn in &self.assembler.model.connectivity {
+        for conn in &self.assembler.model().connectivity {
             for &a in conn {
                 for &b in conn {
                     if let (Some(i), Some(j)) = (eq[a], eq[b]) {

@@ -27,8 +27,8 @@ fn state(asm: &Assembler<'_, f64, Tri3<f64>, Mooney<f64>, 9>) -> Vec<f64> {
     (0..asm.n())
         .map(|i| {
             let d = asm.dofs.free[i];
-            let x = asm.model.x_ref[d - d % 3];
-            let y = asm.model.x_ref[d - d % 3 + 1];
+            let x = asm.model().x_ref[d - d % 3];
+            let y = asm.model().x_ref[d - d % 3 + 1];
             let bump = (x * 0.314).sin() * (y * 0.314).sin();
             match d % 3 {
                 2 => 0.4 * bump,

@@ -679,7 +679,7 @@ where
         });
     }
     let full = asm.full_displacement(u, lambda);
-    let m = mass.mass(asm.model, density, &full)?;
+    let m = mass.mass(asm.model(), density, &full)?;
     modes(&ev.tangent, &m, opts)
 }
 

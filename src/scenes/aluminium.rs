@@ -292,7 +292,7 @@ fn von_mises<F: Float>(
     u: &[F],
     lambda: F,
 ) -> Vec<(f64, (f64, f64))> {
-    let m = asm.model;
+    let m = asm.model();
     let full = asm.full_displacement(u, lambda);
     m.elements
         .iter()

@@ -434,7 +434,7 @@ fn stiffness_variants<F: Float, E: Element<F, M, N>, M: Sync, const N: usize>(
 ) -> Result<(SparseColMat<usize, F>, SparseColMat<usize, F>, f64), SceneError> {
     let ev = asm.evaluate(u, lambda).map_err(SceneError::from)?;
     let x = asm.positions(u, lambda);
-    let model = asm.model;
+    let model = asm.model();
     let l = pattern.assemble_blocks(|idx| -> Result<_, SceneError> {
         let conn = &model.connectivity[idx];
         let xe = nalgebra::SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
