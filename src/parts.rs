@@ -288,6 +288,12 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
         self
     }
 
+    /// Add a part already type-erased (what the model builder makes).
+    pub fn boxed(mut self, part: Box<dyn Part<F> + 'm>) -> Self {
+        self.parts.push(part);
+        self
+    }
+
     /// Dead point loads at load factor 1: (global dof, force), on free dofs.
     pub fn nodal_loads(mut self, loads: Vec<(usize, F)>) -> Self {
         self.nodal_loads.extend(loads);

@@ -3,6 +3,12 @@
 //! The unknowns are nodal displacements u; element kernels see current positions x = X + u of
 //! their own dofs only. Constraints fix a dof's displacement to λ·ū (ū = 0 for a support); the load
 //! factor λ also multiplies the reference follower pressure.
+pub mod builder;
+pub mod problem;
+
+pub use builder::{BuildError, Dof, Layout, ModelBuilder, XYZ};
+pub use problem::{Problem, ProblemError};
+
 use crate::assemble::AssemblyError;
 use crate::material::ConstitutiveLaw;
 use crate::material::MembraneEnergy;

@@ -65,6 +65,16 @@ pub enum SceneError {
     /// A time integration's options were rejected before anything ran.
     #[error(transparent)]
     TimeInput(#[from] crate::solve::TimeInputError),
+    /// A model could not be built from its mesh (a missing set, a support on a dof the element
+    /// kind lacks …).
+    #[error(transparent)]
+    Build(#[from] crate::model::BuildError),
+    /// A set named for an output does not exist.
+    #[error(transparent)]
+    Set(#[from] crate::mesh::MeshError),
+    /// A built problem failed outside an element (a history of another model, say).
+    #[error(transparent)]
+    Parts(#[from] crate::parts::PartsError),
     /// The scene's own check failed: a path that never reached the compared quantity, a limit
     /// point that was not found.
     #[error("{0}")]
@@ -95,6 +105,66 @@ impl<F: crate::scalar::Float> From<crate::solve::PathError<F, crate::model::Elem
         SceneError::Stopped {
             steps: e.converged.steps.len(),
             source: e.source,
+        }
+    }
+}
+
+/// A solve error of a built problem in the terms of the element that failed (what the atlas
+/// classifies), or the problem-level failure as it is.
+fn element_terms(
+    e: crate::solve::SolveError<crate::parts::PartsError>,
+) -> Result<crate::solve::SolveError<crate::model::ElementError>, SceneError> {
+    e.try_map_model(|p| match p {
+        crate::parts::PartsError::Element { source, .. } => Ok(source),
+        other => Err(SceneError::Parts(other)),
+    })
+}
+
+impl From<crate::solve::SolveError<crate::parts::PartsError>> for SceneError {
+    fn from(e: crate::solve::SolveError<crate::parts::PartsError>) -> Self {
+        match element_terms(e) {
+            Ok(s) => SceneError::Solve(s),
+            Err(s) => s,
+        }
+    }
+}
+
+impl<F: crate::scalar::Float> From<crate::solve::PathError<F, crate::parts::PartsError>>
+    for SceneError
+{
+    /// As for a single assembler: the converged step count and the typed failure.
+    fn from(e: crate::solve::PathError<F, crate::parts::PartsError>) -> Self {
+        let steps = e.converged.steps.len();
+        match element_terms(e.source) {
+            Ok(source) => SceneError::Stopped { steps, source },
+            Err(s) => s,
+        }
+    }
+}
+
+impl<F: crate::scalar::Float, H: std::fmt::Debug>
+    From<crate::solve::IntegrateError<F, H, crate::parts::PartsError>> for SceneError
+{
+    /// As for a single assembler.
+    fn from(e: crate::solve::IntegrateError<F, H, crate::parts::PartsError>) -> Self {
+        match e {
+            crate::solve::IntegrateError::Input(i) => SceneError::TimeInput(i),
+            crate::solve::IntegrateError::Solve(b) => {
+                let steps = b.converged.points.len().saturating_sub(1);
+                match element_terms(b.source) {
+                    Ok(source) => SceneError::Stopped { steps, source },
+                    Err(s) => s,
+                }
+            }
+        }
+    }
+}
+
+impl From<crate::model::ProblemError> for SceneError {
+    fn from(e: crate::model::ProblemError) -> Self {
+        match e {
+            crate::model::ProblemError::Set(s) => SceneError::Set(s),
+            crate::model::ProblemError::Parts(p) => SceneError::Parts(p),
         }
     }
 }

@@ -7,10 +7,9 @@
 //! mesh is exact and there is nothing to converge, whereas the paper reports monotone convergence)
 //! and free lateral edges. By symmetry a quarter of the sheet is modelled (centre lines held);
 //! element counts are those of the whole sheet.
-use crate::assemble::Assembler;
 use crate::material::Mooney;
-use crate::membrane::mesh::TriMesh;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
 use crate::solve::{load_control, NewtonOptions};
@@ -57,57 +56,41 @@ pub struct EdgeForce {
     pub iterations: usize,
 }
 
+/// The quarter sheet as a problem: an n × n mesh of the quarter (8n² triangles in the whole
+/// sheet), in-plane, centre lines `x0`/`y0` held normal to themselves, the grip `x1` pulled to
+/// the final stretch at λ = 1 and held laterally.
+pub fn problem<F: Float>(p: &Params, n: usize) -> Result<Problem<F>, SceneError> {
+    let half = F::of(p.side / 2.0);
+    let mesh = Mesh::<F>::rectangle(half, half, n, n)?;
+    let pull = (p.stretch - 1.0) * p.side / 2.0;
+    Ok(Model::builder(&mesh)
+        .membrane(
+            "sheet",
+            "all",
+            Mooney::new(F::of(p.c1), F::of(p.c2))?,
+            F::of(p.thickness),
+        )
+        .fix("all", &[Dof::Z]) // in-plane problem
+        .symmetry_plane("x0", [1.0, 0.0, 0.0])
+        .symmetry_plane("y0", [0.0, 1.0, 0.0])
+        .prescribe("x1", Dof::X, pull) // grip: pulled …
+        .fix("x1", &[Dof::Y]) // … and clamped laterally
+        .build()?)
+}
+
 /// Stretch the sheet with an n × n quarter mesh (8n² triangles in the whole sheet).
 pub fn run<F: Float>(p: &Params, n: usize) -> Result<EdgeForce, SceneError> {
-    let half = F::of(p.side / 2.0);
-    let mesh = TriMesh::<F>::rectangle(half, half, n, n)?;
-    let (elements, connectivity) = mesh
-        .elements(F::of(p.thickness))
-        .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let ne = elements.len();
-    let tol = crate::scalar::node_tolerance::<F>(p.side);
-    let mut constraints = Vec::new();
-    let mut grip = Vec::new();
-    let pull = F::of((p.stretch - 1.0) * p.side / 2.0);
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        constraints.push((3 * i + 2, F::zero())); // in-plane problem
-        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-        if xx <= tol {
-            constraints.push((3 * i, F::zero())); // centre line x = 0
-        }
-        if yy <= tol {
-            constraints.push((3 * i + 1, F::zero())); // centre line y = 0
-        }
-        if (xx - p.side / 2.0).abs() <= tol {
-            constraints.push((3 * i, pull)); // grip: pulled …
-            if yy > tol {
-                constraints.push((3 * i + 1, F::zero())); // … and clamped laterally
-            }
-            grip.push(i);
-        }
-    }
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(F::of(p.c1), F::of(p.c2))?,
-        pressure: F::zero(),
-        constraints,
-    };
-    let asm = Assembler::new(&model)?;
+    let problem = problem::<F>(p, n)?;
     let loads: Vec<F> = (1..=p.steps)
         .map(|k| F::of(k as f64 / p.steps as f64))
         .collect();
-    let path = load_control(&asm, &loads, &NewtonOptions::for_precision::<F>())
+    let path = load_control(&problem, &loads, &NewtonOptions::for_precision::<F>())
         .map_err(SceneError::from)?;
     let last = path.steps.last().expect("at least one step");
-    let forces = asm
-        .nodal_forces(&last.u, last.lambda)
-        .map_err(SceneError::from)?;
     // the quarter's grip carries half the total force
-    let edge: f64 = grip.iter().map(|&i| forces[3 * i].as_f64()).sum::<f64>() * 2.0;
+    let edge = problem.reaction("x1", &last.u, last.lambda)?[0] * 2.0;
     Ok(EdgeForce {
-        elements: 4 * ne,
+        elements: 8 * n * n,
         edge_force_kg: edge,
         iterations: path.steps.iter().map(|s| s.iterations).sum(),
     })

@@ -73,3 +73,52 @@ pub enum SolveError<E: std::error::Error + 'static> {
     #[error("invalid solver input: {0}")]
     Input(&'static str),
 }
+
+impl<E: std::error::Error + 'static> SolveError<E> {
+    /// The same failure with the model's error converted by `f` (which may refuse: a model
+    /// error that has no counterpart comes back as `Err`).
+    pub fn try_map_model<G: std::error::Error + 'static, X>(
+        self,
+        f: impl FnOnce(E) -> Result<G, X>,
+    ) -> Result<SolveError<G>, X> {
+        Ok(match self {
+            SolveError::NotConverged {
+                iterations,
+                lambda,
+                residual_norm,
+                tolerance,
+                history,
+            } => SolveError::NotConverged {
+                iterations,
+                lambda,
+                residual_norm,
+                tolerance,
+                history,
+            },
+            SolveError::Diverged {
+                iteration,
+                lambda,
+                history,
+            } => SolveError::Diverged {
+                iteration,
+                lambda,
+                history,
+            },
+            SolveError::NonFinite {
+                what,
+                index,
+                lambda,
+            } => SolveError::NonFinite {
+                what,
+                index,
+                lambda,
+            },
+            SolveError::Linear(l) => SolveError::Linear(l),
+            SolveError::Model(e) => SolveError::Model(f(e)?),
+            SolveError::StepTooSmall { ds_min, lambda } => {
+                SolveError::StepTooSmall { ds_min, lambda }
+            }
+            SolveError::Input(s) => SolveError::Input(s),
+        })
+    }
+}

@@ -1,0 +1,799 @@
+//! The model builder: a structure posed by named sets, never by dof numbers.
+//!
+//! ```text
+//! mesh (named sets) ──► ModelBuilder: parts · supports · loads ──► build() ──► Problem
+//! ```
+//! A **part** is a cell set with an element kind, a law and a section: membrane triangles
+//! ([`ModelBuilder::membrane`] on a triangle set), axisymmetric frusta (the same call on a set of
+//! segments of a meridian), bars ([`ModelBuilder::bars`]). The law's type must fit the kind —
+//! a membrane takes a [`ConstitutiveLaw<F, 3>`] of the membrane strain, a bar an [`AxialEnergy`]
+//! — so a law that does not fit is a compile error. Several parts share the nodes and their dofs.
+//!
+//! **Supports** act on the nodes of a set (a node set, an edge set's nodes, or a cell set's
+//! nodes) by component ([`Dof`]): fixed ([`ModelBuilder::fix`]), prescribed to λ·ū
+//! ([`ModelBuilder::prescribe`]), or a symmetry plane given by its normal
+//! ([`ModelBuilder::symmetry_plane`], [`ModelBuilder::vertical_symmetry`]) — along a coordinate
+//! axis it fixes that component, oblique in the x–y plane it makes the rotated nodal frames of
+//! the assembler (`Assembler::with_frames`) and fixes the normal component in them.
+//!
+//! **Loads** act on sets too, each at load factor λ times its magnitude: follower pressure on a
+//! cell set of membranes ([`ModelBuilder::follower_pressure`]), nodal forces on the nodes of a
+//! set and edge forces per unit length on an edge set. A pressure on a part of a part's cells
+//! splits that part into the pressurised and the unloaded cells.
+//!
+//! [`ModelBuilder::build`] checks everything against the mesh and the layout (typed
+//! [`BuildError`]s naming the set, the part or the component), builds the elements, numbers the
+//! dofs and analyses the tangent pattern once, and returns an owning [`Problem`] — no borrow
+//! lifetime — that Newton, the path and time solvers, and the writers take.
+use super::problem::{Inner, Problem};
+use super::{Element, Model};
+use crate::assemble::{AssemblyError, PressureTangent};
+use crate::material::{AxialEnergy, ConstitutiveLaw};
+use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
+use crate::mesh::{CellKind, Mesh, MeshError};
+use crate::parts::{NamedPart, Part, Parts, PartsError};
+use crate::scalar::Float;
+use nalgebra::SVector;
+use std::collections::BTreeMap;
+
+/// A displacement component of a node.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Dof {
+    /// x of a spatial model (triangles, bars).
+    X,
+    /// y of a spatial model.
+    Y,
+    /// z of a spatial model; the axial coordinate of a meridian.
+    Z,
+    /// The radius of a meridian (frusta, shell).
+    R,
+    /// The director rotation of a shell node.
+    Rotation,
+}
+
+/// All three translations of a spatial model.
+pub const XYZ: [Dof; 3] = [Dof::X, Dof::Y, Dof::Z];
+
+/// How the nodes carry their unknowns: what the parts' element kinds share.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Layout {
+    /// (x, y, z) per node: membrane triangles and bars.
+    Spatial,
+    /// (r, z) per node: axisymmetric membrane frusta.
+    Meridian,
+}
+
+impl Layout {
+    /// Unknowns per node.
+    pub fn dofs_per_node(self) -> usize {
+        match self {
+            Layout::Spatial => 3,
+            Layout::Meridian => 2,
+        }
+    }
+
+    /// The position of a component in a node's unknowns, if the layout has it.
+    pub fn component(self, dof: Dof) -> Option<usize> {
+        match (self, dof) {
+            (Layout::Spatial, Dof::X) => Some(0),
+            (Layout::Spatial, Dof::Y) => Some(1),
+            (Layout::Spatial, Dof::Z) => Some(2),
+            (Layout::Meridian, Dof::R) => Some(0),
+            (Layout::Meridian, Dof::Z) => Some(1),
+            _ => None,
+        }
+    }
+}
+
+/// Why a model cannot be built; every variant names the set, part or component at fault.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum BuildError {
+    /// A set name the mesh does not have, or a defect of the mesh.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    /// No part at all.
+    #[error("a model needs at least one part")]
+    NoParts,
+    /// Two parts of the same name.
+    #[error("two parts are named `{part}`")]
+    DuplicatePart { part: String },
+    /// A part whose cells are of a kind the call does not build.
+    #[error("part `{part}`: set `{set}` holds {kind}s, {call} needs {needs}")]
+    WrongCells {
+        part: String,
+        set: String,
+        kind: CellKind,
+        call: &'static str,
+        needs: &'static str,
+    },
+    /// Parts whose element kinds carry different unknowns per node (triangles beside frusta).
+    #[error("part `{part}` needs the {got:?} layout, the model's first part set {first:?}")]
+    Layout {
+        part: String,
+        first: Layout,
+        got: Layout,
+    },
+    /// A support or load on a component the model's element kinds do not have.
+    #[error("{what} on set `{set}`: a {layout:?} model has no {dof:?} component")]
+    NoSuchDof {
+        what: &'static str,
+        set: String,
+        dof: Dof,
+        layout: Layout,
+    },
+    /// A symmetry plane whose normal is zero, not finite, or out of the x–y plane and oblique.
+    #[error("symmetry plane on set `{set}`: normal {normal:?} {reason}")]
+    Plane {
+        set: String,
+        normal: [f64; 3],
+        reason: &'static str,
+    },
+    /// A value that must be finite is not.
+    #[error("{what} on set `{set}` is not finite ({value})")]
+    NonFinite {
+        what: &'static str,
+        set: String,
+        value: f64,
+    },
+    /// A pressure on cells that carry no pressure (bars), or on cells of no part.
+    #[error("pressure on set `{set}`: {reason}")]
+    Pressure { set: String, reason: &'static str },
+    /// The same dof is held by two supports at different values.
+    #[error("node {node}, {dof:?}: held at {first} by set `{first_set}` and at {second} by `{second_set}`")]
+    ConflictingSupport {
+        node: usize,
+        dof: Dof,
+        first: f64,
+        first_set: String,
+        second: f64,
+        second_set: String,
+    },
+    /// A force on a node whose component is held: the support would take it silently.
+    #[error("force on set `{set}`: node {node}, {dof:?} is held by a support")]
+    ForceOnSupport { set: String, node: usize, dof: Dof },
+    /// A triangle of a part cannot be built (degenerate, a bad thickness).
+    #[error("part `{part}`, triangle {cell}: {source}")]
+    Triangle {
+        part: String,
+        cell: usize,
+        source: Tri3Error,
+    },
+    /// A frustum of a part cannot be built.
+    #[error("part `{part}`, segment {cell}: {source}")]
+    Frustum {
+        part: String,
+        cell: usize,
+        source: Axisym2Error,
+    },
+    /// A bar of a part cannot be built.
+    #[error("part `{part}`, bar {cell}: {source}")]
+    Bar {
+        part: String,
+        cell: usize,
+        source: Bar2Error,
+    },
+    /// A part's model cannot be assembled.
+    #[error("part `{part}`: {source}")]
+    Assembly { part: String, source: AssemblyError },
+    /// The parts cannot be summed.
+    #[error(transparent)]
+    Parts(#[from] PartsError),
+}
+
+/// What the builder has resolved when the parts are built: the common dofs, supports and frames.
+pub(super) struct Common<F: Float> {
+    pub(super) layout: Layout,
+    pub(super) x_ref: Vec<F>,
+    pub(super) constraints: Vec<(usize, F)>,
+    pub(super) frames: Vec<(usize, usize, F)>,
+    pub(super) pressure_tangent: PressureTangent,
+}
+
+type Factory<'a, F> =
+    Box<dyn Fn(&Common<F>, &str, &[usize], F) -> Result<Box<dyn Part<F>>, BuildError> + 'a>;
+
+struct PendingPart<'a, F: Float> {
+    name: String,
+    set: String,
+    kind: CellKind,
+    layout: Layout,
+    pressurable: bool,
+    factory: Factory<'a, F>,
+}
+
+enum Support {
+    Fix(Vec<Dof>),
+    Prescribe(Dof, f64),
+    /// Normal in the x–y plane: the frame angle β with ũ_b along (−sin β, cos β).
+    Frame(f64),
+}
+
+/// Collects parts, supports and loads on the sets of one mesh; [`Self::build`] checks them.
+pub struct ModelBuilder<'a, F: Float> {
+    mesh: &'a Mesh<F>,
+    parts: Vec<PendingPart<'a, F>>,
+    supports: Vec<(String, Support)>,
+    pressures: Vec<(String, f64)>,
+    nodal: Vec<(String, [f64; 3])>,
+    edge: Vec<(String, [f64; 3])>,
+    pressure_tangent: PressureTangent,
+    error: Option<BuildError>,
+}
+
+impl<F: Float> Model<F, (), (), 0> {
+    /// Start a model on a mesh.
+    pub fn builder(mesh: &Mesh<F>) -> ModelBuilder<'_, F> {
+        ModelBuilder::new(mesh)
+    }
+}
+
+impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
+    /// Start a model on a mesh.
+    pub fn new(mesh: &'a Mesh<F>) -> Self {
+        Self {
+            mesh,
+            parts: Vec::new(),
+            supports: Vec::new(),
+            pressures: Vec::new(),
+            nodal: Vec::new(),
+            edge: Vec::new(),
+            pressure_tangent: PressureTangent::Exact,
+            error: None,
+        }
+    }
+
+    fn fail(&mut self, e: BuildError) {
+        self.error.get_or_insert(e);
+    }
+
+    /// A membrane part: the triangles of `set` (spatial membrane, `Tri3`) or the segments of a
+    /// meridian (axisymmetric frusta, `Axisym2`), of uniform reference `thickness`, with the
+    /// membrane law `law` (any law on the membrane strain: Mooney, neo-Hookean, Hookean, a
+    /// fabric, J2, Voigt, a user's own energy through `material::Membrane`).
+    pub fn membrane<M>(mut self, name: &str, set: &str, law: M, thickness: F) -> Self
+    where
+        M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+        M::State: 'static,
+    {
+        let kind = match self.mesh.cell_set(set) {
+            Ok(s) => s.kind,
+            Err(e) => {
+                self.fail(e.into());
+                return self;
+            }
+        };
+        let mesh = self.mesh;
+        let (layout, factory): (Layout, Factory<'a, F>) = match kind {
+            CellKind::Triangle => (
+                Layout::Spatial,
+                Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
+                    let mut elements = Vec::with_capacity(cells.len());
+                    let mut connectivity = Vec::with_capacity(cells.len());
+                    for &cell in cells {
+                        let t = mesh.triangles[cell];
+                        let e =
+                            Tri3::new(t.map(|n| mesh.nodes[n]), thickness).map_err(|source| {
+                                BuildError::Triangle {
+                                    part: part.to_string(),
+                                    cell,
+                                    source,
+                                }
+                            })?;
+                        elements.push(e);
+                        connectivity.push(std::array::from_fn(|i| 3 * t[i / 3] + i % 3));
+                    }
+                    finish(c, part, elements, connectivity, law.clone(), p)
+                }),
+            ),
+            CellKind::Segment => (
+                Layout::Meridian,
+                Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
+                    let mut elements = Vec::with_capacity(cells.len());
+                    let mut connectivity = Vec::with_capacity(cells.len());
+                    for &cell in cells {
+                        let [a, b] = mesh.segments[cell];
+                        let (pa, pb) = (mesh.nodes[a], mesh.nodes[b]);
+                        let e =
+                            Axisym2::new(SVector::<F, 4>::new(pa.x, pa.y, pb.x, pb.y), thickness)
+                                .map_err(|source| BuildError::Frustum {
+                                part: part.to_string(),
+                                cell,
+                                source,
+                            })?;
+                        elements.push(e);
+                        connectivity.push([2 * a, 2 * a + 1, 2 * b, 2 * b + 1]);
+                    }
+                    finish(c, part, elements, connectivity, law.clone(), p)
+                }),
+            ),
+            CellKind::Cubic => {
+                self.fail(BuildError::WrongCells {
+                    part: name.to_string(),
+                    set: set.to_string(),
+                    kind,
+                    call: "membrane",
+                    needs: "triangles or segments",
+                });
+                return self;
+            }
+        };
+        self.push_part(name, set, kind, layout, true, factory)
+    }
+
+    /// A part of bars on the segments of `set` (stiffeners beside triangles), each of
+    /// cross-section `area`, with the axial law `law` (Hookean, say).
+    pub fn bars<M>(mut self, name: &str, set: &str, law: M, area: F) -> Self
+    where
+        M: AxialEnergy<F> + Clone + Send + 'static,
+    {
+        let kind = match self.mesh.cell_set(set) {
+            Ok(s) => s.kind,
+            Err(e) => {
+                self.fail(e.into());
+                return self;
+            }
+        };
+        if kind != CellKind::Segment {
+            self.fail(BuildError::WrongCells {
+                part: name.to_string(),
+                set: set.to_string(),
+                kind,
+                call: "bars",
+                needs: "segments",
+            });
+            return self;
+        }
+        let mesh = self.mesh;
+        let factory: Factory<'a, F> =
+            Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
+                let mut elements = Vec::with_capacity(cells.len());
+                let mut connectivity = Vec::with_capacity(cells.len());
+                for &cell in cells {
+                    let [a, b] = mesh.segments[cell];
+                    let e = Bar2::new([mesh.nodes[a], mesh.nodes[b]], area).map_err(|source| {
+                        BuildError::Bar {
+                            part: part.to_string(),
+                            cell,
+                            source,
+                        }
+                    })?;
+                    elements.push(e);
+                    connectivity.push([3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2]);
+                }
+                finish(c, part, elements, connectivity, law.clone(), p)
+            });
+        self.push_part(name, set, kind, Layout::Spatial, false, factory)
+    }
+
+    fn push_part(
+        mut self,
+        name: &str,
+        set: &str,
+        kind: CellKind,
+        layout: Layout,
+        pressurable: bool,
+        factory: Factory<'a, F>,
+    ) -> Self {
+        if self.parts.iter().any(|p| p.name == name) {
+            self.fail(BuildError::DuplicatePart {
+                part: name.to_string(),
+            });
+            return self;
+        }
+        if let Some(first) = self.parts.first() {
+            if first.layout != layout {
+                let first = first.layout;
+                self.fail(BuildError::Layout {
+                    part: name.to_string(),
+                    first,
+                    got: layout,
+                });
+                return self;
+            }
+        }
+        self.parts.push(PendingPart {
+            name: name.to_string(),
+            set: set.to_string(),
+            kind,
+            layout,
+            pressurable,
+            factory,
+        });
+        self
+    }
+
+    /// Hold the listed components of every node of `set` at zero.
+    pub fn fix(mut self, set: &str, dofs: &[Dof]) -> Self {
+        self.supports
+            .push((set.to_string(), Support::Fix(dofs.to_vec())));
+        self
+    }
+
+    /// Prescribe one component of every node of `set` to λ·`value`.
+    pub fn prescribe(mut self, set: &str, dof: Dof, value: f64) -> Self {
+        self.supports
+            .push((set.to_string(), Support::Prescribe(dof, value)));
+        self
+    }
+
+    /// A symmetry plane through the nodes of `set` with normal `normal`: no displacement along
+    /// the normal. A normal along a coordinate axis fixes that component; an oblique normal in
+    /// the x–y plane rotates the nodes' (x, y) frame (see [`Self::vertical_symmetry`]).
+    pub fn symmetry_plane(mut self, set: &str, normal: [f64; 3]) -> Self {
+        let [nx, ny, nz] = normal;
+        let len = (nx * nx + ny * ny + nz * nz).sqrt();
+        let bad = |reason| BuildError::Plane {
+            set: set.to_string(),
+            normal,
+            reason,
+        };
+        if !(len.is_finite() && len > 0.0) {
+            self.fail(bad("is zero or not finite"));
+            return self;
+        }
+        let axes = [Dof::X, Dof::Y, Dof::Z];
+        let nonzero: Vec<usize> = (0..3).filter(|&k| normal[k] != 0.0).collect();
+        match nonzero[..] {
+            [k] => self.fix(set, &[axes[k]]),
+            _ if nz == 0.0 => self.vertical_symmetry(set, (-nx).atan2(ny)),
+            _ => {
+                self.fail(bad(
+                    "is oblique out of the x–y plane (frames rotate about z only)",
+                ));
+                self
+            }
+        }
+    }
+
+    /// A symmetry plane that contains the z axis at angle `angle` (radians) from the x axis:
+    /// every node of `set` gets an (x, y) frame rotated by `angle` and no displacement normal
+    /// to the plane. Nodes whose x and y are both held anyway keep their plain frame.
+    pub fn vertical_symmetry(mut self, set: &str, angle: f64) -> Self {
+        if !angle.is_finite() {
+            self.fail(BuildError::NonFinite {
+                what: "symmetry plane angle",
+                set: set.to_string(),
+                value: angle,
+            });
+            return self;
+        }
+        self.supports.push((set.to_string(), Support::Frame(angle)));
+        self
+    }
+
+    /// A follower pressure of magnitude `p` at λ = 1 on the membrane cells of `set` (acting on
+    /// the side of each triangle's right-handed normal; on a meridian, on its left as it runs
+    /// from start to end). Several pressures on the same cells add.
+    pub fn follower_pressure(mut self, set: &str, p: f64) -> Self {
+        self.pressures.push((set.to_string(), p));
+        self
+    }
+
+    /// A force (components in the layout's order: (x, y, z) or (r, z)) at λ = 1 on every node
+    /// of `set`, fixed in direction (a dead load).
+    pub fn nodal_force(mut self, set: &str, force: [f64; 3]) -> Self {
+        self.nodal.push((set.to_string(), force));
+        self
+    }
+
+    /// A traction per unit reference length at λ = 1 on the edges of an edge set, lumped half to
+    /// each end of each edge (exact for linear shape functions and a uniform traction).
+    pub fn edge_force(mut self, set: &str, traction: [f64; 3]) -> Self {
+        self.edge.push((set.to_string(), traction));
+        self
+    }
+
+    /// Which follower-pressure stiffness enters the tangent (default exact).
+    pub fn pressure_tangent(mut self, mode: PressureTangent) -> Self {
+        self.pressure_tangent = mode;
+        self
+    }
+
+    /// The nodes a support or load names: a node set, else the nodes of a cell set.
+    fn nodes_of(&self, set: &str) -> Result<Vec<usize>, BuildError> {
+        if let Ok(n) = self.mesh.node_set(set) {
+            return Ok(n.to_vec());
+        }
+        match self.mesh.cell_set(set) {
+            Ok(cs) => {
+                let cells = self.mesh.cells(cs.kind);
+                let mut nodes: Vec<usize> = cs
+                    .cells
+                    .iter()
+                    .flat_map(|&c| cells[c].iter().copied())
+                    .collect();
+                nodes.sort_unstable();
+                nodes.dedup();
+                Ok(nodes)
+            }
+            Err(_) => Err(self.mesh.node_set(set).map(|_| ()).unwrap_err().into()),
+        }
+    }
+
+    /// Check everything, build every part's elements, number the dofs and analyse the tangent
+    /// pattern: the owning [`Problem`].
+    pub fn build(self) -> Result<Problem<F>, BuildError> {
+        if let Some(e) = self.error {
+            return Err(e);
+        }
+        let first = self.parts.first().ok_or(BuildError::NoParts)?;
+        let layout = first.layout;
+        let k = layout.dofs_per_node();
+        let mesh = self.mesh;
+        // supports → constraints (dof, value, set) and frames
+        let mut held: BTreeMap<usize, (f64, String)> = BTreeMap::new();
+        let mut frame_of: BTreeMap<usize, f64> = BTreeMap::new();
+        let mut hold = |node: usize, dof: Dof, value: f64, set: &str| -> Result<(), BuildError> {
+            let c = layout.component(dof).ok_or(BuildError::NoSuchDof {
+                what: "support",
+                set: set.to_string(),
+                dof,
+                layout,
+            })?;
+            if !value.is_finite() {
+                return Err(BuildError::NonFinite {
+                    what: "prescribed displacement",
+                    set: set.to_string(),
+                    value,
+                });
+            }
+            match held.get(&(k * node + c)) {
+                Some((v, s)) if *v != value => Err(BuildError::ConflictingSupport {
+                    node,
+                    dof,
+                    first: *v,
+                    first_set: s.clone(),
+                    second: value,
+                    second_set: set.to_string(),
+                }),
+                Some(_) => Ok(()),
+                None => {
+                    held.insert(k * node + c, (value, set.to_string()));
+                    Ok(())
+                }
+            }
+        };
+        let mut frames_wanted: Vec<(usize, f64, String)> = Vec::new();
+        for (set, s) in &self.supports {
+            let nodes = self.nodes_of(set)?;
+            match s {
+                Support::Fix(dofs) => {
+                    for &n in &nodes {
+                        for &d in dofs {
+                            hold(n, d, 0.0, set)?;
+                        }
+                    }
+                }
+                Support::Prescribe(d, v) => {
+                    for &n in &nodes {
+                        hold(n, *d, *v, set)?;
+                    }
+                }
+                Support::Frame(angle) => {
+                    if layout != Layout::Spatial {
+                        return Err(BuildError::NoSuchDof {
+                            what: "symmetry plane",
+                            set: set.clone(),
+                            dof: Dof::Y,
+                            layout,
+                        });
+                    }
+                    frames_wanted.extend(nodes.iter().map(|&n| (n, *angle, set.clone())));
+                }
+            }
+        }
+        // a frame on a node whose x and y are both held at zero changes nothing: plain frame
+        let mut frames = Vec::new();
+        for (n, angle, set) in frames_wanted {
+            let zero = |d: usize| held.get(&d).is_some_and(|(v, _)| *v == 0.0);
+            if zero(k * n) && zero(k * n + 1) {
+                continue;
+            }
+            if let Some(&a) = frame_of.get(&n) {
+                if a != angle {
+                    return Err(BuildError::ConflictingSupport {
+                        node: n,
+                        dof: Dof::Y,
+                        first: a,
+                        first_set: "a symmetry plane".to_string(),
+                        second: angle,
+                        second_set: set,
+                    });
+                }
+                continue;
+            }
+            if held.contains_key(&(k * n)) || held.contains_key(&(k * n + 1)) {
+                // a support in x or y of a node on an oblique plane: in which frame?
+                return Err(BuildError::ConflictingSupport {
+                    node: n,
+                    dof: Dof::X,
+                    first: 0.0,
+                    first_set: "a support in x or y".to_string(),
+                    second: angle,
+                    second_set: set,
+                });
+            }
+            frame_of.insert(n, angle);
+            held.insert(k * n + 1, (0.0, set));
+            frames.push((k * n, k * n + 1, F::of(angle)));
+        }
+        let constraints: Vec<(usize, F)> = held.iter().map(|(&d, (v, _))| (d, F::of(*v))).collect();
+        let x_ref: Vec<F> = mesh
+            .nodes
+            .iter()
+            .flat_map(|p| [p.x, p.y, p.z].into_iter().take(k))
+            .collect();
+        // loads on nodes
+        let mut loads: BTreeMap<usize, f64> = BTreeMap::new();
+        let mut add_force = |n: usize, f: [f64; 3], set: &str| -> Result<(), BuildError> {
+            for (c, &v) in f.iter().enumerate().take(k) {
+                if !v.is_finite() {
+                    return Err(BuildError::NonFinite {
+                        what: "force",
+                        set: set.to_string(),
+                        value: v,
+                    });
+                }
+                if v != 0.0 {
+                    if held.contains_key(&(k * n + c)) {
+                        let dof = [Dof::X, Dof::Y, Dof::Z];
+                        return Err(BuildError::ForceOnSupport {
+                            set: set.to_string(),
+                            node: n,
+                            dof: dof[c],
+                        });
+                    }
+                    *loads.entry(k * n + c).or_insert(0.0) += v;
+                }
+            }
+            Ok(())
+        };
+        for (set, f) in &self.nodal {
+            for n in self.nodes_of(set)? {
+                add_force(n, *f, set)?;
+            }
+        }
+        for (set, t) in &self.edge {
+            let edges = mesh.edge_set(set)?;
+            for &[a, b] in edges {
+                let len = (mesh.position(b) - mesh.position(a)).norm();
+                let half = t.map(|v| 0.5 * v * len);
+                add_force(a, half, set)?;
+                add_force(b, half, set)?;
+            }
+        }
+        // pressures: a magnitude per cell of each kind
+        let mut pressure: BTreeMap<(CellKind, usize), f64> = BTreeMap::new();
+        for (set, p) in &self.pressures {
+            if !p.is_finite() {
+                return Err(BuildError::NonFinite {
+                    what: "pressure",
+                    set: set.clone(),
+                    value: *p,
+                });
+            }
+            let cs = mesh.cell_set(set)?;
+            let owners: Vec<&PendingPart<F>> =
+                self.parts.iter().filter(|pp| pp.kind == cs.kind).collect();
+            if owners.is_empty() {
+                return Err(BuildError::Pressure {
+                    set: set.clone(),
+                    reason: "no part has cells of its kind",
+                });
+            }
+            if owners.iter().all(|pp| !pp.pressurable) {
+                return Err(BuildError::Pressure {
+                    set: set.clone(),
+                    reason: "its cells are bars, which carry no pressure",
+                });
+            }
+            for &c in &cs.cells {
+                *pressure.entry((cs.kind, c)).or_insert(0.0) += p;
+            }
+        }
+        let common = Common {
+            layout,
+            x_ref,
+            constraints,
+            frames,
+            pressure_tangent: self.pressure_tangent,
+        };
+        let mut built: Vec<Box<dyn Part<F>>> = Vec::new();
+        let mut covered: BTreeMap<(CellKind, usize), bool> = BTreeMap::new();
+        for pp in self.parts {
+            let cells = mesh.cell_set(&pp.set)?.cells.clone();
+            // group the part's cells by pressure, keeping their order within each group
+            let mut groups: Vec<(f64, Vec<usize>)> = Vec::new();
+            for &c in &cells {
+                covered.insert((pp.kind, c), pp.pressurable);
+                let p = if pp.pressurable {
+                    pressure.get(&(pp.kind, c)).copied().unwrap_or(0.0)
+                } else {
+                    0.0
+                };
+                match groups.iter_mut().find(|(q, _)| *q == p) {
+                    Some((_, g)) => g.push(c),
+                    None => groups.push((p, vec![c])),
+                }
+            }
+            let several = groups.len() > 1;
+            for (p, cells) in groups {
+                let name = if several {
+                    format!("{} (p = {p})", pp.name)
+                } else {
+                    pp.name.clone()
+                };
+                built.push((pp.factory)(&common, &name, &cells, F::of(p))?);
+            }
+        }
+        for (set, _) in &self.pressures {
+            let cs = mesh.cell_set(set)?;
+            if cs
+                .cells
+                .iter()
+                .any(|&c| covered.get(&(cs.kind, c)) != Some(&true))
+            {
+                return Err(BuildError::Pressure {
+                    set: set.clone(),
+                    reason: "names cells that belong to no membrane part",
+                });
+            }
+        }
+        let n_dofs = common.x_ref.len();
+        let inner = if built.len() == 1 && loads.is_empty() {
+            Inner::One(built.pop().expect("one part"))
+        } else {
+            let mut b = Parts::builder();
+            for part in built {
+                b = b.boxed(part);
+            }
+            let nodal: Vec<(usize, F)> = loads.iter().map(|(&d, &v)| (d, F::of(v))).collect();
+            Inner::Many(b.nodal_loads(nodal).build()?)
+        };
+        Ok(Problem::new(
+            inner,
+            layout,
+            mesh,
+            common.x_ref,
+            common.frames,
+            n_dofs,
+        ))
+    }
+}
+
+/// One part's model and owning assembler.
+fn finish<F, E, M, const N: usize>(
+    c: &Common<F>,
+    part: &str,
+    elements: Vec<E>,
+    connectivity: Vec<[usize; N]>,
+    material: M,
+    pressure: F,
+) -> Result<Box<dyn Part<F>>, BuildError>
+where
+    F: Float + 'static,
+    M: Sync + Send + 'static,
+    E: Element<F, M, N> + 'static,
+    E::State: 'static,
+{
+    let model = Model {
+        x_ref: c.x_ref.clone(),
+        elements,
+        connectivity,
+        material,
+        pressure,
+        constraints: c.constraints.clone(),
+    };
+    let mut assembler = crate::assemble::Assembler::owned(model, &c.frames).map_err(|source| {
+        BuildError::Assembly {
+            part: part.to_string(),
+            source,
+        }
+    })?;
+    assembler.set_pressure_tangent(c.pressure_tangent);
+    let _ = c.layout;
+    Ok(Box::new(NamedPart {
+        name: part.to_string(),
+        assembler,
+    }))
+}

@@ -1,0 +1,285 @@
+//! The owning problem the model builder returns: the [`Equilibrium`] and [`Evolution`] every
+//! solver takes, with outputs by named set so that a scene never indexes a dof by hand.
+//!
+//! A problem of one part with no nodal loads evaluates that part's assembler directly (the
+//! arithmetic of a hand-built `Assembler`, bit for bit, and no extra pass over the tangent);
+//! several parts or nodal loads go through [`Parts`].
+use super::builder::{Dof, Layout};
+use crate::mesh::{Mesh, MeshError};
+use crate::parts::{Part, PartHistory, Parts, PartsError};
+use crate::scalar::Float;
+use crate::solve::{Equilibrium, Evaluation, Evolution};
+use faer::sparse::SparseColMat;
+use std::collections::BTreeMap;
+
+pub(super) enum Inner<F: Float> {
+    One(Box<dyn Part<F>>),
+    Many(Parts<'static, F>),
+}
+
+/// A model ready to solve: parts, supports and loads over one set of dofs.
+pub struct Problem<F: Float> {
+    inner: Inner<F>,
+    layout: Layout,
+    /// Named node sets of the mesh (and the nodes of its edge and cell sets under their names).
+    sets: BTreeMap<String, Vec<usize>>,
+    nodes: usize,
+    x_ref: Vec<F>,
+    frames: Vec<(usize, usize, F, F)>,
+    n_dofs: usize,
+    virgin: Vec<PartHistory>,
+}
+
+impl<F: Float> Problem<F> {
+    pub(super) fn new(
+        inner: Inner<F>,
+        layout: Layout,
+        mesh: &Mesh<F>,
+        x_ref: Vec<F>,
+        frames: Vec<(usize, usize, F)>,
+        n_dofs: usize,
+    ) -> Self {
+        let mut sets = BTreeMap::new();
+        for name in mesh.cell_set_names() {
+            if let Ok(cs) = mesh.cell_set(name) {
+                let cells = mesh.cells(cs.kind);
+                let mut nodes: Vec<usize> = cs
+                    .cells
+                    .iter()
+                    .flat_map(|&c| cells[c].iter().copied())
+                    .collect();
+                nodes.sort_unstable();
+                nodes.dedup();
+                sets.insert(name.to_string(), nodes);
+            }
+        }
+        for name in mesh.node_set_names() {
+            if let Ok(n) = mesh.node_set(name) {
+                sets.insert(name.to_string(), n.to_vec());
+            }
+        }
+        let virgin = match &inner {
+            Inner::One(p) => vec![p.initial_history()],
+            Inner::Many(_) => Vec::new(),
+        };
+        Self {
+            inner,
+            layout,
+            sets,
+            nodes: mesh.nodes.len(),
+            x_ref,
+            frames: frames
+                .into_iter()
+                .map(|(a, b, beta)| (a, b, beta.cos(), beta.sin()))
+                .collect(),
+            n_dofs,
+            virgin,
+        }
+    }
+
+    /// How the nodes carry their unknowns.
+    pub fn layout(&self) -> Layout {
+        self.layout
+    }
+
+    /// Number of mesh nodes.
+    pub fn nodes(&self) -> usize {
+        self.nodes
+    }
+
+    /// Number of global dofs (free and held).
+    pub fn n_dofs(&self) -> usize {
+        self.n_dofs
+    }
+
+    /// The equation numbering.
+    pub fn dofs(&self) -> &crate::model::DofMap {
+        match &self.inner {
+            Inner::One(p) => p.dofs(),
+            Inner::Many(p) => &p.dofs,
+        }
+    }
+
+    /// The parts, in the order they were added.
+    pub fn parts(&self) -> Vec<&dyn Part<F>> {
+        match &self.inner {
+            Inner::One(p) => vec![p.as_ref()],
+            Inner::Many(p) => p.parts().iter().map(|b| b.as_ref()).collect(),
+        }
+    }
+
+    /// The nodes of a named set (node, edge or cell set of the mesh).
+    pub fn set(&self, name: &str) -> Result<&[usize], MeshError> {
+        self.sets
+            .get(name)
+            .map(Vec::as_slice)
+            .ok_or_else(|| MeshError::NoSuchSet {
+                kind: crate::mesh::SetKind::Node,
+                name: name.to_string(),
+                available: self.sets.keys().cloned().collect(),
+            })
+    }
+
+    /// The equation of a node's component, `None` if it is held (or the layout lacks it).
+    pub fn equation(&self, node: usize, dof: Dof) -> Option<usize> {
+        let c = self.layout.component(dof)?;
+        let d = self.layout.dofs_per_node() * node + c;
+        self.dofs().equation.get(d).copied().flatten()
+    }
+
+    /// Displacement of every global dof (held ones at λ times their value), in the global
+    /// frame (rotated nodal frames turned back).
+    ///
+    /// # Panics
+    /// If `u` has fewer entries than the problem has unknowns.
+    pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
+        let dofs = self.dofs();
+        let mut full = vec![F::zero(); self.n_dofs];
+        for (i, &d) in dofs.free.iter().enumerate() {
+            full[d] = u[i];
+        }
+        for &(d, v) in &dofs.fixed {
+            full[d] = F::of(v) * lambda;
+        }
+        for &(a, b, c, s) in &self.frames {
+            let (ua, ub) = (full[a], full[b]);
+            full[a] = c * ua - s * ub;
+            full[b] = s * ua + c * ub;
+        }
+        full
+    }
+
+    /// Current positions x = X + u of every global dof.
+    ///
+    /// # Panics
+    /// As [`Self::full_displacement`].
+    pub fn positions(&self, u: &[F], lambda: F) -> Vec<F> {
+        self.full_displacement(u, lambda)
+            .iter()
+            .zip(&self.x_ref)
+            .map(|(a, b)| *a + *b)
+            .collect()
+    }
+
+    /// The displacement of each node of a set (components in the layout's order, padded with
+    /// zeros to three).
+    pub fn displacement(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, MeshError> {
+        let nodes = self.set(set)?;
+        let full = self.full_displacement(u, lambda);
+        let k = self.layout.dofs_per_node();
+        Ok(nodes
+            .iter()
+            .map(|&n| std::array::from_fn(|c| if c < k { full[k * n + c].as_f64() } else { 0.0 }))
+            .collect())
+    }
+
+    /// The current position of each node of a set.
+    pub fn position(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, MeshError> {
+        let nodes = self.set(set)?;
+        let x = self.positions(u, lambda);
+        let k = self.layout.dofs_per_node();
+        Ok(nodes
+            .iter()
+            .map(|&n| std::array::from_fn(|c| if c < k { x[k * n + c].as_f64() } else { 0.0 }))
+            .collect())
+    }
+
+    /// Nodal forces f_int − λ f_ext at every dof (reactions where held; in a rotated node's
+    /// frame for the nodes of an oblique symmetry plane), virgin history.
+    pub fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
+        match &self.inner {
+            Inner::One(p) => p.nodal_forces(u, lambda),
+            Inner::Many(p) => p.nodal_forces(u, lambda),
+        }
+    }
+
+    /// The total reaction on the nodes of a set: the sum of their nodal forces, per component.
+    pub fn reaction(&self, set: &str, u: &[F], lambda: F) -> Result<[f64; 3], ProblemError> {
+        let nodes = self.set(set)?.to_vec();
+        let f = self.nodal_forces(u, lambda)?;
+        let k = self.layout.dofs_per_node();
+        let mut sum = [0.0; 3];
+        for n in nodes {
+            for (c, s) in sum.iter_mut().enumerate().take(k) {
+                *s += f[k * n + c].as_f64();
+            }
+        }
+        Ok(sum)
+    }
+}
+
+/// An output asked of a problem that it cannot give.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum ProblemError {
+    /// No such set.
+    #[error(transparent)]
+    Set(#[from] MeshError),
+    /// The evaluation failed.
+    #[error(transparent)]
+    Parts(#[from] PartsError),
+}
+
+impl<F: Float> Equilibrium<F> for Problem<F> {
+    type Error = PartsError;
+    fn n(&self) -> usize {
+        self.dofs().free.len()
+    }
+    fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, PartsError> {
+        match &self.inner {
+            Inner::One(p) => p.evaluate_step(u, lambda, &self.virgin[0], F::zero()),
+            Inner::Many(p) => p.evaluate(u, lambda),
+        }
+    }
+    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+        match &self.inner {
+            Inner::One(p) => p.metric(),
+            Inner::Many(p) => Equilibrium::metric(p),
+        }
+    }
+}
+
+impl<F: Float> Evolution<F> for Problem<F> {
+    type History = Vec<PartHistory>;
+    fn initial_history(&self) -> Vec<PartHistory> {
+        match &self.inner {
+            Inner::One(_) => self.virgin.clone(),
+            Inner::Many(p) => p.initial_history(),
+        }
+    }
+    fn evaluate_step(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<PartHistory>,
+        dt: F,
+    ) -> Result<Evaluation<F>, PartsError> {
+        match &self.inner {
+            Inner::One(p) => match history.as_slice() {
+                [h] => p.evaluate_step(u, lambda, h, dt),
+                _ => Err(PartsError::HistoryCount {
+                    expected: 1,
+                    got: history.len(),
+                }),
+            },
+            Inner::Many(p) => p.evaluate_step(u, lambda, history, dt),
+        }
+    }
+    fn advance(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &Vec<PartHistory>,
+        dt: F,
+    ) -> Result<Vec<PartHistory>, PartsError> {
+        match &self.inner {
+            Inner::One(p) => match history.as_slice() {
+                [h] => Ok(vec![p.advance(u, lambda, h, dt)?]),
+                _ => Err(PartsError::HistoryCount {
+                    expected: 1,
+                    got: history.len(),
+                }),
+            },
+            Inner::Many(p) => p.advance(u, lambda, history, dt),
+        }
+    }
+}

@@ -1,0 +1,342 @@
+//! The front door: meshes with named sets, the model builder and its typed errors.
+use dualfem::assemble::Assembler;
+use dualfem::material::{Hookean, Mooney};
+use dualfem::membrane::mesh::{Meridian, TriMesh};
+use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};
+use dualfem::model::{BuildError, Dof, Model, XYZ};
+use dualfem::scenes::sheet;
+use dualfem::solve::{load_control, Equilibrium, NewtonOptions};
+
+fn mooney() -> Mooney<f64> {
+    Mooney::new(1.75, 0.15).unwrap()
+}
+
+/// A strip pulled between sliding grips is in homogeneous uniaxial tension: every CST mesh is
+/// exact, and the grip reaction is the closed form 2h·W(λ − λ⁻²)(C₁ + C₂/λ) to round-off.
+#[test]
+fn sliding_grips_give_the_uniaxial_closed_form() {
+    let p = sheet::Params::paper(20.0);
+    let mesh = Mesh::<f64>::rectangle(10.0, 10.0, 3, 3).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", mooney(), 0.127)
+        .fix("all", &[Dof::Z])
+        .symmetry_plane("x0", [1.0, 0.0, 0.0])
+        .symmetry_plane("y0", [0.0, 1.0, 0.0])
+        .prescribe("x1", Dof::X, 10.0 * (p.stretch - 1.0))
+        .build()
+        .unwrap();
+    let loads: Vec<f64> = (1..=8).map(|k| k as f64 / 8.0).collect();
+    let path = load_control(&problem, &loads, &NewtonOptions::for_precision::<f64>()).unwrap();
+    let last = path.steps.last().unwrap();
+    let force = 2.0 * problem.reaction("x1", &last.u, last.lambda).unwrap()[0];
+    let exact = sheet::uniaxial_force(&p);
+    assert!(
+        ((force - exact) / exact).abs() < 1e-9,
+        "{force} against {exact}"
+    );
+    // the lateral edge moved inwards by the uniaxial contraction λ^(-1/2)
+    let y1 = problem.displacement("y1", &last.u, last.lambda).unwrap();
+    let contraction = 10.0 * (1.0 / p.stretch.sqrt() - 1.0);
+    assert!(y1.iter().all(|d| (d[1] - contraction).abs() < 1e-9));
+}
+
+/// A problem of one part evaluates exactly as the hand-built model and assembler.
+#[test]
+fn one_part_is_the_hand_built_assembler_bit_for_bit() {
+    let pts: Vec<(f64, f64)> = (0..=12).map(|i| (5.0 * i as f64 / 12.0, 0.0)).collect();
+    let mesh = Mesh::meridian(&pts).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("disk", "all", mooney(), 0.2)
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::R, Dof::Z])
+        .follower_pressure("all", 0.3)
+        .build()
+        .unwrap();
+    let mer = Meridian::new(pts, 0.2).unwrap();
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: mooney(),
+        pressure: 0.3,
+        constraints: vec![(0, 0.0), (24, 0.0), (25, 0.0)],
+    };
+    let asm = Assembler::new(&model).unwrap();
+    assert_eq!(problem.n(), asm.n());
+    let u: Vec<f64> = (0..asm.n()).map(|i| 0.01 * ((i * 7) % 5) as f64).collect();
+    let (a, b) = (
+        problem.evaluate(&u, 0.7).unwrap(),
+        asm.evaluate(&u, 0.7).unwrap(),
+    );
+    assert_eq!(a.residual, b.residual);
+    assert_eq!(a.load, b.load);
+    assert_eq!(a.tangent.val(), b.tangent.val());
+}
+
+/// A pressure on part of a part's cells splits the part; pressures on two halves add up to the
+/// pressure on the whole.
+#[test]
+fn pressure_on_subsets_adds_up() {
+    let mut mesh = Mesh::<f64>::rectangle(4.0, 2.0, 4, 2).unwrap();
+    let n = mesh.triangles.len();
+    mesh.add_cell_set("left", CellKind::Triangle, (0..n / 2).collect())
+        .unwrap();
+    mesh.add_cell_set("right", CellKind::Triangle, (n / 2..n).collect())
+        .unwrap();
+    let build = |sets: &[&str]| {
+        let mut b = Model::builder(&mesh)
+            .membrane("skin", "all", mooney(), 0.1)
+            .fix("x0", &XYZ)
+            .fix("x1", &XYZ)
+            .fix("y0", &XYZ)
+            .fix("y1", &XYZ);
+        for s in sets {
+            b = b.follower_pressure(s, 0.5);
+        }
+        b.build().unwrap()
+    };
+    let (whole, halves) = (build(&["all"]), build(&["left", "right"]));
+    let split = build(&["left"]);
+    assert_eq!(split.parts().len(), 2, "pressurised and unloaded cells");
+    let u: Vec<f64> = (0..whole.n())
+        .map(|i| 0.02 * ((i * 3) % 7) as f64)
+        .collect();
+    let (a, b) = (
+        whole.evaluate(&u, 1.0).unwrap(),
+        halves.evaluate(&u, 1.0).unwrap(),
+    );
+    for (x, y) in a.load.iter().zip(&b.load) {
+        assert!((x - y).abs() <= 1e-14 * (1.0 + x.abs()));
+    }
+    assert!(a.load.iter().any(|q| q.abs() > 1e-3));
+}
+
+/// Triangles with bar stiffeners and a nodal force: the reactions balance the load.
+#[test]
+fn bars_beside_triangles_balance_the_load() {
+    let mut mesh = Mesh::<f64>::rectangle(10.0, 2.0, 5, 2).unwrap();
+    let top: Vec<[usize; 2]> = mesh.edge_set("y1").unwrap().to_vec();
+    let first = mesh.segments.len();
+    mesh.segments
+        .extend(top.iter().map(|&[a, b]| [a.min(b), a.max(b)]));
+    mesh.add_cell_set(
+        "stiffener",
+        CellKind::Segment,
+        (first..mesh.segments.len()).collect(),
+    )
+    .unwrap();
+    let tip = mesh.nodes_where(|p| (p.x - 10.0).abs() < 1e-9 && (p.y - 2.0).abs() < 1e-9);
+    mesh.add_node_set("tip", tip).unwrap();
+    let steel = Hookean::new(2.1e6, 0.3).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", steel.clone(), 0.1)
+        .bars("stiffener", "stiffener", steel, 0.5)
+        .fix("all", &[Dof::Z])
+        .fix("x0", &[Dof::X, Dof::Y])
+        .nodal_force("tip", [100.0, 0.0, 0.0])
+        .build()
+        .unwrap();
+    assert_eq!(problem.parts().len(), 2);
+    let path = load_control(&problem, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
+    let last = path.steps.last().unwrap();
+    let r = problem.reaction("x0", &last.u, last.lambda).unwrap();
+    assert!((r[0] + 100.0).abs() < 1e-6, "{r:?}");
+    assert!(r[1].abs() < 1e-6, "{r:?}");
+}
+
+#[test]
+fn builder_errors_are_typed() {
+    let mesh = Mesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    let b = || Model::builder(&mesh).membrane("skin", "all", mooney(), 0.1);
+    // a set that does not exist, with the names that do
+    match b().fix("rim", &XYZ).build() {
+        Err(BuildError::Mesh(MeshError::NoSuchSet {
+            kind: SetKind::Node,
+            name,
+            available,
+        })) => {
+            assert_eq!(name, "rim");
+            assert!(available.contains(&"x0".to_string()));
+        }
+        other => panic!("{:?}", other.err()),
+    }
+    // a support on a dof a triangle does not have
+    assert!(matches!(
+        b().fix("x0", &[Dof::Rotation]).build(),
+        Err(BuildError::NoSuchDof {
+            dof: Dof::Rotation,
+            ..
+        })
+    ));
+    // two supports that disagree
+    assert!(matches!(
+        b().prescribe("x0", Dof::X, 0.1).fix("y0", &XYZ).build(),
+        Err(BuildError::ConflictingSupport { .. })
+    ));
+    // no part; a part on a set that does not exist
+    assert!(matches!(
+        Model::builder(&mesh).fix("x0", &XYZ).build(),
+        Err(BuildError::NoParts)
+    ));
+    assert!(matches!(
+        Model::builder(&mesh)
+            .membrane("skin", "skin", mooney(), 0.1)
+            .build(),
+        Err(BuildError::Mesh(MeshError::NoSuchSet { .. }))
+    ));
+    // bars on triangles; a non-finite pressure; a bad thickness
+    let steel = Hookean::new(2.1e6, 0.3).unwrap();
+    assert!(matches!(
+        b().bars("bars", "all", steel, 1.0).build(),
+        Err(BuildError::WrongCells { .. })
+    ));
+    assert!(matches!(
+        b().follower_pressure("all", f64::NAN).build(),
+        Err(BuildError::NonFinite { .. })
+    ));
+    assert!(matches!(
+        Model::builder(&mesh)
+            .membrane("skin", "all", mooney(), -1.0)
+            .build(),
+        Err(BuildError::Triangle { cell: 0, .. })
+    ));
+    // a symmetry plane with a zero normal
+    assert!(matches!(
+        b().symmetry_plane("x0", [0.0; 3]).build(),
+        Err(BuildError::Plane { .. })
+    ));
+}
+
+#[test]
+fn pressure_on_bars_and_layout_mixes_are_refused() {
+    let mut mesh = Mesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
+    mesh.segments.push([0, 1]);
+    mesh.add_cell_set("bar", CellKind::Segment, vec![0])
+        .unwrap();
+    let steel = Hookean::new(2.1e6, 0.3).unwrap();
+    assert!(matches!(
+        Model::builder(&mesh)
+            .bars("bar", "bar", steel.clone(), 1.0)
+            .follower_pressure("bar", 1.0)
+            .build(),
+        Err(BuildError::Pressure { .. })
+    ));
+    // frusta (meridian layout) beside triangles (spatial)
+    assert!(matches!(
+        Model::builder(&mesh)
+            .membrane("skin", "all", mooney(), 0.1)
+            .membrane("frusta", "bar", mooney(), 0.1)
+            .build(),
+        Err(BuildError::Layout { .. })
+    ));
+}
+
+#[test]
+fn mesh_validation_names_the_defect() {
+    let ok = Mesh::<f64>::from_triangles(
+        vec![
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [1.0, 1.0, 0.0],
+        ],
+        vec![[0, 1, 3], [0, 3, 2]],
+    );
+    ok.validate().unwrap();
+    ok.check_orientation().unwrap();
+    let mut m = ok.clone();
+    m.triangles[1] = [0, 4, 2];
+    assert!(matches!(
+        m.validate(),
+        Err(MeshError::NodeOutOfRange {
+            cell: 1,
+            node: 4,
+            ..
+        })
+    ));
+    let mut m = ok.clone();
+    m.triangles[1] = [0, 3, 3];
+    assert!(matches!(m.validate(), Err(MeshError::RepeatedNode { .. })));
+    let mut m = ok.clone();
+    m.nodes[3] = m.nodes[0] + (m.nodes[1] - m.nodes[0]) * 0.5; // on the edge 0–1: zero area
+    m.nodes[2] = m.nodes[0] + (m.nodes[1] - m.nodes[0]) * 0.25;
+    assert!(matches!(m.validate(), Err(MeshError::Degenerate { .. })));
+    let mut m = ok.clone();
+    m.nodes.push(m.nodes[0]);
+    assert!(matches!(
+        m.validate(),
+        Err(MeshError::UnusedNode { node: 4 })
+    ));
+    m.triangles.push([4, 1, 3]);
+    assert!(matches!(
+        m.validate(),
+        Err(MeshError::DuplicateNode {
+            first: 0,
+            second: 4,
+            ..
+        })
+    ));
+    let mut m = ok.clone();
+    m.nodes[1].x = f64::NAN;
+    assert!(matches!(
+        m.validate(),
+        Err(MeshError::NonFinite { node: 1 })
+    ));
+    // an empty set; a set out of range
+    let mut m = ok.clone();
+    assert!(matches!(
+        m.add_node_set("none", vec![]),
+        Err(MeshError::EmptySet { .. })
+    ));
+    assert!(matches!(
+        m.add_cell_set("far", CellKind::Triangle, vec![7]),
+        Err(MeshError::SetOutOfRange { index: 7, .. })
+    ));
+}
+
+/// A flipped triangle is named against its neighbour, and `orient` turns it back: the follower
+/// load is then the same as on the consistent mesh.
+#[test]
+fn orientation_is_checked_and_repaired() {
+    let tri = TriMesh::<f64>::rectangle(2.0, 1.0, 4, 2).unwrap();
+    let good: Mesh<f64> = tri.into();
+    good.check_orientation().unwrap();
+    let mut bad = good.clone();
+    bad.triangles[5].swap(0, 1);
+    match bad.check_orientation() {
+        Err(MeshError::Orientation {
+            cell, neighbour, ..
+        }) => assert!(cell == 5 || neighbour == 5),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(bad.orient().unwrap(), 1);
+    bad.check_orientation().unwrap();
+    // the repaired triangle has the original node cycle
+    let cyc = |t: [usize; 3]| {
+        let k = (0..3)
+            .find(|&k| t[k] == t.iter().copied().min().unwrap())
+            .unwrap();
+        [t[k], t[(k + 1) % 3], t[(k + 2) % 3]]
+    };
+    assert_eq!(cyc(bad.triangles[5]), cyc(good.triangles[5]));
+}
+
+/// Selections take their tolerance from the mesh: an f32 sector finds every rim and symmetry
+/// node that an f64 sector finds.
+#[test]
+fn f32_selection_finds_every_boundary_node() {
+    let a = Mesh::<f64>::sector(10.0, 30f64.to_radians(), 12, 2).unwrap();
+    let b = Mesh::<f32>::sector(10.0, 30f32.to_radians(), 12, 2).unwrap();
+    for set in ["rim", "pole", "symmetry_0", "symmetry_1"] {
+        assert_eq!(a.node_set(set).unwrap(), b.node_set(set).unwrap(), "{set}");
+    }
+    assert_eq!(a.node_set("rim").unwrap().len(), 12 * 2 + 1);
+    let mut c = a.clone();
+    let on = c
+        .on_circle("circle", [0.0; 3], [0.0, 0.0, 1.0], 10.0)
+        .unwrap()
+        .len();
+    assert_eq!(on, 25);
+    let axis = c.on_axis("ray", [0.0; 3], [1.0, 0.0, 0.0]).unwrap().len();
+    assert_eq!(axis, a.node_set("symmetry_0").unwrap().len());
+}
