@@ -748,7 +748,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 b = b.boxed(part);
             }
             let nodal: Vec<(usize, F)> = loads.iter().map(|(&d, &v)| (d, F::of(v))).collect();
-            Inner::Many(b.nodal_loads(nodal).build()?)
+            Inner::Many(Box::new(b.nodal_loads(nodal).build()?))
         };
         Ok(Problem::new(
             inner,

@@ -14,7 +14,7 @@ use std::collections::BTreeMap;
 
 pub(super) enum Inner<F: Float> {
     One(Box<dyn Part<F>>),
-    Many(Parts<'static, F>),
+    Many(Box<Parts<'static, F>>),
 }
 
 /// A model ready to solve: parts, supports and loads over one set of dofs.
@@ -233,7 +233,7 @@ impl<F: Float> Equilibrium<F> for Problem<F> {
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         match &self.inner {
             Inner::One(p) => p.metric(),
-            Inner::Many(p) => Equilibrium::metric(p),
+            Inner::Many(p) => Equilibrium::metric(p.as_ref()),
         }
     }
 }
