@@ -129,7 +129,7 @@ fn bars_beside_triangles_balance_the_load() {
     mesh.add_node_set("tip", tip).unwrap();
     let steel = Hookean::new(2.1e6, 0.3).unwrap();
     let problem = Model::builder(&mesh)
-        .membrane("sheet", "all", steel.clone(), 0.1)
+        .membrane("sheet", "all", steel, 0.1)
         .bars("stiffener", "stiffener", steel, 0.5)
         .fix("all", &[Dof::Z])
         .fix("x0", &[Dof::X, Dof::Y])
@@ -216,7 +216,7 @@ fn pressure_on_bars_and_layout_mixes_are_refused() {
     let steel = Hookean::new(2.1e6, 0.3).unwrap();
     assert!(matches!(
         Model::builder(&mesh)
-            .bars("bar", "bar", steel.clone(), 1.0)
+            .bars("bar", "bar", steel, 1.0)
             .follower_pressure("bar", 1.0)
             .build(),
         Err(BuildError::Pressure { .. })
