@@ -6,10 +6,9 @@
 //! plane is skew: those nodes are given a rotated frame), or a quarter. Both
 //! start flat — no transverse stiffness — through the damped first Newton solve (see
 //! `solve::newton`) and then follow the path by arc length in the pressure.
-use crate::assemble::Assembler;
 use crate::material::Mooney;
-use crate::membrane::mesh::{Meridian, TriMesh};
-use crate::model::{ElementError, Model};
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model, Problem, XYZ};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
 use crate::solve::{
@@ -134,54 +133,110 @@ pub struct DiskPath {
     pub iterations: usize,
 }
 
-fn trace_path<F: Float, S: Equilibrium<F, Error = ElementError>>(
+fn trace_path<F: Float, S: Equilibrium<F>>(
     sys: &S,
     first: F,
     pole_stretch: &dyn Fn(&[F]) -> f64,
     max_stretch: f64,
-) -> Result<Path<F>, SceneError> {
+) -> Result<Path<F>, SceneError>
+where
+    SceneError: From<crate::solve::PathError<F, S::Error>>,
+{
     let stop = |s: &Step<F>| pole_stretch(&s.u) >= max_stretch;
     let mut opts = ArcLengthOptions::new(first, F::of(1e6), &stop);
     opts.max_step_ratio = 4.0;
     arc_length(sys, &opts).map_err(SceneError::from)
 }
 
+/// The reference pressure of the disk's paths: the natural scale of a membrane of this size,
+/// p₀ = 4 C₁ H / a (kg/cm²); the load factor multiplies it.
+pub fn reference_pressure(p: &Params) -> f64 {
+    4.0 * p.c1 * p.thickness / p.radius
+}
+
+/// The axisymmetric disk of `n` frusta along a radius: the pole held radially (`axis`), the
+/// rim (`end`) clamped, the follower pressure [`reference_pressure`] at λ = 1.
+pub fn axisym_problem<F: Float, M>(p: &Params, n: usize, law: M) -> Result<Problem<F>, SceneError>
+where
+    M: crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+{
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
+        .collect();
+    let mesh = Mesh::meridian(&pts)?;
+    Ok(Model::builder(&mesh)
+        .membrane("disk", "all", law, F::of(p.thickness))
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::R, Dof::Z])
+        .follower_pressure("all", reference_pressure(p))
+        .build()?)
+}
+
+/// The triangulated sector of a disk discretization (a [`Discretization::Sector`] or
+/// [`Discretization::Spokes`]) with its opening angle in degrees.
+pub fn sector_mesh<F: Float>(p: &Params, d: Discretization) -> Result<(Mesh<F>, f64), SceneError> {
+    Ok(match d {
+        Discretization::Sector { degrees, rings, m } => (
+            Mesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, m)?,
+            degrees,
+        ),
+        Discretization::Spokes { rings } => (Mesh::spokes(F::of(p.radius), 1, rings)?, 30.0),
+        Discretization::Axisym(_) => {
+            return Err(SceneError::Path(
+                "an axisymmetric discretization has no sector mesh".to_string(),
+            ))
+        }
+    })
+}
+
+/// The disk's sector supports, once for every scene that uses them: the pole held in its
+/// plane, the rim clamped, the plane θ = 0 a symmetry plane, the far plane θ = `degrees` a
+/// symmetry plane through the axis (its nodes in rotated frames).
+pub fn sector_supports<'a, F: Float + 'static>(
+    b: crate::model::ModelBuilder<'a, F>,
+    degrees: f64,
+) -> crate::model::ModelBuilder<'a, F> {
+    b.fix("pole", &[Dof::X, Dof::Y])
+        .fix("rim", &XYZ)
+        .symmetry_plane("symmetry_0", [0.0, 1.0, 0.0])
+        .vertical_symmetry("symmetry_1", degrees.to_radians())
+}
+
+/// The sector model of the disk on `mesh`: triangles of thickness H, the sector supports,
+/// the follower pressure [`reference_pressure`] at λ = 1.
+pub fn sector_problem<F: Float, M>(
+    p: &Params,
+    mesh: &Mesh<F>,
+    degrees: f64,
+    law: M,
+) -> Result<Problem<F>, SceneError>
+where
+    M: crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+{
+    let b = Model::builder(mesh).membrane("disk", "all", law, F::of(p.thickness));
+    Ok(sector_supports(b, degrees)
+        .follower_pressure("all", reference_pressure(p))
+        .build()?)
+}
+
 /// Trace one disk model.
 pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneError> {
     let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    // reference pressure: natural scale of a membrane of this size, p₀ = 4 C₁ H / a
-    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
+    let p_ref = reference_pressure(p);
     let first = F::of(0.02);
-    let h = F::of(p.thickness);
     match d {
         Discretization::Axisym(n) => {
-            let pts: Vec<(F, F)> = (0..=n)
-                .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
-                .collect();
-            let mer = Meridian::new(pts, h)?;
-            let model = Model {
-                x_ref: mer.x_ref(),
-                elements: mer.elements,
-                connectivity: mer.connectivity,
-                material: m,
-                pressure: F::of(p_ref),
-                constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
-            };
-            let asm = Assembler::new(&model)?;
-            let eq = |d: usize| asm.dofs.equation[d];
-            let (z0, r1, z1) = (
-                eq(1).expect("free"),
-                eq(2).expect("free"),
-                eq(3).expect("free"),
-            );
+            let problem = axisym_problem(p, n, m)?;
+            let eq = |node: usize, dof: Dof| problem.equation(node, dof).expect("free");
+            let (z0, r1, z1) = (eq(0, Dof::Z), eq(1, Dof::R), eq(1, Dof::Z));
             let l0 = p.radius / n as f64;
             let pole_stretch = move |u: &[F]| {
                 let (dr, dz) = (l0 + u[r1].as_f64(), u[z1].as_f64() - u[z0].as_f64());
                 (dr * dr + dz * dz).sqrt() / l0
             };
-            let path = trace_path(&asm, first, &pole_stretch, p.max_pole_stretch)?;
+            let path = trace_path(&problem, first, &pole_stretch, p.max_pole_stretch)?;
             let profile_of = |u: &[F], lam: F| {
-                let x = asm.positions(u, lam);
+                let x = problem.positions(u, lam);
                 (0..=n)
                     .map(|i| (x[2 * i].as_f64(), x[2 * i + 1].as_f64()))
                     .collect()
@@ -189,7 +244,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
             finish(
                 format!("axisym-{n}"),
                 n,
-                &asm,
+                &problem,
                 &path,
                 p,
                 p_ref,
@@ -199,76 +254,29 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
             )
         }
         Discretization::Sector { .. } | Discretization::Spokes { .. } => {
-            let (mesh, degrees) = match d {
-                Discretization::Sector { degrees, rings, m } => (
-                    TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, m)?,
-                    degrees,
-                ),
-                Discretization::Spokes { rings } => {
-                    (TriMesh::spokes(F::of(p.radius), 1, rings)?, 30.0)
-                }
-                Discretization::Axisym(_) => unreachable!(),
-            };
-            let beta = degrees.to_radians();
+            let (mesh, degrees) = sector_mesh::<F>(p, d)?;
             let copies = (360.0 / degrees).round() as usize;
-            let (elements, connectivity) = mesh
-                .elements(h)
-                .map_err(|(e, err)| SceneError::Tri(e, err))?;
-            let ne = elements.len();
-            let tol = crate::scalar::node_tolerance::<F>(p.radius);
-            let mut constraints = Vec::new();
-            let mut ring1 = Vec::new();
-            let r1 = mesh
-                .nodes
-                .iter()
-                .skip(1)
-                .map(|x| x.x.hypot(x.y).as_f64())
+            let ne = mesh.triangles.len();
+            let problem = sector_problem(p, &mesh, degrees, m)?;
+            let tol = mesh.tolerance().max(1e-6 * p.radius);
+            let r_of = |i: usize| mesh.position(i).x.hypot(mesh.position(i).y);
+            let r1 = (1..mesh.nodes.len())
+                .map(r_of)
                 .fold(f64::INFINITY, f64::min);
-            let mut radial = Vec::new();
-            let mut frames = Vec::new();
-            for (i, x) in mesh.nodes.iter().enumerate() {
-                let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-                let r = xx.hypot(yy);
-                if r <= tol {
-                    // the pole: on both planes
-                    constraints.extend([(3 * i, F::zero()), (3 * i + 1, F::zero())]);
-                    continue;
-                }
-                if r >= p.radius - tol {
-                    constraints.extend([
-                        (3 * i, F::zero()),
-                        (3 * i + 1, F::zero()),
-                        (3 * i + 2, F::zero()),
-                    ]);
-                    continue;
-                }
-                if yy.abs() <= tol {
-                    constraints.push((3 * i + 1, F::zero()));
-                    radial.push((r, i));
-                }
-                if (yy.atan2(xx) - beta).abs() * r <= tol {
-                    // the far symmetry plane at angle β: no displacement normal to it
-                    frames.push((3 * i, 3 * i + 1, F::of(beta)));
-                    constraints.push((3 * i + 1, F::zero()));
-                }
-                if (r - r1).abs() <= tol.max(1e-6 * p.radius) {
-                    ring1.push(i);
-                }
-            }
+            let ring1 = mesh.nodes_where(|x| (x.x.hypot(x.y) - r1).abs() <= tol);
+            // the profile along θ = 0, pole and rim excluded, by radius
+            let rim = mesh.node_set("rim")?;
+            let mut radial: Vec<(f64, usize)> = mesh
+                .node_set("symmetry_0")?
+                .iter()
+                .filter(|&&i| i != 0 && !rim.contains(&i))
+                .map(|&i| (r_of(i), i))
+                .collect();
             radial.sort_by(|a, b| a.0.total_cmp(&b.0));
-            let model = Model {
-                x_ref: mesh.x_ref(),
-                elements,
-                connectivity,
-                material: m,
-                pressure: F::of(p_ref),
-                constraints,
-            };
-            let asm = Assembler::with_frames(&model, &frames)?;
-            let pole_z = asm.dofs.equation[2].expect("pole height is free");
+            let pole_z = problem.equation(0, Dof::Z).expect("pole height is free");
             let nodes = &mesh.nodes;
             let pole_stretch = |u: &[F]| {
-                let x = asm.positions(u, F::zero());
+                let x = problem.positions(u, F::zero());
                 let pole = [x[0].as_f64(), x[1].as_f64(), x[2].as_f64()];
                 let mut s = 0.0;
                 for &i in &ring1 {
@@ -280,9 +288,9 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
                 }
                 s / ring1.len() as f64
             };
-            let path = trace_path(&asm, first, &pole_stretch, p.max_pole_stretch)?;
+            let path = trace_path(&problem, first, &pole_stretch, p.max_pole_stretch)?;
             let profile_of = |u: &[F], lam: F| {
-                let x = asm.positions(u, lam);
+                let x = problem.positions(u, lam);
                 let mut prof = vec![(0.0, x[2].as_f64())];
                 prof.extend(radial.iter().filter(|(r, _)| *r > 0.0).map(|&(_, i)| {
                     (
@@ -300,7 +308,7 @@ pub fn run<F: Float>(p: &Params, d: Discretization) -> Result<DiskPath, SceneErr
             finish(
                 name,
                 ne,
-                &asm,
+                &problem,
                 &path,
                 p,
                 p_ref,
