@@ -5,11 +5,11 @@
 //! p(λ) = (4H/R)(1/λ − 1/λ⁷)(C₁ + λ²C₂) (Mooney; neo-Hookean with C₂ = 0), see [`crate::exact::balloon`].
 //! p has a maximum (λ = 7^{1/6} ≈ 1.38 for neo-Hookean), so pressure control fails there; arc length
 //! passes it. Half the meridian is modelled (pole to equator), the equator held in its plane.
-use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
 use crate::material::{Hbl, Mooney, NeoHookean};
 use crate::membrane::mesh::Meridian;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
 use crate::solve::{arc_length, ArcLengthOptions, CriticalKind};
@@ -100,22 +100,61 @@ pub fn model<F: Float, M>(
     Ok((model, 2 * n))
 }
 
+/// The balloon's meridian: `p.elements` frusta from the pole (node 0, on the axis: set `axis`)
+/// to the equator (the last node: set `end`).
+pub fn meridian<F: Float>(p: &Params) -> Result<Mesh<F>, SceneError> {
+    let n = p.elements;
+    let r = F::of(p.radius);
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| {
+            let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
+            (r * th.sin(), r * th.cos())
+        })
+        .collect();
+    Ok(Mesh::meridian(&pts)?)
+}
+
+/// The balloon as a problem: the quarter meridian of [`meridian`] with law `m`, the pole held
+/// on the axis, the equator in the symmetry plane, follower pressure `pressure` × λ. Returns
+/// the problem and the equation of the equator's radius.
+pub fn problem<F: Float, M>(
+    p: &Params,
+    m: M,
+    pressure: f64,
+) -> Result<(Problem<F>, usize), SceneError>
+where
+    M: crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+{
+    let mesh = meridian::<F>(p)?;
+    let problem = Model::builder(&mesh)
+        .membrane("balloon", "all", m, F::of(p.thickness))
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::Z])
+        .follower_pressure("all", pressure)
+        .build()?;
+    let equator = problem
+        .equation(p.elements, Dof::R)
+        .expect("equator radius is free");
+    Ok((problem, equator))
+}
+
 /// The reference pressure 4 C₁ H / R of the balloon's load factor.
 pub fn reference_pressure(p: &Params) -> f64 {
     4.0 * p.thickness * p.c1 / p.radius
 }
 
 /// Trace one balloon with material `m` (the exact curve uses c1, c2).
-pub fn trace<F: Float, M: crate::material::ConstitutiveLaw<F, 3>>(
+pub fn trace<F: Float, M>(
     p: &Params,
     m: M,
     exact: impl Fn(f64) -> f64,
     name: &'static str,
-) -> Result<Curve, SceneError> {
+) -> Result<Curve, SceneError>
+where
+    M: crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+{
     let p_ref = reference_pressure(p);
-    let (model, equator) = model(p, m, p_ref)?;
-    let asm = Assembler::new(&model)?;
-    let eq_dof = asm.dofs.equation[equator].expect("equator radius is free");
+    let (asm, eq_dof) = problem(p, m, p_ref)?;
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &crate::solve::Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);

@@ -13,16 +13,13 @@
 //! Loads are applied at t = 0 by the first point of the load history (a Voigt solid is rigid at
 //! the instant of loading: zero strain at t = 0), then time steps of full Newton (backward Euler
 //! in the strain rate).
-use crate::assemble::Assembler;
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_maximum};
 use crate::material::{LinearElastic, Mooney, Voigt};
-use crate::membrane::mesh::TriMesh;
-use crate::membrane::Tri3;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model};
 use crate::scalar::Float;
-use crate::scenes::aluminium::DeadPressure;
 use crate::scenes::{balloon, SceneError};
-use crate::solve::{integrate, Equilibrium, LoadHistory, Scheme, TimeOptions};
+use crate::solve::{integrate, LoadHistory, Scheme, TimeOptions};
 use nalgebra::SVector;
 
 /// The creep sheet (kg, cm, s).
@@ -110,52 +107,18 @@ pub fn sheet_creep<F: Float>(p: &SheetParams, stress: f64) -> Result<Creep, Scen
         F::of(p.nu),
     )?;
     let (nx, ny) = (2, 1);
-    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.width), nx, ny)?;
-    let (elements, connectivity) = mesh
-        .elements(F::of(p.thickness))
-        .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let tol = crate::scalar::node_tolerance::<F>(p.length);
-    let mut constraints = Vec::new();
-    let mut right = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        constraints.push((3 * i + 2, F::zero()));
-        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-        if xx <= tol {
-            constraints.push((3 * i, F::zero()));
-            if yy <= tol {
-                constraints.push((3 * i + 1, F::zero()));
-            }
-        }
-        if (xx - p.length).abs() <= tol {
-            right.push((i, yy));
-        }
-    }
-    let model: Model<F, Tri3<F>, _, 9> = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: law,
-        pressure: F::zero(),
-        constraints,
-    };
-    let asm = Assembler::new(&model)?;
-    // consistent nodal forces of a uniform edge traction P h along the right edge
-    let force = stress * p.thickness * p.width / ny as f64;
-    let mut q = vec![F::zero(); asm.n()];
-    let end = asm.dofs.equation[3 * right[0].0].expect("free");
-    for &(i, yy) in &right {
-        let share = if yy <= tol || (yy - p.width).abs() <= tol {
-            0.5
-        } else {
-            1.0
-        };
-        let eq = asm.dofs.equation[3 * i].expect("free");
-        q[eq] = F::of(share * force);
-    }
-    let sys = DeadPressure {
-        system: &asm,
-        load: q,
-    };
+    let mut mesh = Mesh::<F>::rectangle(F::of(p.length), F::of(p.width), nx, ny)?;
+    let tol = mesh.tolerance();
+    mesh.select_nodes("corner", |x| x.x.abs() <= tol && x.y.abs() <= tol)?;
+    // a uniform edge traction P h along the right edge, lumped to its nodes
+    let sys = Model::builder(&mesh)
+        .membrane("strip", "all", law, F::of(p.thickness))
+        .fix("all", &[Dof::Z])
+        .fix("x0", &[Dof::X])
+        .fix("corner", &[Dof::Y])
+        .edge_force("x1", [stress * p.thickness, 0.0, 0.0])
+        .build()?;
+    let end = sys.equation(mesh.node_set("x1")?[0], Dof::X).expect("free");
     let history = LoadHistory::new(vec![(0.0, 1.0)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, p.t_end);
     opts.first_step = p.first_step;
@@ -193,9 +156,7 @@ pub fn balloon_creep<F: Float>(
     let (_, p_max) =
         balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness).map_err(SceneError::from)?;
     let pressure = fraction * p_max;
-    let (model, equator) = balloon::model(p, law, pressure)?;
-    let asm = Assembler::new(&model)?;
-    let eq = asm.dofs.equation[equator].expect("equator radius is free");
+    let (asm, eq) = balloon::problem(p, law, pressure)?;
     let history = LoadHistory::new(vec![(0.0, 1.0)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, t_end);
     opts.first_step = tau * 1e-3;
