@@ -11,11 +11,11 @@ fn main() {
     for (name, f) in [
         (
             "stability_atlas",
-            dualfem::report::figures::atlas::stability_atlas as dualfem::report::figures::SceneFn,
+            dualfem::app::figures::atlas::stability_atlas as dualfem::app::figures::SceneFn,
         ),
         (
             "work_precision",
-            dualfem::report::figures::atlas::work_precision,
+            dualfem::app::figures::atlas::work_precision,
         ),
     ] {
         let t0 = std::time::Instant::now();

@@ -1,7 +1,7 @@
 //! Every scene of the two papers, every figure: writes figures/<scene>.{png,csv} and prints the
 //! comparison with the papers' numbers.  `cargo run --release --example paper [-- <scene>...]`
-//! (no names: every scene of `dualfem::report::figures::SCENES`).
-use dualfem::report::figures::{print_table, run_scenes};
+//! (no names: every scene of `dualfem::app::figures::SCENES`).
+use dualfem::app::figures::{print_table, run_scenes};
 use std::path::Path;
 
 fn main() {

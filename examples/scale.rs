@@ -5,7 +5,7 @@
 //!
 //! `cargo run --release --example scale [-- --max-dofs N] [--ordering auto|amd|metis|natural]
 //! [--repeats R] [--vtk] [--cells N]` (`--cells N`: that size alone, no files written)
-use dualfem::report::figures::scale::{write_membrane_vtu, write_scale};
+use dualfem::app::figures::scale::{write_membrane_vtu, write_scale};
 use dualfem::report::progress::Progress;
 use dualfem::scenes::scale::{compare_orderings, free_dofs, measure, Params};
 use dualfem::solve::linear::Ordering;

@@ -222,7 +222,7 @@ fn main() {
         );
     }
     let (_, ms) = time(|| {
-        dualfem::report::figures::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
+        dualfem::app::figures::creep_life(&std::env::temp_dir().join("dualfem-timings")).unwrap()
     });
     println!(
         "{:<40} {:>10.2} {:>8} {:>14}",

@@ -1,7 +1,9 @@
 #![doc = include_str!("../README.md")]
 //!
-//! Data flow: material → element kernel → assembly → solver → scene → report.
+//! Data flow: material → element kernel → assembly → solver → scene → app, which hands plain
+//! data to the writers of report.
 pub mod ad;
+pub mod app;
 pub mod assemble;
 pub mod dynamics;
 pub mod exact;

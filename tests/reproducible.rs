@@ -1,7 +1,7 @@
 //! `--example paper` run twice gives bit-identical CSVs apart from measured wall times and
 //! memory (issue 11): the cheap scenes, each run twice into fresh directories, the files compared
 //! byte by byte after the measured columns are blanked.
-use dualfem::report::figures::SCENES;
+use dualfem::app::figures::SCENES;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

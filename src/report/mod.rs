@@ -6,7 +6,6 @@
 //! machine without any system fonts.
 
 pub mod csv;
-pub mod figures;
 pub mod plot;
 pub mod progress;
 pub mod vtk;

@@ -3,7 +3,7 @@
 //! spurious zero-energy modes of the unloaded tangent (`singular`), a jump of load control to a
 //! far branch (`wrong-branch`: the converged increment far larger than the tangent predictor's),
 //! a history that reverses direction (`oscillating`), a converged answer far from the reference
-//! (`inaccurate`), or `converged`. Pure data; the figure is drawn by `report::figures::atlas`.
+//! (`inaccurate`), or `converged`. Pure data; the figure is drawn by `app::figures::atlas`.
 pub mod cells;
 pub mod models;
 
