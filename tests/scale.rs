@@ -462,7 +462,7 @@ fn vtk_files_read_back_as_written() {
 fn inconsistent_vtk_data_are_refused() {
     let mesh = TriangleMesh {
         points: vec![[0.0; 3], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]],
-        triangles: vec![[0, 1, 2]],
+        cells: vec![[0, 1, 2]],
         point_fields: vec![Field::new("u", 3, vec![0.0; 6])],
         cell_fields: vec![],
     };
@@ -478,13 +478,13 @@ fn inconsistent_vtk_data_are_refused() {
     ));
     let mut out_of_range = mesh;
     out_of_range.point_fields.clear();
-    out_of_range.triangles = vec![[0, 1, 3]];
+    out_of_range.cells = vec![[0, 1, 3]];
     assert!(matches!(
         write_vtu(&temp("range.vtu"), "bad", &out_of_range),
         Err(VtkError::Data(_))
     ));
     assert!(matches!(
-        read_vtu(&temp("missing.vtu")),
+        read_vtu::<3>(&temp("missing.vtu")),
         Err(VtkError::File { .. })
     ));
 }

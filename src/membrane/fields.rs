@@ -74,7 +74,7 @@ pub fn membrane_fields<M: MembraneEnergy<f64>>(
     }
     TriangleMesh {
         points,
-        triangles: mesh.triangles.clone(),
+        cells: mesh.triangles.clone(),
         point_fields: vec![Field::new("displacement_cm", 3, displacement)],
         cell_fields: vec![
             Field::new("principal_stretch", 2, stretch),
