@@ -432,7 +432,15 @@ fn vtk_files_read_back_as_written() {
     )
     .unwrap();
     let x = asm.positions(&rep.u, 1.0);
-    let vtk = membrane_fields(&mesh, &model.elements, &model.material, &x);
+    let vtk = membrane_fields(
+        &model.x_ref,
+        &model.elements,
+        &model.connectivity,
+        &model.material,
+        &x,
+        &[],
+    )
+    .unwrap();
     let path = temp("membrane.vtu");
     write_vtu(&path, "test", &vtk).unwrap();
     let back = read_vtu(&path).unwrap();

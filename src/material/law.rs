@@ -41,6 +41,34 @@ pub trait ConstitutiveLaw<F: Float, const K: usize>: Sync + Send {
 
     /// The internal variables at the end of a converged step that ends at strain `e`.
     fn advance(&self, e: &SVector<F, K>, state: &Self::State, dt: F) -> Self::State;
+
+    /// The internal variables of one record as named values for output (VTK cell data, see
+    /// `membrane::fields`): the same names and lengths for every state of this law. None by
+    /// default, as for an elastic law; a history law names its own here, so a user's own law
+    /// gets its fields by implementing this one method, and no central list knows of it.
+    fn state_variables(&self, state: &Self::State) -> Vec<StateVariable> {
+        let _ = state;
+        Vec::new()
+    }
+}
+
+/// One named internal variable of a law's state, for output: `values.len()` components.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StateVariable {
+    /// Name shown in the viewer, units included where there are any.
+    pub name: std::borrow::Cow<'static, str>,
+    /// The components (1 for a scalar, 3 for a membrane strain vector, …).
+    pub values: Vec<f64>,
+}
+
+impl StateVariable {
+    /// A variable named `name` with the components `values`.
+    pub fn new(name: impl Into<std::borrow::Cow<'static, str>>, values: Vec<f64>) -> Self {
+        Self {
+            name: name.into(),
+            values,
+        }
+    }
 }
 
 /// A hyperelastic law: one strain-energy density ψ(e), written once for every scalar.

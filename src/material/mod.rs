@@ -28,7 +28,7 @@ pub use hookean::{AxialEnergy, Hookean};
 pub mod voigt;
 pub use fabric::Fabric;
 pub use hbl::Hbl;
-pub use law::{ConstitutiveLaw, Hyperelastic, StrainEnergy};
+pub use law::{ConstitutiveLaw, Hyperelastic, StateVariable, StrainEnergy};
 pub use linear_elastic::{ElasticError, LinearElastic};
 pub use membrane_law::Membrane;
 pub use mooney::Mooney;

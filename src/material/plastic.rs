@@ -28,7 +28,7 @@
 //!
 //! The law's strain vector is that of every membrane element, e = (E₁₁, E₂₂, E₁₂) with tensor
 //! shear, and σ = (S₁₁, S₂₂, 2S₁₂) is conjugate to it.
-use super::law::{ConstitutiveLaw, Response};
+use super::law::{ConstitutiveLaw, Response, StateVariable};
 use super::MaterialError;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector};
@@ -395,5 +395,17 @@ impl<F: Float> ConstitutiveLaw<F, 3> for J2Plastic<F> {
             plastic_strain: SVector::from([e[0] - ee[0], e[1] - ee[1], e[2] - ee[2] * F::HALF]),
             alpha: up.alpha,
         }
+    }
+
+    /// α and Eᵖ = (Eᵖ₁₁, Eᵖ₂₂, Eᵖ₁₂).
+    fn state_variables(&self, state: &Self::State) -> Vec<StateVariable> {
+        let p = state.plastic_strain;
+        vec![
+            StateVariable::new("equivalent_plastic_strain", vec![state.alpha.as_f64()]),
+            StateVariable::new(
+                "plastic_strain_11_22_12",
+                vec![p[0].as_f64(), p[1].as_f64(), p[2].as_f64()],
+            ),
+        ]
     }
 }

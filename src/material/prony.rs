@@ -19,7 +19,7 @@
 //! The stress update is linear in eₙ₊₁; its AD derivative is the algorithmic tangent of Eq. (17),
 //! D̂ (E_∞ + Σ Eᵢ βᵢ(Δt)), which depends on Δt (constant only for equal steps, as the paper notes).
 //! The hand-derived recursion and tangent are in [`super::prony_hand`] for verification.
-use super::law::{history_response, ConstitutiveLaw, Response};
+use super::law::{history_response, ConstitutiveLaw, Response, StateVariable};
 use super::linear_elastic::LinearElastic;
 use super::MaterialError;
 use crate::scalar::{Float, Scalar};
@@ -192,5 +192,19 @@ impl<F: Float, const M: usize> ConstitutiveLaw<F, 3> for Prony<F, M> {
         }
         next.strain = *e;
         next
+    }
+
+    /// The strain eₙ of the last step and each hereditary integral hᵢ (strain-like, 3 components).
+    fn state_variables(&self, state: &Self::State) -> Vec<StateVariable> {
+        let v = |x: &SVector<F, 3>| x.iter().map(|c| c.as_f64()).collect();
+        std::iter::once(StateVariable::new("prony_strain", v(&state.strain)))
+            .chain(
+                state
+                    .hereditary
+                    .iter()
+                    .enumerate()
+                    .map(|(i, h)| StateVariable::new(format!("prony_hereditary_{}", i + 1), v(h))),
+            )
+            .collect()
     }
 }

@@ -18,7 +18,7 @@
 //! the viscous stiffness B/Δt is infinite): `response` with Δt = 0 returns the elastic part alone,
 //! the relaxed equilibrium the creep tends to. Apply loads to a Voigt model at t = 0 in the load
 //! history's first point (λ(0) ≠ 0: the strain at t = 0 is zero) rather than by a jump.
-use super::law::{history_response, ConstitutiveLaw, Response};
+use super::law::{history_response, ConstitutiveLaw, Response, StateVariable};
 use super::linear_elastic::LinearElastic;
 use super::MaterialError;
 use crate::scalar::{Float, Scalar};
@@ -103,5 +103,14 @@ impl<F: Float, E: ConstitutiveLaw<F, 3, State = ()>> ConstitutiveLaw<F, 3> for V
 
     fn advance(&self, e: &SVector<F, 3>, _state: &Self::State, _dt: F) -> Self::State {
         VoigtState { strain: *e }
+    }
+
+    /// The strain (E₁₁, E₂₂, E₁₂) of the last step, from which the next step's rate is taken.
+    fn state_variables(&self, state: &Self::State) -> Vec<StateVariable> {
+        let s = state.strain;
+        vec![StateVariable::new(
+            "voigt_strain_11_22_12",
+            vec![s[0].as_f64(), s[1].as_f64(), s[2].as_f64()],
+        )]
     }
 }

@@ -327,7 +327,7 @@ impl RawArray {
                         d
                     }
                 };
-                if data.len() % size != 0 {
+                if !data.len().is_multiple_of(size) {
                     return Err(bad());
                 }
                 Ok(data
@@ -449,7 +449,7 @@ pub fn read_vtu<const N: usize>(path: &Path) -> Result<CellMesh<N>, VtkError> {
             .ok_or_else(|| VtkError::Data(format!("no {} array in {s:?}", name.unwrap_or("data"))))
     };
     let xyz = find(Section::Points, None)?.values(header)?;
-    if xyz.len() % 3 != 0 {
+    if !xyz.len().is_multiple_of(3) {
         return data_error("points are not triples".into());
     }
     let points: Vec<[f64; 3]> = xyz.chunks_exact(3).map(|p| [p[0], p[1], p[2]]).collect();

@@ -30,6 +30,12 @@ pub enum FigureError {
     /// Writing the CSV or PNG failed.
     #[error(transparent)]
     Report(#[from] ReportError),
+    /// Writing a VTK file failed.
+    #[error(transparent)]
+    Vtk(#[from] crate::report::vtk::VtkError),
+    /// The fields of a model's state could not be formed.
+    #[error(transparent)]
+    Fields(#[from] crate::membrane::fields::FieldsError),
 }
 
 /// A scene that writes its figures into a directory and returns its comparison rows.

@@ -7,7 +7,7 @@ use super::{Comparison, FigureError};
 use crate::assemble::Assembler;
 use crate::membrane::fields::membrane_fields;
 use crate::report::progress::Progress;
-use crate::report::vtk::{write_vtu, VtkError};
+use crate::report::vtk::write_vtu;
 use crate::report::{write_csv, write_png_grid, Cell, Chart, ReportError, Series, Style, Table};
 use crate::scenes::scale::{self, measure, Params, ScaleError, ScalePoint, FELUPE};
 use crate::solve::linear::Ordering;
@@ -93,19 +93,26 @@ pub fn write_membrane_vtu(
     cells: usize,
     u: &[f64],
 ) -> Result<(), FigureError> {
-    let (mesh, model) = scale::build::<f64>(p, cells).map_err(scene)?;
+    let (_, model) = scale::build::<f64>(p, cells).map_err(scene)?;
     let asm = Assembler::try_new(&model).map_err(|e| scene(ScaleError::Solve(e.to_string())))?;
     let x = asm.positions(u, 1.0);
-    let vtk = membrane_fields(&mesh, &model.elements, &model.material, &x);
-    write_vtu(path, "pressurised square membrane (issue 9)", &vtk).map_err(vtk_error)
+    let vtk = membrane_fields(
+        &model.x_ref,
+        &model.elements,
+        &model.connectivity,
+        &model.material,
+        &x,
+        &[],
+    )?;
+    Ok(write_vtu(
+        path,
+        "pressurised square membrane (issue 9)",
+        &vtk,
+    )?)
 }
 
 fn scene(e: ScaleError) -> FigureError {
     FigureError::Scene(crate::scenes::SceneError::Path(e.to_string()))
-}
-
-pub(super) fn vtk_error(e: VtkError) -> FigureError {
-    FigureError::Report(ReportError::Io(std::io::Error::other(e.to_string())))
 }
 
 /// The sweep of `--example paper`: sizes up to about 15 000 dofs (`figures/scale_small.*`), the

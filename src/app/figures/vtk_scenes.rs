@@ -1,5 +1,4 @@
 //! VTK output of the 3-D membrane scenes (`figures/vtk/*.vtu`), for ParaView.
-use super::scale::vtk_error;
 use super::FigureError;
 use crate::assemble::Assembler;
 use crate::material::Mooney;
@@ -84,12 +83,19 @@ pub fn vtk_scenes(dir: &Path) -> Result<(), FigureError> {
             2,
         ),
     ] {
-        let (mesh, model, u) =
+        let (_, model, u) =
             inflated_quarter_disk(&p, rings, m, p.profile_pressure).map_err(fail)?;
         let asm = Assembler::try_new(&model).map_err(|e| fail(e.to_string()))?;
         let x = asm.positions(&u, 1.0);
-        let vtk = membrane_fields(&mesh, &model.elements, &model.material, &x);
-        write_vtu(&dir.join(format!("{name}.vtu")), name, &vtk).map_err(vtk_error)?;
+        let vtk = membrane_fields(
+            &model.x_ref,
+            &model.elements,
+            &model.connectivity,
+            &model.material,
+            &x,
+            &[],
+        )?;
+        write_vtu(&dir.join(format!("{name}.vtu")), name, &vtk)?;
     }
     // the sheet: a quarter (centre lines held), grip at x = 10 cm pulled by 10 cm and clamped
     let sp = crate::scenes::sheet::Params::paper(20.0);
@@ -129,6 +135,17 @@ pub fn vtk_scenes(dir: &Path) -> Result<(), FigureError> {
         .map_err(|e| fail(e.to_string()))?;
     let u = path.steps.last().map(|s| s.u.clone()).unwrap_or_default();
     let x = asm.positions(&u, 1.0);
-    let vtk = membrane_fields(&mesh, &model.elements, &model.material, &x);
-    write_vtu(&dir.join("sheet_stretch.vtu"), "sheet_stretch", &vtk).map_err(vtk_error)
+    let vtk = membrane_fields(
+        &model.x_ref,
+        &model.elements,
+        &model.connectivity,
+        &model.material,
+        &x,
+        &[],
+    )?;
+    Ok(write_vtu(
+        &dir.join("sheet_stretch.vtu"),
+        "sheet_stretch",
+        &vtk,
+    )?)
 }
