@@ -7,6 +7,7 @@ pub mod dynamics;
 pub mod exact;
 pub mod material;
 pub mod membrane;
+pub mod mesh;
 pub mod model;
 pub mod parts;
 pub mod quadrature;

@@ -1,0 +1,2 @@
+//! Meshes with named sets (temporary: only the Gmsh reader until the mesh type lands).
+pub mod gmsh;
