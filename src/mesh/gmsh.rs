@@ -44,6 +44,8 @@
 //! physical groups of the element block concerned; the reader never panics and never returns a
 //! partial mesh: every section must end with its `$End…` line, and the counts in every header must
 //! match what follows.
+use super::{CellKind, Mesh, MeshError};
+use nalgebra::Vector3;
 use std::collections::{BTreeMap, HashMap};
 use std::fmt;
 use std::path::{Path, PathBuf};
@@ -222,6 +224,9 @@ pub enum GmshError {
     /// No triangles, lines or cubic lines at all.
     #[error("the file has no triangles, lines or cubic lines")]
     NoCells,
+    /// The sets could not be added to the mesh.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
 }
 
 fn groups_phrase(groups: &[String]) -> String {
@@ -981,35 +986,17 @@ fn elements(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
 
 // ---- physical groups → named sets --------------------------------------------------------------
 
-/// Which list a cell set indexes.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum CellList {
-    /// [`GmshMesh::triangles`].
-    Triangle,
-    /// [`GmshMesh::segments`].
-    Segment,
-    /// [`GmshMesh::cubics`].
-    Cubic,
-}
-
-/// A mesh read from a Gmsh file: nodes renumbered in file order, cells, and the physical groups as
-/// named sets.
-#[derive(Debug, Clone, Default, PartialEq)]
-pub struct GmshMesh {
-    /// Node positions.
-    pub nodes: Vec<[f64; 3]>,
-    /// 3-node triangles, in file order.
-    pub triangles: Vec<[usize; 3]>,
-    /// 2-node segments (the lines of a 1-D mesh; the grouped lines of a 2-D one).
-    pub segments: Vec<[usize; 2]>,
-    /// 4-node cubic lines, nodes in order along the line.
-    pub cubics: Vec<[usize; 4]>,
-    /// Named node sets (sorted, no repeats), in the order of the groups' (dimension, tag).
-    pub node_sets: Vec<(String, Vec<usize>)>,
-    /// Named edge sets (the lines of a dim-1 group of a 2-D mesh).
-    pub edge_sets: Vec<(String, Vec<[usize; 2]>)>,
-    /// Named cell sets (sorted indices into the list of their kind).
-    pub cell_sets: Vec<(String, CellList, Vec<usize>)>,
+/// The mesh as read, before it becomes a [`Mesh`]: nodes renumbered in file order, cells, and
+/// the physical groups as named sets (in the order of the groups' (dimension, tag)).
+#[derive(Default)]
+struct Read {
+    nodes: Vec<[f64; 3]>,
+    triangles: Vec<[usize; 3]>,
+    segments: Vec<[usize; 2]>,
+    cubics: Vec<[usize; 4]>,
+    node_sets: Vec<(String, Vec<usize>)>,
+    edge_sets: Vec<(String, Vec<[usize; 2]>)>,
+    cell_sets: Vec<(String, CellKind, Vec<usize>)>,
 }
 
 #[derive(Default)]
@@ -1021,7 +1008,7 @@ struct Group {
     edges: Vec<[usize; 2]>,
 }
 
-fn build(file: File) -> Result<GmshMesh, GmshError> {
+fn build(file: File) -> Result<Read, GmshError> {
     let two_d = !file.triangles.is_empty();
     if !two_d && file.lines.is_empty() && file.cubics.is_empty() {
         return Err(GmshError::NoCells);
@@ -1138,12 +1125,12 @@ fn build(file: File) -> Result<GmshMesh, GmshError> {
         }
     }
 
-    let mut mesh = GmshMesh {
+    let mut mesh = Read {
         nodes,
         triangles,
         segments,
         cubics,
-        ..GmshMesh::default()
+        ..Read::default()
     };
     for (&(dim, tag), g) in &mut groups {
         let name = file.group_name(dim, tag);
@@ -1163,9 +1150,9 @@ fn build(file: File) -> Result<GmshMesh, GmshError> {
             !g.segments.is_empty(),
             !g.cubics.is_empty(),
         ) {
-            (true, false, false) => Some((CellList::Triangle, std::mem::take(&mut g.triangles))),
-            (false, true, false) => Some((CellList::Segment, std::mem::take(&mut g.segments))),
-            (false, false, true) => Some((CellList::Cubic, std::mem::take(&mut g.cubics))),
+            (true, false, false) => Some((CellKind::Triangle, std::mem::take(&mut g.triangles))),
+            (false, true, false) => Some((CellKind::Segment, std::mem::take(&mut g.segments))),
+            (false, false, true) => Some((CellKind::Cubic, std::mem::take(&mut g.cubics))),
             (false, false, false) => None,
             _ => return Err(GmshError::MixedGroup { name }),
         };
@@ -1178,19 +1165,45 @@ fn build(file: File) -> Result<GmshMesh, GmshError> {
     Ok(mesh)
 }
 
-/// Parses the bytes of an MSH 4.1 file (ASCII or binary) into nodes, cells and named sets.
-pub fn parse_raw(bytes: &[u8]) -> Result<GmshMesh, GmshError> {
-    build(read_file(bytes)?)
+impl Read {
+    fn into_mesh(self) -> Result<Mesh<f64>, GmshError> {
+        let mut mesh = Mesh::new(
+            self.nodes
+                .into_iter()
+                .map(|[x, y, z]| Vector3::new(x, y, z))
+                .collect(),
+        );
+        mesh.triangles = self.triangles;
+        mesh.segments = self.segments;
+        mesh.cubics = self.cubics;
+        for (name, nodes) in self.node_sets {
+            mesh.add_node_set(&name, nodes)?;
+        }
+        for (name, edges) in self.edge_sets {
+            mesh.add_edge_set(&name, edges)?;
+        }
+        for (name, kind, cells) in self.cell_sets {
+            mesh.add_cell_set(&name, kind, cells)?;
+        }
+        Ok(mesh)
+    }
 }
 
-/// Reads an MSH 4.1 file (ASCII or binary) into nodes, cells and named sets.
-pub fn read_raw(path: impl AsRef<Path>) -> Result<GmshMesh, GmshError> {
+/// Parses the bytes of a Gmsh MSH 4.1 file (ASCII or binary) into a [`Mesh`] whose named sets
+/// are the file's physical groups (see the [module documentation](self) for which sets each group
+/// gives). The mesh is not validated: call [`Mesh::validate`].
+pub fn parse(bytes: &[u8]) -> Result<Mesh<f64>, GmshError> {
+    build(read_file(bytes)?)?.into_mesh()
+}
+
+/// Reads a Gmsh MSH 4.1 file (ASCII or binary) into a [`Mesh`]: [`parse`] of the file's bytes.
+pub fn read(path: impl AsRef<Path>) -> Result<Mesh<f64>, GmshError> {
     let path = path.as_ref();
     let bytes = std::fs::read(path).map_err(|source| GmshError::Io {
         path: path.to_path_buf(),
         source,
     })?;
-    parse_raw(&bytes)
+    parse(&bytes)
 }
 
 #[cfg(test)]
