@@ -334,6 +334,14 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// Where the next item starts (an ASCII file's next token; a binary section's next byte).
+    fn here(&mut self) -> Location {
+        if !self.binary {
+            self.skip_space();
+        }
+        self.at()
+    }
+
     fn skip_space(&mut self) {
         while let Some(&b) = self.data.get(self.pos) {
             if !is_space(b) {
@@ -406,17 +414,18 @@ impl<'a> Reader<'a> {
         }
     }
 
-    /// A count that sizes a vector: at most what the rest of the file could hold at `min_bytes`
-    /// per item, so a corrupt count cannot ask for an absurd allocation.
-    fn count(&mut self, what: &str, min_bytes: usize) -> Result<usize, GmshError> {
+    /// A count of items to read.
+    fn count(&mut self, what: &str) -> Result<usize, GmshError> {
+        let at = self.here();
         let n = self.size(what)?;
-        let room = (self.data.len() - self.pos) / min_bytes.max(1);
-        if n > room as u64 {
-            return Err(self.truncated(&format!(
-                "the {n} items of {what} (the rest of the file is too short for them)"
-            )));
-        }
-        Ok(n as usize)
+        usize::try_from(n).map_err(|_| self.parse_error(at, format!("{what} = {n} is too large")))
+    }
+
+    /// Capacity to reserve for `n` items of at least `min_bytes` each: no more than the rest of
+    /// the file could hold, so that a corrupt count cannot ask for an absurd allocation (the
+    /// reading itself then stops where the data end, and says so).
+    fn capacity(&self, n: usize, min_bytes: usize) -> usize {
+        n.min((self.data.len() - self.pos) / min_bytes.max(1))
     }
 
     /// An `int` (binary: 4 bytes).
@@ -765,12 +774,12 @@ fn mesh_format(r: &mut Reader<'_>) -> Result<(), GmshError> {
 }
 
 fn physical_names(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
-    let n = r.count("the number of physical names", 6)?;
+    let n = r.count("the number of physical names")?;
     for _ in 0..n {
         let dim = r.int("a physical dimension")?;
         let tag = r.int("a physical tag")?;
         r.skip_space();
-        let at = r.at();
+        let at = r.here();
         let rest = &r.data[r.pos..];
         if rest.first() != Some(&b'"') {
             let tok = r.token().map_or(&b""[..], |t| t.0);
@@ -799,7 +808,6 @@ fn entities(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
                 "the number of surfaces",
                 "the number of volumes",
             ][d],
-            8,
         )?;
     }
     let mut map = HashMap::new();
@@ -810,13 +818,13 @@ fn entities(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
             for _ in 0..bounds {
                 r.float("an entity coordinate")?;
             }
-            let n = r.count("the number of physical tags", 1)?;
-            let mut phys = Vec::with_capacity(n);
+            let n = r.count("the number of physical tags")?;
+            let mut phys = Vec::with_capacity(r.capacity(n, 1));
             for _ in 0..n {
                 phys.push(r.int("a physical tag")?);
             }
             if dim > 0 {
-                let nb = r.count("the number of bounding entities", 1)?;
+                let nb = r.count("the number of bounding entities")?;
                 for _ in 0..nb {
                     r.int("a bounding entity tag")?;
                 }
@@ -832,19 +840,19 @@ fn nodes(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
     if file.tags.is_some() {
         return Err(r.parse_error(r.at(), "a second $Nodes section".into()));
     }
-    let blocks = r.count("the number of node blocks", 4)?;
-    let header_at = r.at();
-    let total = r.count("the number of nodes", 8)?;
+    let blocks = r.count("the number of node blocks")?;
+    let header_at = r.here();
+    let total = r.count("the number of nodes")?;
     r.size("the smallest node tag")?;
     r.size("the largest node tag")?;
-    let mut tags: Vec<u64> = Vec::with_capacity(total);
-    file.nodes = Vec::with_capacity(total);
+    let mut tags: Vec<u64> = Vec::with_capacity(r.capacity(total, 2));
+    file.nodes = Vec::with_capacity(r.capacity(total, 8));
     for _ in 0..blocks {
         let dim = r.int("a node block's entity dimension")?;
         r.int("a node block's entity tag")?;
-        let at = r.at();
+        let at = r.here();
         let parametric = r.int("a node block's parametric flag")?;
-        let n = r.count("the number of nodes in a block", 4)?;
+        let n = r.count("the number of nodes in a block")?;
         let extra = match (parametric, dim) {
             (0, _) => 0,
             (1, 0..=3) => dim as usize,
@@ -855,7 +863,7 @@ fn nodes(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
                 ))
             }
         };
-        if tags.len() + n > total {
+        if n > total - tags.len() {
             return Err(r.parse_error(
                 at,
                 format!("the blocks hold more than the {total} nodes of the header"),
@@ -892,20 +900,20 @@ fn elements(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
     if !file.blocks.is_empty() {
         return Err(r.parse_error(r.at(), "a second $Elements section".into()));
     }
-    let blocks = r.count("the number of element blocks", 4)?;
-    let header_at = r.at();
-    let total = r.count("the number of elements", 4)?;
+    let blocks = r.count("the number of element blocks")?;
+    let header_at = r.here();
+    let total = r.count("the number of elements")?;
     r.size("the smallest element tag")?;
     r.size("the largest element tag")?;
     let tags = file.tags.take().expect("checked by the caller");
     let mut read = 0usize;
     let mut conn = [0usize; 4];
     for _ in 0..blocks {
-        let at = r.at();
+        let at = r.here();
         let dim = r.int("an element block's entity dimension")?;
         let entity = r.int("an element block's entity tag")?;
         let gmsh_type = r.int("an element type")?;
-        let n = r.count("the number of elements in a block", 4)?;
+        let n = r.count("the number of elements in a block")?;
         if let Some(entities) = &file.entities {
             if !entities.contains_key(&(dim, entity)) {
                 return Err(GmshError::UnknownEntity { at, dim, entity });
@@ -931,7 +939,7 @@ fn elements(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
                 ),
             ));
         }
-        if read + n > total {
+        if n > total - read {
             return Err(r.parse_error(
                 at,
                 format!("the blocks hold more than the {total} elements of the header"),
@@ -945,7 +953,7 @@ fn elements(r: &mut Reader<'_>, file: &mut File) -> Result<(), GmshError> {
             Kind::Cubic => file.cubics.len(),
         };
         for _ in 0..n {
-            let el_at = r.at();
+            let el_at = r.here();
             let element = r.size("an element tag")?;
             for c in conn.iter_mut().take(nodes) {
                 let tag = r.size("a node tag of an element")?;
