@@ -1007,23 +1007,11 @@ struct Read {
     cell_sets: Vec<(String, CellKind, Vec<usize>)>,
 }
 
-#[derive(Default)]
-struct Group {
-    nodes: Vec<usize>,
-    triangles: Vec<usize>,
-    segments: Vec<usize>,
-    cubics: Vec<usize>,
-    edges: Vec<[usize; 2]>,
-}
-
 fn build(file: File) -> Result<Read, GmshError> {
     let two_d = !file.triangles.is_empty();
     if !two_d && file.lines.is_empty() && file.cubics.is_empty() {
         return Err(GmshError::NoCells);
     }
-    // names first, so that a clash is reported before any work
-    let mut by_name: HashMap<String, (i32, i32)> = HashMap::new();
-    let mut groups: BTreeMap<(i32, i32), Group> = BTreeMap::new();
     let block_groups = |b: &Block| -> Vec<(i32, i32)> {
         file.entities
             .as_ref()
@@ -1032,7 +1020,30 @@ fn build(file: File) -> Result<Read, GmshError> {
             .unwrap_or_default()
     };
 
-    // which cells are kept, and their new indices in the kind's list
+    // the blocks of every group, and a clash of names before any work
+    let mut by_name: HashMap<String, (i32, i32)> = HashMap::new();
+    let mut groups: BTreeMap<(i32, i32), Vec<usize>> = BTreeMap::new();
+    for (i, b) in file.blocks.iter().enumerate() {
+        for key in block_groups(b) {
+            let name = file.group_name(key.0, key.1);
+            match by_name.get(&name) {
+                Some(&first) if first != key => {
+                    return Err(GmshError::DuplicateGroupName {
+                        name,
+                        first,
+                        second: key,
+                    })
+                }
+                Some(_) => {}
+                None => {
+                    by_name.insert(name, key);
+                }
+            }
+            groups.entry(key).or_default().push(i);
+        }
+    }
+
+    // which lines and points are kept (in a 2-D mesh, only those of a group)
     let mut keep_line = vec![!two_d; file.lines.len()];
     let mut keep_point = vec![false; file.points.len()];
     for b in &file.blocks {
@@ -1053,14 +1064,13 @@ fn build(file: File) -> Result<Read, GmshError> {
             _ => {}
         }
     }
-    let cubics_kept = !two_d;
 
-    // nodes in use, renumbered in file order
+    // the nodes in use, renumbered in file order
     let mut new_index = vec![usize::MAX; file.nodes.len()];
     {
         let mut mark = |n: usize| new_index[n] = 0;
         file.triangles.iter().flatten().for_each(|&n| mark(n));
-        if cubics_kept {
+        if !two_d {
             file.cubics.iter().flatten().for_each(|&n| mark(n));
         }
         for (l, _) in file.lines.iter().zip(&keep_line).filter(|(_, &k)| k) {
@@ -1070,98 +1080,105 @@ fn build(file: File) -> Result<Read, GmshError> {
             mark(p);
         }
     }
-    let mut nodes = Vec::new();
+    let File {
+        names,
+        nodes: file_nodes,
+        mut points,
+        lines,
+        mut triangles,
+        mut cubics,
+        blocks,
+        ..
+    } = file;
+    let group_name = |dim: i32, tag: i32| {
+        names
+            .get(&(dim, tag))
+            .cloned()
+            .unwrap_or_else(|| format!("{dim}:{tag}"))
+    };
+    let mut nodes = Vec::with_capacity(file_nodes.len());
     for (i, slot) in new_index.iter_mut().enumerate() {
         if *slot == 0 {
             *slot = nodes.len();
-            nodes.push(file.nodes[i]);
+            nodes.push(file_nodes[i]);
         }
     }
-    let re = |n: usize| new_index[n];
-
-    let triangles: Vec<[usize; 3]> = file.triangles.iter().map(|t| t.map(re)).collect();
-    let mut line_index = vec![usize::MAX; file.lines.len()];
+    drop(file_nodes);
+    let re = |n: &mut usize| *n = new_index[*n];
+    triangles.iter_mut().flatten().for_each(re);
+    points.iter_mut().for_each(re);
+    if two_d {
+        cubics = Vec::new();
+    } else {
+        cubics.iter_mut().flatten().for_each(re);
+    }
+    let mut line_index = vec![usize::MAX; lines.len()];
     let mut segments = Vec::new();
-    for (i, l) in file.lines.iter().enumerate() {
+    for (i, l) in lines.iter().enumerate() {
         if keep_line[i] {
             line_index[i] = segments.len();
-            segments.push(l.map(re));
+            segments.push(l.map(|n| new_index[n]));
         }
     }
-    let cubics: Vec<[usize; 4]> = if cubics_kept {
-        file.cubics.iter().map(|c| c.map(re)).collect()
-    } else {
-        Vec::new()
-    };
+    drop(lines);
 
-    for b in &file.blocks {
-        for key in block_groups(b) {
-            let name = file.group_name(key.0, key.1);
-            if let Some(&first) = by_name.get(&name) {
-                if first != key {
-                    return Err(GmshError::DuplicateGroupName {
-                        name,
-                        first,
-                        second: key,
-                    });
-                }
+    let mut mesh = Read::default();
+    // node sets through a stamp per group: linear in the group's cells, no sorting of repeats
+    let mut stamp = vec![0u32; nodes.len()];
+    for (id, (&(dim, tag), block_ids)) in (1u32..).zip(&groups) {
+        let name = group_name(dim, tag);
+        let mut set = Vec::new();
+        let mut add = |n: usize| {
+            if stamp[n] != id {
+                stamp[n] = id;
+                set.push(n);
             }
-            by_name.insert(name, key);
-            let g = groups.entry(key).or_default();
+        };
+        let (mut tris, mut segs, mut cubs, mut edges) = (vec![], vec![], vec![], vec![]);
+        for &i in block_ids {
+            let b = &blocks[i];
             let range = b.first..b.first + b.count;
             match b.kind {
-                Kind::Point => g.nodes.extend(file.points[range].iter().map(|&p| re(p))),
+                Kind::Point => points[range].iter().for_each(|&p| add(p)),
                 Kind::Triangle => {
-                    g.triangles.extend(range.clone());
-                    g.nodes.extend(triangles[range].iter().flatten());
+                    triangles[range.clone()]
+                        .iter()
+                        .flatten()
+                        .for_each(|&n| add(n));
+                    tris.extend(range);
                 }
                 Kind::Line => {
-                    for i in range {
-                        let s = segments[line_index[i]];
-                        g.segments.push(line_index[i]);
-                        g.nodes.extend(s);
+                    for &s in &line_index[range] {
+                        segments[s].iter().for_each(|&n| add(n));
+                        segs.push(s);
                         if two_d {
-                            g.edges.push(s);
+                            edges.push(segments[s]);
                         }
                     }
                 }
                 Kind::Cubic => {
-                    g.cubics.extend(range.clone());
-                    g.nodes.extend(cubics[range].iter().flatten());
+                    cubics[range.clone()].iter().flatten().for_each(|&n| add(n));
+                    cubs.extend(range);
                 }
             }
         }
-    }
-
-    let mut mesh = Read {
-        nodes,
-        triangles,
-        segments,
-        cubics,
-        ..Read::default()
-    };
-    for (&(dim, tag), g) in &mut groups {
-        let name = file.group_name(dim, tag);
-        let mut set = std::mem::take(&mut g.nodes);
-        set.sort_unstable();
-        set.dedup();
         if set.is_empty() {
             continue;
         }
-        mesh.node_sets.push((name.clone(), set));
-        if !g.edges.is_empty() {
-            mesh.edge_sets
-                .push((name.clone(), std::mem::take(&mut g.edges)));
+        if set.len() > nodes.len() / 16 {
+            set = (0..nodes.len()).filter(|&n| stamp[n] == id).collect();
+        } else {
+            set.sort_unstable();
         }
-        let cells = match (
-            !g.triangles.is_empty(),
-            !g.segments.is_empty(),
-            !g.cubics.is_empty(),
-        ) {
-            (true, false, false) => Some((CellKind::Triangle, std::mem::take(&mut g.triangles))),
-            (false, true, false) => Some((CellKind::Segment, std::mem::take(&mut g.segments))),
-            (false, false, true) => Some((CellKind::Cubic, std::mem::take(&mut g.cubics))),
-            (false, false, false) => None,
+        mesh.node_sets.push((name.clone(), set));
+        if !edges.is_empty() {
+            mesh.edge_sets.push((name.clone(), edges));
+        }
+        let cells = match (tris.is_empty(), segs.is_empty(), cubs.is_empty()) {
+            (false, true, true) => Some((CellKind::Triangle, tris)),
+            (true, false, true) => Some((CellKind::Segment, segs)),
+            (true, true, false) => Some((CellKind::Cubic, cubs)),
+            (true, true, true) => None,
             _ => return Err(GmshError::MixedGroup { name }),
         };
         if let Some((kind, mut cells)) = cells {
@@ -1170,6 +1187,10 @@ fn build(file: File) -> Result<Read, GmshError> {
             mesh.cell_sets.push((name, kind, cells));
         }
     }
+    mesh.nodes = nodes;
+    mesh.triangles = triangles;
+    mesh.segments = segments;
+    mesh.cubics = cubics;
     Ok(mesh)
 }
 
@@ -1211,7 +1232,9 @@ pub fn read(path: impl AsRef<Path>) -> Result<Mesh<f64>, GmshError> {
         path: path.to_path_buf(),
         source,
     })?;
-    parse(&bytes)
+    let file = read_file(&bytes)?;
+    drop(bytes); // the file's bytes go before the mesh is built: a lower peak
+    build(file)?.into_mesh()
 }
 
 #[cfg(test)]
