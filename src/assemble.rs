@@ -16,6 +16,7 @@
 //! (`history_offsets`); a model's history is a plain `Vec` of records that the time solvers own
 //! and pass in ([`crate::solve::Evolution`]). [`Equilibrium::evaluate`] is the instantaneous
 //! response of the virgin history.
+pub use crate::model::AssemblyError;
 use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
@@ -29,59 +30,6 @@ const PARALLEL_THRESHOLD: usize = 512;
 const BLOCK: usize = 64;
 /// Scatter position of an entry that couples to a constrained dof.
 const NONE: u32 = u32::MAX;
-
-/// Why a model cannot be assembled.
-#[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
-pub enum AssemblyError {
-    /// The tangent has more non-zeros than 32-bit scatter positions can address.
-    #[error("tangent pattern has {nnz} non-zeros, more than the {max} the assembler addresses")]
-    TooManyNonZeros { nnz: usize, max: usize },
-    /// A connectivity entry names a dof the model does not have.
-    #[error("element {element} names dof {dof}, the model has {ndof}")]
-    DofOutOfRange {
-        element: usize,
-        dof: usize,
-        ndof: usize,
-    },
-    /// The model lists a different number of elements and connectivity rows.
-    #[error("the model has {elements} elements but {connectivity} connectivity rows")]
-    ElementCount {
-        elements: usize,
-        connectivity: usize,
-    },
-    /// Constraint number `constraint` (0-based in the model's list) names a dof the model does
-    /// not have.
-    #[error("constraint {constraint} names dof {dof}, the model has {ndof}")]
-    ConstraintOutOfRange {
-        constraint: usize,
-        dof: usize,
-        ndof: usize,
-    },
-    /// The same dof is constrained twice to different displacements.
-    #[error("dof {dof} is constrained twice, to {first} and to {second}")]
-    ConflictingConstraint { dof: usize, first: f64, second: f64 },
-    /// A rotated nodal frame names a dof the model does not have, or the same dof twice.
-    #[error("rotated frame {frame} names dofs ({a}, {b}), the model has {ndof}")]
-    FrameOutOfRange {
-        frame: usize,
-        a: usize,
-        b: usize,
-        ndof: usize,
-    },
-    /// An input that must be finite is NaN or infinite: `what` says which (a reference
-    /// position, a prescribed displacement, the pressure, a frame angle), `index` its position
-    /// in the model's list.
-    #[error("{what} {index} is not finite ({value})")]
-    NonFinite {
-        what: &'static str,
-        index: usize,
-        value: f64,
-    },
-    /// An element's own data are invalid (a thickness or area set to zero, a negative or NaN
-    /// value past the validating constructor).
-    #[error(transparent)]
-    Element(#[from] ElementError),
-}
 
 /// Check a model's inputs before anything is built from them: as many connectivity rows as
 /// elements, finite reference positions, pressure and prescribed displacements, and every
@@ -115,7 +63,8 @@ fn check_model<F: Float, E: Element<F, M, N>, M, const N: usize>(
         non_finite("prescribed displacement of constraint", i, v)?;
     }
     for (i, e) in model.elements.iter().enumerate() {
-        e.validate(i)?;
+        e.validate()
+            .map_err(|source| ElementError::kernel(i, source))?;
     }
     Ok(())
 }
@@ -678,15 +627,16 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             let conn = &model.connectivity[idx];
             let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
             let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-            model.elements[idx].advance(
-                idx,
-                &model.material,
-                &xr,
-                &ue,
-                self.element_history(history, idx),
-                dt,
-                out,
-            )
+            model.elements[idx]
+                .advance(
+                    &model.material,
+                    &xr,
+                    &ue,
+                    self.element_history(history, idx),
+                    dt,
+                    out,
+                )
+                .map_err(|source| ElementError::kernel(idx, source))
         };
         if model.elements.len() >= PARALLEL_THRESHOLD {
             chunks.into_par_iter().enumerate().try_for_each(work)?;
@@ -719,14 +669,15 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
             let xr = SVector::<F, N>::from_fn(|i, _| self.model().x_ref[conn[i]]);
             let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-            let (_, mut f, _) = e.internal(
-                idx,
-                &self.model().material,
-                &xr,
-                &ue,
-                self.element_history(&self.virgin, idx),
-                F::zero(),
-            )?;
+            let (_, mut f, _) = e
+                .internal(
+                    &self.model().material,
+                    &xr,
+                    &ue,
+                    self.element_history(&self.virgin, idx),
+                    F::zero(),
+                )
+                .map_err(|source| ElementError::kernel(idx, source))?;
             let mut q = if p != F::zero() {
                 e.pressure_load(&xe).0
             } else {
@@ -862,14 +813,15 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
         let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
         let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-        let (w, mut f, mut k) = e.internal(
-            idx,
-            &model.material,
-            &xr,
-            &ue,
-            self.element_history(history, idx),
-            dt,
-        )?;
+        let (w, mut f, mut k) = e
+            .internal(
+                &model.material,
+                &xr,
+                &ue,
+                self.element_history(history, idx),
+                dt,
+            )
+            .map_err(|source| ElementError::kernel(idx, source))?;
         let (mut q, mut l) = if pressurised {
             e.pressure_load(&xe)
         } else {
@@ -1072,14 +1024,15 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             let conn = &model.connectivity[idx];
             let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
             let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-            let (w, mut f, _) = e.internal(
-                idx,
-                &model.material,
-                &xr,
-                &ue,
-                self.element_history(history, idx),
-                dt,
-            )?;
+            let (w, mut f, _) = e
+                .internal(
+                    &model.material,
+                    &xr,
+                    &ue,
+                    self.element_history(history, idx),
+                    dt,
+                )
+                .map_err(|source| ElementError::kernel(idx, source))?;
             let mut q = if pressurised {
                 e.pressure_load(&SVector::<F, N>::from_fn(|i, _| x[conn[i]]))
                     .0

@@ -92,10 +92,13 @@ fn assembled_model_names_the_failing_element() {
     u[12] = -0.5;
     u[13] = -0.5;
     match asm.evaluate(&u, 0.0) {
-        Err(ElementError::Tri3 {
-            element,
-            source: Tri3Error::Collapsed { .. },
-        }) => assert!(element < 8),
+        Err(e @ ElementError::Kernel { element, .. }) => {
+            assert!(element < 8);
+            assert!(matches!(
+                e.downcast_ref::<Tri3Error>(),
+                Some(Tri3Error::Collapsed { .. })
+            ));
+        }
         other => panic!("expected a collapsed element, got {:?}", other.err()),
     }
 }
@@ -239,9 +242,11 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
             u[i] = -2.0 * mesh.x_ref[d] - 1.0;
         }
     }
+    let err = asm.evaluate(&u, 1.0).err().expect("an inverted shell");
+    assert!(err.element().is_some());
     assert!(matches!(
-        asm.evaluate(&u, 1.0),
-        Err(ElementError::ShellState { .. })
+        err.downcast_ref::<ShellError>(),
+        Some(ShellError::Inverted { .. })
     ));
 }
 
@@ -275,7 +280,6 @@ fn sheet_model(thickness: f64, pressure: f64) -> Model<f64, Tri3<f64>, Mooney<f6
 fn membrane_thickness_zero_negative_or_nan_is_refused() {
     use dualfem::assemble::AssemblyError;
     use dualfem::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error};
-    use dualfem::model::ElementError;
     use nalgebra::SVector;
     let tri = [
         Vector3::zeros(),
@@ -315,13 +319,16 @@ fn membrane_thickness_zero_negative_or_nan_is_refused() {
     // naming the element, instead of silently flipping the internal force
     let mut model = sheet_model(0.1, 0.1);
     model.elements[3].thickness = -0.1;
-    assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::Element(ElementError::Tri3 {
-            element: 3,
-            source: Tri3Error::Thickness { .. }
-        }))
-    ));
+    match Assembler::new(&model).err() {
+        Some(AssemblyError::Element(e)) => {
+            assert_eq!(e.element(), Some(3));
+            assert!(matches!(
+                e.downcast_ref::<Tri3Error>(),
+                Some(Tri3Error::Thickness { .. })
+            ));
+        }
+        other => panic!("expected triangle 3's thickness, got {other:?}"),
+    }
     let mut mer = Meridian::new(pts, 0.1).unwrap();
     mer.elements[1].thickness = f64::NAN;
     let model = Model {
@@ -332,13 +339,16 @@ fn membrane_thickness_zero_negative_or_nan_is_refused() {
         pressure: 0.0,
         constraints: vec![(0, 0.0)],
     };
-    assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::Element(ElementError::Axisym2 {
-            element: 1,
-            source: Axisym2Error::Thickness { .. }
-        }))
-    ));
+    match Assembler::new(&model).err() {
+        Some(AssemblyError::Element(e)) => {
+            assert_eq!(e.element(), Some(1));
+            assert!(matches!(
+                e.downcast_ref::<Axisym2Error>(),
+                Some(Axisym2Error::Thickness { .. })
+            ));
+        }
+        other => panic!("expected frustum 1's thickness, got {other:?}"),
+    }
 }
 
 #[test]
@@ -348,6 +358,7 @@ fn mass_density_zero_negative_or_nan_is_refused() {
         axisym2_mass, axisym2_mass_closed_form, tri3_mass, tri3_mass_closed_form,
     };
     use dualfem::membrane::Axisym2;
+    use dualfem::model::DensityError;
     use nalgebra::SVector;
     let tri = Tri3::new(
         [
@@ -364,13 +375,16 @@ fn mass_density_zero_negative_or_nan_is_refused() {
     let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
     let u = vec![0.0; model.x_ref.len()];
     for rho in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        let bad =
-            |e: Result<(), ModalError>| matches!(e, Err(ModalError::NonPositiveDensity { .. }));
+        let is_rho = |d: f64| d == rho || (d.is_nan() && rho.is_nan());
+        let bad = |e: Result<(), DensityError>| matches!(e, Err(DensityError { density }) if is_rho(density));
         assert!(bad(tri3_mass(&tri, rho).map(|_| ())));
         assert!(bad(tri3_mass_closed_form(&tri, rho).map(|_| ())));
         assert!(bad(axisym2_mass(&fr, rho).map(|_| ())));
         assert!(bad(axisym2_mass_closed_form(&fr, rho).map(|_| ())));
-        assert!(bad(mass.mass(&model, rho, &u).map(|_| ())));
+        assert!(matches!(
+            mass.mass(&model, rho, &u),
+            Err(ModalError::NonPositiveDensity { density }) if is_rho(density)
+        ));
     }
     assert!(tri3_mass(&tri, 1.0).is_ok() && mass.mass(&model, 1.0, &u).is_ok());
     // a displacement vector of the wrong length is an error, not a panic

@@ -51,12 +51,10 @@ fn dense_reference(
     let mut r = vec![0.0; n];
     let mut k = DMatrix::zeros(n, n);
     let p = model.pressure * lambda;
-    for (idx, (e, conn)) in model.elements.iter().zip(&model.connectivity).enumerate() {
+    for (e, conn) in model.elements.iter().zip(&model.connectivity) {
         let xr = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]]);
         let ue = SVector::<f64, 9>::from_fn(|i, _| full[conn[i]]);
-        let (_, f, ke) = e
-            .internal(idx, &model.material, &xr, &ue, &[], 0.0)
-            .unwrap();
+        let (_, f, ke) = e.internal(&model.material, &xr, &ue, &[], 0.0).unwrap();
         let (q, l) = Element::<f64, Mooney<f64>, 9>::pressure_load(e, &(xr + ue));
         for a in 0..9 {
             let Some(i) = asm.dofs.equation[conn[a]] else {

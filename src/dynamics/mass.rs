@@ -1,62 +1,18 @@
-//! Element masses behind one trait, and the global consistent mass matrix (Eq. 19) assembled on
-//! the tangent's free-dof numbering and sparsity pattern.
+//! The global consistent mass matrix (Eq. 19), assembled from the element masses (the
+//! [`ConsistentMass`] of each kind, beside its kernel) on the tangent's free-dof numbering and
+//! sparsity pattern.
 //!
 //! The pattern is built from the same (row, column) pairs in the same order as the tangent's
 //! (`Assembler::new`), so M and K share one symbolic structure and `K − σM` is a sum of value
 //! arrays. Nodes given rotated frames (symmetry planes) get the same rotation as in the tangent,
 //! M ↦ T M Tᵀ.
 use super::ModalError;
-use crate::assemble::AssemblyError;
-use crate::membrane::mass::{axisym2_mass, tri3_mass};
-use crate::membrane::{Axisym2, Tri3};
-use crate::model::{DofMap, Model};
+use crate::model::mass::check_density;
+pub use crate::model::mass::ConsistentMass;
+use crate::model::{AssemblyError, DofMap, Model};
 use crate::scalar::Float;
-use crate::shell::mass::shell_mass;
-use crate::shell::Shell4;
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 use nalgebra::{SMatrix, SVector};
-
-/// The consistent mass of an element with `N` dofs at its current displacements `u` (only the
-/// shell's rotational inertia depends on them), for a density per unit reference volume.
-pub trait ConsistentMass<F: Float, const N: usize> {
-    /// M_e = ∂²T/∂v_e² (Eq. 19); a density that is not positive and finite is
-    /// [`ModalError::NonPositiveDensity`].
-    fn consistent_mass(
-        &self,
-        density: F,
-        u: &SVector<F, N>,
-    ) -> Result<SMatrix<F, N, N>, ModalError>;
-}
-
-impl<F: Float> ConsistentMass<F, 9> for Tri3<F> {
-    fn consistent_mass(
-        &self,
-        density: F,
-        _u: &SVector<F, 9>,
-    ) -> Result<SMatrix<F, 9, 9>, ModalError> {
-        tri3_mass(self, density)
-    }
-}
-
-impl<F: Float> ConsistentMass<F, 4> for Axisym2<F> {
-    fn consistent_mass(
-        &self,
-        density: F,
-        _u: &SVector<F, 4>,
-    ) -> Result<SMatrix<F, 4, 4>, ModalError> {
-        axisym2_mass(self, density)
-    }
-}
-
-impl<F: Float> ConsistentMass<F, 12> for Shell4<F> {
-    fn consistent_mass(
-        &self,
-        density: F,
-        u: &SVector<F, 12>,
-    ) -> Result<SMatrix<F, 12, 12>, ModalError> {
-        shell_mass(self, density, u)
-    }
-}
 
 /// A free–free block pattern identical to the tangent's, with the element scatter and the
 /// rotated frames; assembles M (and any other element-block matrix) into it.
@@ -176,7 +132,7 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
         density: F,
         u_full: &[F],
     ) -> Result<SparseColMat<usize, F>, ModalError> {
-        super::check_density(density)?;
+        check_density(density)?;
         if model.elements.len() != self.connectivity.len() {
             return Err(AssemblyError::ElementCount {
                 elements: model.elements.len(),
@@ -195,7 +151,7 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
         self.assemble_blocks(|idx| {
             let conn = &model.connectivity[idx];
             let ue = SVector::<F, N>::from_fn(|i, _| u_full[conn[i]]);
-            model.elements[idx].consistent_mass(density, &ue)
+            Ok(model.elements[idx].consistent_mass(density, &ue)?)
         })
     }
 }

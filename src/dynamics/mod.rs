@@ -17,20 +17,17 @@ pub use eigen::{
 };
 pub use mass::{ConsistentMass, MassAssembler};
 
-/// A mass density that is positive and finite, else [`ModalError::NonPositiveDensity`].
-pub(crate) fn check_density<F: crate::scalar::Float>(density: F) -> Result<(), ModalError> {
-    let d = density.as_f64();
-    if d.is_finite() && d > 0.0 {
-        Ok(())
-    } else {
-        Err(ModalError::NonPositiveDensity { density: d })
+impl From<crate::model::DensityError> for ModalError {
+    fn from(e: crate::model::DensityError) -> Self {
+        ModalError::NonPositiveDensity { density: e.density }
     }
 }
 
 /// Why a modal analysis could not run.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum ModalError {
-    /// The mass density given is zero, negative or not finite: it must be positive and finite.
+    /// The mass density given is zero, negative or not finite: it must be positive and finite
+    /// (an element mass's [`crate::model::DensityError`], converted).
     #[error("mass density must be positive and finite (got {density})")]
     NonPositiveDensity { density: f64 },
     /// More modes were asked for than the model has unknowns.

@@ -68,6 +68,15 @@ pub trait MembraneEnergy<F: Float>: Sync {
     fn energy<T: Scalar<F>>(&self, c: &Matrix2<T>) -> T;
 }
 
+/// W = tr C / 2: the energy of a unit isotropic membrane tension (not a rubber; a metric: the
+/// membrane elements' damping metric of singular starts).
+pub struct UnitTension;
+impl<F: Float> MembraneEnergy<F> for UnitTension {
+    fn energy<T: Scalar<F>>(&self, c: &Matrix2<T>) -> T {
+        (c[(0, 0)] + c[(1, 1)]) * F::HALF
+    }
+}
+
 /// The invariants (I₁, I₂) of the 3-D right Cauchy–Green tensor of an incompressible membrane,
 /// with C₃₃ = λ₃² = 1/det C. Oden & Kubitza Eqs. (44)–(45).
 #[inline]

@@ -17,7 +17,7 @@
 //!   K = (E A/L₀³) [[d dᵀ, −d dᵀ], [−d dᵀ, d dᵀ]] + (N/L₀) [[I, −I], [−I, I]].
 use crate::ad;
 use crate::material::AxialEnergy;
-use crate::model::{Element, ElementError};
+use crate::model::{positive_or, Element};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector, Vector3};
 use num_dual::Dual2SVec;
@@ -162,24 +162,20 @@ impl<F: Float> AxialEnergy<F> for UnitAxialTension {
 /// The bar in assembly: elastic, no history, no pressure load.
 impl<F: Float, M: AxialEnergy<F>> Element<F, M, 6> for Bar2<F> {
     type State = ();
+    type Error = Bar2Error;
     fn initial_state(&self, _m: &M) {}
-    fn validate(&self, index: usize) -> Result<(), ElementError> {
-        let err = |source| ElementError::Bar2 {
-            element: index,
-            source,
-        };
-        crate::model::positive_or(self.area, |area| err(Bar2Error::Area { area }))?;
-        crate::model::positive_or(self.length, |length| err(Bar2Error::ZeroLength { length }))
+    fn validate(&self) -> Result<(), Bar2Error> {
+        positive_or(self.area, |area| Bar2Error::Area { area })?;
+        positive_or(self.length, |length| Bar2Error::ZeroLength { length })
     }
     fn internal(
         &self,
-        _index: usize,
         m: &M,
         x_ref: &SVector<F, 6>,
         u: &SVector<F, 6>,
         _history: &[()],
         _dt: F,
-    ) -> Result<(F, SVector<F, 6>, SMatrix<F, 6, 6>), ElementError> {
+    ) -> Result<(F, SVector<F, 6>, SMatrix<F, 6, 6>), Bar2Error> {
         // a bar cannot invert: Π_e is finite for every finite x (C = 0 included)
         Ok(self.force_and_stiffness(m, &(x_ref + u)))
     }

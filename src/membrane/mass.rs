@@ -8,9 +8,9 @@
 //! ([`tri3_mass_closed_form`], [`axisym2_mass_closed_form`]) are for the tests. Both masses are
 //! constant: they do not depend on the deformation (the reference volume carries the mass).
 use crate::ad;
-use crate::dynamics::{check_density, ModalError};
 use crate::membrane::axisym2::gauss2;
 use crate::membrane::{Axisym2, Tri3};
+use crate::model::mass::{check_density, ConsistentMass, DensityError};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector};
 
@@ -34,8 +34,8 @@ pub fn tri3_kinetic_energy<F: Float, T: Scalar<F>>(
 }
 
 /// Consistent mass of a triangle, M_e = ∂²T/∂v² by AD of [`tri3_kinetic_energy`] (Eq. 19); the
-/// density must be positive and finite ([`ModalError::NonPositiveDensity`]).
-pub fn tri3_mass<F: Float>(tri: &Tri3<F>, density: F) -> Result<SMatrix<F, 9, 9>, ModalError> {
+/// density must be positive and finite ([`DensityError`]).
+pub fn tri3_mass<F: Float>(tri: &Tri3<F>, density: F) -> Result<SMatrix<F, 9, 9>, DensityError> {
     check_density(density)?;
     Ok(ad::energy_hessian(|v| tri3_kinetic_energy(tri, density, &v), &SVector::zeros()).2)
 }
@@ -45,7 +45,7 @@ pub fn tri3_mass<F: Float>(tri: &Tri3<F>, density: F) -> Result<SMatrix<F, 9, 9>
 pub fn tri3_mass_closed_form<F: Float>(
     tri: &Tri3<F>,
     density: F,
-) -> Result<SMatrix<F, 9, 9>, ModalError> {
+) -> Result<SMatrix<F, 9, 9>, DensityError> {
     check_density(density)?;
     let m = density * tri.thickness * tri.area / F::of(12.0);
     Ok(SMatrix::from_fn(|r, c| {
@@ -78,8 +78,11 @@ pub fn axisym2_kinetic_energy<F: Float, T: Scalar<F>>(
 }
 
 /// Consistent mass of a frustum by AD of [`axisym2_kinetic_energy`] (Eq. 19, axisymmetric); the
-/// density must be positive and finite ([`ModalError::NonPositiveDensity`]).
-pub fn axisym2_mass<F: Float>(el: &Axisym2<F>, density: F) -> Result<SMatrix<F, 4, 4>, ModalError> {
+/// density must be positive and finite ([`DensityError`]).
+pub fn axisym2_mass<F: Float>(
+    el: &Axisym2<F>,
+    density: F,
+) -> Result<SMatrix<F, 4, 4>, DensityError> {
     check_density(density)?;
     Ok(ad::energy_hessian(
         |v| axisym2_kinetic_energy(el, density, &v),
@@ -94,7 +97,7 @@ pub fn axisym2_mass<F: Float>(el: &Axisym2<F>, density: F) -> Result<SMatrix<F, 
 pub fn axisym2_mass_closed_form<F: Float>(
     el: &Axisym2<F>,
     density: F,
-) -> Result<SMatrix<F, 4, 4>, ModalError> {
+) -> Result<SMatrix<F, 4, 4>, DensityError> {
     check_density(density)?;
     let c = F::TWO * F::PI() * density * el.thickness * el.length;
     let (r0, r1) = (el.x_ref[0], el.x_ref[2]);
@@ -110,4 +113,24 @@ pub fn axisym2_mass_closed_form<F: Float>(
             m[r / 2][cc / 2]
         }
     }))
+}
+
+impl<F: Float> ConsistentMass<F, 9> for Tri3<F> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        _u: &SVector<F, 9>,
+    ) -> Result<SMatrix<F, 9, 9>, DensityError> {
+        tri3_mass(self, density)
+    }
+}
+
+impl<F: Float> ConsistentMass<F, 4> for Axisym2<F> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        _u: &SVector<F, 4>,
+    ) -> Result<SMatrix<F, 4, 4>, DensityError> {
+        axisym2_mass(self, density)
+    }
 }

@@ -1,5 +1,6 @@
 //! Oden & Kubitza, *Numerical analysis of nonlinear pneumatic structures*: flat membrane triangles
 //! at finite strain (§2), the axisymmetric reduced model, follower pressure (§5.2).
+pub mod assembly;
 pub mod axisym2;
 pub mod bar;
 pub mod fields;

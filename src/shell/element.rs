@@ -29,7 +29,7 @@ use crate::scalar::{inv2, Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
 use num_dual::Dual2SVec;
 
-/// Why a shell element cannot be built.
+/// Why a shell element cannot be built or evaluated.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
 pub enum ShellError {
     /// The reference Jacobian is singular or inverted at a Gauss point, or a radius is negative.
@@ -50,6 +50,9 @@ pub enum ShellError {
     /// not finite.
     #[error("shell node {node}: thickness h = {thickness} must be positive and finite, and R, Z, θ finite")]
     Thickness { node: usize, thickness: f64 },
+    /// A displacement or rotation of the element's state is NaN or infinite.
+    #[error("non-finite shell state")]
+    NonFinite,
 }
 
 /// Every node with finite R, Z, θ and a positive finite thickness, else

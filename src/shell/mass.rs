@@ -13,7 +13,7 @@
 use super::element::cubic_shape;
 use super::Shell4;
 use crate::ad;
-use crate::dynamics::{check_density, ModalError};
+use crate::model::mass::{check_density, ConsistentMass, DensityError};
 use crate::quadrature::GaussLegendre;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};
@@ -69,12 +69,12 @@ pub fn shell_kinetic_energy<F: Float, T: Scalar<F>>(
 }
 
 /// Consistent mass at the current rotations, M_e = ∂²T/∂v² by AD of [`shell_kinetic_energy`];
-/// the density must be positive and finite ([`ModalError::NonPositiveDensity`]).
+/// the density must be positive and finite ([`DensityError`]).
 pub fn shell_mass<F: Float>(
     el: &Shell4<F>,
     density: F,
     u: &SVector<F, 12>,
-) -> Result<SMatrix<F, 12, 12>, ModalError> {
+) -> Result<SMatrix<F, 12, 12>, DensityError> {
     check_density(density)?;
     Ok(ad::energy_hessian(
         |v| shell_kinetic_energy(el, density, u, &v),
@@ -89,7 +89,7 @@ pub fn shell_mass_closed_form<F: Float>(
     el: &Shell4<F>,
     density: F,
     u: &SVector<F, 12>,
-) -> Result<SMatrix<F, 12, 12>, ModalError> {
+) -> Result<SMatrix<F, 12, 12>, DensityError> {
     check_density(density)?;
     let mut m = SMatrix::<F, 12, 12>::zeros();
     for (phi, eta, w) in mass_points(el) {
@@ -112,4 +112,14 @@ pub fn shell_mass_closed_form<F: Float>(
         }
     }
     Ok(m)
+}
+
+impl<F: Float> ConsistentMass<F, 12> for Shell4<F> {
+    fn consistent_mass(
+        &self,
+        density: F,
+        u: &SVector<F, 12>,
+    ) -> Result<SMatrix<F, 12, 12>, DensityError> {
+        shell_mass(self, density, u)
+    }
 }

@@ -44,26 +44,22 @@ pub struct Routed<F: Float> {
 
 impl<F: Float> Element<F, Mooney<F>, 4> for Routed<F> {
     type State = ();
+    type Error = Axisym2Error;
     fn initial_state(&self, _m: &Mooney<F>) {}
     fn internal(
         &self,
-        index: usize,
         m: &Mooney<F>,
         x_ref: &SVector<F, 4>,
         u: &SVector<F, 4>,
         history: &[()],
         dt: F,
-    ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), ElementError> {
-        let err = |source: Axisym2Error| ElementError::Axisym2 {
-            element: index,
-            source,
-        };
+    ) -> Result<(F, SVector<F, 4>, SMatrix<F, 4, 4>), Axisym2Error> {
         match self.route {
-            Route::Production => self.element.internal(index, m, x_ref, u, history, dt),
-            Route::ElementAd => self.element.force_and_stiffness(m, u).map_err(err),
+            Route::Production => self.element.internal(m, x_ref, u, history, dt),
+            Route::ElementAd => self.element.force_and_stiffness(m, u),
             Route::Hand => {
                 // the same admissibility check as the AD routes
-                self.element.admissible(u).map_err(err)?;
+                self.element.admissible(u)?;
                 Ok(mooney_axisym_hand(
                     m.c1(),
                     m.c2(),
