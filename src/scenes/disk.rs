@@ -68,9 +68,9 @@ pub enum Discretization {
     /// `n` frusta along the radius.
     Axisym(usize),
     /// A sector of `degrees` (90 or 30, say: 360/degrees copies make the disk) with `rings` rings
-    /// and `m` node steps per ring (see [`TriMesh::sector`]). The symmetry plane at the sector's
+    /// and `m` node steps per ring (see [`crate::mesh::Mesh::sector`]). The symmetry plane at the sector's
     /// far edge is skew unless degrees = 90: its nodes get a rotated frame (see
-    /// [`Assembler::with_frames`]).
+    /// [`crate::assemble::Assembler::with_frames`]).
     Sector {
         degrees: f64,
         rings: usize,
