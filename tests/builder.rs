@@ -3,7 +3,7 @@ use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, Mooney};
 use dualfem::membrane::mesh::{Meridian, TriMesh};
 use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};
-use dualfem::model::{BuildError, Dof, Model, XYZ};
+use dualfem::model::{BuildError, Dof, Model, ModelBuilder, XYZ};
 use dualfem::scenes::sheet;
 use dualfem::solve::{load_control, Equilibrium, NewtonOptions};
 
@@ -339,4 +339,89 @@ fn f32_selection_finds_every_boundary_node() {
     assert_eq!(on, 25);
     let axis = c.on_axis("ray", [0.0; 3], [1.0, 0.0, 0.0]).unwrap().len();
     assert_eq!(axis, a.node_set("symmetry_0").unwrap().len());
+}
+
+/// A dead pressure is the follower load of the reference geometry, fixed: on the flat sheet at
+/// u = 0 the two loads agree to rounding, the dead one is the same at any u, its total over the
+/// free and held dofs is p·A (triangles) and p·πa² (a meridian of a disk), and it adds no load
+/// stiffness (the tangents of dead and unloaded problems agree).
+#[test]
+fn dead_pressure_is_the_reference_follower_load() {
+    let mesh = Mesh::<f64>::rectangle(3.0, 2.0, 3, 2).unwrap();
+    fn clamp(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+        b.membrane("skin", "all", mooney(), 0.1)
+            .fix("x0", &XYZ)
+            .fix("x1", &XYZ)
+            .fix("y0", &XYZ)
+            .fix("y1", &XYZ)
+    }
+    let follower = clamp(Model::builder(&mesh))
+        .follower_pressure("all", 0.7)
+        .build()
+        .unwrap();
+    let dead = clamp(Model::builder(&mesh))
+        .dead_pressure("all", 0.7)
+        .build()
+        .unwrap();
+    let unloaded = clamp(Model::builder(&mesh)).build().unwrap();
+    let zero = vec![0.0; dead.n()];
+    let (qf, qd) = (
+        follower.evaluate(&zero, 1.0).unwrap().load,
+        dead.evaluate(&zero, 1.0).unwrap().load,
+    );
+    for (a, b) in qf.iter().zip(&qd) {
+        assert!((a - b).abs() <= 1e-15, "{a} vs {b}");
+    }
+    let u: Vec<f64> = (0..dead.n())
+        .map(|i| 0.05 * ((i * 5) % 11) as f64 - 0.2)
+        .collect();
+    let (ed, e0) = (
+        dead.evaluate(&u, 0.6).unwrap(),
+        unloaded.evaluate(&u, 0.6).unwrap(),
+    );
+    assert_eq!(ed.load, qd, "a dead load does not follow the sheet");
+    for (r, (a, q)) in ed.residual.iter().zip(e0.residual.iter().zip(&qd)) {
+        assert!((r - (a - 0.6 * q)).abs() <= 1e-13 * (1.0 + a.abs()));
+    }
+    let (kd, k0) = (ed.tangent.to_dense(), e0.tangent.to_dense());
+    assert!(
+        (kd - &k0).norm_l2() <= 1e-12 * k0.norm_l2(),
+        "no load stiffness"
+    );
+    // the whole load, free and held dofs alike: with nothing held it is all in `load`
+    let free = Model::builder(&mesh)
+        .membrane("skin", "all", mooney(), 0.1)
+        .fix("x0", &[Dof::X, Dof::Y])
+        .fix("y0", &[Dof::X])
+        .dead_pressure("all", 0.7)
+        .build()
+        .unwrap();
+    let q = free.evaluate(&vec![0.0; free.n()], 1.0).unwrap().load;
+    let total: f64 = q.iter().sum();
+    assert!((total - 0.7 * 6.0).abs() <= 1e-13, "{total}");
+    // a meridian: the axisymmetric load of a flat disk of radius 2 is p·π·a² upward
+    let pts: Vec<(f64, f64)> = (0..=8).map(|i| (0.25 * i as f64, 0.0)).collect();
+    let disk = Mesh::meridian(&pts).unwrap();
+    let p = Model::builder(&disk)
+        .membrane("disk", "all", mooney(), 0.1)
+        .fix("axis", &[Dof::R])
+        .dead_pressure("all", 0.3)
+        .build()
+        .unwrap();
+    let q = p.evaluate(&vec![0.0; p.n()], 1.0).unwrap().load;
+    let lift: f64 = (0..disk.nodes.len())
+        .filter_map(|n| p.equation(n, Dof::Z))
+        .map(|e| q[e])
+        .sum();
+    // the frustum load is that of the whole circumference (Q = 2π q ∫ N r n ds)
+    assert!(
+        (lift - 0.3 * std::f64::consts::PI * 4.0).abs() <= 1e-12,
+        "{lift}"
+    );
+    assert!(matches!(
+        clamp(Model::builder(&mesh))
+            .dead_pressure("all", f64::NAN)
+            .build(),
+        Err(BuildError::NonFinite { .. })
+    ));
 }

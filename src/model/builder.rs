@@ -29,6 +29,7 @@ use super::problem::{Inner, Problem};
 use super::{Element, Model};
 use crate::assemble::{AssemblyError, PressureTangent};
 use crate::material::{AxialEnergy, ConstitutiveLaw};
+use crate::membrane::pressure::{axisym_load, triangle_load};
 use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
 use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{NamedPart, Part, Parts, PartsError};
@@ -214,6 +215,7 @@ pub struct ModelBuilder<'a, F: Float> {
     parts: Vec<PendingPart<'a, F>>,
     supports: Vec<(String, Support)>,
     pressures: Vec<(String, f64)>,
+    dead_pressures: Vec<(String, f64)>,
     nodal: Vec<(String, [f64; 3])>,
     edge: Vec<(String, [f64; 3])>,
     pressure_tangent: PressureTangent,
@@ -235,6 +237,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             parts: Vec::new(),
             supports: Vec::new(),
             pressures: Vec::new(),
+            dead_pressures: Vec::new(),
             nodal: Vec::new(),
             edge: Vec::new(),
             pressure_tangent: PressureTangent::Exact,
@@ -469,6 +472,17 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         self
     }
 
+    /// A dead pressure of magnitude `p` at λ = 1 on the cells of `set` (triangles or meridian
+    /// segments, on the same side as [`Self::follower_pressure`]): the follower load of the
+    /// *reference* geometry, λ·p·A·n/3 per triangle node (O&K Eqs. 89–94 at x = X; the two-point
+    /// Gauss load of a frustum), fixed in magnitude and direction, so it adds no load stiffness.
+    /// The share of held dofs goes to the reaction. The cells need belong to no part: a dead load
+    /// is a nodal load, and it is assembled once, in f64, when the problem is built.
+    pub fn dead_pressure(mut self, set: &str, p: f64) -> Self {
+        self.dead_pressures.push((set.to_string(), p));
+        self
+    }
+
     /// A force (components in the layout's order: (x, y, z) or (r, z)) at λ = 1 on every node
     /// of `set`, fixed in direction (a dead load).
     pub fn nodal_force(mut self, set: &str, force: [f64; 3]) -> Self {
@@ -660,6 +674,50 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 let half = t.map(|v| 0.5 * v * len);
                 add_force(a, half, set)?;
                 add_force(b, half, set)?;
+            }
+        }
+        // dead pressures: the reference follower load, at the free dofs
+        for (set, p) in &self.dead_pressures {
+            if !p.is_finite() {
+                return Err(BuildError::NonFinite {
+                    what: "dead pressure",
+                    set: set.clone(),
+                    value: *p,
+                });
+            }
+            let cs = mesh.cell_set(set)?;
+            let mut add = |dofs: &[usize], f: &[f64]| {
+                for (&d, &v) in dofs.iter().zip(f) {
+                    if !held.contains_key(&d) {
+                        *loads.entry(d).or_insert(0.0) += v;
+                    }
+                }
+            };
+            match (cs.kind, layout) {
+                (CellKind::Triangle, Layout::Spatial) => {
+                    for &c in &cs.cells {
+                        let t = mesh.triangles[c];
+                        let x = SVector::<f64, 9>::from_fn(|i, _| mesh.position(t[i / 3])[i % 3]);
+                        let q = triangle_load(*p, &x);
+                        let dofs: [usize; 9] = std::array::from_fn(|i| 3 * t[i / 3] + i % 3);
+                        add(&dofs, q.as_slice());
+                    }
+                }
+                (CellKind::Segment, Layout::Meridian) => {
+                    for &c in &cs.cells {
+                        let [a, b] = mesh.segments[c];
+                        let (pa, pb) = (mesh.position(a), mesh.position(b));
+                        let x = SVector::<f64, 4>::new(pa.x, pa.y, pb.x, pb.y);
+                        let q = axisym_load(*p, &x);
+                        add(&[2 * a, 2 * a + 1, 2 * b, 2 * b + 1], q.as_slice());
+                    }
+                }
+                _ => {
+                    return Err(BuildError::Pressure {
+                        set: set.clone(),
+                        reason: "a dead pressure needs triangles (spatial) or segments (meridian)",
+                    })
+                }
             }
         }
         // pressures: a magnitude per cell of each kind

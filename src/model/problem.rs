@@ -193,6 +193,20 @@ impl<F: Float> Problem<F> {
         }
     }
 
+    /// The per-element states of part `part` (in the order [`Self::parts`] lists them) in a
+    /// history that [`Evolution`] produced: `None` if there is no such part or its states are
+    /// not of type `S` (the state of its material law, e.g. `J2State` of `J2Plastic`).
+    pub fn states<'h, S: 'static>(
+        &self,
+        history: &'h [PartHistory],
+        part: usize,
+    ) -> Option<&'h [S]> {
+        history
+            .get(part)?
+            .downcast_ref::<Vec<S>>()
+            .map(|v| v.as_slice())
+    }
+
     /// The total reaction on the nodes of a set: the sum of their nodal forces, per component.
     pub fn reaction(&self, set: &str, u: &[F], lambda: F) -> Result<[f64; 3], ProblemError> {
         let nodes = self.set(set)?.to_vec();

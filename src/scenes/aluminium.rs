@@ -16,12 +16,12 @@ use crate::assemble::Assembler;
 use crate::material::{ConstitutiveLaw, J2Plastic, LinearElastic};
 use crate::membrane::mesh::TriMesh;
 use crate::membrane::Tri3;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
 use crate::solve::{
-    integrate, newton, Equilibrium, Evaluation, Evolution, LinearSolver, LoadHistory,
-    NewtonOptions, Scheme, TimeOptions,
+    integrate, newton, LinearSolver, LoadHistory, NewtonOptions, Scheme, TimeOptions,
 };
 use nalgebra::SVector;
 
@@ -138,60 +138,38 @@ pub fn model<F: Float, L: ConstitutiveLaw<F, 3>>(
     })
 }
 
-/// A dead pressure: the model without pressure plus the fixed reference load λ q₀.
-pub struct DeadPressure<'a, F: Float, S> {
-    /// The model without pressure.
-    pub system: &'a S,
-    /// The reference load at the free dofs (the follower load of the flat sheet).
-    pub load: Vec<F>,
-}
-
-impl<F: Float, S: Equilibrium<F>> DeadPressure<'_, F, S> {
-    fn add(&self, mut ev: Evaluation<F>, lambda: F) -> Evaluation<F> {
-        for (i, q) in self.load.iter().enumerate() {
-            ev.residual[i] -= lambda * *q;
-            ev.load[i] += *q;
-        }
-        ev
+/// The quarter sheet on the model builder: n × n cells of `Mesh::rectangle`, the far edges
+/// `x1`, `y1` clamped, the symmetry planes `x0`, `y0`, and a pressure of 1 kg/cm² at λ = 1 on
+/// every triangle, follower or dead (the reference load, [`crate::model::ModelBuilder::dead_pressure`]).
+pub fn problem<F: Float, L>(
+    p: &Params,
+    n: usize,
+    law: L,
+    load: Load,
+) -> Result<(Problem<F>, usize), SceneError>
+where
+    L: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+    L::State: 'static,
+{
+    let half = F::of(p.side / 2.0);
+    let mut mesh = Mesh::<F>::rectangle(half, half, n, n)?;
+    let tol = mesh.tolerance();
+    mesh.select_nodes("centre", |x| x.x.abs() <= tol && x.y.abs() <= tol)?;
+    let sheet = Model::builder(&mesh)
+        .membrane("sheet", "all", law, F::of(p.thickness))
+        .fix("x1", &[Dof::X, Dof::Y, Dof::Z])
+        .fix("y1", &[Dof::X, Dof::Y, Dof::Z])
+        .symmetry_plane("x0", [1.0, 0.0, 0.0])
+        .symmetry_plane("y0", [0.0, 1.0, 0.0]);
+    let problem = match load {
+        Load::Follower => sheet.follower_pressure("all", 1.0),
+        Load::Dead => sheet.dead_pressure("all", 1.0),
     }
-}
-
-impl<F: Float, S: Equilibrium<F>> Equilibrium<F> for DeadPressure<'_, F, S> {
-    type Error = S::Error;
-    fn n(&self) -> usize {
-        self.system.n()
-    }
-    fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, S::Error> {
-        Ok(self.add(self.system.evaluate(u, lambda)?, lambda))
-    }
-    fn metric(&self) -> Option<&faer::sparse::SparseColMat<usize, F>> {
-        self.system.metric()
-    }
-}
-
-impl<F: Float, S: Evolution<F>> Evolution<F> for DeadPressure<'_, F, S> {
-    type History = S::History;
-    fn initial_history(&self) -> S::History {
-        self.system.initial_history()
-    }
-    fn evaluate_step(
-        &self,
-        u: &[F],
-        lambda: F,
-        history: &S::History,
-        dt: F,
-    ) -> Result<Evaluation<F>, S::Error> {
-        Ok(self.add(self.system.evaluate_step(u, lambda, history, dt)?, lambda))
-    }
-    fn advance(
-        &self,
-        u: &[F],
-        lambda: F,
-        history: &S::History,
-        dt: F,
-    ) -> Result<S::History, S::Error> {
-        self.system.advance(u, lambda, history, dt)
-    }
+    .build()?;
+    let centre = problem
+        .equation(mesh.node_set("centre")?[0], Dof::Z)
+        .expect("centre deflection is free");
+    Ok((problem, centre))
 }
 
 /// A pressure–centre-deflection path.
@@ -218,7 +196,7 @@ impl DeflectionPath {
 }
 
 /// The path to pressure `p_end` of a law on an n × n quarter mesh, follower or dead.
-pub fn path<F: Float, L: ConstitutiveLaw<F, 3> + Clone>(
+pub fn path<F: Float, L>(
     p: &Params,
     n: usize,
     law: L,
@@ -226,40 +204,27 @@ pub fn path<F: Float, L: ConstitutiveLaw<F, 3> + Clone>(
     load: Load,
 ) -> Result<(DeflectionPath, Vec<L::State>), SceneError>
 where
-    L::State: std::fmt::Debug,
+    L: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+    L::State: std::fmt::Debug + 'static,
 {
-    let m = model(p, n, law, F::one())?;
-    let asm = Assembler::new(&m)?;
-    let centre = asm.dofs.equation[2].expect("centre deflection is free");
+    let virgin = law.initial_state();
+    let (problem, centre) = problem(p, n, law, load)?;
     let history = LoadHistory::new(vec![(0.0, 0.0), (p_end, p_end)]).map_err(SceneError::from)?;
     let mut opts = TimeOptions::<F>::new(Scheme::Newton, p_end);
     opts.first_step = p.first_step.min(p_end);
     opts.steps_per_decade = p.steps_per_decade;
     opts.max_increment = f64::INFINITY;
-    let run = match load {
-        Load::Follower => integrate(&asm, &history, &opts).map_err(|e| e.to_string()),
-        Load::Dead => {
-            let q0 = asm
-                .evaluate(&vec![F::zero(); asm.n()], F::zero())
-                .map_err(SceneError::from)?
-                .load;
-            let unloaded = model(p, n, m.material.clone(), F::zero())?;
-            let asm0 = Assembler::new(&unloaded)?;
-            let dead = DeadPressure {
-                system: &asm0,
-                load: q0,
-            };
-            integrate(&dead, &history, &opts).map_err(|e| e.to_string())
-        }
-    }
-    .map_err(SceneError::Path)?;
+    let run = integrate(&problem, &history, &opts).map_err(|e| SceneError::Path(e.to_string()))?;
     let points = run
         .points
         .iter()
         .map(|q| (q.lambda, q.u[centre].as_f64()))
         .collect();
-    let virgin = m.material.initial_state();
-    let yielded = run.history.iter().filter(|s| **s != virgin).count();
+    let states: Vec<L::State> = problem
+        .states::<L::State>(&run.history, 0)
+        .ok_or_else(|| SceneError::Path("the history holds no states of the sheet's law".into()))?
+        .to_vec();
+    let yielded = states.iter().filter(|s| **s != virgin).count();
     Ok((
         DeflectionPath {
             elements: 8 * n * n,
@@ -267,7 +232,7 @@ where
             iterations: run.points.iter().map(|q| q.iterations).sum(),
             yielded,
         },
-        run.history,
+        states,
     ))
 }
 
