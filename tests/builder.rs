@@ -425,3 +425,60 @@ fn dead_pressure_is_the_reference_follower_load() {
         Err(BuildError::NonFinite { .. })
     ));
 }
+
+/// Volumes by set: the swept volume of a clamped sheet lifted to a piecewise-linear bump is the
+/// volume under the bump, Σ A (w₀ + w₁ + w₂)/3; the enclosed volume of a closed meridian (a
+/// cylinder of revolution, R = 1.5, H = 2) is πR²H; a set of the wrong kind is a typed error.
+#[test]
+fn volumes_by_set_are_exact() {
+    let mesh = Mesh::<f64>::rectangle(4.0, 2.0, 4, 2).unwrap();
+    let sheet = Model::builder(&mesh)
+        .membrane("skin", "all", mooney(), 0.1)
+        .fix("x0", &XYZ)
+        .fix("x1", &XYZ)
+        .fix("y0", &XYZ)
+        .fix("y1", &XYZ)
+        .build()
+        .unwrap();
+    let bump = |n: usize| {
+        let p = mesh.position(n);
+        p.x * (4.0 - p.x) * p.y * (2.0 - p.y) * (1.0 + 0.1 * p.x)
+    };
+    let u: Vec<f64> = sheet
+        .dofs()
+        .free
+        .iter()
+        .map(|&d| if d % 3 == 2 { bump(d / 3) } else { 0.0 })
+        .collect();
+    let exact: f64 = mesh
+        .triangles
+        .iter()
+        .map(|t| {
+            let [a, b, c] = t.map(|n| mesh.position(n));
+            let area = 0.5 * (b - a).cross(&(c - a)).norm();
+            area * t.iter().map(|&n| bump(n)).sum::<f64>() / 3.0
+        })
+        .sum();
+    let swept = sheet.swept_volume("all", &u, 1.0).unwrap();
+    assert!(
+        exact > 1.0 && (swept - exact).abs() <= 1e-13 * exact,
+        "{swept} vs {exact}"
+    );
+    let (r, h) = (1.5, 2.0);
+    let mut pts: Vec<(f64, f64)> = (0..4).map(|i| (r * i as f64 / 4.0, h)).collect();
+    pts.extend((0..=5).map(|i| (r, h - h * i as f64 / 5.0)));
+    pts.extend((1..=4).map(|i| (r - r * i as f64 / 4.0, 0.0)));
+    let can = Mesh::meridian(&pts).unwrap();
+    let closed = Model::builder(&can)
+        .membrane("can", "all", mooney(), 0.1)
+        .fix("axis", &[Dof::R])
+        .build()
+        .unwrap();
+    let v = closed.volume("all", &vec![0.0; closed.n()], 0.0).unwrap();
+    let exact = std::f64::consts::PI * r * r * h;
+    assert!((v - exact).abs() <= 1e-13 * exact, "{v} vs {exact}");
+    assert!(matches!(
+        sheet.volume("x0", &u, 1.0),
+        Err(dualfem::model::ProblemError::Set(_))
+    ));
+}

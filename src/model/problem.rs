@@ -5,12 +5,20 @@
 //! arithmetic of a hand-built `Assembler`, bit for bit, and no extra pass over the tangent);
 //! several parts or nodal loads go through [`Parts`].
 use super::builder::{Dof, Layout};
-use crate::mesh::{Mesh, MeshError};
+use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{Part, PartHistory, Parts, PartsError};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
 use faer::sparse::SparseColMat;
 use std::collections::BTreeMap;
+
+/// The cells of one cell set, by node.
+enum Surface {
+    Triangles(Vec<[usize; 3]>),
+    Segments(Vec<[usize; 2]>),
+    /// Cells of a kind with no volume formula here (cubic shell segments).
+    Other(CellKind),
+}
 
 pub(super) enum Inner<F: Float> {
     One(Box<dyn Part<F>>),
@@ -23,6 +31,8 @@ pub struct Problem<F: Float> {
     layout: Layout,
     /// Named node sets of the mesh (and the nodes of its edge and cell sets under their names).
     sets: BTreeMap<String, Vec<usize>>,
+    /// The triangles (spatial) or segments (meridian) of every cell set, for volumes.
+    surfaces: BTreeMap<String, Surface>,
     nodes: usize,
     x_ref: Vec<F>,
     frames: Vec<(usize, usize, F, F)>,
@@ -40,8 +50,19 @@ impl<F: Float> Problem<F> {
         n_dofs: usize,
     ) -> Self {
         let mut sets = BTreeMap::new();
+        let mut surfaces = BTreeMap::new();
         for name in mesh.cell_set_names() {
             if let Ok(cs) = mesh.cell_set(name) {
+                let surface = match cs.kind {
+                    CellKind::Triangle => {
+                        Surface::Triangles(cs.cells.iter().map(|&c| mesh.triangles[c]).collect())
+                    }
+                    CellKind::Segment => {
+                        Surface::Segments(cs.cells.iter().map(|&c| mesh.segments[c]).collect())
+                    }
+                    kind => Surface::Other(kind),
+                };
+                surfaces.insert(name.to_string(), surface);
                 let cells = mesh.cells(cs.kind);
                 let mut nodes: Vec<usize> = cs
                     .cells
@@ -66,6 +87,7 @@ impl<F: Float> Problem<F> {
             inner,
             layout,
             sets,
+            surfaces,
             nodes: mesh.nodes.len(),
             x_ref,
             frames: frames
@@ -193,6 +215,73 @@ impl<F: Float> Problem<F> {
         }
     }
 
+    /// The volume of the cells of a cell set at positions `x` (all global dofs): the flux
+    /// (1/3)∮ x·n dA through them with n on the side the pressure pushes (the normal of
+    /// [`crate::model::ModelBuilder::follower_pressure`]). Triangles: (1/6) Σ x₀·(x₁ × x₂);
+    /// frusta: (2π/3) Σ ∫₀¹ r (−r z′ + z r′) dξ (two Gauss points, exact). For a closed surface
+    /// that is the volume it encloses, for an open one the volume of the cone from the origin.
+    fn volume_at(&self, set: &str, x: &[F]) -> Result<f64, ProblemError> {
+        let surface = self.surfaces.get(set).ok_or_else(|| MeshError::NoSuchSet {
+            kind: crate::mesh::SetKind::Cell,
+            name: set.to_string(),
+            available: self.surfaces.keys().cloned().collect(),
+        })?;
+        let k = self.layout.dofs_per_node();
+        let at = |n: usize, c: usize| x[k * n + c].as_f64();
+        match (surface, self.layout) {
+            (Surface::Triangles(t), Layout::Spatial) => Ok(t
+                .iter()
+                .map(|&[a, b, c]| {
+                    let p = |n| nalgebra::Vector3::new(at(n, 0), at(n, 1), at(n, 2));
+                    p(a).dot(&p(b).cross(&p(c))) / 6.0
+                })
+                .sum()),
+            (Surface::Segments(s), Layout::Meridian) => {
+                let g = 0.5 / 3f64.sqrt();
+                Ok(s.iter()
+                    .map(|&[a, b]| {
+                        let (r0, z0, r1, z1) = (at(a, 0), at(a, 1), at(b, 0), at(b, 1));
+                        let (dr, dz) = (r1 - r0, z1 - z0);
+                        [0.5 - g, 0.5 + g]
+                            .iter()
+                            .map(|&xi| {
+                                let (r, z) = (r0 + xi * dr, z0 + xi * dz);
+                                0.5 * r * (z * dr - r * dz)
+                            })
+                            .sum::<f64>()
+                            * (2.0 * std::f64::consts::PI / 3.0)
+                    })
+                    .sum())
+            }
+            (Surface::Other(kind), _) => Err(ProblemError::Volume {
+                set: set.to_string(),
+                reason: match kind {
+                    CellKind::Cubic => "its cells are cubic shell segments",
+                    _ => "its cells bound no volume",
+                },
+            }),
+            _ => Err(ProblemError::Volume {
+                set: set.to_string(),
+                reason: "its cells are not of the problem's layout (triangles in space, segments of a meridian)",
+            }),
+        }
+    }
+
+    /// The volume bounded by the cells of a cell set in the deformed state (see
+    /// [`Self::swept_volume`] for the formula): the enclosed volume of a closed surface — a
+    /// balloon's whole meridian from pole to pole, a closed bag of triangles.
+    pub fn volume(&self, set: &str, u: &[F], lambda: F) -> Result<f64, ProblemError> {
+        self.volume_at(set, &self.positions(u, lambda))
+    }
+
+    /// The volume the cells of a cell set sweep from the reference to the deformed state,
+    /// V(x) − V(X) with V(x) = (1/3)∮ x·n dA and n on the pressure's side: exact for a surface
+    /// whose boundary is held (a cushion clamped on its rim, a disk clamped at its edge), where
+    /// it is the volume the inflation adds (the pressure's work conjugate, dW = p dV).
+    pub fn swept_volume(&self, set: &str, u: &[F], lambda: F) -> Result<f64, ProblemError> {
+        Ok(self.volume_at(set, &self.positions(u, lambda))? - self.volume_at(set, &self.x_ref)?)
+    }
+
     /// The per-element states of part `part` (in the order [`Self::parts`] lists them) in a
     /// history that [`Evolution`] produced: `None` if there is no such part or its states are
     /// not of type `S` (the state of its material law, e.g. `J2State` of `J2Plastic`).
@@ -231,6 +320,14 @@ pub enum ProblemError {
     /// The evaluation failed.
     #[error(transparent)]
     Parts(#[from] PartsError),
+    /// A volume asked of a set that bounds none.
+    #[error("no volume of the cell set {set:?}: {reason}")]
+    Volume {
+        /// The set asked for.
+        set: String,
+        /// Why it bounds no volume.
+        reason: &'static str,
+    },
 }
 
 impl<F: Float> Equilibrium<F> for Problem<F> {

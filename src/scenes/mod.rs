@@ -165,6 +165,7 @@ impl From<crate::model::ProblemError> for SceneError {
         match e {
             crate::model::ProblemError::Set(s) => SceneError::Set(s),
             crate::model::ProblemError::Parts(p) => SceneError::Parts(p),
+            v @ crate::model::ProblemError::Volume { .. } => SceneError::Path(v.to_string()),
         }
     }
 }
