@@ -5,7 +5,7 @@ use dualfem::material::{Hookean, MaterialError, MembraneEnergy};
 use dualfem::membrane::bar::hand_force_and_stiffness;
 use dualfem::membrane::mesh::TriMesh;
 use dualfem::membrane::{Axisym2, Bar2, Bar2Error, Tri3};
-use dualfem::model::Model;
+use dualfem::model::{BuildError, Model};
 use dualfem::parts::{bar_elements, tri_elements, Parts, PartsError};
 use dualfem::scenes::panel::{self, PanelError, Params};
 use dualfem::solve::{Equilibrium, Evaluation, Evolution};
@@ -440,16 +440,16 @@ fn panel_and_parts_bad_input() {
         ));
     }
     match run(&|p| p.edge_area = 0.0) {
-        Err(PanelError::Parts(PartsError::Bar {
+        Err(PanelError::Build(BuildError::Bar {
             part,
-            element: 0,
+            cell: 0,
             source: Bar2Error::Area { .. },
         })) => assert_eq!(part, "exterior stiffener"),
         other => panic!("{other:?}"),
     }
     assert!(matches!(
         run(&|p| p.centre_area = -1.0),
-        Err(PanelError::Parts(PartsError::Bar { .. }))
+        Err(PanelError::Build(BuildError::Bar { .. }))
     ));
     assert!(matches!(
         panel::run::<f64>(&Params::paper(), 0, 1),

@@ -472,6 +472,24 @@ impl<F: Float> Mesh<F> {
         self.edge_set(name)
     }
 
+    /// Segment cells along the edges of an edge set (bar stiffeners on mesh lines, say), named
+    /// as the cell set `name` (replacing one of that name), in the edge set's order and
+    /// directions. Errors: no such edge set.
+    pub fn add_segments_on(&mut self, name: &str, edge_set: &str) -> Result<&CellSet, MeshError> {
+        let edges = self.edge_set(edge_set)?.to_vec();
+        let first = self.segments.len();
+        self.segments.extend(&edges);
+        if let Err(e) = self.add_cell_set(
+            name,
+            CellKind::Segment,
+            (first..self.segments.len()).collect(),
+        ) {
+            self.segments.truncate(first);
+            return Err(e);
+        }
+        self.cell_set(name)
+    }
+
     /// Name the nodes on the plane through `point` with normal `normal` (within
     /// [`Self::tolerance`]). Errors: none on it, or a zero normal (nothing selected).
     pub fn on_plane(

@@ -29,9 +29,10 @@
 use crate::exact::shear_lag::{kuhn_shear_lag, ShearLag, ShearLagPanel};
 use crate::exact::ExactError;
 use crate::material::Hookean;
-use crate::membrane::mesh::TriMesh;
-use crate::model::Model;
-use crate::parts::{bar_elements, tri_elements, Parts, PartsError};
+use crate::membrane::Bar2;
+use crate::mesh::{Mesh, MeshError};
+use crate::model::{BuildError, Dof, Model, ProblemError};
+use crate::parts::PartsError;
 use crate::scalar::Float;
 use crate::solve::{load_control, NewtonOptions};
 use nalgebra::SVector;
@@ -48,9 +49,15 @@ pub enum PanelError {
     /// A mesh with fewer than 1 × 1 cells.
     #[error("mesh needs at least one cell each way (got {nx} × {ny})")]
     Mesh { nx: usize, ny: usize },
-    /// The mesh request was refused (a non-positive or non-finite size).
+    /// The model could not be built (a bad material, a degenerate triangle or bar), named.
     #[error(transparent)]
-    MeshSize(#[from] crate::membrane::mesh::MeshError),
+    Build(#[from] BuildError),
+    /// A set of the mesh is missing or empty.
+    #[error(transparent)]
+    Set(#[from] MeshError),
+    /// An output of the solved problem could not be formed.
+    #[error(transparent)]
+    Output(#[from] ProblemError),
     /// The solve failed (message carries the solver's numbers).
     #[error("{0}")]
     Path(String),
@@ -130,105 +137,61 @@ pub fn run<F: Float>(p: &Params, nx: usize, ny: usize) -> Result<PanelRun, Panel
     if nx == 0 || ny == 0 {
         return Err(PanelError::Mesh { nx, ny });
     }
-    let mesh = TriMesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny)?;
-    let node = |i: usize, j: usize| j * (nx + 1) + i;
-    let tol = crate::scalar::node_tolerance::<F>(p.length);
-    let mut constraints = Vec::new();
-    for (k, x) in mesh.nodes.iter().enumerate() {
-        constraints.push((3 * k + 2, F::zero())); // plane stress in the panel's plane
-        if x.x.as_f64() <= tol {
-            constraints.push((3 * k, F::zero())); // fixed edge
-            constraints.push((3 * k + 1, F::zero()));
-        } else if x.y.as_f64() <= tol {
-            constraints.push((3 * k + 1, F::zero())); // centre line
-        }
-    }
-    let material = |part: &str| {
+    let mut mesh = Mesh::<F>::rectangle(F::of(p.length), F::of(p.half_width), nx, ny)?;
+    mesh.add_segments_on("exterior", "y1")?; // the stiffener on the panel's edge …
+    mesh.add_segments_on("centre", "y0")?; // … and half the centre one, on the centre line
+    let (tol, (l, w)) = (mesh.tolerance(), (p.length, p.half_width));
+    mesh.select_nodes("load", |x| (x.x - l).abs() <= tol && (x.y - w).abs() <= tol)?;
+    let hooke = |part: &str| {
         Hookean::new(F::of(p.young), F::of(p.nu)).map_err(|source| PartsError::Material {
             part: part.to_string(),
             source,
         })
     };
-    let (tris, tri_conn) = tri_elements("sheet", &mesh, F::of(p.thickness))?;
-    let line = |j: usize| {
-        (0..nx)
-            .map(|i| [node(i, j), node(i + 1, j)])
-            .collect::<Vec<_>>()
-    };
-    let (outer, outer_conn) = bar_elements(
-        "exterior stiffener",
-        &mesh.nodes,
-        &line(ny),
-        F::of(p.edge_area),
-    )?;
-    let (centre, centre_conn) = bar_elements(
-        "centre stiffener",
-        &mesh.nodes,
-        &line(0),
-        F::of(p.centre_area / 2.0),
-    )?;
-    let x_ref = mesh.x_ref();
-    let sheet = Model {
-        x_ref: x_ref.clone(),
-        elements: tris,
-        connectivity: tri_conn,
-        material: material("sheet")?,
-        pressure: F::zero(),
-        constraints: constraints.clone(),
-    };
-    let ext = Model {
-        x_ref: x_ref.clone(),
-        elements: outer,
-        connectivity: outer_conn,
-        material: material("exterior stiffener")?,
-        pressure: F::zero(),
-        constraints: constraints.clone(),
-    };
-    let cen = Model {
-        x_ref,
-        elements: centre,
-        connectivity: centre_conn,
-        material: material("centre stiffener")?,
-        pressure: F::zero(),
-        constraints,
-    };
-    let parts = Parts::builder()
-        .part("sheet", &sheet)
-        .part("exterior stiffener", &ext)
-        .part("centre stiffener", &cen)
-        .nodal_loads(vec![(3 * node(nx, ny), F::of(p.load))])
+    let panel = Model::builder(&mesh)
+        .membrane("sheet", "all", hooke("sheet")?, F::of(p.thickness))
+        .bars(
+            "exterior stiffener",
+            "exterior",
+            hooke("exterior stiffener")?,
+            F::of(p.edge_area),
+        )
+        .bars(
+            "centre stiffener",
+            "centre",
+            hooke("centre stiffener")?,
+            F::of(p.centre_area / 2.0),
+        )
+        .fix("all", &[Dof::Z]) // plane stress in the panel's plane
+        .fix("x0", &[Dof::X, Dof::Y]) // fixed edge
+        .symmetry_plane("y0", [0.0, 1.0, 0.0]) // centre line
+        .nodal_force("load", [p.load, 0.0, 0.0])
         .build()?;
-    let path = load_control(&parts, &[F::one()], &NewtonOptions::for_precision::<F>())
+    let path = load_control(&panel, &[F::one()], &NewtonOptions::for_precision::<F>())
         .map_err(|e| PanelError::Path(e.to_string()))?;
     let last = path.steps.last().expect("one step");
-    // positions of all dofs (no rotated frames here)
-    let mut x = sheet.x_ref.clone();
-    for (i, &d) in parts.dofs.free.iter().enumerate() {
-        x[d] += last.u[i];
-    }
-    let stresses = |m: &Model<F, crate::membrane::Bar2<F>, Hookean<F>, 6>| {
-        m.elements
-            .iter()
-            .zip(&m.connectivity)
-            .map(|(b, c)| {
-                let xe = SVector::<F, 6>::from_fn(|i, _| x[c[i]]);
-                let mid = (m.x_ref[c[0]] + m.x_ref[c[3]]).as_f64() / 2.0;
-                (mid, (m.material.young() * b.green_strain(&xe)).as_f64())
-            })
-            .collect::<Vec<_>>()
+    let x = panel.positions(&last.u, last.lambda);
+    // the stiffener stress S = E γ of each bar, root to load
+    let stresses = |set: &str| -> Result<Vec<(f64, f64)>, PanelError> {
+        let mut s = Vec::new();
+        for &c in &mesh.cell_set(set)?.cells {
+            let [a, b] = mesh.segments[c];
+            // (the area does not enter the strain)
+            let bar = Bar2::new([mesh.nodes[a], mesh.nodes[b]], F::one())
+                .map_err(|e| PanelError::Path(e.to_string()))?;
+            let xe = SVector::<F, 6>::from_fn(|i, _| x[3 * [a, b][i / 3] + i % 3]);
+            let mid = (mesh.nodes[a].x + mesh.nodes[b].x).as_f64() / 2.0;
+            s.push((mid, (F::of(p.young) * bar.green_strain(&xe)).as_f64()));
+        }
+        s.sort_by(|u, v| u.0.total_cmp(&v.0));
+        Ok(s)
     };
-    let forces = parts
-        .nodal_forces(&last.u, last.lambda)
-        .map_err(|e| PanelError::Path(e.to_string()))?;
-    let reaction: f64 = (0..=ny)
-        .map(|j| forces[3 * node(0, j)].as_f64())
-        .sum::<f64>()
-        * 2.0;
+    let reaction = panel.reaction("x0", &last.u, last.lambda)?[0] * 2.0;
     Ok(PanelRun {
         model: format!("tri-{}", 4 * nx * ny),
         elements: 4 * nx * ny,
-        exterior: stresses(&ext),
-        centre: stresses(&cen),
+        exterior: stresses("exterior")?,
+        centre: stresses("centre")?,
         reaction,
         iterations: path.steps.iter().map(|s| s.iterations).sum(),
     })
