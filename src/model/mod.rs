@@ -13,6 +13,7 @@
 pub mod builder;
 pub mod dofs;
 pub mod element;
+pub mod fields;
 pub mod mass;
 pub mod problem;
 

@@ -60,10 +60,19 @@ pub struct EdgeForce {
 /// sheet), in-plane, centre lines `x0`/`y0` held normal to themselves, the grip `x1` pulled to
 /// the final stretch at λ = 1 and held laterally.
 pub fn problem<F: Float>(p: &Params, n: usize) -> Result<Problem<F>, SceneError> {
+    problem_on(p, &mesh(p, n)?)
+}
+
+/// The quarter sheet's n × n mesh (`Mesh::rectangle`, sets `all`, `x0`, `x1`, `y0`, `y1`).
+pub fn mesh<F: Float>(p: &Params, n: usize) -> Result<Mesh<F>, SceneError> {
     let half = F::of(p.side / 2.0);
-    let mesh = Mesh::<F>::rectangle(half, half, n, n)?;
+    Ok(Mesh::<F>::rectangle(half, half, n, n)?)
+}
+
+/// The quarter sheet's problem (see [`problem`]) on a mesh with its sets.
+pub fn problem_on<F: Float>(p: &Params, mesh: &Mesh<F>) -> Result<Problem<F>, SceneError> {
     let pull = (p.stretch - 1.0) * p.side / 2.0;
-    Ok(Model::builder(&mesh)
+    Ok(Model::builder(mesh)
         .membrane(
             "sheet",
             "all",

@@ -36,6 +36,9 @@ pub enum FigureError {
     /// The fields of a model's state could not be formed.
     #[error(transparent)]
     Fields(#[from] crate::membrane::fields::FieldsError),
+    /// The fields of a part posed on a mesh could not be formed.
+    #[error(transparent)]
+    PartFields(#[from] crate::model::fields::PartFieldsError),
 }
 
 /// A scene that writes its figures into a directory and returns its comparison rows.
