@@ -25,6 +25,7 @@
 //! [`BuildError`]s naming the set, the part or the component), builds the elements, numbers the
 //! dofs and analyses the tangent pattern once, and returns an owning [`Problem`] — no borrow
 //! lifetime — that Newton, the path and time solvers, and the writers take.
+use super::layout::{Dof, Layout};
 use super::problem::{Inner, Problem};
 use super::{Element, Model};
 use crate::assemble::{AssemblyError, PressureTangent};
@@ -36,55 +37,6 @@ use crate::parts::{NamedPart, Part, Parts, PartsError};
 use crate::scalar::Float;
 use nalgebra::SVector;
 use std::collections::BTreeMap;
-
-/// A displacement component of a node.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Dof {
-    /// x of a spatial model (triangles, bars).
-    X,
-    /// y of a spatial model.
-    Y,
-    /// z of a spatial model; the axial coordinate of a meridian.
-    Z,
-    /// The radius of a meridian (frusta, shell).
-    R,
-    /// The director rotation of a shell node.
-    Rotation,
-}
-
-/// All three translations of a spatial model.
-pub const XYZ: [Dof; 3] = [Dof::X, Dof::Y, Dof::Z];
-
-/// How the nodes carry their unknowns: what the parts' element kinds share.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Layout {
-    /// (x, y, z) per node: membrane triangles and bars.
-    Spatial,
-    /// (r, z) per node: axisymmetric membrane frusta.
-    Meridian,
-}
-
-impl Layout {
-    /// Unknowns per node.
-    pub fn dofs_per_node(self) -> usize {
-        match self {
-            Layout::Spatial => 3,
-            Layout::Meridian => 2,
-        }
-    }
-
-    /// The position of a component in a node's unknowns, if the layout has it.
-    pub fn component(self, dof: Dof) -> Option<usize> {
-        match (self, dof) {
-            (Layout::Spatial, Dof::X) => Some(0),
-            (Layout::Spatial, Dof::Y) => Some(1),
-            (Layout::Spatial, Dof::Z) => Some(2),
-            (Layout::Meridian, Dof::R) => Some(0),
-            (Layout::Meridian, Dof::Z) => Some(1),
-            _ => None,
-        }
-    }
-}
 
 /// Why a model cannot be built; every variant names the set, part or component at fault.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]

@@ -14,10 +14,12 @@ pub mod builder;
 pub mod dofs;
 pub mod element;
 pub mod fields;
+pub mod layout;
 pub mod mass;
 pub mod problem;
 
-pub use builder::{BuildError, Dof, Layout, ModelBuilder, XYZ};
+pub use builder::{BuildError, ModelBuilder};
+pub use layout::{Dof, Layout, XYZ};
 pub use problem::{Problem, ProblemError};
 
 pub use crate::material::UnitTension;

@@ -4,7 +4,7 @@
 //! A problem of one part with no nodal loads evaluates that part's assembler directly (the
 //! arithmetic of a hand-built `Assembler`, bit for bit, and no extra pass over the tangent);
 //! several parts or nodal loads go through [`Parts`].
-use super::builder::{Dof, Layout};
+use super::layout::{Dof, Layout};
 use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{Part, PartHistory, Parts, PartsError};
 use crate::scalar::Float;
