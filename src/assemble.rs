@@ -16,8 +16,8 @@
 //! (`history_offsets`); a model's history is a plain `Vec` of records that the time solvers own
 //! and pass in ([`crate::solve::Evolution`]). [`Equilibrium::evaluate`] is the instantaneous
 //! response of the virgin history.
-pub use crate::model::AssemblyError;
-use crate::model::{DofMap, Element, ElementError, Model};
+pub use crate::discrete::AssemblyError;
+use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
 use faer::sparse::{SparseColMat, SymbolicSparseColMat};

@@ -5,6 +5,7 @@
 pub mod ad;
 pub mod app;
 pub mod assemble;
+pub mod discrete;
 pub mod dynamics;
 pub mod exact;
 pub mod material;

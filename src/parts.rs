@@ -22,10 +22,10 @@
 //! the sum adds O(n + nnz) per part; a single part is returned as it is (plus nodal loads).
 //! Scenes of one part use their `Assembler` directly and pay nothing.
 use crate::assemble::{Assembler, AssemblyError};
+use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::material::MaterialError;
 use crate::membrane::mesh::TriMesh;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
-use crate::model::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
 use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};

@@ -27,7 +27,7 @@
 use super::mass::{ConsistentMass, MassAssembler};
 use super::ModalError;
 use crate::assemble::Assembler;
-use crate::model::Element;
+use crate::discrete::Element;
 use crate::scalar::Float;
 use crate::solve::{asymmetry, Equilibrium};
 use faer::sparse::SparseColMat;

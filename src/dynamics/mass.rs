@@ -7,9 +7,9 @@
 //! arrays. Nodes given rotated frames (symmetry planes) get the same rotation as in the tangent,
 //! M ↦ T M Tᵀ.
 use super::ModalError;
-use crate::model::mass::check_density;
-pub use crate::model::mass::ConsistentMass;
-use crate::model::{AssemblyError, DofMap, Model};
+use crate::discrete::mass::check_density;
+pub use crate::discrete::mass::ConsistentMass;
+use crate::discrete::{AssemblyError, DofMap, Model};
 use crate::scalar::Float;
 use faer::sparse::{Argsort, Pair, SparseColMat, SymbolicSparseColMat};
 use nalgebra::{SMatrix, SVector};
@@ -142,7 +142,7 @@ impl<F: Float, const N: usize> MassAssembler<F, N> {
         }
         let ndof = self.dofs.equation.len();
         if u_full.len() != ndof {
-            return Err(crate::model::ElementError::Unknowns {
+            return Err(crate::discrete::ElementError::Unknowns {
                 expected: ndof,
                 got: u_full.len(),
             }

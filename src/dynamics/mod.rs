@@ -17,8 +17,8 @@ pub use eigen::{
 };
 pub use mass::{ConsistentMass, MassAssembler};
 
-impl From<crate::model::DensityError> for ModalError {
-    fn from(e: crate::model::DensityError) -> Self {
+impl From<crate::discrete::DensityError> for ModalError {
+    fn from(e: crate::discrete::DensityError) -> Self {
         ModalError::NonPositiveDensity { density: e.density }
     }
 }
@@ -27,7 +27,7 @@ impl From<crate::model::DensityError> for ModalError {
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum ModalError {
     /// The mass density given is zero, negative or not finite: it must be positive and finite
-    /// (an element mass's [`crate::model::DensityError`], converted).
+    /// (an element mass's [`crate::discrete::DensityError`], converted).
     #[error("mass density must be positive and finite (got {density})")]
     NonPositiveDensity { density: f64 },
     /// More modes were asked for than the model has unknowns.
@@ -41,7 +41,7 @@ pub enum ModalError {
     Unconverged { residual: f64, tolerance: f64 },
     /// An element failed at the base state.
     #[error(transparent)]
-    Element(#[from] crate::model::ElementError),
+    Element(#[from] crate::discrete::ElementError),
     /// The model cannot be assembled (an index out of range, a non-finite input …).
     #[error(transparent)]
     Assembly(#[from] crate::assemble::AssemblyError),

@@ -3,12 +3,12 @@
 //! ([`super::pressure`]) and pass the kernel's own error up ([`Element::Error`]). The bar, which
 //! carries no pressure, has its adapter beside its kernel in [`super::bar`].
 use crate::ad;
+use crate::discrete::{positive_or, Element};
 use crate::material::{ConstitutiveLaw, UnitTension};
 use crate::membrane::axisym2::check_thickness as check_frustum_thickness;
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::membrane::tri3::check_thickness as check_triangle_thickness;
 use crate::membrane::{Axisym2, Axisym2Error, Tri3, Tri3Error};
-use crate::model::{positive_or, Element};
 use crate::scalar::Float;
 use nalgebra::{SMatrix, SVector};
 

@@ -16,8 +16,8 @@
 //!   (verification and benchmarks only): N = E A γ, f = (N/L₀)(−d, d),
 //!   K = (E A/L₀³) [[d dᵀ, −d dᵀ], [−d dᵀ, d dᵀ]] + (N/L₀) [[I, −I], [−I, I]].
 use crate::ad;
+use crate::discrete::{positive_or, Element};
 use crate::material::AxialEnergy;
-use crate::model::{positive_or, Element};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector, Vector3};
 use num_dual::Dual2SVec;

@@ -8,9 +8,9 @@
 //! ([`tri3_mass_closed_form`], [`axisym2_mass_closed_form`]) are for the tests. Both masses are
 //! constant: they do not depend on the deformation (the reference volume carries the mass).
 use crate::ad;
+use crate::discrete::mass::{check_density, ConsistentMass, DensityError};
 use crate::membrane::axisym2::gauss2;
 use crate::membrane::{Axisym2, Tri3};
-use crate::model::mass::{check_density, ConsistentMass, DensityError};
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector};
 

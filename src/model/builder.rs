@@ -27,8 +27,8 @@
 //! lifetime — that Newton, the path and time solvers, and the writers take.
 use super::layout::{Dof, Layout};
 use super::problem::{Inner, Problem};
-use super::{Element, Model};
 use crate::assemble::{AssemblyError, PressureTangent};
+use crate::discrete::{Element, Model};
 use crate::material::{AxialEnergy, ConstitutiveLaw};
 use crate::membrane::pressure::{axisym_load, triangle_load};
 use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};

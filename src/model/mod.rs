@@ -1,47 +1,17 @@
-//! Models: reference geometry, elements, a material, constraints and loads — what assembly needs.
-//!
-//! The unknowns are nodal displacements u; element kernels see current positions x = X + u of
-//! their own dofs only. Constraints fix a dof's displacement to λ·ū (ū = 0 for a support); the load
-//! factor λ also multiplies the reference follower pressure.
-//!
-//! Beside the [`Model`] stand the contracts between the element kernels below and the assembly
-//! and dynamics above, so that neither side imports the other: what assembly needs of an element
-//! and how its failure travels ([`element`]; each kind's adapter lives beside its kernel, in
-//! `membrane::assembly`, `membrane::bar` and `shell::assembly`), the equation numbering with the
-//! errors of a model that cannot be assembled ([`dofs`]), and an element's consistent mass
-//! ([`mass`]; the masses in `membrane::mass` and `shell::mass`).
+//! Posing a structure: a mesh's named sets, parts, supports and loads
+//! ([`ModelBuilder`]), built into an owning [`Problem`] that every solver takes, with outputs by
+//! set and fields by part. The discrete model underneath ([`Model`], the element contracts) is
+//! [`crate::discrete`]'s, re-exported here.
 pub mod builder;
-pub mod dofs;
-pub mod element;
 pub mod fields;
 pub mod layout;
-pub mod mass;
 pub mod problem;
 
 pub use builder::{BuildError, ModelBuilder};
 pub use layout::{Dof, Layout, XYZ};
 pub use problem::{Problem, ProblemError};
 
-pub use crate::material::UnitTension;
-pub use dofs::{AssemblyError, DofMap};
-pub(crate) use element::positive_or;
-pub use element::{Element, ElementError, KernelError};
-pub use mass::{ConsistentMass, DensityError};
-
-use crate::scalar::Float;
-
-/// A model: elements of one kind sharing one material.
-pub struct Model<F: Float, E, M, const N: usize> {
-    /// Reference position of every global dof (X), so x = X + u.
-    pub x_ref: Vec<F>,
-    /// Element reference geometries.
-    pub elements: Vec<E>,
-    /// Global dofs of each element, in the element's dof order.
-    pub connectivity: Vec<[usize; N]>,
-    /// The material of every element.
-    pub material: M,
-    /// Follower pressure at load factor 1 (0 for none), acting on every element.
-    pub pressure: F,
-    /// Constrained dofs and their displacement at load factor 1.
-    pub constraints: Vec<(usize, F)>,
-}
+pub use crate::discrete::{
+    AssemblyError, ConsistentMass, DensityError, DofMap, Element, ElementError, KernelError, Model,
+    UnitTension,
+};

@@ -1,8 +1,8 @@
 //! The shell in assembly: the [`Element`] adapter that joins the kernel ([`super::element`]) to
 //! its pressure load ([`super::pressure`], follower or dead) and passes the kernel's own error
 //! up ([`ShellError`]).
+use crate::discrete::Element;
 use crate::material::ConstitutiveLaw;
-use crate::model::Element;
 use crate::scalar::Float;
 use crate::shell::pressure::{shell_load, shell_load_and_stiffness};
 use crate::shell::{PressureKind, Shell4, ShellError};

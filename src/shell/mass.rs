@@ -13,7 +13,7 @@
 use super::element::cubic_shape;
 use super::Shell4;
 use crate::ad;
-use crate::model::mass::{check_density, ConsistentMass, DensityError};
+use crate::discrete::mass::{check_density, ConsistentMass, DensityError};
 use crate::quadrature::GaussLegendre;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{Matrix2, SMatrix, SVector, Vector2};

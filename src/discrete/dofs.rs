@@ -1,7 +1,7 @@
 //! Equation numbering of a model's dofs ([`DofMap`]) and why a model cannot be assembled
 //! ([`AssemblyError`]): the numbering is the first check of a model's constraints, so its errors
 //! live here, beside it.
-use crate::model::element::ElementError;
+use crate::discrete::element::ElementError;
 use crate::scalar::Float;
 
 /// Why a model cannot be assembled.
@@ -53,7 +53,7 @@ pub enum AssemblyError {
     },
     /// An element's own data are invalid (a thickness or area set to zero, a negative or NaN
     /// value past the validating constructor): the [`ElementError::Kernel`] of its
-    /// [`Element::validate`](crate::model::Element::validate).
+    /// [`Element::validate`](crate::discrete::Element::validate).
     #[error(transparent)]
     Element(#[from] ElementError),
 }
