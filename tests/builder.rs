@@ -482,3 +482,59 @@ fn volumes_by_set_are_exact() {
         Err(dualfem::model::ProblemError::Set(_))
     ));
 }
+
+/// The mesh's fields are public: sets named before the nodes or cells were cut index past
+/// them. `validate` and `build` say so (found by the proptest of tests/no_panic.rs as panics).
+#[test]
+fn sets_past_edited_fields_are_errors_not_panics() {
+    let square = || {
+        Mesh::from_triangles(
+            vec![
+                [0.0, 0.0, 0.0],
+                [1.0, 0.0, 0.0],
+                [0.0, 1.0, 0.0],
+                [1.0, 1.0, 0.0],
+            ],
+            vec![[0, 1, 3], [0, 3, 2]],
+        )
+    };
+    let mut mesh = square();
+    mesh.add_node_set("s", vec![3]).unwrap();
+    mesh.triangles.truncate(1);
+    mesh.nodes.truncate(3);
+    assert!(matches!(
+        mesh.validate(),
+        Err(MeshError::SetOutOfRange {
+            kind: SetKind::Node,
+            index: 3,
+            count: 3,
+            ..
+        })
+    ));
+    let mut mesh = square();
+    mesh.triangles.push([0, 1, 2]);
+    mesh.add_cell_set("last", CellKind::Triangle, vec![2])
+        .unwrap();
+    mesh.triangles.pop();
+    assert!(matches!(
+        mesh.validate(),
+        Err(MeshError::SetOutOfRange {
+            kind: SetKind::Cell,
+            index: 2,
+            count: 2,
+            ..
+        })
+    ));
+    assert!(matches!(
+        Model::builder(&mesh)
+            .membrane("skin", "last", mooney(), 0.1)
+            .build(),
+        Err(BuildError::Mesh(MeshError::SetOutOfRange { index: 2, .. }))
+    ));
+    let mut mesh = square();
+    mesh.triangles[1] = [0, 3, 7];
+    assert!(matches!(
+        mesh.select_boundary_edges("edge", |_| true),
+        Err(MeshError::NodeOutOfRange { node: 7, .. })
+    ));
+}

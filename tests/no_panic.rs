@@ -830,9 +830,16 @@ fn check_selections(
         .collect();
     let boundary = mesh.boundary_edges();
     prop_assert_eq!(&boundary, &expected);
-    // BUG (kept out): select_boundary_edges indexes the nodes of every boundary edge, so a
-    // triangle naming a node out of range panics ("index out of bounds", src/mesh/mod.rs:536)
-    // instead of an error, e.g. nodes of the unit square, triangles [[0,1,3],[0,3,7]].
+    // a triangle naming a node out of range is an error, not a panic (it was, once: an index
+    // out of bounds in select_boundary_edges, found by this test)
+    if let Some(&bad) = mesh.triangles.iter().flatten().find(|&&i| i >= n) {
+        let mut m = mesh.clone();
+        let refused = matches!(
+            m.select_boundary_edges("edge", |_| true),
+            Err(MeshError::NodeOutOfRange { node, .. }) if node >= n
+        );
+        prop_assert!(refused, "node {} of {} nodes not refused", bad, n);
+    }
     if mesh.triangles.iter().flatten().all(|&i| i < n) {
         let mut m = mesh.clone();
         match m.select_boundary_edges("edge", |_| true) {
@@ -1304,13 +1311,10 @@ fn inject(calls: &mut Vec<Call>, info: &Info, fault: &Fault) -> Expect {
         }
         Fault::ForceOnSupport => {
             calls.push(Nodal(hs, unit(hd)));
-            let spatial = info.spatial;
-            // BUG (not asserted): on a meridian the error names the component by the spatial
-            // list [X, Y, Z] — a force on a held R or Z is reported as `dof: X` or `dof: Y`
-            // (builder.rs, add_force); the dof is checked on spatial models only.
+            // (on a meridian the error named R or Z by the spatial list once; found here)
             expect("a force on a held dof", move |e| {
                 matches!(e, BuildError::ForceOnSupport { set, dof, .. }
-                    if set == hs && (!spatial || *dof == hd))
+                    if set == hs && *dof == hd)
             })
         }
         Fault::PressureOnBars(dead) if info.spatial => {

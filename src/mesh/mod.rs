@@ -455,6 +455,7 @@ impl<F: Float> Mesh<F> {
         name: &str,
         keep: impl Fn(Vector3<f64>) -> bool,
     ) -> Result<&[[usize; 2]], MeshError> {
+        self.check_cell_nodes()?;
         let at = |n: usize| self.position(n);
         let edges: Vec<[usize; 2]> = self
             .boundary_edges()
@@ -470,6 +471,54 @@ impl<F: Float> Mesh<F> {
             })?;
         self.add_edge_set(name, edges)?;
         self.edge_set(name)
+    }
+
+    /// Every set's indices in range of the nodes and cells as they are now (the fields are
+    /// public: a set added before the nodes or cells were cut would otherwise index past them).
+    pub fn check_sets(&self) -> Result<(), MeshError> {
+        let out = |kind, name: &str, what, index, count| MeshError::SetOutOfRange {
+            kind,
+            name: name.to_string(),
+            what,
+            index,
+            count,
+        };
+        let nodes = self.nodes.len();
+        for (name, set) in &self.node_sets {
+            if let Some(&n) = set.iter().find(|&&n| n >= nodes) {
+                return Err(out(SetKind::Node, name, "node", n, nodes));
+            }
+        }
+        for (name, set) in &self.edge_sets {
+            if let Some(&n) = set.iter().flatten().find(|&&n| n >= nodes) {
+                return Err(out(SetKind::Edge, name, "node", n, nodes));
+            }
+        }
+        for (name, set) in &self.cell_sets {
+            let count = self.cell_count(set.kind);
+            if let Some(&c) = set.cells.iter().find(|&&c| c >= count) {
+                return Err(out(SetKind::Cell, name, set.kind.name(), c, count));
+            }
+        }
+        Ok(())
+    }
+
+    /// Every cell's nodes in range (the first cell that is not, as [`Self::validate`] names it).
+    pub(crate) fn check_cell_nodes(&self) -> Result<(), MeshError> {
+        let nodes = self.nodes.len();
+        for kind in [CellKind::Triangle, CellKind::Segment, CellKind::Cubic] {
+            for (cell, c) in self.cells(kind).into_iter().enumerate() {
+                if let Some(&node) = c.iter().find(|&&n| n >= nodes) {
+                    return Err(MeshError::NodeOutOfRange {
+                        kind,
+                        cell,
+                        node,
+                        nodes,
+                    });
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Segment cells along the edges of an edge set (bar stiffeners on mesh lines, say), named
@@ -581,6 +630,7 @@ impl<F: Float> Mesh<F> {
     /// is returned.
     pub fn validate(&self) -> Result<(), MeshError> {
         let nodes = self.nodes.len();
+        self.check_sets()?;
         for (node, p) in self.nodes.iter().enumerate() {
             if !(p.x.is_finite() && p.y.is_finite() && p.z.is_finite()) {
                 return Err(MeshError::NonFinite { node });

@@ -482,6 +482,9 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         if let Some(e) = self.error {
             return Err(e);
         }
+        // the mesh's public fields may have been edited after its sets were named
+        self.mesh.check_sets()?;
+        self.mesh.check_cell_nodes()?;
         let first = self.parts.first().ok_or(BuildError::NoParts)?;
         let layout = first.layout;
         let k = layout.dofs_per_node();
@@ -602,11 +605,14 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 }
                 if v != 0.0 {
                     if held.contains_key(&(k * n + c)) {
-                        let dof = [Dof::X, Dof::Y, Dof::Z];
+                        let dof = match layout {
+                            Layout::Spatial => [Dof::X, Dof::Y, Dof::Z][c],
+                            Layout::Meridian => [Dof::R, Dof::Z][c],
+                        };
                         return Err(BuildError::ForceOnSupport {
                             set: set.to_string(),
                             node: n,
-                            dof: dof[c],
+                            dof,
                         });
                     }
                     *loads.entry(k * n + c).or_insert(0.0) += v;
