@@ -80,14 +80,7 @@ pub fn model<F: Float, M>(
     pressure: f64,
 ) -> Result<(Model<F, crate::membrane::Axisym2<F>, M, 4>, usize), SceneError> {
     let n = p.elements;
-    let r = F::of(p.radius);
-    let pts: Vec<(F, F)> = (0..=n)
-        .map(|i| {
-            let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
-            (r * th.sin(), r * th.cos())
-        })
-        .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
+    let mer = Meridian::new(meridian_points(p), F::of(p.thickness))?;
     let model = Model {
         x_ref: mer.x_ref(),
         elements: mer.elements,
@@ -103,15 +96,18 @@ pub fn model<F: Float, M>(
 /// The balloon's meridian: `p.elements` frusta from the pole (node 0, on the axis: set `axis`)
 /// to the equator (the last node: set `end`).
 pub fn meridian<F: Float>(p: &Params) -> Result<Mesh<F>, SceneError> {
-    let n = p.elements;
-    let r = F::of(p.radius);
-    let pts: Vec<(F, F)> = (0..=n)
+    Ok(Mesh::meridian(&meridian_points(p))?)
+}
+
+/// The quarter meridian's points (r, z) = R (sin θ, cos θ), θ from 0 (pole) to π/2 (equator).
+fn meridian_points<F: Float>(p: &Params) -> Vec<(F, F)> {
+    let (n, r) = (p.elements, F::of(p.radius));
+    (0..=n)
         .map(|i| {
             let th = F::of(std::f64::consts::FRAC_PI_2 * i as f64 / n as f64);
             (r * th.sin(), r * th.cos())
         })
-        .collect();
-    Ok(Mesh::meridian(&pts)?)
+        .collect()
 }
 
 /// The balloon as a problem: the quarter meridian of [`meridian`] with law `m`, the pole held
