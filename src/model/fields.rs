@@ -1,4 +1,4 @@
-//! Field output of a membrane part posed on a mesh: [`membrane::fields`] on the triangles of a
+//! Field output of a membrane part posed on a mesh: [`crate::membrane::fields`] on the triangles of a
 //! cell set, at the positions a [`Problem`](super::Problem) returns — so that a model built on
 //! named sets writes its stretches, thickness, stresses and state variables without anyone
 //! assembling element lists by hand.
