@@ -3,7 +3,8 @@ use dualfem::assemble::Assembler;
 use dualfem::exact;
 use dualfem::material::Mooney;
 use dualfem::membrane::mesh::TriMesh;
-use dualfem::model::Model;
+use dualfem::mesh::Mesh;
+use dualfem::model::{Model, XYZ};
 use dualfem::scenes::{balloon, disk, sheet};
 use dualfem::solve::{asymmetry, Equilibrium};
 
@@ -162,29 +163,15 @@ fn sheet_with_sliding_grips_is_exact_uniaxial_tension() {
 #[test]
 fn assembled_pressure_stiffness_is_symmetric_with_a_fixed_boundary() {
     // element load stiffnesses are not symmetric; their sum over a clamped membrane is
-    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2).unwrap();
-    let (elements, connectivity) = mesh.elements(0.02).unwrap();
-    let mut constraints = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        if x.x.hypot(x.y) > 1.0 - 1e-9 {
-            constraints.extend([(3 * i, 0.0), (3 * i + 1, 0.0), (3 * i + 2, 0.0)]);
-        }
-        if x.y.abs() < 1e-12 {
-            constraints.push((3 * i + 1, 0.0));
-        }
-        if x.x.abs() < 1e-12 {
-            constraints.push((3 * i, 0.0));
-        }
-    }
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.75, 0.18).unwrap(),
-        pressure: 0.5,
-        constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let mesh = Mesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2).unwrap();
+    let asm = Model::builder(&mesh)
+        .membrane("disk", "all", Mooney::new(1.75, 0.18).unwrap(), 0.02)
+        .fix("rim", &XYZ)
+        .symmetry_plane("symmetry_0", [0.0, 1.0, 0.0])
+        .symmetry_plane("symmetry_1", [1.0, 0.0, 0.0])
+        .follower_pressure("all", 0.5)
+        .build()
+        .unwrap();
     // a curved, non-axisymmetric deformed state
     let u: Vec<f64> = (0..asm.n())
         .map(|i| 0.05 * ((i as f64) * 0.7).sin())
