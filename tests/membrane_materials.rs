@@ -349,30 +349,33 @@ fn bad_plastic_constants_are_typed_errors() {
 fn hencky_circle_against_axisymmetric_fe() {
     // Hencky's clamped circular membrane (shooting) against the frustum model with the membrane
     // Hooke law (the law route of Axisym2), small strain: coefficient of w0 = C a (pa/Eh)^(1/3).
-    use dualfem::membrane::mesh::Meridian;
-    use dualfem::model::Model;
+    use dualfem::mesh::Mesh;
+    use dualfem::model::{Dof, Model};
     use dualfem::solve::{integrate, LoadHistory, Scheme, TimeOptions};
     let hc = dualfem::exact::pressurised_membrane::hencky_circle(0.3).unwrap();
     let (a, h, e) = (30.0, 0.14, 740_000.0);
     let n = 60;
     let pts: Vec<(f64, f64)> = (0..=n).map(|i| (a * i as f64 / n as f64, 0.0)).collect();
-    let mer = Meridian::new(pts, h).unwrap();
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: LinearElastic::with_shear_factor(e, 0.3, 1.0).unwrap(),
-        pressure: 1.0,
-        constraints: vec![(0, 0.0), (2 * n, 0.0), (2 * n + 1, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let mesh = Mesh::meridian(&pts).unwrap();
+    let asm = Model::builder(&mesh)
+        .membrane(
+            "disk",
+            "all",
+            LinearElastic::with_shear_factor(e, 0.3, 1.0).unwrap(),
+            h,
+        )
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::R, Dof::Z])
+        .follower_pressure("all", 1.0)
+        .build()
+        .unwrap();
     let p = 0.05;
     let hist = LoadHistory::new(vec![(0.0, 0.0), (p, p)]).unwrap();
     let mut opts = TimeOptions::<f64>::new(Scheme::Newton, p);
     opts.first_step = p / 20.0;
     opts.max_increment = f64::INFINITY;
     let run = integrate(&asm, &hist, &opts).unwrap();
-    let w0 = run.points.last().unwrap().u[asm.dofs.equation[1].unwrap()].abs();
+    let w0 = run.points.last().unwrap().u[asm.equation(0, Dof::Z).unwrap()].abs();
     let c = w0 / (a * (p * a / (e * h)).cbrt());
     eprintln!(
         "Hencky: axisymmetric FE {c:.5}, shooting {:.5}",
