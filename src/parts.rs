@@ -23,6 +23,7 @@
 //! Scenes of one part use their `Assembler` directly and pay nothing.
 use crate::assemble::{Assembler, AssemblyError};
 use crate::discrete::{DofMap, Element, ElementError, Model};
+use crate::dynamics::ModalError;
 use crate::material::MaterialError;
 use crate::membrane::mesh::TriMesh;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
@@ -137,6 +138,12 @@ pub trait Part<F: Float>: Sync {
     fn metric(&self) -> Option<&SparseColMat<usize, F>>;
     /// Internal minus pressure forces at every dof (virgin history).
     fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError>;
+    /// The part's consistent mass over the free dofs at `density` and the full displacement
+    /// `u_full`; `None` if its elements have none (bars).
+    fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
+        let _ = (density, u_full);
+        None
+    }
 }
 
 /// One named part: an [`Assembler`] over a part's [`Model`].
@@ -145,7 +152,19 @@ pub struct NamedPart<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     pub name: String,
     /// The part's assembler.
     pub assembler: Assembler<'m, F, E, M, N>,
+    /// The part's consistent mass, where its element has one (see [`MassFn`]).
+    pub mass: Option<MassFn<'m, F, E, M, N>>,
 }
+
+/// A part's consistent mass over the free dofs at a density and a full displacement (global
+/// frame), from its model: set by whoever built the part and knows the element has a
+/// [`crate::discrete::ConsistentMass`] (membrane triangles and frusta, shells; not bars).
+pub type MassFn<'m, F, E, M, const N: usize> = Box<
+    dyn Fn(&Model<F, E, M, N>, F, &[F]) -> Result<SparseColMat<usize, F>, ModalError>
+        + Send
+        + Sync
+        + 'm,
+>;
 
 impl<'m, F, E, M, const N: usize> Part<F> for NamedPart<'m, F, E, M, N>
 where
@@ -220,6 +239,11 @@ where
             .nodal_forces(u, lambda)
             .map_err(|source| self.element_error(source))
     }
+    fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
+        self.mass
+            .as_ref()
+            .map(|m| m(self.assembler.model(), density, u_full))
+    }
 }
 
 impl<F: Float, E: Element<F, M, N>, M, const N: usize> NamedPart<'_, F, E, M, N>
@@ -282,6 +306,7 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
         E::State: 'static,
     {
         self.parts.push(Box::new(NamedPart {
+            mass: None,
             name: name.to_string(),
             assembler,
         }));

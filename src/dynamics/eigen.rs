@@ -214,7 +214,7 @@ fn diag_ratio(k: &SparseColMat<usize, f64>, m: &SparseColMat<usize, f64>) -> f64
         .fold(0.0, f64::max)
 }
 
-fn check_count(count: usize, n: usize) -> Result<(), ModalError> {
+pub(crate) fn check_count(count: usize, n: usize) -> Result<(), ModalError> {
     if count == 0 {
         return Err(ModalError::NoModes);
     }
@@ -658,6 +658,20 @@ where
     }
     check_count(opts.count, asm.n())?;
     let ev = asm.evaluate(u, lambda)?;
+    check_base_state(&ev, lambda, tolerance)?;
+    let full = asm.full_displacement(u, lambda);
+    let m = mass.mass(asm.model(), density, &full)?;
+    modes(&ev.tangent, &m, opts)
+}
+
+/// The base state of a modal analysis must be an equilibrium: |R| within `tolerance` of the
+/// larger of the load λ|q| and the internal-force magnitude (and above the round-off floor),
+/// else [`ModalError::Unconverged`].
+pub fn check_base_state<F: Float>(
+    ev: &crate::solve::Evaluation<F>,
+    lambda: F,
+    tolerance: f64,
+) -> Result<(), ModalError> {
     let r = ev
         .residual
         .iter()
@@ -678,9 +692,7 @@ where
             tolerance: tol,
         });
     }
-    let full = asm.full_displacement(u, lambda);
-    let m = mass.mass(asm.model(), density, &full)?;
-    modes(&ev.tangent, &m, opts)
+    Ok(())
 }
 
 /// aᵀ M b for a sparse matrix in any precision and f64 vectors (mode overlaps, component shares).

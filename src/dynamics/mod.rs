@@ -11,9 +11,10 @@ pub mod eigen;
 pub mod mass;
 pub mod transient;
 
+pub(crate) use eigen::check_count;
 pub use eigen::{
-    dense_modes, m_product, modes, modes_about, shift_invert_modes, EigenOptions, Method, Mode,
-    ModeKind, Spectrum,
+    check_base_state, dense_modes, m_product, modes, modes_about, shift_invert_modes, EigenOptions,
+    Method, Mode, ModeKind, Spectrum,
 };
 pub use mass::{ConsistentMass, MassAssembler};
 
@@ -24,7 +25,7 @@ impl From<crate::discrete::DensityError> for ModalError {
 }
 
 /// Why a modal analysis could not run.
-#[derive(Debug, Clone, thiserror::Error)]
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ModalError {
     /// The mass density given is zero, negative or not finite: it must be positive and finite
     /// (an element mass's [`crate::discrete::DensityError`], converted).

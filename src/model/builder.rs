@@ -28,7 +28,8 @@
 use super::layout::{Dof, Layout};
 use super::problem::{Inner, Problem};
 use crate::assemble::{AssemblyError, PressureTangent};
-use crate::discrete::{Element, Model};
+use crate::discrete::{ConsistentMass, Element, Model};
+use crate::dynamics::MassAssembler;
 use crate::material::{AxialEnergy, ConstitutiveLaw};
 use crate::membrane::pressure::{axisym_load, triangle_load};
 use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
@@ -237,7 +238,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                         elements.push(e);
                         connectivity.push(std::array::from_fn(|i| 3 * t[i / 3] + i % 3));
                     }
-                    finish(c, part, elements, connectivity, law.clone(), p)
+                    finish_with_mass(c, part, elements, connectivity, law.clone(), p)
                 }),
             ),
             CellKind::Segment => (
@@ -258,7 +259,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                         elements.push(e);
                         connectivity.push([2 * a, 2 * a + 1, 2 * b, 2 * b + 1]);
                     }
-                    finish(c, part, elements, connectivity, law.clone(), p)
+                    finish_with_mass(c, part, elements, connectivity, law.clone(), p)
                 }),
             ),
             CellKind::Cubic => {
@@ -778,14 +779,14 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
 }
 
 /// One part's model and owning assembler.
-fn finish<F, E, M, const N: usize>(
+fn named_part<F, E, M, const N: usize>(
     c: &Common<F>,
     part: &str,
     elements: Vec<E>,
     connectivity: Vec<[usize; N]>,
     material: M,
     pressure: F,
-) -> Result<Box<dyn Part<F>>, BuildError>
+) -> Result<NamedPart<'static, F, E, M, N>, BuildError>
 where
     F: Float + 'static,
     M: Sync + Send + 'static,
@@ -808,8 +809,62 @@ where
     })?;
     assembler.set_pressure_tangent(c.pressure_tangent);
     let _ = c.layout;
-    Ok(Box::new(NamedPart {
+    Ok(NamedPart {
         name: part.to_string(),
         assembler,
-    }))
+        mass: None,
+    })
+}
+
+/// One part of elements without a mass (bars), boxed.
+fn finish<F, E, M, const N: usize>(
+    c: &Common<F>,
+    part: &str,
+    elements: Vec<E>,
+    connectivity: Vec<[usize; N]>,
+    material: M,
+    pressure: F,
+) -> Result<Box<dyn Part<F>>, BuildError>
+where
+    F: Float + 'static,
+    M: Sync + Send + 'static,
+    E: Element<F, M, N> + 'static,
+    E::State: 'static,
+{
+    Ok(Box::new(named_part(
+        c,
+        part,
+        elements,
+        connectivity,
+        material,
+        pressure,
+    )?))
+}
+
+/// One part of elements with a consistent mass (membrane triangles, frusta), boxed with its
+/// mass assembler on the part's numbering and rotated frames.
+fn finish_with_mass<F, E, M, const N: usize>(
+    c: &Common<F>,
+    part: &str,
+    elements: Vec<E>,
+    connectivity: Vec<[usize; N]>,
+    material: M,
+    pressure: F,
+) -> Result<Box<dyn Part<F>>, BuildError>
+where
+    F: Float + 'static,
+    M: Sync + Send + 'static,
+    E: Element<F, M, N> + ConsistentMass<F, N> + 'static,
+    E::State: 'static,
+{
+    let mut named = named_part(c, part, elements, connectivity, material, pressure)?;
+    let mass = MassAssembler::new(named.assembler.model(), &named.assembler.dofs, &c.frames)
+        .map_err(|source| BuildError::Assembly {
+            part: part.to_string(),
+            source,
+        })?;
+    named.mass = Some(Box::new(move |model, density, u_full| {
+        mass.mass(model, density, u_full)
+    }));
+    Ok(Box::new(named))
 }

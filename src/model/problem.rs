@@ -5,6 +5,7 @@
 //! arithmetic of a hand-built `Assembler`, bit for bit, and no extra pass over the tangent);
 //! several parts or nodal loads go through [`Parts`].
 use super::layout::{Dof, Layout};
+use crate::dynamics::{check_base_state, check_count, modes, EigenOptions, ModalError, Spectrum};
 use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{Part, PartHistory, Parts, PartsError};
 use crate::scalar::Float;
@@ -282,6 +283,80 @@ impl<F: Float> Problem<F> {
         Ok(self.volume_at(set, &self.positions(u, lambda))? - self.volume_at(set, &self.x_ref)?)
     }
 
+    /// The consistent mass over the free dofs (O&K Eq. 19, summed over the parts; in the rotated
+    /// frames of oblique symmetry planes, like the tangent) at mass density `density` and the
+    /// state (u, λ). A part of bars has none: [`ProblemError::NoMass`].
+    pub fn mass(
+        &self,
+        density: F,
+        u: &[F],
+        lambda: F,
+    ) -> Result<SparseColMat<usize, F>, ProblemError> {
+        let full = self.full_displacement(u, lambda);
+        let mut masses = Vec::new();
+        for part in self.parts() {
+            let m = part
+                .mass(density, &full)
+                .ok_or_else(|| ProblemError::NoMass {
+                    part: part.name().to_string(),
+                })??;
+            masses.push(m);
+        }
+        if masses.len() == 1 {
+            return Ok(masses.pop().expect("one part"));
+        }
+        // several parts: their patterns differ, so sum by triplets (duplicates add)
+        let n = self.dofs().free.len();
+        let mut triplets = Vec::new();
+        for m in &masses {
+            let m = m.as_ref();
+            let (cp, ri, v) = (m.col_ptr(), m.row_idx(), m.val());
+            for j in 0..n {
+                for k in cp[j]..cp[j + 1] {
+                    triplets.push(faer::sparse::Triplet::new(ri[k], j, v[k]));
+                }
+            }
+        }
+        SparseColMat::try_new_from_triplets(n, n, &triplets).map_err(|_| {
+            ProblemError::Modal(ModalError::Assembly(
+                crate::assemble::AssemblyError::TooManyNonZeros {
+                    nnz: triplets.len(),
+                    max: usize::MAX,
+                },
+            ))
+        })
+    }
+
+    /// Small vibrations about the deformed state (u, λ) (O&K §3: (K − ω²M) φ = 0 with the
+    /// tangent K, including the follower-pressure load stiffness, and the consistent mass M at
+    /// `density`): the state must be an equilibrium to `tolerance`
+    /// ([`crate::dynamics::check_base_state`]), the modes come from [`crate::dynamics::modes`].
+    pub fn modes_about(
+        &self,
+        density: F,
+        u: &[F],
+        lambda: F,
+        tolerance: f64,
+        opts: &EigenOptions,
+    ) -> Result<Spectrum, ProblemError> {
+        if !(density.as_f64() > 0.0 && density.is_finite()) {
+            return Err(ModalError::NonPositiveDensity {
+                density: density.as_f64(),
+            }
+            .into());
+        }
+        check_count(opts.count, self.dofs().free.len())?;
+        let ev = self.evaluate(u, lambda)?;
+        check_base_state(&ev, lambda, tolerance)?;
+        let m = self.mass(density, u, lambda)?;
+        Ok(modes(&ev.tangent, &m, opts)?)
+    }
+
+    /// The reference position X of every global dof (the layout's components of each node).
+    pub fn reference(&self) -> &[F] {
+        &self.x_ref
+    }
+
     /// The per-element states of part `part` (in the order [`Self::parts`] lists them) in a
     /// history that [`Evolution`] produced: `None` if there is no such part or its states are
     /// not of type `S` (the state of its material law, e.g. `J2State` of `J2Plastic`).
@@ -320,6 +395,15 @@ pub enum ProblemError {
     /// The evaluation failed.
     #[error(transparent)]
     Parts(#[from] PartsError),
+    /// The modal analysis failed (base state not in equilibrium, bad density, eigen-solver).
+    #[error(transparent)]
+    Modal(#[from] ModalError),
+    /// A part whose elements have no consistent mass (bars).
+    #[error("part `{part}` has no consistent mass")]
+    NoMass {
+        /// The part.
+        part: String,
+    },
     /// A volume asked of a set that bounds none.
     #[error("no volume of the cell set {set:?}: {reason}")]
     Volume {

@@ -165,7 +165,9 @@ impl From<crate::model::ProblemError> for SceneError {
         match e {
             crate::model::ProblemError::Set(s) => SceneError::Set(s),
             crate::model::ProblemError::Parts(p) => SceneError::Parts(p),
-            v @ crate::model::ProblemError::Volume { .. } => SceneError::Path(v.to_string()),
+            crate::model::ProblemError::Modal(m) => SceneError::from(m),
+            v @ (crate::model::ProblemError::Volume { .. }
+            | crate::model::ProblemError::NoMass { .. }) => SceneError::Path(v.to_string()),
         }
     }
 }

@@ -14,7 +14,8 @@ use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
 use crate::membrane::mesh::{Meridian, MeshError, TriMesh};
-use crate::model::{Element, ElementError, Model};
+use crate::mesh::Mesh;
+use crate::model::{Dof, Element, ElementError, Model, ModelBuilder};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
 use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
@@ -153,43 +154,34 @@ pub fn prestressed_disk<F: Float>(
             let pts: Vec<(F, F)> = (0..=n)
                 .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
                 .collect();
-            let mer = Meridian::new(pts, h)?;
-            let model = Model {
-                x_ref: mer.x_ref(),
-                elements: mer.elements,
-                connectivity: mer.connectivity,
-                material: mat,
-                pressure: F::zero(),
-                constraints: vec![
-                    (0, F::zero()),
-                    (2 * n, F::of(e * p.radius)),
-                    (2 * n + 1, F::zero()),
-                ],
-            };
-            let asm = Assembler::new(&model)?;
+            let mesh = Mesh::meridian(&pts)?;
+            let disk = ModelBuilder::new(&mesh)
+                .membrane("disk", "all", mat, h)
+                .fix("axis", &[Dof::R])
+                .prescribe("end", Dof::R, e * p.radius) // the rim pulled out …
+                .fix("end", &[Dof::Z]) // … and held in its plane
+                .build()?;
             // the stretched state is homogeneous: u_r = (λ − 1)R, w = 0
-            let u: Vec<F> = asm
-                .dofs
+            let x_ref = disk.reference();
+            let u: Vec<F> = disk
+                .dofs()
                 .free
                 .iter()
                 .map(|&d| {
                     if d % 2 == 0 {
-                        model.x_ref[d] * F::of(e)
+                        x_ref[d] * F::of(e)
                     } else {
                         F::zero()
                     }
                 })
                 .collect();
-            let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
-            let opts = EigenOptions::new(count.min(asm.n()));
-            let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
-            let m = mass.mass(
-                &model,
-                F::of(p.density),
-                &asm.full_displacement(&u, F::one()),
-            )?;
+            let opts = EigenOptions::new(count.min(disk.n()));
+            let rho = F::of(p.density);
+            let spec = disk.modes_about(rho, &u, F::one(), 1e-9, &opts)?;
+            let m = disk.mass(rho, &u, F::one())?;
+            let asm = &disk;
             let zmask: Vec<f64> = asm
-                .dofs
+                .dofs()
                 .free
                 .iter()
                 .map(|&d| if d % 2 == 1 { 1.0 } else { 0.0 })
