@@ -36,7 +36,7 @@ use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
 use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{NamedPart, Part, Parts, PartsError};
 use crate::scalar::Float;
-use nalgebra::SVector;
+use nalgebra::{SVector, Vector3};
 use std::collections::BTreeMap;
 
 /// Why a model cannot be built; every variant names the set, part or component at fault.
@@ -155,9 +155,11 @@ struct PendingPart<'a, F: Float> {
     factory: Factory<'a, F>,
 }
 
-enum Support {
+enum Support<'a> {
     Fix(Vec<Dof>),
     Prescribe(Dof, f64),
+    /// A displacement at λ = 1 that varies with the node's reference position.
+    PrescribeField(Dof, Box<dyn Fn(Vector3<f64>) -> f64 + 'a>),
     /// Normal in the x–y plane: the frame angle β with ũ_b along (−sin β, cos β).
     Frame(f64),
 }
@@ -166,7 +168,7 @@ enum Support {
 pub struct ModelBuilder<'a, F: Float> {
     mesh: &'a Mesh<F>,
     parts: Vec<PendingPart<'a, F>>,
-    supports: Vec<(String, Support)>,
+    supports: Vec<(String, Support<'a>)>,
     pressures: Vec<(String, f64)>,
     dead_pressures: Vec<(String, f64)>,
     nodal: Vec<(String, [f64; 3])>,
@@ -372,6 +374,22 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         self
     }
 
+    /// Prescribe the component `dof` of every node of `set` to λ·ū(X), a displacement that
+    /// varies with the node's reference position X (a rim pulled radially, ū = εX, say).
+    /// A non-finite value at any node is [`BuildError::NonFinite`].
+    pub fn prescribe_with(
+        mut self,
+        set: &str,
+        dof: Dof,
+        value: impl Fn(Vector3<f64>) -> f64 + 'a,
+    ) -> Self {
+        self.supports.push((
+            set.to_string(),
+            Support::PrescribeField(dof, Box::new(value)),
+        ));
+        self
+    }
+
     /// A symmetry plane through the nodes of `set` with normal `normal`: no displacement along
     /// the normal. A normal along a coordinate axis fixes that component; an oblique normal in
     /// the x–y plane rotates the nodes' (x, y) frame (see [`Self::vertical_symmetry`]).
@@ -537,6 +555,11 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 Support::Prescribe(d, v) => {
                     for &n in &nodes {
                         hold(n, *d, *v, set)?;
+                    }
+                }
+                Support::PrescribeField(d, v) => {
+                    for &n in &nodes {
+                        hold(n, *d, v(mesh.position(n)), set)?;
                     }
                 }
                 Support::Frame(angle) => {

@@ -210,52 +210,34 @@ pub fn prestressed_disk<F: Float>(
             })
         }
         PrestressModel::Disk { rings } => {
-            let mesh = full_disk(F::of(p.radius), rings)?;
-            let (elements, connectivity) = mesh
-                .elements(h)
-                .map_err(|(e, err)| SceneError::Tri(e, err))?;
-            let ne = elements.len();
-            let tol = crate::scalar::node_tolerance::<F>(p.radius);
-            let mut constraints = Vec::new();
-            for (i, x) in mesh.nodes.iter().enumerate() {
-                if x.x.hypot(x.y).as_f64() >= p.radius - tol {
-                    constraints.extend([
-                        (3 * i, x.x * F::of(e)),
-                        (3 * i + 1, x.y * F::of(e)),
-                        (3 * i + 2, F::zero()),
-                    ]);
-                }
-            }
-            let model = Model {
-                x_ref: mesh.x_ref(),
-                elements,
-                connectivity,
-                material: mat,
-                pressure: F::zero(),
-                constraints,
-            };
-            let asm = Assembler::new(&model)?;
-            let u: Vec<F> = asm
-                .dofs
+            let mut mesh: Mesh<F> = full_disk(F::of(p.radius), rings)?.into();
+            let ne = mesh.triangles.len();
+            mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], p.radius)?;
+            // the rim pulled radially to the prestretch: ū = εX in the plane
+            let disk = ModelBuilder::new(&mesh)
+                .membrane("disk", "all", mat, h)
+                .prescribe_with("rim", Dof::X, |x| x.x * e)
+                .prescribe_with("rim", Dof::Y, |x| x.y * e)
+                .fix("rim", &[Dof::Z])
+                .build()?;
+            let x_ref = disk.reference();
+            let u: Vec<F> = disk
+                .dofs()
                 .free
                 .iter()
                 .map(|&d| {
                     if d % 3 == 2 {
                         F::zero()
                     } else {
-                        model.x_ref[d] * F::of(e)
+                        x_ref[d] * F::of(e)
                     }
                 })
                 .collect();
-            let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
-            let opts = EigenOptions::new(count.min(asm.n()));
-            let spec = modes_about(&asm, &mass, F::of(p.density), &u, F::one(), 1e-9, &opts)?;
-            let m = mass.mass(
-                &model,
-                F::of(p.density),
-                &asm.full_displacement(&u, F::one()),
-            )?;
-            let free = &asm.dofs.free;
+            let opts = EigenOptions::new(count.min(disk.n()));
+            let rho = F::of(p.density);
+            let spec = disk.modes_about(rho, &u, F::one(), 1e-9, &opts)?;
+            let m = disk.mass(rho, &u, F::one())?;
+            let free = &disk.dofs().free;
             let zmask: Vec<f64> = free
                 .iter()
                 .map(|&d| if d % 3 == 2 { 1.0 } else { 0.0 })
@@ -317,7 +299,7 @@ pub fn prestressed_disk<F: Float>(
             }
             Ok(PrestressRun {
                 model: format!("disk-{ne}"),
-                unknowns: asm.n(),
+                unknowns: disk.n(),
                 rows,
                 computed: spec.modes.len(),
                 asymmetry: spec.asymmetry,
