@@ -9,13 +9,13 @@
 //!   lowest modes with the full K, without the load stiffness and with K symmetrised;
 //! - [`balloon_breathing`]: the breathing mode of the spherical balloon under constant pressure
 //!   along the inflation path, through the pressure maximum where ω² = 0.
-use crate::assemble::Assembler;
+use crate::assemble::{Assembler, PressureTangent};
 use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler, ModeKind};
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
 use crate::membrane::mesh::{Meridian, MeshError, TriMesh};
 use crate::mesh::Mesh;
-use crate::model::{Dof, Element, ElementError, Model, ModelBuilder};
+use crate::model::{Dof, Model, ModelBuilder, Problem};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
 use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
@@ -378,11 +378,14 @@ pub struct InflatedModes {
 }
 
 /// Trace the disk by arc length to the largest pressure and locate each pressure on the path.
-fn inflated_states<F: Float, S: Equilibrium<F, Error = ElementError>>(
+fn inflated_states<F: Float, S: Equilibrium<F>>(
     sys: &S,
     p_ref: f64,
     pressures: &[f64],
-) -> Result<Vec<Step<F>>, SceneError> {
+) -> Result<Vec<Step<F>>, SceneError>
+where
+    SceneError: From<crate::solve::PathError<F, S::Error>>,
+{
     let top = pressures.iter().cloned().fold(0.0, f64::max) / p_ref;
     let stop = |s: &Step<F>| s.lambda.as_f64() >= 1.02 * top;
     let mut opts = ArcLengthOptions::new(F::of(0.02), F::of(1e6), &stop);
@@ -398,28 +401,47 @@ fn inflated_states<F: Float, S: Equilibrium<F, Error = ElementError>>(
         .collect()
 }
 
-/// The three stiffnesses at a state: full K, K + λpL (no load stiffness), and the assembled
-/// load stiffness L (unit pressure) for its asymmetry.
-fn stiffness_variants<F: Float, E: Element<F, M, N>, M: Sync, const N: usize>(
-    asm: &Assembler<'_, F, E, M, N>,
-    pattern: &MassAssembler<F, N>,
+/// The stiffnesses at a state: the full K of `exact`, the K without load stiffness of `none`
+/// (the same problem built with [`PressureTangent::None`]: one load mechanism, no stiffness
+/// rebuilt by hand), and the asymmetry of the load stiffness K − K_none = −λpL.
+fn stiffness_variants<F: Float>(
+    exact: &Problem<F>,
+    none: &Problem<F>,
     u: &[F],
     lambda: F,
 ) -> Result<(SparseColMat<usize, F>, SparseColMat<usize, F>, f64), SceneError> {
-    let ev = asm.evaluate(u, lambda).map_err(SceneError::from)?;
-    let x = asm.positions(u, lambda);
-    let model = asm.model();
-    let l = pattern.assemble_blocks(|idx| -> Result<_, SceneError> {
-        let conn = &model.connectivity[idx];
-        let xe = nalgebra::SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
-        Ok(model.elements[idx].pressure_load(&xe).1)
-    })?;
-    let p = model.pressure * lambda;
-    let mut k_no = ev.tangent.clone();
-    for (a, b) in k_no.val_mut().iter_mut().zip(l.val()) {
-        *a += *b * p;
+    let k = exact.evaluate(u, lambda)?.tangent;
+    let k_no = none.evaluate(u, lambda)?.tangent;
+    let mut load = k.clone();
+    for (a, b) in load.val_mut().iter_mut().zip(k_no.val()) {
+        *a -= *b;
     }
-    Ok((ev.tangent, k_no, crate::solve::asymmetry(&l)))
+    Ok((k, k_no, crate::solve::asymmetry(&load)))
+}
+
+/// The §6.4 disk as `n` frusta along a radius (pole on the axis, rim clamped), the follower
+/// pressure p_ref at λ = 1 with load stiffness `tangent`.
+fn inflated_axisym_problem<F: Float>(
+    p: &disk::Params,
+    n: usize,
+    tangent: PressureTangent,
+) -> Result<Problem<F>, SceneError> {
+    let pts: Vec<(F, F)> = (0..=n)
+        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
+        .collect();
+    let mesh = Mesh::meridian(&pts)?;
+    Ok(ModelBuilder::new(&mesh)
+        .membrane(
+            "disk",
+            "all",
+            Mooney::new(F::of(p.c1), F::of(p.c2))?,
+            F::of(p.thickness),
+        )
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::R, Dof::Z])
+        .follower_pressure("all", disk::reference_pressure(p))
+        .pressure_tangent(tangent)
+        .build()?)
 }
 
 /// The axisymmetric model with `n` frusta at every pressure (see the module doc).
@@ -428,32 +450,18 @@ pub fn inflated_disk_axisym<F: Float>(
     n: usize,
 ) -> Result<InflatedModes, SceneError> {
     let p = &ip.disk;
-    let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
-    let pts: Vec<(F, F)> = (0..=n)
-        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
-        .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: m,
-        pressure: F::of(p_ref),
-        constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
-    };
-    let asm = Assembler::new(&model)?;
-    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
+    let p_ref = disk::reference_pressure(p);
+    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact)?;
+    let none = inflated_axisym_problem::<F>(p, n, PressureTangent::None)?;
     let states = inflated_states(&asm, p_ref, &ip.pressures)?;
     let rho = F::of(ip.density);
     let mut out = Vec::new();
     for (s, &pr) in states.iter().zip(&ip.pressures) {
         let opts = EigenOptions::new(ip.count);
-        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
-        let full = asm.full_displacement(&s.u, s.lambda);
-        let mm = mass.mass(&model, rho, &full)?;
+        let spec = asm.modes_about(rho, &s.u, s.lambda, 1e-8, &opts)?;
+        let mm = asm.mass(rho, &s.u, s.lambda)?;
         let (no, sym, load_asym) = if ip.variants {
-            let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+            let (k, k_no, load_asym) = stiffness_variants(&asm, &none, &s.u, s.lambda)?;
             let no = modes(&k_no, &mm, &opts)?;
             let sym = EigenOptions {
                 symmetrize: true,
@@ -479,8 +487,8 @@ pub fn inflated_disk_axisym<F: Float>(
             .modes
             .iter()
             .map(|md| {
-                let mut g = vec![0.0; model.x_ref.len()];
-                for (i, &d) in asm.dofs.free.iter().enumerate() {
+                let mut g = vec![0.0; asm.n_dofs()];
+                for (i, &d) in asm.dofs().free.iter().enumerate() {
                     g[d] = md.shape[i];
                 }
                 (0..=n).map(|i| (g[2 * i], g[2 * i + 1])).collect()
@@ -542,62 +550,29 @@ pub fn inflated_disk_sector<F: Float>(
 ) -> Result<InflatedModes, SceneError> {
     let p = &ip.disk;
     let degrees = 30.0f64;
-    let mat = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
-    let h = F::of(p.thickness);
-    let mesh = TriMesh::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, 1)?;
-    let beta = degrees.to_radians();
-    let (elements, connectivity) = mesh
-        .elements(h)
-        .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let ne = elements.len();
-    let tol = crate::scalar::node_tolerance::<F>(p.radius);
-    let mut constraints = Vec::new();
-    let mut frames = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-        let r = xx.hypot(yy);
-        if r <= tol {
-            constraints.extend([(3 * i, F::zero()), (3 * i + 1, F::zero())]);
-            continue;
-        }
-        if r >= p.radius - tol {
-            constraints.extend([
-                (3 * i, F::zero()),
-                (3 * i + 1, F::zero()),
-                (3 * i + 2, F::zero()),
-            ]);
-            continue;
-        }
-        if yy.abs() <= tol {
-            constraints.push((3 * i + 1, F::zero()));
-        }
-        if (yy.atan2(xx) - beta).abs() * r <= tol {
-            frames.push((3 * i, 3 * i + 1, F::of(beta)));
-            constraints.push((3 * i + 1, F::zero()));
-        }
-    }
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: mat,
-        pressure: F::of(p_ref),
-        constraints,
+    let p_ref = disk::reference_pressure(p);
+    let mesh = Mesh::<F>::sector(F::of(p.radius), F::of(degrees.to_radians()), rings, 1)?;
+    let ne = mesh.triangles.len();
+    let sector = |tangent| -> Result<Problem<F>, SceneError> {
+        let law = Mooney::new(F::of(p.c1), F::of(p.c2))?;
+        let b = ModelBuilder::new(&mesh).membrane("disk", "all", law, F::of(p.thickness));
+        Ok(disk::sector_supports(b, degrees)
+            .follower_pressure("all", p_ref)
+            .pressure_tangent(tangent)
+            .build()?)
     };
-    let asm = Assembler::with_frames(&model, &frames)?;
-    let mass = MassAssembler::new(&model, &asm.dofs, &frames)?;
+    let asm = sector(PressureTangent::Exact)?;
+    let none = sector(PressureTangent::None)?;
     let states = inflated_states(&asm, p_ref, &ip.pressures)?;
     let rho = F::of(ip.density);
-    let pole_z = asm.dofs.equation[2].expect("pole height free");
+    let pole_z = asm.equation(0, Dof::Z).expect("pole height free");
     let mut out = Vec::new();
     for (s, &pr) in states.iter().zip(&ip.pressures) {
         let opts = EigenOptions::new(count);
-        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &opts)?;
-        let full = asm.full_displacement(&s.u, s.lambda);
-        let mm = mass.mass(&model, rho, &full)?;
+        let spec = asm.modes_about(rho, &s.u, s.lambda, 1e-8, &opts)?;
+        let mm = asm.mass(rho, &s.u, s.lambda)?;
         let (no, sym, load_asym) = if ip.variants {
-            let (k, k_no, load_asym) = stiffness_variants(&asm, &mass, &s.u, s.lambda)?;
+            let (k, k_no, load_asym) = stiffness_variants(&asm, &none, &s.u, s.lambda)?;
             let no = modes(&k_no, &mm, &opts)?;
             let sym = EigenOptions {
                 symmetrize: true,
@@ -620,7 +595,7 @@ pub fn inflated_disk_sector<F: Float>(
             .iter()
             .map(|md| {
                 let mut z = vec![0.0; mesh.nodes.len()];
-                for (i, &d) in asm.dofs.free.iter().enumerate() {
+                for (i, &d) in asm.dofs().free.iter().enumerate() {
                     if d % 3 == 2 {
                         z[d / 3] = md.shape[i];
                     }
