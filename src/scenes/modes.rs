@@ -9,13 +9,13 @@
 //!   lowest modes with the full K, without the load stiffness and with K symmetrised;
 //! - [`balloon_breathing`]: the breathing mode of the spherical balloon under constant pressure
 //!   along the inflation path, through the pressure maximum where ω² = 0.
-use crate::assemble::{Assembler, PressureTangent};
-use crate::dynamics::{m_product, modes, modes_about, EigenOptions, MassAssembler, ModeKind};
+use crate::assemble::PressureTangent;
+use crate::dynamics::{m_product, modes, EigenOptions, ModeKind};
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
 use crate::material::{MembraneEnergy, Mooney, NeoHookean};
-use crate::membrane::mesh::{Meridian, MeshError, TriMesh};
+use crate::membrane::mesh::{MeshError, TriMesh};
 use crate::mesh::Mesh;
-use crate::model::{Dof, Model, ModelBuilder, Problem};
+use crate::model::{Dof, ModelBuilder, Problem};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
 use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
@@ -643,7 +643,7 @@ pub struct BreathingPoint {
 /// pressure held constant during the vibration), material `m` with constants (c1, c2_exact).
 pub fn balloon_breathing<
     F: Float,
-    M: MembraneEnergy<F> + crate::material::ConstitutiveLaw<F, 3>,
+    M: MembraneEnergy<F> + crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
 >(
     p: &balloon::Params,
     m: M,
@@ -651,10 +651,7 @@ pub fn balloon_breathing<
     density: f64,
 ) -> Result<Vec<BreathingPoint>, SceneError> {
     let p_ref = balloon::reference_pressure(p);
-    let (model, equator) = balloon::model(p, m, p_ref)?;
-    let asm = Assembler::new(&model)?;
-    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
-    let eq_dof = asm.dofs.equation[equator].expect("equator radius is free");
+    let (asm, eq_dof) = balloon::problem(p, m, p_ref)?;
     let stretch = |u: &[F]| 1.0 + u[eq_dof].as_f64() / p.radius;
     let stop = |s: &Step<F>| stretch(&s.u) >= p.max_stretch;
     let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);
@@ -664,10 +661,10 @@ pub fn balloon_breathing<
     let eopts = EigenOptions::new(8.min(asm.n()));
     let mut out = Vec::with_capacity(path.steps.len());
     for s in &path.steps {
-        let spec = modes_about(&asm, &mass, rho, &s.u, s.lambda, 1e-8, &eopts)?;
-        let mm = mass.mass(&model, rho, &asm.full_displacement(&s.u, s.lambda))?;
+        let spec = asm.modes_about(rho, &s.u, s.lambda, 1e-8, &eopts)?;
+        let mm = asm.mass(rho, &s.u, s.lambda)?;
         let x = asm.positions(&s.u, s.lambda);
-        let b: Vec<f64> = asm.dofs.free.iter().map(|&d| x[d].as_f64()).collect();
+        let b: Vec<f64> = asm.dofs().free.iter().map(|&d| x[d].as_f64()).collect();
         let bb = m_product(&mm, &b, &b);
         let (best, overlap) = spec
             .modes
@@ -726,37 +723,15 @@ pub fn sudden_pressure_disk<F: Float>(
     periods: usize,
 ) -> Result<SuddenPressure, SceneError> {
     let p = &ip.disk;
-    let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    let p_ref = 4.0 * p.c1 * p.thickness / p.radius;
-    let pts: Vec<(F, F)> = (0..=n)
-        .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
-        .collect();
-    let mer = Meridian::new(pts, F::of(p.thickness))?;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: m,
-        pressure: F::of(p_ref),
-        constraints: vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())],
-    };
-    let asm = Assembler::new(&model)?;
-    let mass = MassAssembler::new(&model, &asm.dofs, &[])?;
+    let p_ref = disk::reference_pressure(p);
+    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact)?;
     let states = inflated_states(&asm, p_ref, &[p0, p1])?;
     let (s0, s1) = (&states[0], &states[1]);
     let rho = F::of(ip.density);
-    let spec = modes_about(
-        &asm,
-        &mass,
-        rho,
-        &s1.u,
-        s1.lambda,
-        1e-8,
-        &EigenOptions::new(1),
-    )?;
+    let spec = asm.modes_about(rho, &s1.u, s1.lambda, 1e-8, &EigenOptions::new(1))?;
     let w1 = spec.modes[0].omega();
     let period_linear = 2.0 * std::f64::consts::PI / w1;
-    let mm = mass.mass(&model, rho, &asm.full_displacement(&s1.u, s1.lambda))?;
+    let mm = asm.mass(rho, &s1.u, s1.lambda)?;
     let dt = period_linear / steps_per_period as f64;
     let hist = crate::dynamics::transient::newmark(
         &asm,
@@ -767,7 +742,7 @@ pub fn sudden_pressure_disk<F: Float>(
         steps_per_period * periods,
         1e-10,
     )?;
-    let pole_z = asm.dofs.equation[1].expect("pole height free");
+    let pole_z = asm.equation(0, Dof::Z).expect("pole height free");
     let u1: Vec<f64> = s1.u.iter().map(|v| v.as_f64()).collect();
     let q: Vec<f64> = hist
         .iter()
