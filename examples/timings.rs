@@ -1,6 +1,7 @@
 //! Wall time, Newton iterations and error of each scene (speed is shown here, never in tests).
 //! `cargo run --release --example timings`
 use dualfem::exact;
+use dualfem::model::Dof;
 use dualfem::scenes::cap::{self, Method};
 use dualfem::scenes::cap::{lambdas, GAUSS};
 use dualfem::scenes::creep::{self as creep_scene, CreepRun, Outcome, PAPER_PRESSURES};
@@ -340,46 +341,36 @@ fn main() {
         }
         // 50 000-dof prestressed triangle disk: assembly of K and M, then 6 modes
         let rings = 74;
-        let mesh = sm::full_disk(10.0f64, rings).unwrap();
-        let (elements, connectivity) = mesh.elements(0.1).unwrap();
-        let mut constraints = Vec::new();
-        for (i, x) in mesh.nodes.iter().enumerate() {
-            if x.x.hypot(x.y) >= 10.0 - 1e-9 {
-                constraints.extend([(3 * i, 0.2 * x.x), (3 * i + 1, 0.2 * x.y), (3 * i + 2, 0.0)]);
-            }
-        }
-        let model = dualfem::model::Model {
-            x_ref: mesh.x_ref(),
-            elements,
-            connectivity,
-            material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
-            pressure: 0.0,
-            constraints,
-        };
-        let asm = dualfem::assemble::Assembler::new(&model).unwrap();
-        let u: Vec<f64> = asm
-            .dofs
+        let mut mesh: dualfem::mesh::Mesh<f64> = sm::full_disk(10.0f64, rings).unwrap().into();
+        mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], 10.0)
+            .unwrap();
+        let disk = dualfem::model::Model::builder(&mesh)
+            .membrane(
+                "disk",
+                "all",
+                dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+                0.1,
+            )
+            .prescribe_with("rim", Dof::X, |x| 0.2 * x.x)
+            .prescribe_with("rim", Dof::Y, |x| 0.2 * x.y)
+            .fix("rim", &[Dof::Z])
+            .build()
+            .unwrap();
+        let x_ref = disk.reference();
+        let u: Vec<f64> = disk
+            .dofs()
             .free
             .iter()
-            .map(|&d| {
-                if d % 3 == 2 {
-                    0.0
-                } else {
-                    0.2 * model.x_ref[d]
-                }
-            })
+            .map(|&d| if d % 3 == 2 { 0.0 } else { 0.2 * x_ref[d] })
             .collect();
-        let mass = dualfem::dynamics::MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
         let opts = dualfem::dynamics::EigenOptions::new(6);
-        let (spec, ms) = time(|| {
-            dualfem::dynamics::modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap()
-        });
+        let (spec, ms) = time(|| disk.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap());
         println!(
             "{:<40} {:>10.2} {:>8} {:>14}",
             format!(
                 "6 modes, {} dofs ({} triangles)",
                 spec.n,
-                model.elements.len()
+                mesh.triangles.len()
             ),
             ms,
             "-",
