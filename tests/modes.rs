@@ -372,53 +372,44 @@ fn prestressed_disk_against_bessel_zeros_with_mesh_convergence() {
 
 #[test]
 fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
-    use dualfem::assemble::Assembler;
+    use dualfem::model::{Dof, Model};
     use dualfem::scenes::modes::full_disk;
-    let mesh = full_disk(10.0f64, 6).unwrap();
-    let (elements, connectivity) = mesh.elements(0.1).unwrap();
-    let mut constraints = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        if x.x.hypot(x.y) >= 10.0 - 1e-9 {
-            constraints.extend([(3 * i, 0.2 * x.x), (3 * i + 1, 0.2 * x.y), (3 * i + 2, 0.0)]);
-        }
-    }
-    let model = dualfem::model::Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
-        pressure: 0.0,
-        constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let u: Vec<f64> = asm
-        .dofs
+    let mut mesh: dualfem::mesh::Mesh<f64> = full_disk(10.0f64, 6).unwrap().into();
+    mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], 10.0)
+        .unwrap();
+    let disk = Model::builder(&mesh)
+        .membrane(
+            "disk",
+            "all",
+            dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+            0.1,
+        )
+        .prescribe_with("rim", Dof::X, |x| 0.2 * x.x)
+        .prescribe_with("rim", Dof::Y, |x| 0.2 * x.y)
+        .fix("rim", &[Dof::Z])
+        .build()
+        .unwrap();
+    let x_ref = disk.reference();
+    let u: Vec<f64> = disk
+        .dofs()
         .free
         .iter()
-        .map(|&d| {
-            if d % 3 == 2 {
-                0.0
-            } else {
-                0.2 * model.x_ref[d]
-            }
-        })
+        .map(|&d| if d % 3 == 2 { 0.0 } else { 0.2 * x_ref[d] })
         .collect();
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
     let opts = EigenOptions::new(12);
-    let arnoldi = modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap();
-    let dense = modes_about(
-        &asm,
-        &mass,
-        1e-6,
-        &u,
-        1.0,
-        1e-9,
-        &EigenOptions {
-            dense_limit: usize::MAX,
-            ..opts
-        },
-    )
-    .unwrap();
+    let arnoldi = disk.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap();
+    let dense = disk
+        .modes_about(
+            1e-6,
+            &u,
+            1.0,
+            1e-9,
+            &EigenOptions {
+                dense_limit: usize::MAX,
+                ..opts
+            },
+        )
+        .unwrap();
     assert_eq!(dense.method, dualfem::dynamics::Method::DenseSymmetric);
     assert_eq!(
         arnoldi.method,
@@ -428,6 +419,116 @@ fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
         assert!(rel(a.omega2, d.omega2) < 1e-9, "{} {}", a.omega2, d.omega2);
         assert_eq!(a.kind, ModeKind::Oscillatory);
     }
+}
+
+/// Modes through a built problem: the same spectrum as the discrete route (a hand-built
+/// Model, its MassAssembler and `dynamics::modes_about`), the mass summed over several parts,
+/// and typed errors for a bad density, a state out of equilibrium and a part of bars.
+#[test]
+fn problem_modes_match_the_discrete_route_and_refuse_bad_input() {
+    use dualfem::assemble::Assembler;
+    use dualfem::model::{Dof, Model, ProblemError, XYZ};
+    let n = 6;
+    let pts: Vec<(f64, f64)> = (0..=n).map(|i| (i as f64, 0.0)).collect();
+    let mesh = dualfem::mesh::Mesh::meridian(&pts).unwrap();
+    let mooney = dualfem::material::Mooney::new(1.75, 0.15).unwrap();
+    let chain = Model::builder(&mesh)
+        .membrane("chain", "all", mooney, 0.1)
+        .fix("axis", &[Dof::R])
+        .prescribe("end", Dof::R, 0.2 * n as f64)
+        .fix("end", &[Dof::Z])
+        .build()
+        .unwrap();
+    let x_ref = chain.reference();
+    let u: Vec<f64> = chain
+        .dofs()
+        .free
+        .iter()
+        .map(|&d| if d % 2 == 0 { 0.2 * x_ref[d] } else { 0.0 })
+        .collect();
+    let opts = EigenOptions::new(3);
+    let ours = chain.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap();
+    // the discrete route, by hand
+    let mer = dualfem::membrane::mesh::Meridian::new(pts.clone(), 0.1).unwrap();
+    let model = Model {
+        x_ref: mer.x_ref(),
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: mooney,
+        pressure: 0.0,
+        constraints: vec![(0, 0.0), (2 * n, 0.2 * n as f64), (2 * n + 1, 0.0)],
+    };
+    let asm = Assembler::new(&model).unwrap();
+    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
+    let theirs = modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap();
+    for (a, b) in ours.modes.iter().zip(&theirs.modes) {
+        assert!(rel(a.omega2, b.omega2) < 1e-13, "{} {}", a.omega2, b.omega2);
+    }
+    for rho in [0.0, -1.0, f64::NAN] {
+        assert!(matches!(
+            chain.modes_about(rho, &u, 1.0, 1e-9, &opts),
+            Err(ProblemError::Modal(ModalError::NonPositiveDensity { .. }))
+        ));
+    }
+    let mut off = u.clone();
+    off[0] += 0.05;
+    assert!(matches!(
+        chain.modes_about(1e-6, &off, 1.0, 1e-9, &opts),
+        Err(ProblemError::Modal(ModalError::Unconverged { .. }))
+    ));
+    assert!(matches!(
+        chain.modes_about(1e-6, &u, 1.0, 1e-9, &EigenOptions::new(0)),
+        Err(ProblemError::Modal(ModalError::NoModes))
+    ));
+    // two parts (the same sheet split in halves) give the one-part mass; bars have none
+    let mut sheet = dualfem::mesh::Mesh::<f64>::rectangle(2.0, 1.0, 4, 2).unwrap();
+    let nt = sheet.triangles.len();
+    sheet
+        .add_cell_set(
+            "left",
+            dualfem::mesh::CellKind::Triangle,
+            (0..nt / 2).collect(),
+        )
+        .unwrap();
+    sheet
+        .add_cell_set(
+            "right",
+            dualfem::mesh::CellKind::Triangle,
+            (nt / 2..nt).collect(),
+        )
+        .unwrap();
+    sheet.add_segments_on("stiffener", "y1").unwrap();
+    fn clamp(b: dualfem::model::ModelBuilder<'_, f64>) -> dualfem::model::ModelBuilder<'_, f64> {
+        b.fix("x0", &XYZ).fix("x1", &XYZ)
+    }
+    let whole = clamp(Model::builder(&sheet).membrane("skin", "all", mooney, 0.1))
+        .build()
+        .unwrap();
+    let halves = clamp(
+        Model::builder(&sheet)
+            .membrane("left", "left", mooney, 0.1)
+            .membrane("right", "right", mooney, 0.1),
+    )
+    .build()
+    .unwrap();
+    let zero = vec![0.0; whole.dofs().free.len()];
+    let (m1, m2) = (
+        whole.mass(2.0, &zero, 0.0).unwrap().to_dense(),
+        halves.mass(2.0, &zero, 0.0).unwrap().to_dense(),
+    );
+    assert!((&m1 - &m2).norm_l2() <= 1e-14 * m1.norm_l2(), "split mass");
+    let steel = dualfem::material::Hookean::new(2.1e6, 0.3).unwrap();
+    let stiffened = clamp(
+        Model::builder(&sheet)
+            .membrane("skin", "all", mooney, 0.1)
+            .bars("stiffener", "stiffener", steel, 0.5),
+    )
+    .build()
+    .unwrap();
+    assert!(matches!(
+        stiffened.mass(2.0, &zero, 0.0),
+        Err(ProblemError::NoMass { part }) if part == "stiffener"
+    ));
 }
 
 #[test]
