@@ -1,7 +1,6 @@
 //! Wall time, Newton iterations and error of each scene (speed is shown here, never in tests).
 //! `cargo run --release --example timings`
 use dualfem::exact;
-use dualfem::model::Dof;
 use dualfem::scenes::cap::{self, Method};
 use dualfem::scenes::cap::{lambdas, GAUSS};
 use dualfem::scenes::creep::{self as creep_scene, CreepRun, Outcome, PAPER_PRESSURES};
@@ -341,28 +340,8 @@ fn main() {
         }
         // 50 000-dof prestressed triangle disk: assembly of K and M, then 6 modes
         let rings = 74;
-        let mut mesh: dualfem::mesh::Mesh<f64> = sm::full_disk(10.0f64, rings).unwrap().into();
-        mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], 10.0)
-            .unwrap();
-        let disk = dualfem::model::Model::builder(&mesh)
-            .membrane(
-                "disk",
-                "all",
-                dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
-                0.1,
-            )
-            .prescribe_with("rim", Dof::X, |x| 0.2 * x.x)
-            .prescribe_with("rim", Dof::Y, |x| 0.2 * x.y)
-            .fix("rim", &[Dof::Z])
-            .build()
-            .unwrap();
-        let x_ref = disk.reference();
-        let u: Vec<f64> = disk
-            .dofs()
-            .free
-            .iter()
-            .map(|&d| if d % 3 == 2 { 0.0 } else { 0.2 * x_ref[d] })
-            .collect();
+        let mooney = dualfem::material::Mooney::new(1.75, 0.15).unwrap();
+        let (mesh, disk, u) = sm::prestretched_disk(10.0, rings, 0.2, mooney, 0.1).unwrap();
         let opts = dualfem::dynamics::EigenOptions::new(6);
         let (spec, ms) = time(|| disk.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap());
         println!(

@@ -372,30 +372,9 @@ fn prestressed_disk_against_bessel_zeros_with_mesh_convergence() {
 
 #[test]
 fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
-    use dualfem::model::{Dof, Model};
-    use dualfem::scenes::modes::full_disk;
-    let mut mesh: dualfem::mesh::Mesh<f64> = full_disk(10.0f64, 6).unwrap().into();
-    mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], 10.0)
-        .unwrap();
-    let disk = Model::builder(&mesh)
-        .membrane(
-            "disk",
-            "all",
-            dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
-            0.1,
-        )
-        .prescribe_with("rim", Dof::X, |x| 0.2 * x.x)
-        .prescribe_with("rim", Dof::Y, |x| 0.2 * x.y)
-        .fix("rim", &[Dof::Z])
-        .build()
-        .unwrap();
-    let x_ref = disk.reference();
-    let u: Vec<f64> = disk
-        .dofs()
-        .free
-        .iter()
-        .map(|&d| if d % 3 == 2 { 0.0 } else { 0.2 * x_ref[d] })
-        .collect();
+    let mooney = dualfem::material::Mooney::new(1.75, 0.15).unwrap();
+    let (_, disk, u) =
+        dualfem::scenes::modes::prestretched_disk(10.0, 6, 0.2, mooney, 0.1).unwrap();
     let opts = EigenOptions::new(12);
     let arnoldi = disk.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap();
     let dense = disk

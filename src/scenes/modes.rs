@@ -125,6 +125,45 @@ pub fn full_disk<F: Float>(a: F, rings: usize) -> Result<TriMesh<F>, MeshError> 
     Ok(TriMesh { nodes, triangles })
 }
 
+/// The whole disk of radius `a` ([`full_disk`], `rings` rings) with its rim (the node set
+/// `rim`) pulled radially to the prestretch 1 + `e` (ū = eX in the plane, held in z): the
+/// problem, its mesh, and the homogeneous stretched state u = eX at λ = 1, an equilibrium of any
+/// isotropic membrane law.
+#[allow(clippy::type_complexity)]
+pub fn prestretched_disk<F: Float, M>(
+    a: f64,
+    rings: usize,
+    e: f64,
+    law: M,
+    thickness: F,
+) -> Result<(Mesh<F>, Problem<F>, Vec<F>), SceneError>
+where
+    M: crate::material::ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+{
+    let mut mesh: Mesh<F> = full_disk(F::of(a), rings)?.into();
+    mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], a)?;
+    let disk = ModelBuilder::new(&mesh)
+        .membrane("disk", "all", law, thickness)
+        .prescribe_with("rim", Dof::X, |x| x.x * e)
+        .prescribe_with("rim", Dof::Y, |x| x.y * e)
+        .fix("rim", &[Dof::Z])
+        .build()?;
+    let x_ref = disk.reference();
+    let u: Vec<F> = disk
+        .dofs()
+        .free
+        .iter()
+        .map(|&d| {
+            if d % 3 == 2 {
+                F::zero()
+            } else {
+                x_ref[d] * F::of(e)
+            }
+        })
+        .collect();
+    Ok((mesh, disk, u))
+}
+
 /// Transverse modes of the prestressed clamped disk: the first `wanted` of them (modes with more
 /// than half their kinetic energy in the z components), with (m, n) identified from the shape.
 pub fn prestressed_disk<F: Float>(
@@ -210,29 +249,8 @@ pub fn prestressed_disk<F: Float>(
             })
         }
         PrestressModel::Disk { rings } => {
-            let mut mesh: Mesh<F> = full_disk(F::of(p.radius), rings)?.into();
+            let (mesh, disk, u) = prestretched_disk(p.radius, rings, e, mat, h)?;
             let ne = mesh.triangles.len();
-            mesh.on_circle("rim", [0.0; 3], [0.0, 0.0, 1.0], p.radius)?;
-            // the rim pulled radially to the prestretch: ū = εX in the plane
-            let disk = ModelBuilder::new(&mesh)
-                .membrane("disk", "all", mat, h)
-                .prescribe_with("rim", Dof::X, |x| x.x * e)
-                .prescribe_with("rim", Dof::Y, |x| x.y * e)
-                .fix("rim", &[Dof::Z])
-                .build()?;
-            let x_ref = disk.reference();
-            let u: Vec<F> = disk
-                .dofs()
-                .free
-                .iter()
-                .map(|&d| {
-                    if d % 3 == 2 {
-                        F::zero()
-                    } else {
-                        x_ref[d] * F::of(e)
-                    }
-                })
-                .collect();
             let opts = EigenOptions::new(count.min(disk.n()));
             let rho = F::of(p.density);
             let spec = disk.modes_about(rho, &u, F::one(), 1e-9, &opts)?;
