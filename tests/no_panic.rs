@@ -697,21 +697,14 @@ fn check_orient(mesh: &Mesh<f64>, mobius: bool, valid: bool) -> Result<(), TestC
             if checked.is_ok() {
                 prop_assert_eq!(flipped, 0, "a consistent mesh was changed");
             }
-            // BUG (not asserted): a triangle that repeats a node, e.g. [[0,0,1],[0,0,2]], traverses
-            // edge (0,0) "backwards" whichever way it is flipped: orient() returns Ok(1) and
-            // check_orientation() still reports Orientation { cell: 1, neighbour: 0, a: 0, b: 0 }.
-            let repeats = mesh
-                .triangles
-                .iter()
-                .any(|t| t[0] == t[1] || t[1] == t[2] || t[0] == t[2]);
-            if !repeats {
-                prop_assert!(
-                    oriented.check_orientation().is_ok(),
-                    "{:?}",
-                    oriented.check_orientation()
-                );
-                prop_assert_eq!(oriented.clone().orient(), Ok(0), "orient is idempotent");
-            }
+            // (orient() refuses a triangle that repeats a node: it returned Ok once, leaving the
+            // orientation check failing; found by this test)
+            prop_assert!(
+                oriented.check_orientation().is_ok(),
+                "{:?}",
+                oriented.check_orientation()
+            );
+            prop_assert_eq!(oriented.clone().orient(), Ok(0), "orient is idempotent");
         }
         Err(MeshError::Orientation { a, b, .. }) => {
             prop_assert!(uses.contains_key(&[a, b]));
@@ -722,6 +715,11 @@ fn check_orient(mesh: &Mesh<f64>, mobius: bool, valid: bool) -> Result<(), TestC
             );
         }
         Err(MeshError::NonManifold { .. }) => {
+            prop_assert_eq!(&oriented.triangles, &mesh.triangles);
+        }
+        Err(MeshError::RepeatedNode { cell, node, .. }) => {
+            let t = mesh.triangles[cell];
+            prop_assert!(t.iter().filter(|&&n| n == node).count() > 1, "{t:?}");
             prop_assert_eq!(&oriented.triangles, &mesh.triangles);
         }
         Err(e) => prop_assert!(false, "orient: {e}"),

@@ -67,8 +67,10 @@ impl<F: Float> Mesh<F> {
     /// Make every connected surface consistently oriented: in each connected set of triangles
     /// the lowest-numbered one keeps its node order and the others follow it across shared
     /// edges (a flip swaps the last two nodes). Returns how many triangles were flipped.
-    /// Errors: [`MeshError::NonManifold`]; [`MeshError::Orientation`] for a surface that cannot
-    /// be oriented at all (a Möbius strip), naming a triangle where the walk met itself.
+    /// Errors: [`MeshError::NonManifold`]; [`MeshError::RepeatedNode`] for a triangle that
+    /// names a node twice; [`MeshError::Orientation`] for a surface that cannot be oriented at
+    /// all (a Möbius strip), naming a triangle where the walk met itself. On an error the
+    /// triangles are as they were.
     pub fn orient(&mut self) -> Result<usize, MeshError> {
         let map = edge_map(&self.triangles);
         if let Some((edge, users)) = map.iter().find(|(_, u)| u.len() > 2) {
@@ -77,6 +79,17 @@ impl<F: Float> Mesh<F> {
                 b: edge[1],
                 count: users.len(),
             });
+        }
+        // a triangle that repeats a node has no orientation to give (its degenerate edge is
+        // traversed "backwards" whichever way it turns)
+        for (cell, t) in self.triangles.iter().enumerate() {
+            if let Some(k) = (1..3).find(|&k| t[..k].contains(&t[k])) {
+                return Err(MeshError::RepeatedNode {
+                    kind: super::CellKind::Triangle,
+                    cell,
+                    node: t[k],
+                });
+            }
         }
         let nt = self.triangles.len();
         let mut flipped: Vec<Option<bool>> = vec![None; nt];
