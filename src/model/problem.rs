@@ -352,6 +352,24 @@ impl<F: Float> Problem<F> {
         Ok(modes(&ev.tangent, &m, opts)?)
     }
 
+    /// The free unknowns of the uniform in-plane dilatation u = e·X of the reference: (eX, eY, 0)
+    /// on a spatial model, (eR, 0) on a meridian — the homogeneous stretched state 1 + e of a
+    /// flat membrane whose boundary is pulled out radially.
+    pub fn dilatation(&self, e: f64) -> Vec<F> {
+        let k = self.layout.dofs_per_node();
+        self.dofs()
+            .free
+            .iter()
+            .map(|&d| {
+                if d % k == k - 1 {
+                    F::zero()
+                } else {
+                    self.x_ref[d] * F::of(e)
+                }
+            })
+            .collect()
+    }
+
     /// The reference position X of every global dof (the layout's components of each node).
     pub fn reference(&self) -> &[F] {
         &self.x_ref

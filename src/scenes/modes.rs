@@ -148,19 +148,7 @@ where
         .prescribe_with("rim", Dof::Y, |x| x.y * e)
         .fix("rim", &[Dof::Z])
         .build()?;
-    let x_ref = disk.reference();
-    let u: Vec<F> = disk
-        .dofs()
-        .free
-        .iter()
-        .map(|&d| {
-            if d % 3 == 2 {
-                F::zero()
-            } else {
-                x_ref[d] * F::of(e)
-            }
-        })
-        .collect();
+    let u = disk.dilatation(e);
     Ok((mesh, disk, u))
 }
 
@@ -201,19 +189,7 @@ pub fn prestressed_disk<F: Float>(
                 .fix("end", &[Dof::Z]) // … and held in its plane
                 .build()?;
             // the stretched state is homogeneous: u_r = (λ − 1)R, w = 0
-            let x_ref = disk.reference();
-            let u: Vec<F> = disk
-                .dofs()
-                .free
-                .iter()
-                .map(|&d| {
-                    if d % 2 == 0 {
-                        x_ref[d] * F::of(e)
-                    } else {
-                        F::zero()
-                    }
-                })
-                .collect();
+            let u = disk.dilatation(e);
             let opts = EigenOptions::new(count.min(disk.n()));
             let rho = F::of(p.density);
             let spec = disk.modes_about(rho, &u, F::one(), 1e-9, &opts)?;
