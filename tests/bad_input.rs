@@ -179,7 +179,8 @@ fn divergence_keeps_the_converged_part_of_the_path() {
 
 #[test]
 fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
-    use dualfem::shell::{CapMesh, Edge, LinearElastic, Shell4, ShellError, ShellNode};
+    use dualfem::model::Dof;
+    use dualfem::shell::{LinearElastic, Shell4, ShellError, ShellMeridian, ShellNode};
     let node = |phi: f64| ShellNode {
         r: 30.0 * phi.sin(),
         z: 30.0 * phi.cos(),
@@ -199,12 +200,12 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
     for nn in [0, 1, 3, 5] {
         let pts: Vec<ShellNode<f64>> = (0..nn).map(|k| node(0.3 + 0.01 * k as f64)).collect();
         assert!(matches!(
-            CapMesh::meridian(pts, false, Edge::Clamped, 4, 3),
+            ShellMeridian::from_nodes(&pts, (4, 3)),
             Err(ShellError::Meridian { nodes }) if nodes == nn
         ));
     }
     assert!(matches!(
-        CapMesh::<f64>::spherical(31.57, 2.5, 0.6, 0, 1.0, Edge::Clamped, 4, 3),
+        ShellMeridian::<f64>::spherical(31.57, 2.5, 0.6, 0, 1.0, (4, 3)),
         Err(ShellError::Meridian { .. })
     ));
     // a current state that turns the element inside out or across the axis
@@ -226,23 +227,29 @@ fn shell_gauss_rule_meridian_and_inverted_state_are_typed_errors() {
         Err(ShellError::Inverted { .. })
     ));
     // through assembly: a typed element error naming the element, no NaN
-    let mesh = CapMesh::<f64>::spherical(31.57, 2.5, 0.6, 2, 1.0, Edge::Clamped, 4, 3).unwrap();
-    let model = Model {
-        x_ref: mesh.x_ref.clone(),
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: LinearElastic::new(4.5e5, 0.35).unwrap(),
-        pressure: -1.0,
-        constraints: mesh.constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let mut u = vec![0.0; asm.n()];
-    for (i, &d) in asm.dofs.free.iter().enumerate() {
+    let cap = ShellMeridian::<f64>::spherical(31.57, 2.5, 0.6, 2, 1.0, (4, 3)).unwrap();
+    let problem = Model::builder(&cap.mesh)
+        .shell(
+            "cap",
+            "all",
+            LinearElastic::new(4.5e5, 0.35).unwrap(),
+            &cap.section,
+        )
+        .fix("apex", &[Dof::R, Dof::Rotation])
+        .fix("edge", &[Dof::R, Dof::Z, Dof::Rotation])
+        .follower_pressure("all", -1.0)
+        .build()
+        .unwrap();
+    let mut u = vec![0.0; problem.n()];
+    for (i, &d) in problem.dofs().free.iter().enumerate() {
         if d % 3 == 0 {
-            u[i] = -2.0 * mesh.x_ref[d] - 1.0;
+            u[i] = -2.0 * problem.reference()[d] - 1.0;
         }
     }
-    let err = asm.evaluate(&u, 1.0).err().expect("an inverted shell");
+    let err = problem.evaluate(&u, 1.0).err().expect("an inverted shell");
+    let dualfem::parts::PartsError::Element { source: err, .. } = err else {
+        panic!("an element error, got {err}")
+    };
     assert!(err.element().is_some());
     assert!(matches!(
         err.downcast_ref::<ShellError>(),
@@ -801,10 +808,9 @@ fn nan_residual_is_a_typed_error_in_every_solver_and_the_converged_part_is_kept(
         .iter()
         .all(|s| s.lambda <= 0.5 && s.u.iter().all(|x| x.is_finite())));
     // time integration: a typed error, not a snap; the points before the NaN are kept
-    let cap = creep::window::<f64>(6, (4, 3)).unwrap();
-    let casm = Assembler::new(&cap).unwrap();
+    let (cap, _) = creep::window::<f64>(6, (4, 3)).unwrap();
     let csys = NanAbove {
-        inner: &casm,
+        inner: &cap,
         lambda: 500.0,
     };
     let load =

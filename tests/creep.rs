@@ -1,7 +1,6 @@
 //! Time and history: the Prony law (AD against the hand recursion and finite differences, the
 //! recursion against the exact convolution), the shell element with history, the time
 //! integrators (rollback, small-load creep against J(t), bad input) and the creep-buckling scenes.
-use dualfem::assemble::Assembler;
 use dualfem::exact::viscoelastic::PronySeries;
 use dualfem::material::prony_hand::{prony_step_hand, unit_operator_hand};
 use dualfem::material::{ConstitutiveLaw, MaterialError, Prony, PronyState};
@@ -219,20 +218,19 @@ fn shell_production_tangent_with_history_matches_reference_route_and_fd() {
 #[test]
 fn small_load_creep_follows_the_creep_compliance() {
     // at 1 % of the critical pressure the cap is nearly linear: w(t)/w(0⁺) = J(t)/J(0)
-    let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model).unwrap();
+    let (problem, apex) = creep::window::<f64>(6, (4, 3)).unwrap();
     let load = LoadHistory::step_and_hold(19.0).unwrap();
     let mut opts = TimeOptions::new(Scheme::Newton, 1e5);
     opts.jump_increments = 1;
-    let hist = integrate(&asm, &load, &opts).unwrap();
+    let hist = integrate(&problem, &load, &opts).unwrap();
     let j = PronySeries::new(E_INF, TERMS.to_vec())
         .unwrap()
         .creep_compliance();
-    let w0 = creep::apex_w(&asm, &hist.points[1].u);
+    let w0 = creep::apex_w(apex, &hist.points[1].u);
     assert!(w0 > 0.0);
     let mut checked = 0;
     for p in &hist.points[2..] {
-        let ratio = creep::apex_w(&asm, &p.u) / w0;
+        let ratio = creep::apex_w(apex, &p.u) / w0;
         let want = j.eval(p.t) / j.eval(0.0);
         assert!(
             (ratio / want - 1.0).abs() < 0.01,
@@ -246,8 +244,7 @@ fn small_load_creep_follows_the_creep_compliance() {
 
 #[test]
 fn a_failed_history_keeps_every_converged_step_and_the_committed_state_unchanged() {
-    let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model).unwrap();
+    let (problem, _) = creep::window::<f64>(6, (4, 3)).unwrap();
     // 1000 psi at t = 0, held; at t = 10 h the load jumps in one increment to 10⁸ psi (no
     // equilibrium near the cap anywhere)
     let fail =
@@ -255,7 +252,7 @@ fn a_failed_history_keeps_every_converged_step_and_the_committed_state_unchanged
     let mut opts = TimeOptions::new(Scheme::Newton, 100.0);
     opts.jump_increments = 1;
     opts.newton.max_iterations = 8;
-    let err = integrate(&asm, &fail, &opts).unwrap_err();
+    let err = integrate(&problem, &fail, &opts).unwrap_err();
     let IntegrateError::Solve(err) = err else {
         panic!("expected a solve failure")
     };
@@ -264,29 +261,35 @@ fn a_failed_history_keeps_every_converged_step_and_the_committed_state_unchanged
     let mut opts10 = TimeOptions::new(Scheme::Newton, 10.0);
     opts10.jump_increments = 1;
     opts10.newton.max_iterations = 8;
-    let reference = integrate(&asm, &ok, &opts10).unwrap();
+    let reference = integrate(&problem, &ok, &opts10).unwrap();
     assert_eq!(err.converged.points.len(), reference.points.len());
-    assert_eq!(err.converged.history, reference.history, "bit-for-bit");
+    type State = <Prony<f64, 4> as ConstitutiveLaw<f64, 3>>::State;
+    let states = |h| problem.states::<State>(h, 0).expect("the Prony states").to_vec();
+    assert_eq!(
+        states(&err.converged.history),
+        states(&reference.history),
+        "bit-for-bit"
+    );
     assert_eq!(
         err.converged.points.last().unwrap().u,
         reference.points.last().unwrap().u
     );
     // and a step solved and discarded leaves the history as it was (it is only ever read)
-    let before = reference.history.clone();
-    let _ = asm.evaluate_step(
+    let before = states(&reference.history);
+    let _ = problem.evaluate_step(
         &reference.points.last().unwrap().u,
         1e5,
         &reference.history,
         1.0,
     );
     let _ = Evolution::advance(
-        &asm,
+        &problem,
         &reference.points.last().unwrap().u,
         1e5,
         &reference.history,
         1.0,
     );
-    assert_eq!(before, reference.history);
+    assert_eq!(before, states(&reference.history));
 }
 
 #[test]
@@ -325,13 +328,12 @@ fn bad_viscoelastic_and_time_input_is_a_typed_error() {
         LoadHistory::new(vec![(0.0, 0.0), (f64::NAN, 1.0)]),
         Err(TimeInputError::NotFinite { index: 1, .. })
     ));
-    let model = creep::window::<f64>(6, (4, 3)).unwrap();
-    let asm = Assembler::new(&model).unwrap();
+    let (problem, _) = creep::window::<f64>(6, (4, 3)).unwrap();
     let load = LoadHistory::step_and_hold(100.0).unwrap();
     for dt in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let mut opts = TimeOptions::new(Scheme::Newton, 10.0);
         opts.first_step = dt;
-        match integrate(&asm, &load, &opts) {
+        match integrate(&problem, &load, &opts) {
             Err(IntegrateError::Input(TimeInputError::NonPositive { name, .. })) => {
                 assert!(name.contains("Δt"))
             }

@@ -15,7 +15,7 @@ use dualfem::membrane::mesh::TriMesh;
 use dualfem::membrane::{Axisym2Error, Bar2Error, Tri3Error};
 use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};
 use dualfem::model::{BuildError, Dof, Layout, Model, ModelBuilder, Problem, XYZ};
-use dualfem::shell::{CapMesh, Edge, LinearElastic};
+use dualfem::shell::{LinearElastic, ShellMeridian};
 use dualfem::solve::{load_control, Equilibrium, NewtonOptions, Path};
 use nalgebra::Vector3;
 use proptest::prelude::*;
@@ -159,25 +159,41 @@ proptest! {
         pressure in maybe_bad(0.1, 10.0),
         lambda in maybe_bad(0.1, 1.0),
     ) {
-        let mesh = CapMesh::<f64>::spherical(31.57, h, 0.6, n, 1.0, Edge::Clamped, n_xi, n_eta);
+        let cap = ShellMeridian::<f64>::spherical(31.57, h, 0.6, n, 1.0, (n_xi, n_eta));
         let rule = |k: usize| (1..=dualfem::shell::element::MAX_GAUSS_POINTS).contains(&k);
-        prop_assert_eq!(mesh.is_ok(), valid(h) && n > 0 && rule(n_xi) && rule(n_eta));
-        let Ok(mesh) = mesh else { return Ok(()) };
+        prop_assert_eq!(cap.is_ok(), valid(h) && n > 0 && rule(n_xi) && rule(n_eta));
+        let Ok(mut cap) = cap else { return Ok(()) };
         let material = LinearElastic::new(young, nu);
         prop_assert_eq!(material.is_ok(), valid(young) && nu > -1.0 && nu < 0.5);
         let Ok(material) = material else { return Ok(()) };
-        let mut constraints = mesh.constraints.clone();
-        constraints.extend(extra);
-        let model = Model {
-            x_ref: mesh.x_ref.clone(),
-            elements: mesh.elements,
-            connectivity: mesh.connectivity,
-            material,
-            pressure: -pressure,
-            constraints,
-        };
-        let Ok(asm) = Assembler::new(&model) else { return Ok(()) };
-        exercise(&asm, lambda)?;
+        // each extra support a node set of one node (possibly out of range: a typed error)
+        let nodes = cap.mesh.nodes.len();
+        let mut named = Vec::new();
+        for (i, &(d, v)) in extra.iter().enumerate() {
+            let name = format!("extra{i}");
+            match cap.mesh.add_node_set(&name, vec![d / 3]) {
+                Ok(()) => named.push((name, [Dof::R, Dof::Z, Dof::Rotation][d % 3], v)),
+                Err(e) => {
+                    prop_assert!(d / 3 >= nodes, "{e}");
+                    prop_assert!(matches!(e, MeshError::SetOutOfRange { .. }), "{e}");
+                    return Ok(());
+                }
+            }
+        }
+        let inputs_ok = pressure.is_finite() && extra.iter().all(|&(_, v)| v.is_finite());
+        let mut b = Model::builder(&cap.mesh)
+            .shell("cap", "all", material, &cap.section)
+            .fix("apex", &[Dof::R, Dof::Rotation])
+            .fix("edge", &[Dof::R, Dof::Z, Dof::Rotation])
+            .follower_pressure("all", -pressure);
+        for (name, dof, v) in &named {
+            b = b.prescribe(name, *dof, *v);
+        }
+        let problem = b.build();
+        // a random support that conflicts with the apex or edge may also be refused
+        prop_assert!(inputs_ok || problem.is_err());
+        let Ok(problem) = problem else { return Ok(()) };
+        exercise(&problem, lambda)?;
     }
 }
 

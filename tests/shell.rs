@@ -1,14 +1,13 @@
 //! Shells of revolution (Larsen & Popov): element tests (rigid motions, constant states, Gauss
 //! rule, locking), the linear closed form, and the scenes against the exact shallow-shell
 //! solution and the paper.
-use dualfem::assemble::Assembler;
 use dualfem::exact::reissner_cap::{
     CapWindow, ReissnerCap, ReissnerOptions, ShellModel, SphericalCap,
 };
 use dualfem::exact::shallow_cap::{cap_limit_load, CapEdge, CapOptions};
-use dualfem::model::Model;
+use dualfem::model::{Dof, Model, PressureKind, Problem};
 use dualfem::scenes::cap::{self, Method, Params};
-use dualfem::shell::{CapMesh, Edge, LinearElastic, PressureKind, Shell4, ShellNode};
+use dualfem::shell::{Edge, LinearElastic, Shell4, ShellMeridian, ShellNode};
 use dualfem::solve::{load_control, CriticalKind, Equilibrium, NewtonOptions};
 use nalgebra::SVector;
 
@@ -166,40 +165,43 @@ fn constant_bending_state_of_a_plate() {
     }
 }
 
-/// A hemisphere (apex to equator) of radius R under internal pressure p, linear regime.
+/// A hemisphere (apex to equator) of radius R under internal pressure p, linear regime: the
+/// equator's radial displacement.
 fn pressurised_hemisphere(n: usize, radius: f64, h: f64, p: f64) -> f64 {
-    let mesh = CapMesh::<f64>::spherical(
-        radius,
-        h,
-        std::f64::consts::FRAC_PI_2,
-        n,
-        1.0,
-        Edge::Clamped,
-        4,
-        3,
-    )
-    .unwrap();
-    // equator: symmetry plane (w = 0, α = 0), radial motion free: drop the edge's u constraint
-    let last = 3 * (mesh.nodes - 1);
-    let constraints: Vec<(usize, f64)> = mesh
-        .constraints
-        .iter()
-        .copied()
-        .filter(|&(d, _)| d != last)
-        .collect();
-    let m = LinearElastic::new(1e6, 0.3).unwrap();
-    let model = Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: m,
-        pressure: p,
-        constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let path = load_control(&asm, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
-    let u = &path.steps[0].u;
-    u[asm.dofs.equation[last].unwrap()]
+    let cap =
+        ShellMeridian::<f64>::spherical(radius, h, std::f64::consts::FRAC_PI_2, n, 1.0, GAUSS)
+            .unwrap();
+    // equator: symmetry plane (w = 0, α = 0), radial motion free
+    let problem = Model::builder(&cap.mesh)
+        .shell(
+            "sphere",
+            "all",
+            LinearElastic::new(1e6, 0.3).unwrap(),
+            &cap.section,
+        )
+        .fix("apex", &[Dof::R, Dof::Rotation])
+        .fix("edge", &[Dof::Z, Dof::Rotation])
+        .follower_pressure("all", p)
+        .build()
+        .unwrap();
+    let path = load_control(&problem, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
+    problem.displacement("edge", &path.steps[0].u, 1.0).unwrap()[0][0]
+}
+
+/// The clamped cap of `cap` (apex on the axis) in `material`, external pressure `pressure`
+/// (follower) at λ = 1.
+fn clamped_cap(
+    cap: &ShellMeridian<f64>,
+    material: LinearElastic<f64>,
+    pressure: f64,
+) -> Problem<f64> {
+    Model::builder(&cap.mesh)
+        .shell("cap", "all", material, &cap.section)
+        .fix("apex", &[Dof::R, Dof::Rotation])
+        .fix("edge", &[Dof::R, Dof::Z, Dof::Rotation])
+        .follower_pressure("all", -pressure)
+        .build()
+        .unwrap()
 }
 
 #[test]
@@ -532,22 +534,13 @@ fn follower_and_dead_pressure_differ_and_the_follower_system_is_symmetric() {
         "{follower} {dead}"
     );
     // assembled follower tangent of a clamped cap: symmetric (pressure × volume is a potential)
-    let mesh =
-        CapMesh::<f64>::spherical(31.57, 2.5, 36f64.to_radians(), 6, 1.0, Edge::Clamped, 4, 3)
-            .unwrap();
-    let model = Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: LinearElastic::new(4.5e5, 0.35).unwrap(),
-        pressure: -1000.0,
-        constraints: mesh.constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let u: Vec<f64> = (0..asm.n())
+    let cap =
+        ShellMeridian::<f64>::spherical(31.57, 2.5, 36f64.to_radians(), 6, 1.0, GAUSS).unwrap();
+    let problem = clamped_cap(&cap, LinearElastic::new(4.5e5, 0.35).unwrap(), 1000.0);
+    let u: Vec<f64> = (0..problem.n())
         .map(|i| 0.05 * (i as f64 * 0.37).sin())
         .collect();
-    let ev = asm.evaluate(&u, 1.0).unwrap();
+    let ev = problem.evaluate(&u, 1.0).unwrap();
     assert!(dualfem::solve::asymmetry(&ev.tangent) < 1e-11);
 }
 
@@ -581,21 +574,24 @@ fn general_meridian_open_cylinder_under_internal_pressure() {
             h,
         })
         .collect();
-    let mesh = CapMesh::meridian(nodes, false, Edge::Hinged, 4, 3).unwrap();
-    let m = LinearElastic::new(e, 0.3).unwrap();
+    let tube = ShellMeridian::from_nodes(&nodes, GAUSS).unwrap();
     // the meridian runs +z, so its normal (−z′, r′) points inward (θ = π): internal pressure is
     // negative here
-    let model = Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: m,
-        pressure: -p,
-        constraints: mesh.constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let path = load_control(&asm, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
-    let delta = path.steps[0].u[asm.dofs.equation[0].unwrap()];
+    let problem = Model::builder(&tube.mesh)
+        .shell(
+            "tube",
+            "all",
+            LinearElastic::new(e, 0.3).unwrap(),
+            &tube.section,
+        )
+        .fix("end", &[Dof::R, Dof::Z])
+        .follower_pressure("all", -p)
+        .build()
+        .unwrap();
+    let path = load_control(&problem, &[1.0], &NewtonOptions::for_precision::<f64>()).unwrap();
+    let delta = problem
+        .displacement("start", &path.steps[0].u, 1.0)
+        .unwrap()[0][0];
     let exact = p * r * r / (e * h);
     assert!((delta / exact - 1.0).abs() < 2e-3, "{delta} vs {exact}");
 }
@@ -611,36 +607,31 @@ fn graded_meridian_gives_the_same_limit_load() {
         .unwrap()
         .limits[0]
         .2;
-    let mesh = CapMesh::<f64>::spherical(
+    let cap = ShellMeridian::<f64>::spherical(
         p.radius,
         p.thickness,
         p.alpha_deg.to_radians(),
         6,
         3.0,
-        Edge::Clamped,
-        4,
-        3,
+        GAUSS,
     )
     .unwrap();
-    let lengths: Vec<f64> = mesh
-        .elements
+    let lengths: Vec<f64> = cap
+        .elements()
+        .unwrap()
         .iter()
         .map(|e| (e.nodes()[3].z - e.nodes()[0].z).hypot(e.nodes()[3].r - e.nodes()[0].r))
         .collect();
     assert!((lengths[0] / lengths[5] - 3.0).abs() < 0.05, "{lengths:?}");
-    let model = Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material: LinearElastic::new(p.young, p.nu).unwrap(),
-        pressure: -p.p_classical(),
-        constraints: mesh.constraints,
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let stop =
-        |s: &dualfem::solve::Step<f64>| -s.u[asm.dofs.equation[1].unwrap()] > 1.2 * p.thickness;
+    let problem = clamped_cap(
+        &cap,
+        LinearElastic::new(p.young, p.nu).unwrap(),
+        p.p_classical(),
+    );
+    let apex = problem.equation(0, Dof::Z).unwrap();
+    let stop = |s: &dualfem::solve::Step<f64>| -s.u[apex] > 1.2 * p.thickness;
     let path = dualfem::solve::arc_length(
-        &asm,
+        &problem,
         &dualfem::solve::ArcLengthOptions::new(0.02, 1e3, &stop),
     )
     .unwrap();

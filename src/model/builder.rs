@@ -5,9 +5,12 @@
 //! ```
 //! A **part** is a cell set with an element kind, a law and a section: membrane triangles
 //! ([`ModelBuilder::membrane`] on a triangle set), axisymmetric frusta (the same call on a set of
-//! segments of a meridian), bars ([`ModelBuilder::bars`]). The law's type must fit the kind —
-//! a membrane takes a [`ConstitutiveLaw<F, 3>`] of the membrane strain, a bar an [`AxialEnergy`]
-//! — so a law that does not fit is a compile error. Several parts share the nodes and their dofs.
+//! segments of a meridian), bars ([`ModelBuilder::bars`]), the cubic shell of revolution
+//! ([`ModelBuilder::shell`] on a set of cubic segments, with a [`ShellSection`]). The law's type
+//! must fit the kind — a membrane or a shell takes a [`ConstitutiveLaw<F, 3>`] of its strain
+//! vector, a bar an [`AxialEnergy`] — so a law that does not fit is a compile error (the types
+//! cannot tell a membrane's strain from a shell's: both are three components). Several parts
+//! share the nodes and their dofs.
 //!
 //! **Supports** act on the nodes of a set (a node set, an edge set's nodes, or a cell set's
 //! nodes) by component ([`Dof`]): fixed ([`ModelBuilder::fix`]), prescribed to λ·ū
@@ -17,7 +20,9 @@
 //! the assembler (`Assembler::with_frames`) and fixes the normal component in them.
 //!
 //! **Loads** act on sets too, each at load factor λ times its magnitude: follower pressure on a
-//! cell set of membranes ([`ModelBuilder::follower_pressure`]), nodal forces on the nodes of a
+//! cell set of membranes or shells ([`ModelBuilder::follower_pressure`]), dead pressure
+//! ([`ModelBuilder::dead_pressure`]), either by [`PressureKind`] ([`ModelBuilder::pressure`]),
+//! nodal forces on the nodes of a
 //! set and edge forces per unit length on an edge set. A pressure on a part of a part's cells
 //! splits that part into the pressurised and the unloaded cells.
 //!
@@ -36,6 +41,9 @@ use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
 use crate::mesh::{CellKind, Mesh, MeshError};
 use crate::parts::{NamedPart, Part, Parts, PartsError};
 use crate::scalar::Float;
+use crate::shell::mesh::shell_elements;
+use crate::shell::pressure::shell_load;
+use crate::shell::{SectionError, ShellError, ShellSection};
 use nalgebra::{SVector, Vector3};
 use std::collections::BTreeMap;
 
@@ -119,6 +127,16 @@ pub enum BuildError {
         cell: usize,
         source: Axisym2Error,
     },
+    /// A cubic shell element of a part cannot be built.
+    #[error("part `{part}`, cubic segment {cell}: {source}")]
+    Shell {
+        part: String,
+        cell: usize,
+        source: ShellError,
+    },
+    /// A shell part's section does not fit the mesh.
+    #[error("part `{part}`: {source}")]
+    Section { part: String, source: SectionError },
     /// A bar of a part cannot be built.
     #[error("part `{part}`, bar {cell}: {source}")]
     Bar {
@@ -132,6 +150,17 @@ pub enum BuildError {
     /// The parts cannot be summed.
     #[error(transparent)]
     Parts(#[from] PartsError),
+}
+
+/// How a pressure acts as the structure deforms.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PressureKind {
+    /// Normal to the deformed surface, on its current area (O&K Eq. 9, L&P Eq. 32): a load
+    /// stiffness, non-symmetric where the loaded boundary is free.
+    #[default]
+    Follower,
+    /// The reference load, fixed in magnitude and direction: no load stiffness.
+    Dead,
 }
 
 /// What the builder has resolved when the parts are built: the common dofs, supports and frames.
@@ -323,6 +352,64 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         self.push_part(name, set, kind, Layout::Spatial, false, factory)
     }
 
+    /// A part of cubic shell-of-revolution elements (Larsen & Popov §5–6, `Shell4`) on the cubic
+    /// segments of `set`, each node's normal angle and thickness and the Gauss rule from
+    /// `section`, with a law on the shell's strain vector (E_ss, E_θθ, E_st) — linear elastic
+    /// (Eq. 7), a Prony series (Eqs. 11–16), a user's energy. The nodes carry (u, w, α)
+    /// ([`Layout::Shell`]: [`Dof::R`], [`Dof::Z`], [`Dof::Rotation`]).
+    pub fn shell<M>(mut self, name: &str, set: &str, law: M, section: &ShellSection<F>) -> Self
+    where
+        M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+        M::State: 'static,
+    {
+        let kind = match self.mesh.cell_set(set) {
+            Ok(s) => s.kind,
+            Err(e) => {
+                self.fail(e.into());
+                return self;
+            }
+        };
+        if kind != CellKind::Cubic {
+            self.fail(BuildError::WrongCells {
+                part: name.to_string(),
+                set: set.to_string(),
+                kind,
+                call: "shell",
+                needs: "cubic segments",
+            });
+            return self;
+        }
+        if let Err(source) = section.check(self.mesh.nodes.len()) {
+            self.fail(BuildError::Section {
+                part: name.to_string(),
+                source,
+            });
+            return self;
+        }
+        let mesh = self.mesh;
+        let section = section.clone();
+        let factory: Factory<'a, F> =
+            Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
+                let elements =
+                    shell_elements(mesh, &section, cells).map_err(|(cell, source)| {
+                        BuildError::Shell {
+                            part: part.to_string(),
+                            cell,
+                            source,
+                        }
+                    })?;
+                let connectivity = cells
+                    .iter()
+                    .map(|&cell| {
+                        let nodes = mesh.cubics[cell];
+                        std::array::from_fn(|d| 3 * nodes[d / 3] + d % 3)
+                    })
+                    .collect();
+                finish_with_mass(c, part, elements, connectivity, law.clone(), p)
+            });
+        self.push_part(name, set, kind, Layout::Shell, true, factory)
+    }
+
     fn push_part(
         mut self,
         name: &str,
@@ -435,23 +522,34 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         self
     }
 
-    /// A follower pressure of magnitude `p` at λ = 1 on the membrane cells of `set` (acting on
-    /// the side of each triangle's right-handed normal; on a meridian, on its left as it runs
-    /// from start to end). Several pressures on the same cells add.
+    /// A follower pressure of magnitude `p` at λ = 1 on the membrane or shell cells of `set`
+    /// (acting on the side of each triangle's right-handed normal; on a meridian of frusta or
+    /// cubic shell segments, on its left, (−z′, r′), as it runs from start to end — for a shell
+    /// its current midsurface, L&P Eq. 32). Several pressures on the same cells add.
     pub fn follower_pressure(mut self, set: &str, p: f64) -> Self {
         self.pressures.push((set.to_string(), p));
         self
     }
 
-    /// A dead pressure of magnitude `p` at λ = 1 on the cells of `set` (triangles or meridian
-    /// segments, on the same side as [`Self::follower_pressure`]): the follower load of the
-    /// *reference* geometry, λ·p·A·n/3 per triangle node (O&K Eqs. 89–94 at x = X; the two-point
-    /// Gauss load of a frustum), fixed in magnitude and direction, so it adds no load stiffness.
+    /// A dead pressure of magnitude `p` at λ = 1 on the cells of `set` (triangles, meridian
+    /// segments or cubic shell segments, on the same side as [`Self::follower_pressure`]): the
+    /// follower load of the *reference* geometry, λ·p·A·n/3 per triangle node (O&K Eqs. 89–94 at
+    /// x = X; the two-point Gauss load of a frustum; L&P Eq. 32 on the reference midsurface of a
+    /// shell), fixed in magnitude and direction, so it adds no load stiffness.
     /// The share of held dofs goes to the reaction. The cells need belong to no part: a dead load
     /// is a nodal load, and it is assembled once, in f64, when the problem is built.
     pub fn dead_pressure(mut self, set: &str, p: f64) -> Self {
         self.dead_pressures.push((set.to_string(), p));
         self
+    }
+
+    /// A pressure of magnitude `p` at λ = 1 on the cells of `set`, follower
+    /// ([`Self::follower_pressure`]) or dead ([`Self::dead_pressure`]) as `kind` says.
+    pub fn pressure(self, set: &str, p: f64, kind: PressureKind) -> Self {
+        match kind {
+            PressureKind::Follower => self.follower_pressure(set, p),
+            PressureKind::Dead => self.dead_pressure(set, p),
+        }
     }
 
     /// A force (components in the layout's order: (x, y, z) or (r, z)) at λ = 1 on every node
@@ -611,10 +709,18 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             frames.push((k * n, k * n + 1, F::of(angle)));
         }
         let constraints: Vec<(usize, F)> = held.iter().map(|(&d, (v, _))| (d, F::of(*v))).collect();
+        // the reference of a shell node's rotation is zero, whatever the mesh's third coordinate
+        let third = |p: &Vector3<F>| {
+            if layout == Layout::Shell {
+                F::zero()
+            } else {
+                p.z
+            }
+        };
         let x_ref: Vec<F> = mesh
             .nodes
             .iter()
-            .flat_map(|p| [p.x, p.y, p.z].into_iter().take(k))
+            .flat_map(|p| [p.x, p.y, third(p)].into_iter().take(k))
             .collect();
         // loads on nodes
         let mut loads: BTreeMap<usize, f64> = BTreeMap::new();
@@ -629,10 +735,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 }
                 if v != 0.0 {
                     if held.contains_key(&(k * n + c)) {
-                        let dof = match layout {
-                            Layout::Spatial => [Dof::X, Dof::Y, Dof::Z][c],
-                            Layout::Meridian => [Dof::R, Dof::Z][c],
-                        };
+                        let dof = layout.components()[c];
                         return Err(BuildError::ForceOnSupport {
                             set: set.to_string(),
                             node: n,
@@ -694,10 +797,25 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                         add(&[2 * a, 2 * a + 1, 2 * b, 2 * b + 1], q.as_slice());
                     }
                 }
+                (CellKind::Cubic, Layout::Shell) => {
+                    for &c in &cs.cells {
+                        let nodes = mesh.cubics[c];
+                        let x = SVector::<f64, 12>::from_fn(|i, _| {
+                            if i % 3 == 2 {
+                                0.0
+                            } else {
+                                mesh.position(nodes[i / 3])[i % 3]
+                            }
+                        });
+                        let q = shell_load(*p, &x);
+                        let dofs: [usize; 12] = std::array::from_fn(|i| 3 * nodes[i / 3] + i % 3);
+                        add(&dofs, q.as_slice());
+                    }
+                }
                 _ => {
                     return Err(BuildError::Pressure {
                         set: set.clone(),
-                        reason: "a dead pressure needs triangles (spatial) or segments (meridian)",
+                        reason: "a dead pressure needs triangles (spatial), segments (meridian) or cubic segments (shell)",
                     })
                 }
             }

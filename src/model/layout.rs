@@ -26,6 +26,9 @@ pub enum Layout {
     Spatial,
     /// (r, z) per node: axisymmetric membrane frusta.
     Meridian,
+    /// (u, w, α) per node — radial and axial displacement and the director rotation: the cubic
+    /// shell of revolution (Larsen & Popov Eq. 18).
+    Shell,
 }
 
 impl Layout {
@@ -34,6 +37,7 @@ impl Layout {
         match self {
             Layout::Spatial => 3,
             Layout::Meridian => 2,
+            Layout::Shell => 3,
         }
     }
 
@@ -45,7 +49,19 @@ impl Layout {
             (Layout::Spatial, Dof::Z) => Some(2),
             (Layout::Meridian, Dof::R) => Some(0),
             (Layout::Meridian, Dof::Z) => Some(1),
+            (Layout::Shell, Dof::R) => Some(0),
+            (Layout::Shell, Dof::Z) => Some(1),
+            (Layout::Shell, Dof::Rotation) => Some(2),
             _ => None,
+        }
+    }
+
+    /// The components of a node, in the layout's order.
+    pub fn components(self) -> &'static [Dof] {
+        match self {
+            Layout::Spatial => &XYZ,
+            Layout::Meridian => &[Dof::R, Dof::Z],
+            Layout::Shell => &[Dof::R, Dof::Z, Dof::Rotation],
         }
     }
 }

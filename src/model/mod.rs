@@ -7,7 +7,7 @@ pub mod fields;
 pub mod layout;
 pub mod problem;
 
-pub use builder::{BuildError, ModelBuilder};
+pub use builder::{BuildError, ModelBuilder, PressureKind};
 pub use layout::{Dof, Layout, XYZ};
 pub use problem::{Problem, ProblemError};
 

@@ -4,11 +4,11 @@
 //!
 //! The load is given as q = p/p_cl with p_cl = 2E h²/(R²√(3(1−ν²))), the classical buckling
 //! pressure of the complete sphere; the geometry by λ = [12(1−ν²)]^{1/4} α √(R/h).
-use crate::assemble::Assembler;
-use crate::model::Model;
+use crate::material::ConstitutiveLaw;
+use crate::model::{Dof, Model, PressureKind, Problem};
 use crate::scalar::Float;
 use crate::scenes::SceneError;
-use crate::shell::{CapMesh, Edge, LinearElastic, PressureKind};
+use crate::shell::{Edge, LinearElastic, ShellMeridian};
 use crate::solve::{arc_length, load_reversal, ArcLengthOptions, CriticalKind, Step};
 
 /// Gauss rule of the cubic element (n_ξ × n_η): 4 × 3 integrates the PMMA cap's limit load to
@@ -37,7 +37,7 @@ pub struct Params {
     pub edge: Edge,
     /// Trace until the apex deflection reaches this many thicknesses.
     pub max_w_over_h: f64,
-    /// Follower (Eq. 9) or dead pressure.
+    /// Follower (Eq. 9) or dead pressure (the reference load, for comparison).
     pub pressure: PressureKind,
 }
 
@@ -149,47 +149,58 @@ pub enum Method {
     LoadReversal { dq: f64 },
 }
 
-/// The cap as a model of `n` shell elements with Gauss rule `gauss`, material `material`, the
-/// follower or dead pressure of `p`, and external pressure `pressure` at load factor 1 (a
-/// positive value pushes against the outward normal (−z′, r′)).
-pub fn model_with<F: Float, M>(
+/// The components held at the cap's edge: u = w = 0, and α = 0 if clamped.
+pub fn edge_dofs(edge: Edge) -> &'static [Dof] {
+    match edge {
+        Edge::Clamped => &[Dof::R, Dof::Z, Dof::Rotation],
+        Edge::Hinged => &[Dof::R, Dof::Z],
+    }
+}
+
+/// The cap as a problem of `n` shell elements with Gauss rule `gauss` on the meridian of
+/// [`ShellMeridian::spherical`], law `material`, apex on the axis (u = α = 0), the edge support
+/// of `p`, and an external pressure `pressure` at load factor 1 (a positive value pushes
+/// against the outward normal (−z′, r′)), follower or dead as `p` says. Returns the problem
+/// and the equation of the apex's axial displacement w.
+pub fn problem_with<F: Float, M>(
     p: &Params,
     n: usize,
     gauss: (usize, usize),
     material: M,
     pressure: f64,
-) -> Result<Model<F, crate::shell::Shell4<F>, M, 12>, SceneError> {
-    let mut mesh = CapMesh::<F>::spherical(
+) -> Result<(Problem<F>, usize), SceneError>
+where
+    M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
+    M::State: 'static,
+{
+    let cap = ShellMeridian::<F>::spherical(
         F::of(p.radius),
         F::of(p.thickness),
         F::of(p.alpha_deg.to_radians()),
         n,
         1.0,
-        p.edge,
-        gauss.0,
-        gauss.1,
+        gauss,
     )?;
-    mesh.elements
-        .iter_mut()
-        .for_each(|e| e.pressure = p.pressure);
-    Ok(Model {
-        x_ref: mesh.x_ref,
-        elements: mesh.elements,
-        connectivity: mesh.connectivity,
-        material,
-        pressure: F::of(-pressure),
-        constraints: mesh.constraints,
-    })
+    let problem = Model::builder(&cap.mesh)
+        .shell("cap", "all", material, &cap.section)
+        .fix("apex", &[Dof::R, Dof::Rotation])
+        .fix("edge", edge_dofs(p.edge))
+        .pressure("all", -pressure, p.pressure)
+        .build()?;
+    let apex_w = problem
+        .equation(0, Dof::Z)
+        .ok_or(SceneError::Path("apex w is fixed".into()))?;
+    Ok((problem, apex_w))
 }
 
 /// The elastic cap of `n` elements loaded by p_cl·λ (so that λ = q = p/p_cl).
-pub fn model<F: Float>(
+pub fn problem<F: Float>(
     p: &Params,
     n: usize,
     gauss: (usize, usize),
-) -> Result<Model<F, crate::shell::Shell4<F>, LinearElastic<F>, 12>, SceneError> {
+) -> Result<(Problem<F>, usize), SceneError> {
     let m = LinearElastic::new(F::of(p.young), F::of(p.nu))?;
-    model_with(p, n, gauss, m, p.p_classical())
+    problem_with(p, n, gauss, m, p.p_classical())
 }
 
 /// Trace a cap of `n` elements with `gauss` = (n_ξ, n_η) points per element.
@@ -199,9 +210,7 @@ pub fn run<F: Float>(
     gauss: (usize, usize),
     method: Method,
 ) -> Result<CapPath, SceneError> {
-    let model = model::<F>(p, n, gauss)?;
-    let asm = Assembler::new(&model)?;
-    let w_apex = asm.dofs.equation[1].expect("apex w is free");
+    let (problem, w_apex) = problem::<F>(p, n, gauss)?;
     let h = p.thickness;
     let wh = move |u: &[F]| -u[w_apex].as_f64() / h;
     let stop = |s: &Step<F>| wh(&s.u) >= p.max_w_over_h;
@@ -209,9 +218,9 @@ pub fn run<F: Float>(
         Method::ArcLength => {
             let mut opts = ArcLengthOptions::new(F::of(0.02), F::of(1e3), &stop);
             opts.max_step_ratio = 3.0;
-            arc_length(&asm, &opts)
+            arc_length(&problem, &opts)
         }
-        Method::LoadReversal { dq } => load_reversal(&asm, F::of(dq), 20_000, &stop),
+        Method::LoadReversal { dq } => load_reversal(&problem, F::of(dq), 20_000, &stop),
     }
     .map_err(SceneError::from)?;
     let points = std::iter::once((0.0, 0.0))

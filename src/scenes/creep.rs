@@ -10,13 +10,11 @@
 //! states (4.5·10⁵ psi): the table is the paper's least-squares fit, rounded. We use the table as
 //! printed, so "our instantaneous upper critical pressure" is that of E(0) = 4.5082·10⁵ psi.
 //! The pressure is applied in 12 increments at t = 0 and held.
-use crate::assemble::Assembler;
 use crate::material::Prony;
-use crate::model::Model;
+use crate::model::Problem;
 use crate::scalar::Float;
 use crate::scenes::cap::Params;
 use crate::scenes::SceneError;
-use crate::shell::Shell4;
 use crate::solve::{
     arc_length, integrate, ArcLengthOptions, CriticalKind, LoadHistory, Scheme, Step, TimeOptions,
 };
@@ -42,19 +40,19 @@ pub fn pmma_law<F: Float>() -> Result<Prony<F, 4>, SceneError> {
     )?)
 }
 
-/// The window as a model: `n` elements, Gauss rule (n_ξ, n_η), external pressure of 1 psi at
-/// load factor 1 (so the load factor is the pressure in psi).
+/// The window as a problem: `n` elements, Gauss rule (n_ξ, n_η), external pressure of 1 psi at
+/// load factor 1 (so the load factor is the pressure in psi). Returns the problem and the
+/// equation of the apex's axial displacement.
 pub fn window<F: Float>(
     n: usize,
     gauss: (usize, usize),
-) -> Result<Model<F, Shell4<F>, Prony<F, 4>, 12>, SceneError> {
-    super::cap::model_with(&Params::pmma(), n, gauss, pmma_law()?, 1.0)
+) -> Result<(Problem<F>, usize), SceneError> {
+    super::cap::problem_with(&Params::pmma(), n, gauss, pmma_law()?, 1.0)
 }
 
-/// Apex displacement, in, positive inward (the apex w is global dof 1).
-pub fn apex_w<F: Float>(asm: &Assembler<'_, F, Shell4<F>, Prony<F, 4>, 12>, u: &[F]) -> f64 {
-    let eq = asm.dofs.equation[1].expect("apex w is free");
-    -u[eq].as_f64()
+/// Apex displacement, in, positive inward, from the apex w's equation `apex` ([`window`]).
+pub fn apex_w<F: Float>(apex: usize, u: &[F]) -> f64 {
+    -u[apex].as_f64()
 }
 
 /// The instantaneous upper critical pressure (psi) of the window in the virgin state, with the
@@ -63,12 +61,11 @@ pub fn instantaneous_upper_critical<F: Float>(
     n: usize,
     gauss: (usize, usize),
 ) -> Result<f64, SceneError> {
-    let model = window::<F>(n, gauss)?;
-    let asm = Assembler::new(&model)?;
-    let stop = |s: &Step<F>| apex_w(&asm, &s.u) > 4.0 * Params::pmma().thickness;
+    let (problem, apex) = window::<F>(n, gauss)?;
+    let stop = |s: &Step<F>| apex_w(apex, &s.u) > 4.0 * Params::pmma().thickness;
     let mut opts = ArcLengthOptions::new(F::of(20.0), F::of(1e5), &stop);
     opts.max_step_ratio = 3.0;
-    let path = arc_length(&asm, &opts).map_err(SceneError::from)?;
+    let path = arc_length(&problem, &opts).map_err(SceneError::from)?;
     path.critical
         .iter()
         .find(|c| c.kind == CriticalKind::LimitMaximum)
@@ -159,11 +156,10 @@ pub fn creep<F: Float>(
     scheme: Scheme,
     run: &CreepRun,
 ) -> Result<CreepCurve, SceneError> {
-    let model = window::<F>(run.elements, run.gauss)?;
-    let asm = Assembler::new(&model)?;
+    let (problem, apex) = window::<F>(run.elements, run.gauss)?;
     let h = Params::pmma().thickness;
     let load = LoadHistory::step_and_hold(pressure).map_err(SceneError::from)?;
-    let stop = |p: &crate::solve::TimePoint<F>| apex_w(&asm, &p.u) > SNAPPED_W_OVER_H * h;
+    let stop = |p: &crate::solve::TimePoint<F>| apex_w(apex, &p.u) > SNAPPED_W_OVER_H * h;
     let mut opts = TimeOptions::new(scheme, run.t_end);
     opts.steps_per_decade = run.steps_per_decade;
     opts.first_step = run.first_step;
@@ -171,17 +167,17 @@ pub fn creep<F: Float>(
     opts.stop = Some(&stop);
     // a one-correction scheme may drive the shell into an inverted state after its oscillation
     // (the state no longer a shell: det F ≤ 0); its history up to there is kept and reported
-    let (hist, stopped) = match integrate(&asm, &load, &opts) {
+    let (hist, stopped) = match integrate(&problem, &load, &opts) {
         Ok(h) => (h, None),
         Err(crate::solve::IntegrateError::Solve(e)) if scheme != Scheme::Newton => {
-            (e.converged, Some(e.source))
+            (e.converged, Some(super::element_terms(e.source)?))
         }
         Err(e) => return Err(e.into()),
     };
     let points: Vec<(f64, f64)> = hist
         .points
         .iter()
-        .map(|p| (p.t, apex_w(&asm, &p.u)))
+        .map(|p| (p.t, apex_w(apex, &p.u)))
         .collect();
     let outcome = match (scheme, hist.snaps.first()) {
         (Scheme::Newton, Some(s)) => Outcome::Snap(s.t + 0.5 * s.dt_fail),

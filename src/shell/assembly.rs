@@ -1,15 +1,17 @@
 //! The shell in assembly: the [`Element`] adapter that joins the kernel ([`super::element`]) to
-//! its pressure load ([`super::pressure`], follower or dead) and passes the kernel's own error
-//! up ([`ShellError`]).
+//! its follower pressure load ([`super::pressure`], Eq. 32 with the load stiffness of
+//! Eqs. 9–10) and passes the kernel's own error up ([`ShellError`]). A dead pressure is a nodal
+//! load of the reference geometry, assembled once by the model builder
+//! ([`crate::model::ModelBuilder::dead_pressure`]).
 use crate::discrete::Element;
 use crate::material::ConstitutiveLaw;
 use crate::scalar::Float;
-use crate::shell::pressure::{shell_load, shell_load_and_stiffness};
-use crate::shell::{PressureKind, Shell4, ShellError};
+use crate::shell::pressure::shell_load_and_stiffness;
+use crate::shell::{Shell4, ShellError};
 use nalgebra::{SMatrix, SVector};
 
 /// The shell in assembly: any law on the shell's strain vector, one history record per
-/// quadrature point; its pressure a follower or a dead load ([`Shell4::pressure`]).
+/// quadrature point; its pressure a follower load.
 impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 12> for Shell4<F> {
     type State = M::State;
     type Error = ShellError;
@@ -53,9 +55,6 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 12> for Shell4<F> {
         Ok(())
     }
     fn pressure_load(&self, x: &SVector<F, 12>) -> (SVector<F, 12>, SMatrix<F, 12, 12>) {
-        match self.pressure {
-            PressureKind::Follower => shell_load_and_stiffness(F::one(), x),
-            PressureKind::Dead => (shell_load(F::one(), &self.x_ref()), SMatrix::zeros()),
-        }
+        shell_load_and_stiffness(F::one(), x)
     }
 }

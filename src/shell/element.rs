@@ -129,16 +129,6 @@ struct Point<F> {
     strain_quadratic: [(F, SVector<F, 5>, SMatrix<F, 5, 5>); 3],
 }
 
-/// How a pressure on the element behaves as it deforms.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-pub enum PressureKind {
-    /// Normal to the deformed midsurface, on its current area (Eq. 9): non-symmetric stiffness.
-    #[default]
-    Follower,
-    /// Fixed nodal forces of the reference configuration (no load stiffness), for comparison.
-    Dead,
-}
-
 /// One cubic shell-of-revolution element with its quadrature.
 ///
 /// Its nodes are read through [`Shell4::nodes`] and cannot be edited after construction (the
@@ -153,8 +143,6 @@ pub struct Shell4<F: Float> {
     /// Reference nodes (private: the Gauss-point data are precomputed from them in
     /// [`Shell4::new`], so editing them would leave the element inconsistent).
     nodes: [ShellNode<F>; 4],
-    /// Follower or dead pressure.
-    pub pressure: PressureKind,
     points: Vec<Point<F>>,
 }
 
@@ -172,11 +160,7 @@ impl<F: Float> Shell4<F> {
                 points.push(Self::point(&nodes, xi, eta, wx * we)?);
             }
         }
-        Ok(Self {
-            nodes,
-            pressure: PressureKind::Follower,
-            points,
-        })
+        Ok(Self { nodes, points })
     }
 
     /// The reference nodes.

@@ -1,6 +1,6 @@
 //! The runs of the stability atlas, one function per group of cells.
 use super::models::{
-    balloon_model, balloon_reference_pressure, cap_model, disk_axisym_model,
+    balloon_model, balloon_reference_pressure, cap_problem, disk_axisym_model,
     disk_reference_pressure, open_tube_model,
 };
 use super::{classify, convergence_rate, failed_iterations, AtlasCell, Outcome, INACCURATE};
@@ -298,12 +298,10 @@ fn cap_paths(
     reference: f64,
     dq: f64,
 ) -> Result<Vec<AtlasCell>, SceneError> {
-    let model = cap_model::<f64>(p, n, (4, 3))?;
-    let asm = Assembler::new(&model)?;
-    let dof = asm.dofs.equation[1].ok_or(SceneError::Path("apex w is fixed".into()))?;
+    let (problem, dof) = cap_problem::<f64>(p, n, (4, 3))?;
     Ok(path_methods(&LimitScene {
         name,
-        sys: &asm,
+        sys: &problem,
         dof,
         sign: -1.0 / p.thickness,
         end: p.max_w_over_h,
@@ -596,10 +594,9 @@ pub fn reduced_gauss() -> Result<Vec<AtlasCell>, SceneError> {
         let method = format!("Gauss {}×{}", g.0, g.1);
         // the unloaded tangent: eigenvalues at round-off level are spurious zero-energy modes
         // (the LDLᵀ pivots do not show them: a round-off pivot passes as positive)
-        let model = cap_model::<f64>(&p, 5, g)?;
-        let asm = Assembler::new(&model)?;
-        let u0 = vec![0.0; asm.n()];
-        let spectrum = unloaded_spectrum(&asm.evaluate(&u0, 0.0)?.tangent);
+        let (problem, _) = cap_problem::<f64>(&p, 5, g)?;
+        let u0 = vec![0.0; problem.n()];
+        let spectrum = unloaded_spectrum(&problem.evaluate(&u0, 0.0)?.tangent);
         let spurious = (spectrum.zero_modes > 0).then(|| {
             format!(
                 "{} eigenvalues of the unloaded tangent below 1e-12 of its largest",

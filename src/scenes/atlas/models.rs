@@ -1,21 +1,21 @@
 //! The small models the atlas and the work–precision study run: the same geometry, material and
 //! supports as the scenes in `scenes::{cap, balloon, disk}`, built here so that the comparison
 //! can pick the path method, the pressure tangent and the precision itself.
-use crate::material::{LinearElastic, Mooney};
+use crate::material::Mooney;
 use crate::membrane::mesh::Meridian;
 use crate::membrane::Axisym2;
-use crate::model::Model;
+use crate::model::{Model, Problem};
 use crate::scalar::Float;
 use crate::scenes::{balloon, cap, disk, SceneError};
-use crate::shell::Shell4;
 
-/// A cap of `n` shell elements with Gauss rule `gauss`, loaded by p_cl·λ (λ = q = p/p_cl).
-pub fn cap_model<F: Float>(
+/// A cap of `n` shell elements with Gauss rule `gauss`, loaded by p_cl·λ (λ = q = p/p_cl), and
+/// the equation of its apex w.
+pub fn cap_problem<F: Float>(
     p: &cap::Params,
     n: usize,
     gauss: (usize, usize),
-) -> Result<Model<F, Shell4<F>, LinearElastic<F>, 12>, SceneError> {
-    cap::model(p, n, gauss)
+) -> Result<(Problem<F>, usize), SceneError> {
+    cap::problem(p, n, gauss)
 }
 
 /// Half a balloon meridian of `p.elements` frusta (pole on the axis, equator in its plane), the
