@@ -1,9 +1,15 @@
 //! Bad input gets a typed error, never a panic or a NaN; failed paths keep their converged part.
+//!
+//! Structures are posed through the model builder; the errors of hand-built discrete models
+//! (indices out of range, a thickness edited past the constructor, parts that do not fit) are
+//! checked beside the discrete code, in `src/discrete/tests.rs`.
 use dualfem::assemble::Assembler;
 use dualfem::material::{MaterialError, Mooney, NeoHookean};
 use dualfem::membrane::mesh::{Meridian, TriMesh};
 use dualfem::membrane::{Tri3, Tri3Error};
-use dualfem::model::{ElementError, Model};
+use dualfem::mesh::Mesh;
+use dualfem::model::{BuildError, Dof, ElementError, Model, Problem, XYZ};
+use dualfem::parts::PartsError;
 use dualfem::solve::linear::LinearError;
 use dualfem::solve::{
     arc_length, load_control, ArcLengthOptions, Equilibrium, Evolution, LinearSolver,
@@ -76,23 +82,22 @@ fn collapsed_triangle_is_an_error_not_nan() {
 
 #[test]
 fn assembled_model_names_the_failing_element() {
-    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
-    let (elements, connectivity) = mesh.elements(0.1).unwrap();
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.0, 0.1).unwrap(),
-        pressure: 0.0,
-        constraints: vec![],
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let mesh = Mesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", Mooney::new(1.0, 0.1).unwrap(), 0.1)
+        .build()
+        .unwrap();
     // squash node 4 (the centre) onto node 0 → the triangles around it collapse
-    let mut u = vec![0.0; asm.n()];
-    u[12] = -0.5;
-    u[13] = -0.5;
-    match asm.evaluate(&u, 0.0) {
-        Err(e @ ElementError::Kernel { element, .. }) => {
+    assert_eq!(mesh.position(4), Vector3::new(0.5, 0.5, 0.0));
+    let mut u = vec![0.0; problem.n()];
+    u[problem.equation(4, Dof::X).unwrap()] = -0.5;
+    u[problem.equation(4, Dof::Y).unwrap()] = -0.5;
+    match problem.evaluate(&u, 0.0) {
+        Err(PartsError::Element {
+            part,
+            source: e @ ElementError::Kernel { element, .. },
+        }) => {
+            assert_eq!(part, "sheet");
             assert!(element < 8);
             assert!(matches!(
                 e.downcast_ref::<Tri3Error>(),
@@ -106,19 +111,15 @@ fn assembled_model_names_the_failing_element() {
 #[test]
 fn unconstrained_model_reports_a_singular_tangent() {
     // a stretched sheet with no supports at all: rigid-body modes make K singular
-    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
-    let (elements, connectivity) = mesh.elements(0.1).unwrap();
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.0, 0.1).unwrap(),
-        pressure: 0.1,
-        constraints: vec![],
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let mesh = Mesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", Mooney::new(1.0, 0.1).unwrap(), 0.1)
+        .follower_pressure("all", 0.1)
+        .build()
+        .unwrap();
+    assert_eq!(problem.n(), problem.n_dofs(), "nothing held");
     // rigid-body modes: the tangent at the start is singular and the solver says so
-    let ev = asm.evaluate(&vec![0.0; asm.n()], 1.0).unwrap();
+    let ev = problem.evaluate(&vec![0.0; problem.n()], 1.0).unwrap();
     let mut lin = LinearSolver::new();
     let res = lin
         .factor(ev.tangent.as_ref(), true)
@@ -130,28 +131,35 @@ fn unconstrained_model_reports_a_singular_tangent() {
     );
 }
 
-#[test]
-fn divergence_keeps_the_converged_part_of_the_path() {
-    // a neo-Hookean balloon has a pressure maximum: load control past it cannot converge
-    let n = 8;
+/// A quarter meridian of a neo-Hookean balloon (radius 10, thickness 0.1, C₁ = `c1`) of `n`
+/// frusta from the pole to the equator, the pole on the axis, the equator held in z, follower
+/// pressure `p`.
+fn balloon(n: usize, c1: f64, p: f64) -> Problem<f64> {
     let pts: Vec<(f64, f64)> = (0..=n)
         .map(|i| {
             let th = std::f64::consts::FRAC_PI_2 * i as f64 / n as f64;
             (10.0 * th.sin(), 10.0 * th.cos())
         })
         .collect();
-    let mer = Meridian::new(pts, 0.1).unwrap();
+    let mesh = Mesh::meridian(&pts).unwrap();
+    assert_eq!(mesh.node_set("axis").unwrap(), [0]);
+    Model::builder(&mesh)
+        .membrane("balloon", "all", NeoHookean::new(c1).unwrap(), 0.1)
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::Z])
+        .follower_pressure("all", p)
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn divergence_keeps_the_converged_part_of_the_path() {
+    // a neo-Hookean balloon has a pressure maximum: load control past it cannot converge
+    let n = 8;
     let c1 = 1.0;
     let p_max = 4.0 * 0.1 * c1 / 10.0 * 0.62; // closed-form maximum ≈ 0.62 · 4HC₁/R at λ = 7^(1/6)
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: NeoHookean::new(c1).unwrap(),
-        pressure: p_max,
-        constraints: vec![(0, 0.0), (2 * n + 1, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let asm = balloon(n, c1, p_max);
+    assert_eq!(asm.n(), 2 * (n + 1) - 2);
     let loads = [0.3, 0.6, 0.9, 1.2, 1.5];
     let err = load_control(&asm, &loads, &NewtonOptions::for_precision::<f64>())
         .expect_err("no equilibrium above the maximum");
@@ -172,7 +180,8 @@ fn divergence_keeps_the_converged_part_of_the_path() {
         other => panic!("unexpected {other}"),
     }
     // arc length passes the same maximum
-    let stop = |s: &Step<f64>| s.u[asm.dofs.equation[2 * n].unwrap()] > 10.0;
+    let equator = asm.equation(n, Dof::R).unwrap();
+    let stop = |s: &Step<f64>| s.u[equator] > 10.0;
     let path = arc_length(&asm, &ArcLengthOptions::new(0.1, 10.0, &stop)).unwrap();
     assert!(path.steps.iter().any(|s| s.lambda < 0.9) && path.critical.len() == 1);
 }
@@ -262,23 +271,27 @@ fn exact_solutions_refuse_invalid_constants() {
     assert!(balloon_pressure_maximum(1.0, 0.1, 10.0, 0.1).is_ok());
 }
 
-/// The sheet of `bad_input`'s other tests: a 2 × 2 rectangle, node 0 held, pressure p.
-fn sheet_model(thickness: f64, pressure: f64) -> Model<f64, Tri3<f64>, Mooney<f64>, 9> {
-    let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
-    let (elements, connectivity) = mesh.elements(thickness).unwrap();
-    Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.0, 0.1).unwrap(),
-        pressure,
-        constraints: vec![(0, 0.0), (1, 0.0), (2, 0.0)],
-    }
+/// The mesh of `bad_input`'s sheet: a 2 × 2 rectangle with node 0 (the corner at the origin)
+/// named `corner`.
+fn sheet_mesh() -> Mesh<f64> {
+    let mut mesh = Mesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    assert_eq!(mesh.position(0), Vector3::zeros());
+    mesh.add_node_set("corner", vec![0]).unwrap();
+    mesh
+}
+
+/// The sheet of `bad_input`'s other tests: Mooney triangles of thickness 0.1 and the law
+/// `law`, the corner held, follower pressure p.
+fn sheet(mesh: &Mesh<f64>, law: Mooney<f64>, pressure: f64) -> Result<Problem<f64>, BuildError> {
+    Model::builder(mesh)
+        .membrane("sheet", "all", law, 0.1)
+        .fix("corner", &XYZ)
+        .follower_pressure("all", pressure)
+        .build()
 }
 
 #[test]
 fn membrane_thickness_zero_negative_or_nan_is_refused() {
-    use dualfem::assemble::AssemblyError;
     use dualfem::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error};
     use nalgebra::SVector;
     let tri = [
@@ -288,6 +301,12 @@ fn membrane_thickness_zero_negative_or_nan_is_refused() {
     ];
     let mesh = TriMesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
     let pts = vec![(1.0, 0.0), (2.0, 0.0), (3.0, 0.0)];
+    // and through the builder, each named by part and cell
+    let mut sheet = Mesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
+    sheet.add_segments_on("stiffener", "y1").unwrap();
+    let meridian = Mesh::<f64>::meridian(&pts).unwrap();
+    let mooney = Mooney::new(1.0, 0.1).unwrap();
+    let steel = dualfem::material::Hookean::new(2.1e6, 0.3).unwrap();
     for h in [0.0, -0.1, f64::NAN, f64::INFINITY, -0.0] {
         let is_h = |t: f64| t == h || (t.is_nan() && h.is_nan());
         assert!(
@@ -314,51 +333,36 @@ fn membrane_thickness_zero_negative_or_nan_is_refused() {
             Bar2::new([Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0)], h),
             Err(Bar2Error::Area { .. })
         ));
-    }
-    // a thickness set directly past the constructor is caught when the model is assembled,
-    // naming the element, instead of silently flipping the internal force
-    let mut model = sheet_model(0.1, 0.1);
-    model.elements[3].thickness = -0.1;
-    match Assembler::new(&model).err() {
-        Some(AssemblyError::Element(e)) => {
-            assert_eq!(e.element(), Some(3));
-            assert!(matches!(
-                e.downcast_ref::<Tri3Error>(),
-                Some(Tri3Error::Thickness { .. })
-            ));
-        }
-        other => panic!("expected triangle 3's thickness, got {other:?}"),
-    }
-    let mut mer = Meridian::new(pts, 0.1).unwrap();
-    mer.elements[1].thickness = f64::NAN;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: NeoHookean::new(1.0).unwrap(),
-        pressure: 0.0,
-        constraints: vec![(0, 0.0)],
-    };
-    match Assembler::new(&model).err() {
-        Some(AssemblyError::Element(e)) => {
-            assert_eq!(e.element(), Some(1));
-            assert!(matches!(
-                e.downcast_ref::<Axisym2Error>(),
-                Some(Axisym2Error::Thickness { .. })
-            ));
-        }
-        other => panic!("expected frustum 1's thickness, got {other:?}"),
+        assert!(matches!(
+            Model::builder(&sheet).membrane("skin", "all", mooney, h).build().err(),
+            Some(BuildError::Triangle { part, cell: 0, source: Tri3Error::Thickness { .. } })
+                if part == "skin"
+        ));
+        assert!(matches!(
+            Model::builder(&meridian).membrane("chain", "all", mooney, h).build().err(),
+            Some(BuildError::Frustum { part, cell: 0, source: Axisym2Error::Thickness { .. } })
+                if part == "chain"
+        ));
+        assert!(matches!(
+            Model::builder(&sheet)
+                .membrane("skin", "all", mooney, 0.1)
+                .bars("stiffener", "stiffener", steel, h)
+                .build()
+                .err(),
+            Some(BuildError::Bar { part, cell: 0, source: Bar2Error::Area { .. } })
+                if part == "stiffener"
+        ));
     }
 }
 
 #[test]
 fn mass_density_zero_negative_or_nan_is_refused() {
-    use dualfem::dynamics::{MassAssembler, ModalError};
+    use dualfem::dynamics::ModalError;
     use dualfem::membrane::mass::{
         axisym2_mass, axisym2_mass_closed_form, tri3_mass, tri3_mass_closed_form,
     };
     use dualfem::membrane::Axisym2;
-    use dualfem::model::DensityError;
+    use dualfem::model::{DensityError, ProblemError};
     use nalgebra::SVector;
     let tri = Tri3::new(
         [
@@ -370,10 +374,9 @@ fn mass_density_zero_negative_or_nan_is_refused() {
     )
     .unwrap();
     let fr = Axisym2::new(SVector::<f64, 4>::new(1.0, 0.0, 2.0, 0.0), 0.1).unwrap();
-    let model = sheet_model(0.1, 0.0);
-    let asm = Assembler::new(&model).unwrap();
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
-    let u = vec![0.0; model.x_ref.len()];
+    let mesh = sheet_mesh();
+    let problem = sheet(&mesh, Mooney::new(1.0, 0.1).unwrap(), 0.0).unwrap();
+    let u = vec![0.0; problem.n()];
     for rho in [0.0, -1.0, f64::NAN, f64::INFINITY] {
         let is_rho = |d: f64| d == rho || (d.is_nan() && rho.is_nan());
         let bad = |e: Result<(), DensityError>| matches!(e, Err(DensityError { density }) if is_rho(density));
@@ -382,16 +385,11 @@ fn mass_density_zero_negative_or_nan_is_refused() {
         assert!(bad(axisym2_mass(&fr, rho).map(|_| ())));
         assert!(bad(axisym2_mass_closed_form(&fr, rho).map(|_| ())));
         assert!(matches!(
-            mass.mass(&model, rho, &u),
-            Err(ModalError::NonPositiveDensity { density }) if is_rho(density)
+            problem.mass(rho, &u, 0.0),
+            Err(ProblemError::Modal(ModalError::NonPositiveDensity { density })) if is_rho(density)
         ));
     }
-    assert!(tri3_mass(&tri, 1.0).is_ok() && mass.mass(&model, 1.0, &u).is_ok());
-    // a displacement vector of the wrong length is an error, not a panic
-    assert!(matches!(
-        mass.mass(&model, 1.0, &u[1..]),
-        Err(ModalError::Element(ElementError::Unknowns { .. }))
-    ));
+    assert!(tri3_mass(&tri, 1.0).is_ok() && problem.mass(1.0, &u, 0.0).is_ok());
 }
 
 #[test]
@@ -500,21 +498,9 @@ fn meridian_of_no_or_one_point_and_gauss_rules_out_of_range_are_refused() {
 #[test]
 fn out_of_range_indices_are_assembly_errors_not_panics() {
     use dualfem::assemble::AssemblyError;
-    use dualfem::dynamics::MassAssembler;
+    use dualfem::mesh::{MeshError, SetKind};
     use dualfem::model::DofMap;
-    use dualfem::parts::{bar_elements, Parts, PartsError};
-    let ndof = sheet_model(0.1, 0.1).x_ref.len();
-    // a constraint on a dof the model does not have
-    let mut model = sheet_model(0.1, 0.1);
-    model.constraints.push((ndof, 0.0));
-    assert_eq!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::ConstraintOutOfRange {
-            constraint: 3,
-            dof: ndof,
-            ndof
-        })
-    );
+    use dualfem::parts::bar_elements;
     assert!(matches!(
         DofMap::new(4, &[(4usize, 0.0f64)]),
         Err(AssemblyError::ConstraintOutOfRange { dof: 4, .. })
@@ -528,84 +514,51 @@ fn out_of_range_indices_are_assembly_errors_not_panics() {
         DofMap::new(4, &[(1usize, 0.5f64), (1, 0.5)]).unwrap().free,
         [0, 2, 3]
     );
-    // a connectivity entry out of range
-    let mut model = sheet_model(0.1, 0.1);
-    model.connectivity[2][4] = ndof + 7;
-    assert_eq!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::DofOutOfRange {
-            element: 2,
-            dof: ndof + 7,
-            ndof
-        })
-    );
-    // elements and connectivity rows that do not pair up
-    let mut model = sheet_model(0.1, 0.1);
-    model.elements.pop();
+    // a support on a node the mesh does not have
+    let mut mesh = sheet_mesh();
+    let nodes = mesh.nodes.len();
     assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::ElementCount { .. })
-    ));
-    // a rotated frame on dofs the model does not have
-    let model = sheet_model(0.1, 0.1);
-    assert!(matches!(
-        Assembler::with_frames(&model, &[(3, ndof, 0.1)]).err(),
-        Some(AssemblyError::FrameOutOfRange { frame: 0, .. })
-    ));
-    assert!(matches!(
-        Assembler::with_frames(&model, &[(3, 4, f64::NAN)]).err(),
-        Some(AssemblyError::NonFinite { .. })
+        mesh.add_node_set("beyond", vec![nodes]),
+        Err(MeshError::SetOutOfRange { kind: SetKind::Node, index, .. }) if index == nodes
     ));
     // non-finite inputs are named before anything is built
-    let mut model = sheet_model(0.1, f64::NAN);
+    let mooney = Mooney::new(1.0, 0.1).unwrap();
     assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::NonFinite {
+        sheet(&mesh, mooney, f64::NAN).err(),
+        Some(BuildError::NonFinite {
             what: "pressure",
             ..
         })
     ));
-    model.pressure = 0.1;
-    model.constraints[1].1 = f64::INFINITY;
     assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::NonFinite { index: 1, .. })
-    ));
-    model.constraints[1].1 = 0.0;
-    model.x_ref[5] = f64::NAN;
-    assert!(matches!(
-        Assembler::new(&model).err(),
-        Some(AssemblyError::NonFinite { index: 5, .. })
-    ));
-    // a mass pattern on a numbering that is not the model's
-    let model = sheet_model(0.1, 0.1);
-    let small = DofMap::new::<f64>(6, &[]).unwrap();
-    assert!(matches!(
-        MassAssembler::new(&model, &small, &[]).err(),
-        Some(AssemblyError::DofOutOfRange { ndof: 6, .. })
+        Model::builder(&mesh)
+            .membrane("sheet", "all", mooney, 0.1)
+            .fix("corner", &XYZ)
+            .prescribe("x1", Dof::X, f64::INFINITY)
+            .build()
+            .err(),
+        Some(BuildError::NonFinite {
+            what: "prescribed displacement",
+            ..
+        })
     ));
     // a displacement vector of the wrong length
-    let asm = Assembler::new(&model).unwrap();
+    let problem = sheet(&mesh, mooney, 0.1).unwrap();
     assert!(matches!(
-        asm.evaluate(&[0.0; 3], 1.0).err(),
-        Some(ElementError::Unknowns { got: 3, .. })
+        problem.evaluate(&[0.0; 3], 1.0).err(),
+        Some(PartsError::Element {
+            source: ElementError::Unknowns { got: 3, .. },
+            ..
+        })
     ));
     assert!(matches!(
-        asm.residual(&[0.0; 3], 1.0).err(),
-        Some(ElementError::Unknowns { got: 3, .. })
+        problem.nodal_forces(&[0.0; 3], 1.0).err(),
+        Some(PartsError::Element {
+            source: ElementError::Unknowns { got: 3, .. },
+            ..
+        })
     ));
-    // parts: a model that cannot be assembled, a bar between nodes that do not exist
-    let mut bad = sheet_model(0.1, 0.1);
-    bad.constraints.push((ndof + 1, 0.0));
-    let good = sheet_model(0.1, 0.1);
-    let built = Parts::builder()
-        .part("skin", &good)
-        .part("broken", &bad)
-        .build();
-    assert!(matches!(
-        built.err(),
-        Some(PartsError::Assembly { part, source: AssemblyError::ConstraintOutOfRange { .. } }) if part == "broken"
-    ));
+    // a bar between nodes that do not exist
     let nodes = [Vector3::zeros(), Vector3::new(1.0, 0.0, 0.0)];
     assert!(matches!(
         bar_elements("stringer", &nodes, &[[0, 1], [1, 2]], 0.5).err(),
@@ -616,11 +569,6 @@ fn out_of_range_indices_are_assembly_errors_not_panics() {
             ..
         })
     ));
-    let built = Parts::builder()
-        .part("skin", &good)
-        .nodal_loads(vec![(5, f64::NAN)])
-        .build();
-    assert!(matches!(built.err(), Some(PartsError::Load { dof: 5, .. })));
 }
 
 #[test]
@@ -668,9 +616,8 @@ fn nan_in_the_tangent_is_non_finite_not_singular() {
     assert!(f.solve(&[1.0, 1.0]).unwrap().iter().all(|x| x.is_finite()));
     // through a model: constants so large that the element arithmetic overflows (∞ · 0 in
     // the load of the supports): reported as non-finite, not as a singular tangent
-    let mut model = sheet_model(0.1, 0.1);
-    model.material = Mooney::new(1e308, 1e308).unwrap();
-    let asm = Assembler::new(&model).unwrap();
+    let mesh = sheet_mesh();
+    let asm = sheet(&mesh, Mooney::new(1e308, 1e308).unwrap(), 0.1).unwrap();
     let err = load_control(&asm, &[0.5], &NewtonOptions::for_precision::<f64>()).unwrap_err();
     assert!(
         matches!(
@@ -744,23 +691,7 @@ fn nan_residual_is_a_typed_error_in_every_solver_and_the_converged_part_is_kept(
     use dualfem::scenes::creep;
     use dualfem::solve::{integrate, IntegrateError, LoadHistory, Scheme, TimeOptions};
     // the inflated neo-Hookean balloon of `divergence_keeps_the_converged_part_of_the_path`
-    let n = 8;
-    let pts: Vec<(f64, f64)> = (0..=n)
-        .map(|i| {
-            let th = std::f64::consts::FRAC_PI_2 * i as f64 / n as f64;
-            (10.0 * th.sin(), 10.0 * th.cos())
-        })
-        .collect();
-    let mer = Meridian::new(pts, 0.1).unwrap();
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: NeoHookean::new(1.0).unwrap(),
-        pressure: 0.01,
-        constraints: vec![(0, 0.0), (2 * n + 1, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
+    let asm = balloon(8, 1.0, 0.01);
     let sys = NanAbove {
         inner: &asm,
         lambda: 0.5,

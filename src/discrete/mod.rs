@@ -14,6 +14,8 @@
 pub mod dofs;
 pub mod element;
 pub mod mass;
+#[cfg(test)]
+mod tests;
 
 pub use crate::material::UnitTension;
 pub use dofs::{AssemblyError, DofMap};
