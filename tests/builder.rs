@@ -1,7 +1,6 @@
 //! The front door: meshes with named sets, the model builder and its typed errors.
-use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, Mooney};
-use dualfem::membrane::mesh::{Meridian, TriMesh};
+use dualfem::membrane::mesh::TriMesh;
 use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};
 use dualfem::model::{BuildError, Dof, Model, ModelBuilder, XYZ};
 use dualfem::scenes::sheet;
@@ -38,39 +37,6 @@ fn sliding_grips_give_the_uniaxial_closed_form() {
     let y1 = problem.displacement("y1", &last.u, last.lambda).unwrap();
     let contraction = 10.0 * (1.0 / p.stretch.sqrt() - 1.0);
     assert!(y1.iter().all(|d| (d[1] - contraction).abs() < 1e-9));
-}
-
-/// A problem of one part evaluates exactly as the hand-built model and assembler.
-#[test]
-fn one_part_is_the_hand_built_assembler_bit_for_bit() {
-    let pts: Vec<(f64, f64)> = (0..=12).map(|i| (5.0 * i as f64 / 12.0, 0.0)).collect();
-    let mesh = Mesh::meridian(&pts).unwrap();
-    let problem = Model::builder(&mesh)
-        .membrane("disk", "all", mooney(), 0.2)
-        .fix("axis", &[Dof::R])
-        .fix("end", &[Dof::R, Dof::Z])
-        .follower_pressure("all", 0.3)
-        .build()
-        .unwrap();
-    let mer = Meridian::new(pts, 0.2).unwrap();
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: mooney(),
-        pressure: 0.3,
-        constraints: vec![(0, 0.0), (24, 0.0), (25, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
-    assert_eq!(problem.n(), asm.n());
-    let u: Vec<f64> = (0..asm.n()).map(|i| 0.01 * ((i * 7) % 5) as f64).collect();
-    let (a, b) = (
-        problem.evaluate(&u, 0.7).unwrap(),
-        asm.evaluate(&u, 0.7).unwrap(),
-    );
-    assert_eq!(a.residual, b.residual);
-    assert_eq!(a.load, b.load);
-    assert_eq!(a.tangent.val(), b.tangent.val());
 }
 
 /// A pressure on part of a part's cells splits the part; pressures on two halves add up to the

@@ -3,8 +3,7 @@
 //! matrices with known spectra, typed errors on bad input, and the modal scenes against their
 //! closed forms.
 use dualfem::dynamics::{
-    dense_modes, modes_about, shift_invert_modes, ConsistentMass, EigenOptions, MassAssembler,
-    ModalError, ModeKind,
+    dense_modes, shift_invert_modes, ConsistentMass, EigenOptions, ModalError, ModeKind,
 };
 use dualfem::membrane::mass::{
     axisym2_kinetic_energy, axisym2_mass, axisym2_mass_closed_form, tri3_kinetic_energy, tri3_mass,
@@ -273,7 +272,7 @@ fn known_spectra_complex_pair_rigid_mode_and_dense_equals_arnoldi() {
 
 #[test]
 fn bad_input_is_a_typed_error() {
-    use dualfem::assemble::Assembler;
+    use dualfem::model::{Dof, Model, ProblemError};
     use dualfem::scenes::modes::{prestressed_disk, PrestressModel, PrestressParams};
     let k = sparse(1, &[(0, 0, 1.0)]);
     assert!(matches!(
@@ -288,53 +287,45 @@ fn bad_input_is_a_typed_error() {
         Err(ModalError::NoModes)
     ));
     // a clamped stretched frustum chain: bad density, an unconverged state
+    // (the same errors of the discrete route, `dynamics::modes_about` on a hand-built model,
+    // are checked in src/discrete/tests.rs)
     let n = 4;
-    let mer =
-        dualfem::membrane::mesh::Meridian::new((0..=n).map(|i| (i as f64, 0.0)).collect(), 0.1)
-            .unwrap();
-    let model = dualfem::model::Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
-        pressure: 0.0,
-        constraints: vec![(0, 0.0), (2 * n, 0.2 * n as f64), (2 * n + 1, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
-    let u: Vec<f64> = asm
-        .dofs
-        .free
-        .iter()
-        .map(|&d| {
-            if d % 2 == 0 {
-                0.2 * model.x_ref[d]
-            } else {
-                0.0
-            }
-        })
-        .collect();
+    let pts: Vec<(f64, f64)> = (0..=n).map(|i| (i as f64, 0.0)).collect();
+    let mesh = dualfem::mesh::Mesh::meridian(&pts).unwrap();
+    let chain = Model::builder(&mesh)
+        .membrane(
+            "chain",
+            "all",
+            dualfem::material::Mooney::new(1.75, 0.15).unwrap(),
+            0.1,
+        )
+        .fix("axis", &[Dof::R])
+        .prescribe("end", Dof::R, 0.2 * n as f64)
+        .fix("end", &[Dof::Z])
+        .build()
+        .unwrap();
+    let u = chain.dilatation(0.2);
     let opts = EigenOptions::new(2);
     for rho in [0.0, -1.0, f64::NAN] {
         assert!(matches!(
-            modes_about(&asm, &mass, rho, &u, 1.0, 1e-9, &opts),
-            Err(ModalError::NonPositiveDensity { .. })
+            chain.modes_about(rho, &u, 1.0, 1e-9, &opts),
+            Err(ProblemError::Modal(ModalError::NonPositiveDensity { .. }))
         ));
         assert!(matches!(
-            mass.mass(&model, rho, &vec![0.0; model.x_ref.len()]),
-            Err(ModalError::NonPositiveDensity { .. })
+            chain.mass(rho, &vec![0.0; chain.dofs().free.len()], 0.0),
+            Err(ProblemError::Modal(ModalError::NonPositiveDensity { .. }))
         ));
     }
-    assert!(modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).is_ok());
+    assert!(chain.modes_about(1e-6, &u, 1.0, 1e-9, &opts).is_ok());
     let mut off = u.clone();
     off[0] += 0.05;
     assert!(matches!(
-        modes_about(&asm, &mass, 1e-6, &off, 1.0, 1e-9, &opts),
-        Err(ModalError::Unconverged { .. })
+        chain.modes_about(1e-6, &off, 1.0, 1e-9, &opts),
+        Err(ProblemError::Modal(ModalError::Unconverged { .. }))
     ));
     assert!(matches!(
-        modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &EigenOptions::new(100)),
-        Err(ModalError::TooManyModes { .. })
+        chain.modes_about(1e-6, &u, 1.0, 1e-9, &EigenOptions::new(100)),
+        Err(ProblemError::Modal(ModalError::TooManyModes { .. }))
     ));
     // and through a scene
     let mut p = PrestressParams::standard();
@@ -400,12 +391,12 @@ fn arnoldi_equals_dense_on_the_prestressed_triangle_disk() {
     }
 }
 
-/// Modes through a built problem: the same spectrum as the discrete route (a hand-built
-/// Model, its MassAssembler and `dynamics::modes_about`), the mass summed over several parts,
-/// and typed errors for a bad density, a state out of equilibrium and a part of bars.
+/// Modes through a built problem: the mass summed over several parts, and typed errors for a
+/// bad density, a state out of equilibrium and a part of bars. (Its spectrum equals the
+/// discrete route's — a hand-built model, its `MassAssembler` and `dynamics::modes_about` — to
+/// 1e-13: `problem_modes_equal_the_discrete_route` in src/discrete/tests.rs.)
 #[test]
-fn problem_modes_match_the_discrete_route_and_refuse_bad_input() {
-    use dualfem::assemble::Assembler;
+fn problem_modes_refuse_bad_input_and_sum_the_mass_over_parts() {
     use dualfem::model::{Dof, Model, ProblemError, XYZ};
     let n = 6;
     let pts: Vec<(f64, f64)> = (0..=n).map(|i| (i as f64, 0.0)).collect();
@@ -426,23 +417,14 @@ fn problem_modes_match_the_discrete_route_and_refuse_bad_input() {
         .map(|&d| if d % 2 == 0 { 0.2 * x_ref[d] } else { 0.0 })
         .collect();
     let opts = EigenOptions::new(3);
-    let ours = chain.modes_about(1e-6, &u, 1.0, 1e-9, &opts).unwrap();
-    // the discrete route, by hand
-    let mer = dualfem::membrane::mesh::Meridian::new(pts.clone(), 0.1).unwrap();
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: mooney,
-        pressure: 0.0,
-        constraints: vec![(0, 0.0), (2 * n, 0.2 * n as f64), (2 * n + 1, 0.0)],
-    };
-    let asm = Assembler::new(&model).unwrap();
-    let mass = MassAssembler::new(&model, &asm.dofs, &[]).unwrap();
-    let theirs = modes_about(&asm, &mass, 1e-6, &u, 1.0, 1e-9, &opts).unwrap();
-    for (a, b) in ours.modes.iter().zip(&theirs.modes) {
-        assert!(rel(a.omega2, b.omega2) < 1e-13, "{} {}", a.omega2, b.omega2);
-    }
+    assert_eq!(
+        chain
+            .modes_about(1e-6, &u, 1.0, 1e-9, &opts)
+            .unwrap()
+            .modes
+            .len(),
+        3
+    );
     for rho in [0.0, -1.0, f64::NAN] {
         assert!(matches!(
             chain.modes_about(rho, &u, 1.0, 1e-9, &opts),

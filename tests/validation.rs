@@ -1,8 +1,6 @@
 //! Validation: each scene against the paper's number or a closed form, with a stated tolerance.
-use dualfem::assemble::Assembler;
 use dualfem::exact;
 use dualfem::material::Mooney;
-use dualfem::membrane::mesh::TriMesh;
 use dualfem::mesh::Mesh;
 use dualfem::model::{Model, XYZ};
 use dualfem::scenes::{balloon, disk, sheet};
@@ -188,62 +186,6 @@ fn assembled_pressure_stiffness_is_symmetric_with_a_fixed_boundary() {
         .map(|(a, b)| (a - b).abs())
         .fold(0.0, f64::max);
     assert!(diff > 1e-3);
-}
-
-#[test]
-fn rotated_nodal_frames_leave_the_solution_unchanged() {
-    // the skew-symmetry machinery: expressing interior nodes' (x, y) in frames rotated by arbitrary
-    // angles, with no constraint on them, must give the same equilibrium positions
-    use dualfem::solve::{load_control, NewtonOptions};
-    let mesh = TriMesh::<f64>::sector(1.0, std::f64::consts::FRAC_PI_2, 3, 2).unwrap();
-    let (elements, connectivity) = mesh.elements(0.02).unwrap();
-    let mut constraints = Vec::new();
-    let mut frames = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        let r = x.x.hypot(x.y);
-        if r > 1.0 - 1e-9 {
-            constraints.extend([(3 * i, 0.0), (3 * i + 1, 0.0), (3 * i + 2, 0.0)]);
-            continue;
-        }
-        let on_x = x.y.abs() < 1e-12;
-        let on_y = x.x.abs() < 1e-12;
-        if on_x {
-            constraints.push((3 * i + 1, 0.0));
-        }
-        if on_y {
-            constraints.push((3 * i, 0.0));
-        }
-        if !on_x && !on_y {
-            frames.push((3 * i, 3 * i + 1, 0.3 + 0.7 * i as f64));
-        }
-    }
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.75, 0.18).unwrap(),
-        pressure: 0.02,
-        constraints,
-    };
-    let opts = NewtonOptions::for_precision::<f64>();
-    let plain = Assembler::new(&model).unwrap();
-    let rotated = Assembler::with_frames(&model, &frames).unwrap();
-    let a = load_control(&plain, &[1.0], &opts).unwrap();
-    let b = load_control(&rotated, &[1.0], &opts).unwrap();
-    let xa = plain.positions(&a.steps[0].u, 1.0);
-    let xb = rotated.positions(&b.steps[0].u, 1.0);
-    let d = xa
-        .iter()
-        .zip(&xb)
-        .map(|(p, q)| (p - q).abs())
-        .fold(0.0, f64::max);
-    assert!(d < 1e-9, "{d}");
-    assert!(
-        xa.iter()
-            .zip(&model.x_ref)
-            .any(|(x, x0)| (x - x0).abs() > 1e-2),
-        "the membrane did deflect"
-    );
 }
 
 #[test]
