@@ -11,7 +11,6 @@
 //! build, evaluate and solve.
 use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, Mooney};
-use dualfem::membrane::mesh::TriMesh;
 use dualfem::membrane::{Axisym2Error, Bar2Error, Tri3Error};
 use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};
 use dualfem::model::{BuildError, Dof, Layout, Model, ModelBuilder, Problem, XYZ};
@@ -114,33 +113,49 @@ proptest! {
         pressure in maybe_bad(0.001, 0.1),
         lambda in maybe_bad(0.1, 1.0),
     ) {
-        let mesh = TriMesh::<f64>::rectangle(side, side, nx, ny);
+        let mesh = Mesh::<f64>::rectangle(side, side, nx, ny);
         // invalid requests are errors, valid ones are not
         prop_assert_eq!(mesh.is_ok(), valid(side) && nx > 0 && ny > 0);
-        let Ok(mesh) = mesh else { return Ok(()) };
-        let els = mesh.elements(thickness);
-        prop_assert_eq!(els.is_ok(), valid(thickness));
-        let Ok((elements, connectivity)) = els else { return Ok(()) };
+        let Ok(mut mesh) = mesh else { return Ok(()) };
         let material = Mooney::new(c1, c2);
         prop_assert_eq!(material.is_ok(), valid(c1) && c2.is_finite() && c2 >= 0.0);
         let Ok(material) = material else { return Ok(()) };
-        let ndof = mesh.x_ref().len();
+        // the three dofs of node 0 always held, so that a valid model has no rigid translation
+        mesh.add_node_set("corner", vec![0]).unwrap();
+        let ndof = 3 * mesh.nodes.len();
         let inputs_ok = pressure.is_finite()
             && constraints.iter().all(|&(d, v)| d < ndof && v.is_finite());
-        // the three dofs of node 0 always held, so that a valid model has no rigid translation
-        let mut all = vec![(0, 0.0), (1, 0.0), (2, 0.0)];
-        all.extend(constraints);
-        let model = Model {
-            x_ref: mesh.x_ref(),
-            elements,
-            connectivity,
-            material,
-            pressure,
-            constraints: all,
-        };
-        let asm = Assembler::new(&model);
-        // a conflicting pair of random supports may also be refused
-        prop_assert!(inputs_ok || asm.is_err());
+        // each random support on its own node set: a node out of range is the mesh's error
+        let mut named = Vec::new();
+        for (i, &(d, v)) in constraints.iter().enumerate() {
+            let name = format!("support {i}");
+            let added = mesh.add_node_set(&name, vec![d / 3]);
+            prop_assert_eq!(added.is_ok(), d < ndof);
+            if added.is_err() {
+                prop_assert!(!inputs_ok);
+                return Ok(());
+            }
+            named.push((name, [Dof::X, Dof::Y, Dof::Z][d % 3], v));
+        }
+        let mut builder = Model::builder(&mesh)
+            .membrane("sheet", "all", material, thickness)
+            .fix("corner", &XYZ)
+            .follower_pressure("all", pressure);
+        for (name, dof, v) in &named {
+            builder = builder.prescribe(name, *dof, *v);
+        }
+        let asm = builder.build();
+        // invalid inputs are errors, named; a conflicting pair of random supports may also be
+        // refused; everything else builds
+        match &asm {
+            Ok(_) => prop_assert!(valid(thickness) && inputs_ok),
+            Err(BuildError::Triangle { cell: 0, source: Tri3Error::Thickness { .. }, .. }) => {
+                prop_assert!(!valid(thickness))
+            }
+            Err(BuildError::NonFinite { .. }) => prop_assert!(!inputs_ok),
+            Err(BuildError::ConflictingSupport { .. }) => {}
+            Err(e) => prop_assert!(false, "unexpected {}", e),
+        }
         let Ok(asm) = asm else { return Ok(()) };
         exercise(&asm, lambda)?;
     }
