@@ -1,12 +1,11 @@
 //! Parts, the Hookean membrane (Oden & Kubitza Eqs. 53–56), the bar, and the §6.1 stiffened panel
 //! against Kuhn's shear-lag theory; bad input.
-use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, MaterialError, MembraneEnergy};
 use dualfem::membrane::bar::hand_force_and_stiffness;
-use dualfem::membrane::mesh::TriMesh;
 use dualfem::membrane::{Axisym2, Bar2, Bar2Error, Tri3};
-use dualfem::model::{BuildError, Model};
-use dualfem::parts::{bar_elements, tri_elements, Parts, PartsError};
+use dualfem::mesh::{CellKind, Mesh};
+use dualfem::model::{BuildError, Dof, Model, ModelBuilder};
+use dualfem::parts::{bar_elements, PartsError};
 use dualfem::scenes::panel::{self, PanelError, Params};
 use dualfem::solve::{Equilibrium, Evaluation, Evolution};
 use dualfem::verify::{rng as seeded, Check, Rng};
@@ -38,67 +37,51 @@ fn max_rel(a: &[f64], b: &[f64]) -> f64 {
         / scale.max(1e-300)
 }
 
-/// A pressurised, pre-stretched rectangle of Hookean triangles with bars along two mesh lines,
-/// as (triangles, bars) over one node set; boundary held (stretched in x at load factor 1).
-struct Fixture {
-    mesh: TriMesh<f64>,
-    constraints: Vec<(usize, f64)>,
-    bars: Vec<[usize; 2]>,
-}
-
-fn fixture() -> Fixture {
+/// A pressurised, pre-stretched 4 × 3 rectangle of Hookean triangles with bars along two mesh
+/// lines (y = 1 and x = 2), over one node set; boundary held (stretched in x at load factor 1).
+/// Cell sets: `all`, `left` and `right` (the first and second half of the triangles), `bars`
+/// (the bars), `bars a` and `bars b` (its first three and the rest); node set `boundary`, and
+/// `load`, the interior node at (1, 1).
+fn fixture() -> Mesh<f64> {
     let (nx, ny) = (4, 3);
-    let mesh = TriMesh::<f64>::rectangle(4.0, 3.0, nx, ny).unwrap();
-    let mut constraints = Vec::new();
-    for (k, x) in mesh.nodes.iter().enumerate() {
-        if x.x < 1e-12 || x.y < 1e-12 || (x.x - 4.0).abs() < 1e-12 || (x.y - 3.0).abs() < 1e-12 {
-            constraints.push((3 * k, 0.05 * x.x));
-            constraints.push((3 * k + 1, 0.0));
-            constraints.push((3 * k + 2, 0.0));
-        }
-    }
+    let mut mesh = Mesh::<f64>::rectangle(4.0, 3.0, nx, ny).unwrap();
+    let n = mesh.triangles.len();
+    mesh.add_cell_set("left", CellKind::Triangle, (0..n / 2).collect())
+        .unwrap();
+    mesh.add_cell_set("right", CellKind::Triangle, (n / 2..n).collect())
+        .unwrap();
+    let boundary = mesh.nodes_where(|x| {
+        x.x < 1e-12 || x.y < 1e-12 || (x.x - 4.0).abs() < 1e-12 || (x.y - 3.0).abs() < 1e-12
+    });
+    assert_eq!(boundary.len(), 2 * (nx + ny));
+    mesh.add_node_set("boundary", boundary).unwrap();
     let id = |i: usize, j: usize| j * (nx + 1) + i;
-    let mut bars: Vec<[usize; 2]> = (0..nx).map(|i| [id(i, 1), id(i + 1, 1)]).collect();
-    bars.extend((0..ny).map(|j| [id(2, j), id(2, j + 1)]));
-    Fixture {
-        mesh,
-        constraints,
-        bars,
-    }
+    let mut lines: Vec<[usize; 2]> = (0..nx).map(|i| [id(i, 1), id(i + 1, 1)]).collect();
+    lines.extend((0..ny).map(|j| [id(2, j), id(2, j + 1)]));
+    mesh.add_edge_set("bar lines", lines).unwrap();
+    let bars = mesh
+        .add_segments_on("bars", "bar lines")
+        .unwrap()
+        .cells
+        .clone();
+    assert_eq!(bars.len(), nx + ny);
+    mesh.add_cell_set("bars a", CellKind::Segment, bars[..3].to_vec())
+        .unwrap();
+    mesh.add_cell_set("bars b", CellKind::Segment, bars[3..].to_vec())
+        .unwrap();
+    assert_eq!(mesh.position(id(1, 1)), Vector3::new(1.0, 1.0, 0.0));
+    mesh.add_node_set("load", vec![id(1, 1)]).unwrap();
+    mesh
 }
 
-type TriModel = Model<f64, Tri3<f64>, Hookean<f64>, 9>;
-type BarModel = Model<f64, Bar2<f64>, Hookean<f64>, 6>;
-
-fn tri_model(f: &Fixture, keep: impl Fn(usize) -> bool, pressure: f64) -> TriModel {
-    let (els, conn) = tri_elements("sheet", &f.mesh, 0.1).unwrap();
-    let (elements, connectivity) = els
-        .into_iter()
-        .zip(conn)
-        .enumerate()
-        .filter(|(e, _)| keep(*e))
-        .map(|(_, p)| p)
-        .unzip();
-    Model {
-        x_ref: f.mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Hookean::new(70.0, 0.3).unwrap(),
-        pressure,
-        constraints: f.constraints.clone(),
-    }
+fn hookean() -> Hookean<f64> {
+    Hookean::new(70.0, 0.3).unwrap()
 }
 
-fn bar_model(f: &Fixture, bars: &[[usize; 2]], area: f64) -> BarModel {
-    let (elements, connectivity) = bar_elements("bars", &f.mesh.nodes, bars, area).unwrap();
-    Model {
-        x_ref: f.mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Hookean::new(70.0, 0.3).unwrap(),
-        pressure: 0.0,
-        constraints: f.constraints.clone(),
-    }
+/// The fixture's supports on a builder.
+fn held(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+    b.prescribe_with("boundary", Dof::X, |x| 0.05 * x.x)
+        .fix("boundary", &[Dof::Y, Dof::Z])
 }
 
 fn compare(a: &Evaluation<f64>, b: &Evaluation<f64>) {
@@ -115,57 +98,65 @@ fn compare(a: &Evaluation<f64>, b: &Evaluation<f64>) {
 /// the virgin history.
 #[test]
 fn parts_equal_one_model() {
-    let f = fixture();
-    let n_tri = f.mesh.triangles.len();
-    let whole = tri_model(&f, |_| true, 0.02);
-    let left = tri_model(&f, |e| e < n_tri / 2, 0.02);
-    let right = tri_model(&f, |e| e >= n_tri / 2, 0.02);
-    let asm = Assembler::new(&whole).unwrap();
-    let parts = Parts::builder()
-        .part("left", &left)
-        .part("right", &right)
-        .build()
-        .unwrap();
-    assert_eq!(parts.n(), asm.n());
+    let mesh = fixture();
+    let whole = held(
+        Model::builder(&mesh)
+            .membrane("sheet", "all", hookean(), 0.1)
+            .follower_pressure("all", 0.02),
+    )
+    .build()
+    .unwrap();
+    let parts = held(
+        Model::builder(&mesh)
+            .membrane("left", "left", hookean(), 0.1)
+            .membrane("right", "right", hookean(), 0.1)
+            .follower_pressure("all", 0.02),
+    )
+    .build()
+    .unwrap();
+    assert_eq!((whole.parts().len(), parts.parts().len()), (1, 2));
+    assert_eq!(parts.n(), whole.n());
     let mut rng = seeded(7);
-    let u: Vec<f64> = (0..asm.n()).map(|_| 0.2 * sym(&mut rng)).collect();
+    let u: Vec<f64> = (0..whole.n()).map(|_| 0.2 * sym(&mut rng)).collect();
     let lambda = 0.7;
-    let one = asm.evaluate(&u, lambda).unwrap();
+    let one = whole.evaluate(&u, lambda).unwrap();
     compare(&parts.evaluate(&u, lambda).unwrap(), &one);
     assert!(parts.metric().is_some());
 
-    // bars: one model of all = two parts (different areas would not fit one model, so equal here)
-    let all_bars = bar_model(&f, &f.bars, 0.3);
-    let (b1, b2) = f.bars.split_at(3);
-    let (m1, m2) = (bar_model(&f, b1, 0.3), bar_model(&f, b2, 0.3));
-    let bars = Parts::builder()
-        .part("a", &m1)
-        .part("b", &m2)
+    // bars: one part of all = two parts (different areas would not fit one part, so equal here)
+    let all_bars = held(Model::builder(&mesh).bars("bars", "bars", hookean(), 0.3))
         .build()
         .unwrap();
+    let bars = held(
+        Model::builder(&mesh)
+            .bars("a", "bars a", hookean(), 0.3)
+            .bars("b", "bars b", hookean(), 0.3),
+    )
+    .build()
+    .unwrap();
+    assert_eq!((all_bars.parts().len(), bars.parts().len()), (1, 2));
     compare(
         &bars.evaluate(&u, lambda).unwrap(),
-        &Assembler::new(&all_bars)
-            .unwrap()
-            .evaluate(&u, lambda)
-            .unwrap(),
+        &all_bars.evaluate(&u, lambda).unwrap(),
     );
 
     // sheet + bars: the sum of the separate evaluations, plus nodal loads
-    let free = asm.dofs.free[5];
-    let mixed = Parts::builder()
-        .part("sheet", &whole)
-        .part("bars", &all_bars)
-        .nodal_loads(vec![(free, 3.0)])
-        .build()
+    let mixed = held(
+        Model::builder(&mesh)
+            .membrane("sheet", "all", hookean(), 0.1)
+            .follower_pressure("all", 0.02)
+            .bars("bars", "bars", hookean(), 0.3)
+            .nodal_force("load", [3.0, 0.0, 0.0]),
+    )
+    .build()
+    .unwrap();
+    let free = mixed
+        .equation(mesh.node_set("load").unwrap()[0], Dof::X)
         .unwrap();
     let ev = mixed.evaluate(&u, lambda).unwrap();
     let (es, eb) = (
-        asm.evaluate(&u, lambda).unwrap(),
-        Assembler::new(&all_bars)
-            .unwrap()
-            .evaluate(&u, lambda)
-            .unwrap(),
+        whole.evaluate(&u, lambda).unwrap(),
+        all_bars.evaluate(&u, lambda).unwrap(),
     );
     let mut r: Vec<f64> = es
         .residual
@@ -174,8 +165,8 @@ fn parts_equal_one_model() {
         .map(|(a, b)| a + b)
         .collect();
     let mut q: Vec<f64> = es.load.iter().zip(&eb.load).map(|(a, b)| a + b).collect();
-    r[5] -= lambda * 3.0;
-    q[5] += 3.0;
+    r[free] -= lambda * 3.0;
+    q[free] += 3.0;
     assert!(max_rel(&ev.residual, &r) < 1e-12);
     assert!(max_rel(&ev.load, &q) < 1e-12);
     let k = dense(&es) + dense(&eb);
@@ -465,39 +456,14 @@ fn panel_and_parts_bad_input() {
         }) => assert_eq!(part, "ribs"),
         other => panic!("{:?}", other.map(|_| ())),
     }
-    // parts that do not fit together
-    let f = fixture();
-    let whole = tri_model(&f, |_| true, 0.0);
-    let empty = tri_model(&f, |_| false, 0.0);
-    let mut other = bar_model(&f, &f.bars, 1.0);
-    other.constraints.pop();
-    let mut short = bar_model(&f, &f.bars, 1.0);
-    short.x_ref.extend([9.0, 9.0, 0.0]); // one node more than the sheet's model
-    let e = |b: dualfem::parts::PartsBuilder<'_, f64>| b.build().err().unwrap();
-    assert_eq!(
-        e(Parts::builder().part("sheet", &whole).part("void", &empty)),
-        PartsError::Empty {
-            part: "void".into()
-        }
-    );
-    assert!(matches!(
-        e(Parts::builder().part("sheet", &whole).part("ribs", &other)),
-        PartsError::Constraints { part, .. } if part == "ribs"
-    ));
-    assert!(matches!(
-        e(Parts::builder().part("sheet", &whole).part("ribs", &short)),
-        PartsError::DofCount { part, .. } if part == "ribs"
-    ));
-    assert_eq!(e(Parts::builder()), PartsError::NoParts);
-    let fixed = f.constraints[0].0;
-    assert!(matches!(
-        e(Parts::builder()
-            .part("sheet", &whole)
-            .nodal_loads(vec![(fixed, 1.0)])),
-        PartsError::Load { .. }
-    ));
+    // parts that do not fit together (one without elements, other constraints, another number
+    // of dofs, none at all, a load on a held dof) cannot be posed on the builder: the typed
+    // errors of `Parts` for them are checked in src/discrete/tests.rs
     // histories of the wrong shape are typed errors, not panics
-    let ok = Parts::builder().part("sheet", &whole).build().unwrap();
+    let mesh = fixture();
+    let ok = held(Model::builder(&mesh).membrane("sheet", "all", hookean(), 0.1))
+        .build()
+        .unwrap();
     let u = vec![0.0; ok.n()];
     assert!(matches!(
         ok.evaluate_step(&u, 1.0, &vec![], 0.0),
