@@ -3,7 +3,6 @@
 //! Structures are posed through the model builder; the errors of hand-built discrete models
 //! (indices out of range, a thickness edited past the constructor, parts that do not fit) are
 //! checked beside the discrete code, in `src/discrete/tests.rs`.
-use dualfem::assemble::Assembler;
 use dualfem::material::{MaterialError, Mooney, NeoHookean};
 use dualfem::membrane::mesh::{Meridian, TriMesh};
 use dualfem::membrane::{Tri3, Tri3Error};

@@ -504,3 +504,166 @@ fn sets_past_edited_fields_are_errors_not_panics() {
         Err(MeshError::NodeOutOfRange { node: 7, .. })
     ));
 }
+
+/// Every output by set checks the state's length: a short or long `u` is a typed error, not
+/// an index panic.
+#[test]
+fn outputs_of_a_state_of_the_wrong_length_are_typed_errors() {
+    use dualfem::model::ProblemError;
+    let mesh = Mesh::<f64>::rectangle(1.0, 1.0, 2, 2).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", mooney(), 0.1)
+        .fix("x0", &XYZ)
+        .fix("x1", &XYZ)
+        .follower_pressure("all", 0.01)
+        .build()
+        .unwrap();
+    let n = problem.n();
+    for len in [0, n - 1, n + 1] {
+        let u = vec![0.0; len];
+        let wrong = |e: ProblemError| {
+            e == ProblemError::Unknowns {
+                expected: n,
+                got: len,
+            }
+        };
+        assert!(wrong(problem.displacement("all", &u, 1.0).unwrap_err()));
+        assert!(wrong(problem.position("all", &u, 1.0).unwrap_err()));
+        assert!(wrong(problem.reaction("x0", &u, 1.0).unwrap_err()));
+        assert!(wrong(problem.volume("all", &u, 1.0).unwrap_err()));
+        assert!(wrong(problem.swept_volume("all", &u, 1.0).unwrap_err()));
+        assert!(wrong(problem.mass(1.0, &u, 1.0).unwrap_err()));
+    }
+    // the right length still works
+    assert!(problem.mass(1.0, &vec![0.0; n], 1.0).is_ok());
+}
+
+/// A shell part on the builder: its section must fit the mesh and its cells must be cubic; a
+/// section from the meridian's own geometry gives the sphere's normals; follower and dead
+/// pressure differ only by the load stiffness at the reference state.
+#[test]
+fn shell_parts_are_checked_and_their_sections_follow_the_geometry() {
+    use dualfem::model::PressureKind;
+    use dualfem::shell::{LinearElastic, SectionError, ShellMeridian, ShellSection};
+    let law = LinearElastic::new(4.5e5, 0.35).unwrap();
+    let cap = ShellMeridian::<f64>::spherical(31.57, 2.5, 0.6, 4, 1.0, (4, 3)).unwrap();
+    // the normals of the cubic interpolation of the nodes are the sphere's to the
+    // interpolation error (4 elements over 0.6 rad: φ′′′′ h⁴ ≈ 1e-5)
+    let from_nodes = ShellSection::from_geometry(&cap.mesh, 2.5, (4, 3)).unwrap();
+    for (a, b) in from_nodes.normal.iter().zip(&cap.section.normal) {
+        assert!((a - b).abs() < 1e-4, "{a} vs {b}");
+    }
+    // a section of the wrong length, a bad rule, a set of triangles, a membrane on cubics
+    let mut short = cap.section.clone();
+    short.thickness.pop();
+    let err = Model::builder(&cap.mesh)
+        .shell("cap", "all", law, &short)
+        .build()
+        .err()
+        .expect("a short section");
+    assert!(matches!(
+        err,
+        BuildError::Section {
+            source: SectionError::Length {
+                what: "thickness",
+                ..
+            },
+            ..
+        }
+    ));
+    let mut rule = cap.section.clone();
+    rule.gauss = (0, 3);
+    assert!(matches!(
+        Model::builder(&cap.mesh)
+            .shell("cap", "all", law, &rule)
+            .build(),
+        Err(BuildError::Section {
+            source: SectionError::Shell(_),
+            ..
+        })
+    ));
+    let sheet = Mesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
+    let section = ShellSection {
+        normal: vec![0.0; sheet.nodes.len()],
+        thickness: vec![0.1; sheet.nodes.len()],
+        gauss: (4, 3),
+    };
+    assert!(matches!(
+        Model::builder(&sheet)
+            .shell("s", "all", law, &section)
+            .build(),
+        Err(BuildError::WrongCells { call: "shell", .. })
+    ));
+    assert!(matches!(
+        Model::builder(&cap.mesh)
+            .membrane("m", "all", mooney(), 0.1)
+            .build(),
+        Err(BuildError::WrongCells {
+            call: "membrane",
+            ..
+        })
+    ));
+    // a node's thickness made zero: the element is refused, naming the cell
+    let mut thin = cap.section.clone();
+    thin.thickness[5] = 0.0;
+    assert!(matches!(
+        Model::builder(&cap.mesh)
+            .shell("cap", "all", law, &thin)
+            .build(),
+        Err(BuildError::Shell { cell: 1, .. })
+    ));
+    // no symmetry frames on a shell; a rotation is a component of its nodes
+    assert!(matches!(
+        Model::builder(&cap.mesh)
+            .shell("cap", "all", law, &cap.section)
+            .vertical_symmetry("edge", 0.3)
+            .build(),
+        Err(BuildError::NoSuchDof { .. })
+    ));
+    // follower and dead pressure: the same load at the reference state, the follower adds a
+    // load stiffness
+    let build = |kind| {
+        Model::builder(&cap.mesh)
+            .shell("cap", "all", law, &cap.section)
+            .fix("apex", &[Dof::R, Dof::Rotation])
+            .fix("edge", &[Dof::R, Dof::Z, Dof::Rotation])
+            .pressure("all", -100.0, kind)
+            .build()
+            .unwrap()
+    };
+    let (follower, dead) = (build(PressureKind::Follower), build(PressureKind::Dead));
+    let u = vec![0.0; follower.n()];
+    let (ef, ed) = (
+        follower.evaluate(&u, 1.0).unwrap(),
+        dead.evaluate(&u, 1.0).unwrap(),
+    );
+    for (a, b) in ef.residual.iter().zip(&ed.residual) {
+        assert!(
+            (a - b).abs() < 1e-9 * ef.load.iter().fold(0.0f64, |m, x| m.max(x.abs())),
+            "{a} vs {b}"
+        );
+    }
+    // the two problems store their tangents on their own patterns: compare them dense
+    let dense = |k: &faer::sparse::SparseColMat<usize, f64>| {
+        let n = k.nrows();
+        let mut d = vec![0.0; n * n];
+        let k = k.as_ref();
+        for j in 0..n {
+            for p in k.col_ptr()[j]..k.col_ptr()[j + 1] {
+                d[j * n + k.row_idx()[p]] += k.val()[p];
+            }
+        }
+        d
+    };
+    let (kf, kd) = (dense(&ef.tangent), dense(&ed.tangent));
+    let scale = kd.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let diff = kf
+        .iter()
+        .zip(&kd)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        diff > 1e-8 * scale,
+        "the follower load adds a stiffness: {diff} of {scale}"
+    );
+}

@@ -264,7 +264,12 @@ fn a_failed_history_keeps_every_converged_step_and_the_committed_state_unchanged
     let reference = integrate(&problem, &ok, &opts10).unwrap();
     assert_eq!(err.converged.points.len(), reference.points.len());
     type State = <Prony<f64, 4> as ConstitutiveLaw<f64, 3>>::State;
-    let states = |h| problem.states::<State>(h, 0).expect("the Prony states").to_vec();
+    let states = |h| {
+        problem
+            .states::<State>(h, 0)
+            .expect("the Prony states")
+            .to_vec()
+    };
     assert_eq!(
         states(&err.converged.history),
         states(&reference.history),

@@ -9,7 +9,6 @@
 //! meshes (missing sets, dofs the layout lacks, conflicting supports, non-finite values, pressure
 //! on bars, forces on held dofs) give the `BuildError` each fault predicts, while valid ones
 //! build, evaluate and solve.
-use dualfem::assemble::Assembler;
 use dualfem::material::{Hookean, Mooney};
 use dualfem::membrane::{Axisym2Error, Bar2Error, Tri3Error};
 use dualfem::mesh::{CellKind, Mesh, MeshError, SetKind};

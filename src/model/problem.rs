@@ -150,11 +150,25 @@ impl<F: Float> Problem<F> {
         self.dofs().equation.get(d).copied().flatten()
     }
 
+    /// The state must have one entry per free unknown.
+    fn check_unknowns(&self, u: &[F]) -> Result<(), ProblemError> {
+        let expected = self.dofs().free.len();
+        if u.len() == expected {
+            Ok(())
+        } else {
+            Err(ProblemError::Unknowns {
+                expected,
+                got: u.len(),
+            })
+        }
+    }
+
     /// Displacement of every global dof (held ones at λ times their value), in the global
     /// frame (rotated nodal frames turned back).
     ///
     /// # Panics
-    /// If `u` has fewer entries than the problem has unknowns.
+    /// If `u` has fewer entries than the problem has unknowns (the outputs by set below check
+    /// it and return [`ProblemError::Unknowns`]).
     pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
         let dofs = self.dofs();
         let mut full = vec![F::zero(); self.n_dofs];
@@ -186,8 +200,14 @@ impl<F: Float> Problem<F> {
 
     /// The displacement of each node of a set (components in the layout's order, padded with
     /// zeros to three).
-    pub fn displacement(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, MeshError> {
+    pub fn displacement(
+        &self,
+        set: &str,
+        u: &[F],
+        lambda: F,
+    ) -> Result<Vec<[f64; 3]>, ProblemError> {
         let nodes = self.set(set)?;
+        self.check_unknowns(u)?;
         let full = self.full_displacement(u, lambda);
         let k = self.layout.dofs_per_node();
         Ok(nodes
@@ -197,8 +217,9 @@ impl<F: Float> Problem<F> {
     }
 
     /// The current position of each node of a set.
-    pub fn position(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, MeshError> {
+    pub fn position(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, ProblemError> {
         let nodes = self.set(set)?;
+        self.check_unknowns(u)?;
         let x = self.positions(u, lambda);
         let k = self.layout.dofs_per_node();
         Ok(nodes
@@ -272,6 +293,7 @@ impl<F: Float> Problem<F> {
     /// [`Self::swept_volume`] for the formula): the enclosed volume of a closed surface — a
     /// balloon's whole meridian from pole to pole, a closed bag of triangles.
     pub fn volume(&self, set: &str, u: &[F], lambda: F) -> Result<f64, ProblemError> {
+        self.check_unknowns(u)?;
         self.volume_at(set, &self.positions(u, lambda))
     }
 
@@ -280,6 +302,7 @@ impl<F: Float> Problem<F> {
     /// whose boundary is held (a cushion clamped on its rim, a disk clamped at its edge), where
     /// it is the volume the inflation adds (the pressure's work conjugate, dW = p dV).
     pub fn swept_volume(&self, set: &str, u: &[F], lambda: F) -> Result<f64, ProblemError> {
+        self.check_unknowns(u)?;
         Ok(self.volume_at(set, &self.positions(u, lambda))? - self.volume_at(set, &self.x_ref)?)
     }
 
@@ -292,6 +315,7 @@ impl<F: Float> Problem<F> {
         u: &[F],
         lambda: F,
     ) -> Result<SparseColMat<usize, F>, ProblemError> {
+        self.check_unknowns(u)?;
         let full = self.full_displacement(u, lambda);
         let mut masses = Vec::new();
         for part in self.parts() {
@@ -392,6 +416,7 @@ impl<F: Float> Problem<F> {
     /// The total reaction on the nodes of a set: the sum of their nodal forces, per component.
     pub fn reaction(&self, set: &str, u: &[F], lambda: F) -> Result<[f64; 3], ProblemError> {
         let nodes = self.set(set)?.to_vec();
+        self.check_unknowns(u)?;
         let f = self.nodal_forces(u, lambda)?;
         let k = self.layout.dofs_per_node();
         let mut sum = [0.0; 3];
@@ -421,6 +446,14 @@ pub enum ProblemError {
     NoMass {
         /// The part.
         part: String,
+    },
+    /// A state vector whose length is not the problem's number of free unknowns.
+    #[error("a state of {got} unknowns given to a problem of {expected}")]
+    Unknowns {
+        /// Free unknowns of the problem.
+        expected: usize,
+        /// Entries given.
+        got: usize,
     },
     /// A volume asked of a set that bounds none.
     #[error("no volume of the cell set {set:?}: {reason}")]

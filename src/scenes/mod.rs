@@ -167,7 +167,8 @@ impl From<crate::model::ProblemError> for SceneError {
             crate::model::ProblemError::Parts(p) => SceneError::Parts(p),
             crate::model::ProblemError::Modal(m) => SceneError::from(m),
             v @ (crate::model::ProblemError::Volume { .. }
-            | crate::model::ProblemError::NoMass { .. }) => SceneError::Path(v.to_string()),
+            | crate::model::ProblemError::NoMass { .. }
+            | crate::model::ProblemError::Unknowns { .. }) => SceneError::Path(v.to_string()),
         }
     }
 }
