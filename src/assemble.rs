@@ -813,15 +813,18 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         let xe = SVector::<F, N>::from_fn(|i, _| x[conn[i]]);
         let xr = SVector::<F, N>::from_fn(|i, _| model.x_ref[conn[i]]);
         let ue = SVector::<F, N>::from_fn(|i, _| full[conn[i]]);
-        let (w, mut f, mut k) = e
-            .internal(
-                &model.material,
-                &xr,
-                &ue,
-                self.element_history(history, idx),
-                dt,
-            )
-            .map_err(|source| ElementError::kernel(idx, source))?;
+        // a match, not `map_err(..)?`: the latter builds a second Result around the (f, K) block
+        // and copies it (measured: one extra memcpy of the block per element and evaluation)
+        let (w, mut f, mut k) = match e.internal(
+            &model.material,
+            &xr,
+            &ue,
+            self.element_history(history, idx),
+            dt,
+        ) {
+            Ok(block) => block,
+            Err(source) => return Err(ElementError::kernel(idx, source)),
+        };
         let (mut q, mut l) = if pressurised {
             e.pressure_load(&xe)
         } else {

@@ -160,7 +160,7 @@ pub struct NamedPart<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
 /// frame), from its model: set by whoever built the part and knows the element has a
 /// [`crate::discrete::ConsistentMass`] (membrane triangles and frusta, shells; not bars).
 pub type MassFn<'m, F, E, M, const N: usize> = Box<
-    dyn Fn(&Model<F, E, M, N>, F, &[F]) -> Result<SparseColMat<usize, F>, ModalError>
+    dyn Fn(&Model<F, E, M, N>, &DofMap, F, &[F]) -> Result<SparseColMat<usize, F>, ModalError>
         + Send
         + Sync
         + 'm,
@@ -240,9 +240,14 @@ where
             .map_err(|source| self.element_error(source))
     }
     fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
-        self.mass
-            .as_ref()
-            .map(|m| m(self.assembler.model(), density, u_full))
+        self.mass.as_ref().map(|m| {
+            m(
+                self.assembler.model(),
+                &self.assembler.dofs,
+                density,
+                u_full,
+            )
+        })
     }
 }
 

@@ -29,10 +29,11 @@ impl<F: Float> Mesh<F> {
         let mut mesh: Mesh<F> = TriMesh::rectangle(lx, ly, nx, ny)?.into();
         let tol = mesh.tolerance();
         let (lx, ly) = (lx.as_f64(), ly.as_f64());
-        mesh.select_boundary_edges("x0", |p| p.x.abs() <= tol)?;
-        mesh.select_boundary_edges("x1", |p| (p.x - lx).abs() <= tol)?;
-        mesh.select_boundary_edges("y0", |p| p.y.abs() <= tol)?;
-        mesh.select_boundary_edges("y1", |p| (p.y - ly).abs() <= tol)?;
+        let boundary = mesh.boundary_edges();
+        mesh.name_edges_among("x0", &boundary, |p| p.x.abs() <= tol)?;
+        mesh.name_edges_among("x1", &boundary, |p| (p.x - lx).abs() <= tol)?;
+        mesh.name_edges_among("y0", &boundary, |p| p.y.abs() <= tol)?;
+        mesh.name_edges_among("y1", &boundary, |p| (p.y - ly).abs() <= tol)?;
         Ok(mesh)
     }
 

@@ -456,10 +456,22 @@ impl<F: Float> Mesh<F> {
         keep: impl Fn(Vector3<f64>) -> bool,
     ) -> Result<&[[usize; 2]], MeshError> {
         self.check_cell_nodes()?;
+        let boundary = self.boundary_edges();
+        self.name_edges_among(name, &boundary, keep)
+    }
+
+    /// [`Self::select_boundary_edges`] among the given `boundary` edges (computed once by a
+    /// generator that names several sets).
+    pub(crate) fn name_edges_among(
+        &mut self,
+        name: &str,
+        boundary: &[[usize; 2]],
+        keep: impl Fn(Vector3<f64>) -> bool,
+    ) -> Result<&[[usize; 2]], MeshError> {
         let at = |n: usize| self.position(n);
-        let edges: Vec<[usize; 2]> = self
-            .boundary_edges()
-            .into_iter()
+        let edges: Vec<[usize; 2]> = boundary
+            .iter()
+            .copied()
             .filter(|e| keep(at(e[0])) && keep(at(e[1])))
             .collect();
         let nodes = edges.iter().flatten().copied().collect();
@@ -607,19 +619,32 @@ impl<F: Float> Mesh<F> {
     /// The edges that belong to exactly one triangle, each in the direction its triangle
     /// traverses it, sorted.
     pub fn boundary_edges(&self) -> Vec<[usize; 2]> {
-        let mut count: BTreeMap<[usize; 2], (usize, [usize; 2])> = BTreeMap::new();
-        for t in &self.triangles {
-            for k in 0..3 {
-                let (a, b) = (t[k], t[(k + 1) % 3]);
-                let e = count.entry([a.min(b), a.max(b)]).or_insert((0, [a, b]));
-                e.0 += 1;
+        // every triangle edge under its sorted key, sorted: a boundary edge is a key that
+        // occurs once (the order is that of the keys, as a map's would be)
+        let mut edges: Vec<([usize; 2], [usize; 2])> = self
+            .triangles
+            .iter()
+            .flat_map(|t| {
+                (0..3).map(move |k| {
+                    let (a, b) = (t[k], t[(k + 1) % 3]);
+                    ([a.min(b), a.max(b)], [a, b])
+                })
+            })
+            .collect();
+        edges.sort_unstable_by_key(|e| e.0);
+        let mut out = Vec::new();
+        let mut i = 0;
+        while i < edges.len() {
+            let mut j = i + 1;
+            while j < edges.len() && edges[j].0 == edges[i].0 {
+                j += 1;
             }
+            if j == i + 1 {
+                out.push(edges[i].1);
+            }
+            i = j;
         }
-        count
-            .into_values()
-            .filter(|(c, _)| *c == 1)
-            .map(|(_, e)| e)
-            .collect()
+        out
     }
 
     // ---- validation ------------------------------------------------------------------------

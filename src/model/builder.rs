@@ -34,7 +34,7 @@ use super::layout::{Dof, Layout};
 use super::problem::{Inner, Problem};
 use crate::assemble::{AssemblyError, PressureTangent};
 use crate::discrete::{ConsistentMass, Element, Model};
-use crate::dynamics::MassAssembler;
+use crate::dynamics::{MassAssembler, ModalError};
 use crate::material::{AxialEnergy, ConstitutiveLaw};
 use crate::membrane::pressure::{axisym_load, triangle_load};
 use crate::membrane::{Axisym2, Axisym2Error, Bar2, Bar2Error, Tri3, Tri3Error};
@@ -982,8 +982,8 @@ where
     )?))
 }
 
-/// One part of elements with a consistent mass (membrane triangles, frusta), boxed with its
-/// mass assembler on the part's numbering and rotated frames.
+/// One part of elements with a consistent mass (membrane triangles, frusta, shells), boxed with
+/// its mass assembler on the part's numbering and rotated frames, made when first asked for.
 fn finish_with_mass<F, E, M, const N: usize>(
     c: &Common<F>,
     part: &str,
@@ -999,13 +999,15 @@ where
     E::State: 'static,
 {
     let mut named = named_part(c, part, elements, connectivity, material, pressure)?;
-    let mass = MassAssembler::new(named.assembler.model(), &named.assembler.dofs, &c.frames)
-        .map_err(|source| BuildError::Assembly {
-            part: part.to_string(),
-            source,
-        })?;
-    named.mass = Some(Box::new(move |model, density, u_full| {
-        mass.mass(model, density, u_full)
+    // the mass pattern is analysed on the first call: most problems never ask for a mass
+    let frames = c.frames.clone();
+    let assembler = std::sync::OnceLock::new();
+    named.mass = Some(Box::new(move |model, dofs, density, u_full| {
+        assembler
+            .get_or_init(|| MassAssembler::new(model, dofs, &frames))
+            .as_ref()
+            .map_err(|e| ModalError::Assembly(e.clone()))?
+            .mass(model, density, u_full)
     }));
     Ok(Box::new(named))
 }
