@@ -73,6 +73,45 @@ fn one_part_is_the_hand_built_assembler_bit_for_bit() {
     assert_eq!(a.tangent.val(), b.tangent.val());
 }
 
+/// A part of frusta with the caller's kernel (`frusta_with`) poses the same structure as
+/// `membrane`: with the frustum itself as the kernel it evaluates bit for bit alike; a set of
+/// triangles is refused by name.
+#[test]
+fn frusta_with_a_kernel_is_the_membrane_part() {
+    let pts: Vec<(f64, f64)> = (0..=12).map(|i| (5.0 * i as f64 / 12.0, 0.0)).collect();
+    let mesh = Mesh::meridian(&pts).unwrap();
+    let pose = |b: ModelBuilder<'_, f64>| {
+        b.fix("axis", &[Dof::R])
+            .fix("end", &[Dof::R, Dof::Z])
+            .follower_pressure("all", 0.3)
+            .build()
+            .unwrap()
+    };
+    let plain = pose(Model::builder(&mesh).membrane("disk", "all", mooney(), 0.2));
+    let wrapped = pose(Model::builder(&mesh).frusta_with("disk", "all", mooney(), 0.2, |e| e));
+    assert_eq!(plain.n(), wrapped.n());
+    let u: Vec<f64> = (0..plain.n())
+        .map(|i| 0.01 * ((i * 7) % 5) as f64)
+        .collect();
+    let (a, b) = (
+        plain.evaluate(&u, 0.7).unwrap(),
+        wrapped.evaluate(&u, 0.7).unwrap(),
+    );
+    assert_eq!(a.residual, b.residual);
+    assert_eq!(a.load, b.load);
+    assert_eq!(a.tangent.val(), b.tangent.val());
+    let square = Mesh::<f64>::rectangle(1.0, 1.0, 1, 1).unwrap();
+    assert!(matches!(
+        Model::builder(&square)
+            .frusta_with("disk", "all", mooney(), 0.2, |e| e)
+            .build(),
+        Err(BuildError::WrongCells {
+            call: "frusta_with",
+            ..
+        })
+    ));
+}
+
 /// A pressure on part of a part's cells splits the part; pressures on two halves add up to the
 /// pressure on the whole.
 #[test]

@@ -25,6 +25,8 @@
 //! [`BuildError`]s naming the set, the part or the component), builds the elements, numbers the
 //! dofs and analyses the tangent pattern once, and returns an owning [`Problem`] — no borrow
 //! lifetime — that Newton, the path and time solvers, and the writers take.
+mod kernel;
+
 use super::layout::{Dof, Layout};
 use super::problem::{Inner, Problem};
 use crate::assemble::{AssemblyError, PressureTangent};
