@@ -107,20 +107,25 @@ fn symmetrised_pressure_tangent_fails_on_a_tube_whose_loaded_end_is_free() {
 /// a positive real part), its symmetric part — what a symmetrising code factors — is not.
 #[test]
 fn open_tube_asymmetry_is_the_free_end_term_and_its_symmetric_part_is_indefinite() {
-    use dualfem::assemble::Assembler;
-    use dualfem::scenes::atlas::models::{balloon_reference_pressure, open_tube_model};
+    use dualfem::assemble::PressureTangent;
+    use dualfem::model::Dof;
+    use dualfem::scenes::atlas::models::{balloon_reference_pressure, open_tube_frusta};
     use dualfem::solve::{load_control, Equilibrium, NewtonOptions};
     let pb = dualfem::scenes::balloon::Params::standard();
-    let m = open_tube_model::<f64>(&pb, 32).unwrap();
-    let asm = Assembler::new(&m).unwrap();
+    let tube = open_tube_frusta::<f64>(&pb, 32).unwrap();
+    let problem = tube.problem(PressureTangent::Exact).unwrap();
     let steps: Vec<f64> = (1..=10).map(|k| 0.02 * k as f64).collect();
-    let path = load_control(&asm, &steps, &NewtonOptions::for_precision::<f64>()).unwrap();
+    let path = load_control(&problem, &steps, &NewtonOptions::for_precision::<f64>()).unwrap();
     let u = &path.steps.last().unwrap().u;
     let lambda = 0.3;
-    let k = asm.evaluate(u, lambda).unwrap().tangent.to_dense();
+    let k = problem.evaluate(u, lambda).unwrap().tangent.to_dense();
     let n = k.nrows();
     let k = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| k[(i, j)]);
-    let (er, ez) = (asm.dofs.equation[0].unwrap(), asm.dofs.equation[1].unwrap());
+    // the free end is node 0 (set `start`)
+    let (er, ez) = (
+        problem.equation(0, Dof::R).unwrap(),
+        problem.equation(0, Dof::Z).unwrap(),
+    );
     let r_end = pb.radius + u[er];
     let boundary = 2.0 * std::f64::consts::PI * lambda * balloon_reference_pressure(&pb) * r_end;
     let skew = k[(er, ez)] - k[(ez, er)];
@@ -485,10 +490,11 @@ fn strain_equivalent<const N: usize>(
 fn every_membrane_route_agrees_f32_with_f64_on_the_thin_flat_disk_near_its_reference() {
     use dualfem::material::Mooney;
     use dualfem::membrane::hand::{mooney_axisym_hand, mooney_triangle_hand};
+    use dualfem::membrane::mesh::Meridian;
     use dualfem::membrane::mesh::TriMesh;
     use dualfem::membrane::{Axisym2, Tri3};
     use dualfem::scalar::Float;
-    use dualfem::scenes::atlas::models::disk_axisym_model;
+    use dualfem::scenes::atlas::models::disk_points;
     use dualfem::scenes::disk::Params;
     use nalgebra::{SMatrix, SVector};
     type Routes<F, const N: usize> = Vec<(SVector<F, N>, SMatrix<F, N, N>)>;
@@ -542,14 +548,16 @@ fn every_membrane_route_agrees_f32_with_f64_on_the_thin_flat_disk_near_its_refer
     }
     println!("triangles [production, energy route, element AD, hand]: {worst:.2?} ε_f32");
     assert!(worst.iter().all(|&w| w < 2.0), "{worst:?}");
+    // the frusta of the atlas's 50-frustum disk (`disk_frusta`), element by element
     let (f64_, f32_) = (
-        disk_axisym_model::<f64>(&p, 50).unwrap(),
-        disk_axisym_model::<f32>(&p, 50).unwrap(),
+        Meridian::new(disk_points::<f64>(&p, 50), p.thickness).unwrap(),
+        Meridian::new(disk_points::<f32>(&p, 50), p.thickness as f32).unwrap(),
     );
+    let x_ref = f64_.x_ref();
     let mut worst = [0.0f64; 3];
     for (k, c) in f64_.connectivity.iter().enumerate() {
         let u = SVector::<f64, 4>::from_fn(|i, _| {
-            let f = near_flat_field(a, f64_.x_ref[c[i] - c[i] % 2], 0.0);
+            let f = near_flat_field(a, x_ref[c[i] - c[i] % 2], 0.0);
             if c[i] % 2 == 0 {
                 f[0]
             } else {
@@ -557,8 +565,8 @@ fn every_membrane_route_agrees_f32_with_f64_on_the_thin_flat_disk_near_its_refer
             }
         });
         let el = &f64_.elements[k];
-        let r64 = frustum_routes(el, &f64_.material, &u);
-        let r32 = frustum_routes(&f32_.elements[k], &f32_.material, &u.cast::<f32>());
+        let r64 = frustum_routes(el, &m64, &u);
+        let r32 = frustum_routes(&f32_.elements[k], &m32, &u.cast::<f32>());
         for (w, (a, b)) in worst.iter_mut().zip(r32.iter().zip(&r64)) {
             *w = w.max(strain_equivalent(&a.0, &b.0, &b.1, el.length) / eps);
         }

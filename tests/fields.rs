@@ -1,15 +1,16 @@
 //! VTK fields for every law (issue 17, item 6): a J2, a Voigt and a Mooney membrane of triangles,
-//! a Prony meridian of frusta and a user's own law, each driven through the assembler's own
-//! history (`Assembler::advance`), written as `.vtu`, read back, and checked against what the law
-//! and the homogeneous deformation say.
-use dualfem::assemble::Assembler;
+//! a Prony meridian of frusta and a user's own law, each posed on a mesh by the model builder
+//! and driven through the problem's own history (`Evolution::advance`), written as `.vtu`, read
+//! back, and checked against what the law and the homogeneous deformation say.
 use dualfem::material::{ConstitutiveLaw, Hookean, J2Plastic, Mooney, Prony, StateVariable, Voigt};
 use dualfem::membrane::fields::{membrane_fields, meridian_fields, FieldsError};
+use dualfem::membrane::mesh::{Meridian, TriMesh};
 use dualfem::membrane::{Axisym2, Tri3};
-use dualfem::model::Model;
+use dualfem::mesh::Mesh;
+use dualfem::model::{Dof, Model, Problem};
 use dualfem::report::vtk::{read_vtu, write_vtu, CellMesh, Field};
 use dualfem::scenes::{aluminium, balloon};
-use dualfem::solve::Equilibrium;
+use dualfem::solve::{Equilibrium, Evolution};
 use nalgebra::{SMatrix, SVector};
 
 fn temp(name: &str) -> std::path::PathBuf {
@@ -18,41 +19,93 @@ fn temp(name: &str) -> std::path::PathBuf {
         .join(name)
 }
 
-/// Every dof prescribed to the homogeneous deformation x = diag(s) X (per node of `per_node`
-/// dofs), so the state needs no solve and every cell is in the same, known state.
-fn prescribe(x_ref: &[f64], per_node: usize, stretch: &[f64]) -> Vec<(usize, f64)> {
-    x_ref
-        .iter()
-        .enumerate()
-        .map(|(d, x)| (d, (stretch[d % per_node] - 1.0) * x))
-        .collect()
+/// A part in the homogeneous deformation x = diag(s) X, every dof prescribed (so the state needs
+/// no solve and every cell is in the same, known state), with the discrete pieces the field
+/// writers take: the reference positions, the elements and connectivity, the law.
+struct Stretched<E, L, const N: usize> {
+    problem: Problem<f64>,
+    x_ref: Vec<f64>,
+    elements: Vec<E>,
+    connectivity: Vec<[usize; N]>,
+    material: L,
 }
 
-/// A quarter sheet of `law` in the equibiaxial stretch λ (z held).
-fn sheet<L: ConstitutiveLaw<f64, 3>>(law: L, lambda: f64) -> Model<f64, Tri3<f64>, L, 9> {
-    let mut model = aluminium::model::<f64, _>(&aluminium::Params::paper(), 3, law, 0.0).unwrap();
-    model.constraints = prescribe(&model.x_ref, 3, &[lambda, lambda, 1.0]);
-    model
-}
-
-/// The history after load steps (λ, Δt) of the prescribed deformation, and the positions at
-/// the last step.
-fn steps<E, M, const N: usize>(
-    model: &Model<f64, E, M, N>,
-    steps: &[(f64, f64)],
-) -> (Vec<f64>, Vec<E::State>)
+/// A quarter sheet of `law` (the aluminium sheet's 3 × 3 cells) in the equibiaxial stretch λ
+/// (z held).
+fn sheet<L>(law: L, lambda: f64) -> Stretched<Tri3<f64>, L, 9>
 where
-    E: dualfem::model::Element<f64, M, N>,
-    M: Sync,
+    L: ConstitutiveLaw<f64, 3> + Clone + Sync + Send + 'static,
+    L::State: 'static,
 {
-    let asm = Assembler::try_new(model).unwrap();
-    assert_eq!(asm.n(), 0, "every dof prescribed");
-    let mut history = asm.initial_history();
+    let p = aluminium::Params::paper();
+    let half = p.side / 2.0;
+    let mesh = Mesh::<f64>::rectangle(half, half, 3, 3).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("sheet", "all", law.clone(), p.thickness)
+        .prescribe_with("all", Dof::X, move |x| (lambda - 1.0) * x.x)
+        .prescribe_with("all", Dof::Y, move |x| (lambda - 1.0) * x.y)
+        .fix("all", &[Dof::Z])
+        .build()
+        .unwrap();
+    let (elements, connectivity) = TriMesh::<f64>::rectangle(half, half, 3, 3)
+        .unwrap()
+        .elements(p.thickness)
+        .unwrap();
+    Stretched {
+        x_ref: problem.reference().to_vec(),
+        problem,
+        elements,
+        connectivity,
+        material: law,
+    }
+}
+
+/// The balloon's quarter meridian of `law` in the uniform stretch x = λX (r and z).
+fn stretched_balloon<L>(law: L, lambda: f64) -> Stretched<Axisym2<f64>, L, 4>
+where
+    L: ConstitutiveLaw<f64, 3> + Clone + Sync + Send + 'static,
+    L::State: 'static,
+{
+    let bp = balloon::Params::standard();
+    let mesh = balloon::meridian::<f64>(&bp).unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("balloon", "all", law.clone(), bp.thickness)
+        .prescribe_with("all", Dof::R, move |x| (lambda - 1.0) * x.x)
+        .prescribe_with("all", Dof::Z, move |x| (lambda - 1.0) * x.y)
+        .build()
+        .unwrap();
+    let points = mesh.nodes.iter().map(|p| (p.x, p.y)).collect();
+    let mer = Meridian::new(points, bp.thickness).unwrap();
+    Stretched {
+        x_ref: problem.reference().to_vec(),
+        problem,
+        elements: mer.elements,
+        connectivity: mer.connectivity,
+        material: law,
+    }
+}
+
+/// The part's states after load steps (λ, Δt) of the prescribed deformation, and the positions
+/// at the last step.
+fn steps<E, L: ConstitutiveLaw<f64, 3>, const N: usize>(
+    model: &Stretched<E, L, N>,
+    steps: &[(f64, f64)],
+) -> (Vec<f64>, Vec<L::State>)
+where
+    L::State: 'static,
+{
+    let problem = &model.problem;
+    assert_eq!(problem.n(), 0, "every dof prescribed");
+    let mut history = problem.initial_history();
     for &(lambda, dt) in steps {
-        history = asm.advance(&[], lambda, &history, dt).unwrap();
+        history = problem.advance(&[], lambda, &history, dt).unwrap();
     }
     let lambda = steps.last().map_or(1.0, |s| s.0);
-    (asm.positions(&[], lambda), history)
+    let states = problem
+        .states::<L::State>(&history, 0)
+        .expect("the states of the part's law")
+        .to_vec();
+    (problem.positions(&[], lambda), states)
 }
 
 fn field<'m, const N: usize>(mesh: &'m CellMesh<N>, name: &str) -> &'m Field {
@@ -197,9 +250,8 @@ fn prony_meridian_fields_average_the_two_gauss_points_of_the_assembler_history()
     let (e_inf, e1, tau, nu) = (100.0, 300.0, 2.0, 0.35);
     let law = Prony::<f64, 1>::new(e_inf, [(e1, tau)], nu).unwrap();
     let bp = balloon::Params::standard();
-    let (mut model, _) = balloon::model::<f64, _>(&bp, law, 0.0).unwrap();
     let lambda = 1.05;
-    model.constraints = prescribe(&model.x_ref, 2, &[lambda, lambda]);
+    let model = stretched_balloon(law, lambda);
     let dt = 0.5;
     // the stretch at t = 0.5, held to t = 1
     let (x, history) = steps(&model, &[(1.0, dt), (1.0, dt)]);
@@ -365,8 +417,7 @@ fn a_users_own_law_names_its_state_variables() {
 fn frusta_without_state_and_bad_connectivity() {
     let bp = balloon::Params::standard();
     let law = Mooney::new(bp.c1, bp.c2).unwrap();
-    let (mut model, _) = balloon::model::<f64, _>(&bp, law, 0.0).unwrap();
-    model.constraints = prescribe(&model.x_ref, 2, &[1.3, 1.3]);
+    let model = stretched_balloon(law, 1.3);
     let (x, _) = steps(&model, &[(1.0, 0.0)]);
     let mesh = meridian_fields(
         &model.x_ref,

@@ -7,7 +7,6 @@
 //! passes it. Half the meridian is modelled (pole to equator), the equator held in its plane.
 use crate::exact::balloon::{balloon_pressure, balloon_pressure_invariants};
 use crate::material::{Hbl, Mooney, NeoHookean};
-use crate::membrane::mesh::Meridian;
 use crate::mesh::Mesh;
 use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
@@ -69,28 +68,6 @@ pub struct Curve {
     pub steps: usize,
     /// Total corrector iterations.
     pub iterations: usize,
-}
-
-/// The balloon's model: a quarter meridian of `p.elements` frusta from the pole (on the axis) to
-/// the equator (in the symmetry plane), material `m`, follower pressure `pressure` × λ.
-/// Returns the model and the index (among all dofs) of the equator's radius.
-pub fn model<F: Float, M>(
-    p: &Params,
-    m: M,
-    pressure: f64,
-) -> Result<(Model<F, crate::membrane::Axisym2<F>, M, 4>, usize), SceneError> {
-    let n = p.elements;
-    let mer = Meridian::new(meridian_points(p), F::of(p.thickness))?;
-    let model = Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: m,
-        pressure: F::of(pressure),
-        // pole on the axis, equator in the symmetry plane
-        constraints: vec![(0, F::zero()), (2 * n + 1, F::zero())],
-    };
-    Ok((model, 2 * n))
 }
 
 /// The balloon's meridian: `p.elements` frusta from the pole (node 0, on the axis: set `axis`)

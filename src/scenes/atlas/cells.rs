@@ -1,12 +1,13 @@
 //! The runs of the stability atlas, one function per group of cells.
 use super::models::{
-    balloon_model, balloon_reference_pressure, cap_model, disk_axisym_model,
-    disk_reference_pressure, open_tube_model,
+    balloon_frusta, balloon_reference_pressure, cap_model, disk_frusta, disk_reference_pressure,
+    open_tube_frusta, Frusta,
 };
 use super::{classify, convergence_rate, failed_iterations, AtlasCell, Outcome, INACCURATE};
 use crate::assemble::{Assembler, PressureTangent};
 use crate::exact::balloon::balloon_pressure_maximum;
 use crate::exact::shallow_cap::{cap_limit_load, CapEdge, CapOptions};
+use crate::model::Dof;
 use crate::scalar::Float;
 use crate::scenes::{balloon, cap, creep, disk, SceneError};
 use crate::shell::Edge;
@@ -318,12 +319,13 @@ pub fn balloon_paths() -> Result<Vec<AtlasCell>, SceneError> {
     let p = balloon::Params::standard();
     let (_, p_max) =
         balloon_pressure_maximum(p.c1, p.c2, p.radius, p.thickness).map_err(SceneError::from)?;
-    let model = balloon_model::<f64>(&p)?;
-    let asm = Assembler::new(&model)?;
-    let dof = asm.dofs.equation[2 * p.elements].ok_or(SceneError::Path("equator fixed".into()))?;
+    let problem = balloon_frusta::<f64>(&p)?.problem(PressureTangent::Exact)?;
+    let dof = problem
+        .equation(p.elements, Dof::R)
+        .ok_or(SceneError::Path("equator fixed".into()))?;
     Ok(path_methods(&LimitScene {
         name: "balloon",
-        sys: &asm,
+        sys: &problem,
         dof,
         sign: 1.0 / p.radius,
         end: 2.0,
@@ -337,19 +339,18 @@ pub fn balloon_paths() -> Result<Vec<AtlasCell>, SceneError> {
 /// `n` frusta (the axisymmetric model).
 pub fn flat_start(n: usize) -> Result<Vec<AtlasCell>, SceneError> {
     let p = disk::Params::hart_smith_crisp();
-    let model = disk_axisym_model::<f64>(&p, n)?;
-    let asm = Assembler::new(&model)?;
+    let problem = disk_frusta::<f64>(&p, n)?.problem(PressureTangent::Exact)?;
     let opts = NewtonOptions::for_precision::<f64>();
     let lambda = 0.02;
     let mut out = Vec::new();
     for (method, damped) in [("plain Newton", false), ("damped start", true)] {
         let t = Instant::now();
         let mut lin = LinearSolver::new();
-        let u0 = vec![0.0; asm.n()];
+        let u0 = vec![0.0; problem.n()];
         let res = if damped {
-            newton(&asm, &mut lin, u0, lambda, &opts)
+            newton(&problem, &mut lin, u0, lambda, &opts)
         } else {
-            newton(&Undamped(&asm), &mut lin, u0, lambda, &opts)
+            newton(&Undamped(&problem), &mut lin, u0, lambda, &opts)
         };
         out.push(match res {
             Ok(r) => AtlasCell {
@@ -381,39 +382,36 @@ pub fn flat_start(n: usize) -> Result<Vec<AtlasCell>, SceneError> {
     Ok(out)
 }
 
-/// One Newton solve from the converged state at λ_a to λ_b with each pressure tangent; the
-/// reported error is |R|'s last contraction, the reason the observed order.
-fn tangent_modes<F: Float, E, M: Sync, const N: usize>(
+/// One Newton solve from the converged state at λ_a (reached with the exact pressure tangent)
+/// to λ_b with each pressure tangent; the reported error is |R|'s last contraction, the reason
+/// the observed order.
+fn tangent_modes<F: Float>(
     scene: &'static str,
-    asm: &mut Assembler<'_, F, E, M, N>,
+    frusta: &Frusta<F>,
     lambda_a: f64,
     lambda_b: f64,
-) -> Vec<AtlasCell>
-where
-    E: crate::model::Element<F, M, N>,
-{
+) -> Result<Vec<AtlasCell>, SceneError> {
     let opts = NewtonOptions::for_precision::<F>();
     let steps: Vec<F> = (1..=10)
         .map(|k| F::of(lambda_a * k as f64 / 10.0))
         .collect();
-    let start = match load_control(&*asm, &steps, &opts) {
+    let start = match load_control(&frusta.problem(PressureTangent::Exact)?, &steps, &opts) {
         Ok(p) => p.steps.last().map(|s| s.u.clone()),
         Err(_) => None,
     };
     let mut out = Vec::new();
     let Some(u_a) = start else {
-        return out;
+        return Ok(out);
     };
     for (method, mode) in [
         ("exact pressure tangent", PressureTangent::Exact),
         ("symmetrised pressure tangent", PressureTangent::Symmetrised),
         ("no pressure tangent", PressureTangent::None),
     ] {
-        asm.set_pressure_tangent(mode);
+        let problem = frusta.problem(mode)?;
         let t = Instant::now();
         let mut lin = LinearSolver::new();
-        let res = newton(&*asm, &mut lin, u_a.clone(), F::of(lambda_b), &opts);
-        asm.set_pressure_tangent(PressureTangent::Exact);
+        let res = newton(&problem, &mut lin, u_a.clone(), F::of(lambda_b), &opts);
         out.push(match res {
             Ok(r) => {
                 let floor = 10.0 * r.evaluation.roundoff;
@@ -451,7 +449,7 @@ where
             }
         });
     }
-    out
+    Ok(out)
 }
 
 /// Pressure tangents on the disk (25 frusta, λ 1 → 1.5) and the balloon (32 frusta,
@@ -460,26 +458,18 @@ where
 /// is not: the free-end term 2πpr).
 pub fn pressure_tangents() -> Result<Vec<AtlasCell>, SceneError> {
     let pd = disk::Params::hart_smith_crisp();
-    let md = disk_axisym_model::<f64>(&pd, 25)?;
-    let mut ad = Assembler::new(&md)?;
-    let mut out = tangent_modes("disk (pressure tangent)", &mut ad, 1.0, 1.5);
+    let md = disk_frusta::<f64>(&pd, 25)?;
+    let mut out = tangent_modes("disk (pressure tangent)", &md, 1.0, 1.5)?;
     let pb = balloon::Params::standard();
-    let mb = balloon_model::<f64>(&pb)?;
-    let mut ab = Assembler::new(&mb)?;
-    out.extend(tangent_modes(
-        "balloon (pressure tangent)",
-        &mut ab,
-        0.4,
-        0.5,
-    ));
-    let mt = open_tube_model::<f64>(&pb, 32)?;
-    let mut at = Assembler::new(&mt)?;
+    let mb = balloon_frusta::<f64>(&pb)?;
+    out.extend(tangent_modes("balloon (pressure tangent)", &mb, 0.4, 0.5)?);
+    let mt = open_tube_frusta::<f64>(&pb, 32)?;
     out.extend(tangent_modes(
         "open tube (pressure tangent)",
-        &mut at,
+        &mt,
         0.2,
         0.3,
-    ));
+    )?);
     Ok(out)
 }
 

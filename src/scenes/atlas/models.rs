@@ -1,10 +1,11 @@
 //! The small models the atlas and the work–precision study run: the same geometry, material and
 //! supports as the scenes in `scenes::{cap, balloon, disk}`, built here so that the comparison
-//! can pick the path method, the pressure tangent and the precision itself.
+//! can pick the path method, the pressure tangent, the element kernel and the precision itself.
+use crate::assemble::PressureTangent;
 use crate::material::{LinearElastic, Mooney};
-use crate::membrane::mesh::Meridian;
 use crate::membrane::Axisym2;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Element, Model, ModelBuilder, Problem};
 use crate::scalar::Float;
 use crate::scenes::{balloon, cap, disk, SceneError};
 use crate::shell::Shell4;
@@ -18,13 +19,69 @@ pub fn cap_model<F: Float>(
     cap::model(p, n, gauss)
 }
 
-/// Half a balloon meridian of `p.elements` frusta (pole on the axis, equator in its plane), the
-/// pressure at λ = 1 being p_ref = 4HC₁/R. Global dof `2n` is the equator radius.
-pub fn balloon_model<F: Float>(
-    p: &balloon::Params,
-) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
-    let m = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    Ok(balloon::model(p, m, balloon_reference_pressure(p))?.0)
+/// A Mooney meridian of frusta on the named sets of its mesh: the cells `all` under the
+/// follower pressure `pressure` at λ = 1, the listed sets held in the listed components.
+pub struct Frusta<F: Float> {
+    /// The meridian (sets `all`, `start`, `end`, and `axis` if it reaches the axis).
+    pub mesh: Mesh<F>,
+    /// Wall thickness, cm.
+    pub thickness: f64,
+    /// Mooney C₁, C₂, kg/cm².
+    pub mooney: (f64, f64),
+    /// Follower pressure at λ = 1, kg/cm².
+    pub pressure: f64,
+    /// The supports: each set's components held at zero.
+    pub supports: Vec<(&'static str, Vec<Dof>)>,
+}
+
+impl<F: Float> Frusta<F> {
+    /// The production frusta ([`ModelBuilder::membrane`]) with pressure tangent `tangent`.
+    pub fn problem(&self, tangent: PressureTangent) -> Result<Problem<F>, SceneError> {
+        let law = Mooney::new(F::of(self.mooney.0), F::of(self.mooney.1))?;
+        let part = Model::builder(&self.mesh).membrane("frusta", "all", law, F::of(self.thickness));
+        self.pose(part.pressure_tangent(tangent))
+    }
+
+    /// The same structure assembled with the kernel `wrap(frustum)` of every frustum
+    /// ([`ModelBuilder::frusta_with`]; exact pressure tangent).
+    pub fn problem_with<'a, E>(
+        &'a self,
+        wrap: impl Fn(Axisym2<F>) -> E + 'a,
+    ) -> Result<Problem<F>, SceneError>
+    where
+        E: Element<F, Mooney<F>, 4> + 'static,
+        E::State: 'static,
+    {
+        let law = Mooney::new(F::of(self.mooney.0), F::of(self.mooney.1))?;
+        let part = Model::builder(&self.mesh).frusta_with(
+            "frusta",
+            "all",
+            law,
+            F::of(self.thickness),
+            wrap,
+        );
+        self.pose(part)
+    }
+
+    fn pose(&self, mut b: ModelBuilder<'_, F>) -> Result<Problem<F>, SceneError> {
+        for (set, dofs) in &self.supports {
+            b = b.fix(set, dofs);
+        }
+        Ok(b.follower_pressure("all", self.pressure).build()?)
+    }
+}
+
+/// Half a balloon meridian of `p.elements` frusta ([`balloon::meridian`]: pole on the axis,
+/// equator in its plane, as [`balloon::problem`] holds them), the pressure at λ = 1 being
+/// p_ref = 4HC₁/R. The equator is node `p.elements`.
+pub fn balloon_frusta<F: Float>(p: &balloon::Params) -> Result<Frusta<F>, SceneError> {
+    Ok(Frusta {
+        mesh: balloon::meridian(p)?,
+        thickness: p.thickness,
+        mooney: (p.c1, p.c2),
+        pressure: balloon_reference_pressure(p),
+        supports: vec![("axis", vec![Dof::R]), ("end", vec![Dof::Z])],
+    })
 }
 
 /// p_ref = 4HC₁/R of the balloon, kg/cm².
@@ -32,18 +89,23 @@ pub fn balloon_reference_pressure(p: &balloon::Params) -> f64 {
     balloon::reference_pressure(p)
 }
 
-/// The flat clamped disk as `n` frusta along a radius, the pressure at λ = 1 being
-/// p_ref = 4C₁H/a. Global dof 1 is the pole height.
-pub fn disk_axisym_model<F: Float>(
-    p: &disk::Params,
-    n: usize,
-) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
-    let pts: Vec<(F, F)> = (0..=n)
+/// The flat clamped disk as `n` frusta along a radius (the pole on the axis, the rim `end`
+/// clamped), the pressure at λ = 1 being p_ref = 4C₁H/a. Free dof 0 is the pole height.
+pub fn disk_frusta<F: Float>(p: &disk::Params, n: usize) -> Result<Frusta<F>, SceneError> {
+    Ok(Frusta {
+        mesh: Mesh::meridian(&disk_points(p, n))?,
+        thickness: p.thickness,
+        mooney: (p.c1, p.c2),
+        pressure: disk_reference_pressure(p),
+        supports: vec![("axis", vec![Dof::R]), ("end", vec![Dof::R, Dof::Z])],
+    })
+}
+
+/// The `n + 1` points (r, z) = (a i/n, 0) of the flat disk's radius.
+pub fn disk_points<F: Float>(p: &disk::Params, n: usize) -> Vec<(F, F)> {
+    (0..=n)
         .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
-        .collect();
-    let constraints = vec![(0, F::zero()), (2 * n, F::zero()), (2 * n + 1, F::zero())];
-    let pressure = disk_reference_pressure(p);
-    mooney_meridian(pts, p.thickness, (p.c1, p.c2), pressure, constraints)
+        .collect()
 }
 
 /// p_ref = 4C₁H/a of the disk, kg/cm².
@@ -52,15 +114,12 @@ pub fn disk_reference_pressure(p: &disk::Params) -> f64 {
 }
 
 /// An open rubber tube (the balloon's R, H and Mooney constants) of length 2L = 4R under
-/// internal follower pressure, half of it modelled: `n` frusta from the free end (z = L, global
-/// node 0) to the symmetry plane (z = 0, held axially). The open end carries no load and moves
-/// freely in r and z, so the pressure's load stiffness keeps its boundary term
+/// internal follower pressure, half of it modelled: `n` frusta from the free end (z = L, node
+/// 0, set `start`) to the symmetry plane (z = 0, set `end`, held axially). The open end carries
+/// no load and moves freely in r and z, so the pressure's load stiffness keeps its boundary term
 /// p r (δz Δr − δr Δz) there and the assembled tangent is not symmetric — unlike a closed
 /// surface or one whose boundary is held. The pressure at λ = 1 is p_ref = 4HC₁/R.
-pub fn open_tube_model<F: Float>(
-    p: &balloon::Params,
-    n: usize,
-) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
+pub fn open_tube_frusta<F: Float>(p: &balloon::Params, n: usize) -> Result<Frusta<F>, SceneError> {
     let half_length = 2.0 * p.radius;
     // from the free end down to the symmetry plane: the meridian runs in −z like the balloon's
     // at its equator, so that the pressure acts outward
@@ -70,32 +129,11 @@ pub fn open_tube_model<F: Float>(
             (F::of(p.radius), F::of(z))
         })
         .collect();
-    let pressure = balloon_reference_pressure(p);
-    mooney_meridian(
-        pts,
-        p.thickness,
-        (p.c1, p.c2),
-        pressure,
-        vec![(2 * n + 1, F::zero())],
-    )
-}
-
-/// Mooney frusta along the meridian `pts` (r, z), wall thickness `thickness`, constants
-/// (C₁, C₂), the follower pressure `pressure` at λ = 1, the dofs `constraints` held.
-fn mooney_meridian<F: Float>(
-    pts: Vec<(F, F)>,
-    thickness: f64,
-    (c1, c2): (f64, f64),
-    pressure: f64,
-    constraints: Vec<(usize, F)>,
-) -> Result<Model<F, Axisym2<F>, Mooney<F>, 4>, SceneError> {
-    let mer = Meridian::new(pts, F::of(thickness))?;
-    Ok(Model {
-        x_ref: mer.x_ref(),
-        elements: mer.elements,
-        connectivity: mer.connectivity,
-        material: Mooney::new(F::of(c1), F::of(c2))?,
-        pressure: F::of(pressure),
-        constraints,
+    Ok(Frusta {
+        mesh: Mesh::meridian(&pts)?,
+        thickness: p.thickness,
+        mooney: (p.c1, p.c2),
+        pressure: balloon_reference_pressure(p),
+        supports: vec![("end", vec![Dof::Z])],
     })
 }

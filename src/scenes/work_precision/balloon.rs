@@ -3,19 +3,19 @@ use super::routes::{iterations, with_tangent, Route, Tangent};
 use super::{rel, row, timed, SceneStudy};
 use crate::exact::balloon::balloon_pressure_maximum;
 use crate::scalar::Float;
-use crate::scenes::atlas::models::balloon_model;
+use crate::scenes::atlas::models::balloon_frusta;
 use crate::scenes::{balloon, SceneError};
 use crate::solve::{ArcLengthOptions, CriticalKind, Step};
 
 /// The balloon's pressure maximum against the closed form.
 fn balloon_max<F: Float>(p: &balloon::Params, t: Tangent) -> Result<(f64, usize), SceneError> {
-    let m = balloon_model::<F>(p)?;
+    let m = balloon_frusta::<F>(p)?;
     let p_ref = crate::scenes::atlas::models::balloon_reference_pressure(p);
     let n = p.elements;
     // the equator radius is global dof 2n; the pole r (dof 0) is fixed, so it is equation 2n − 1
     let eq = 2 * n - 1;
     let radius = p.radius;
-    with_tangent(m, t, p.radius * 1e-2, &|sys| {
+    with_tangent(&m, t, p.radius * 1e-2, &|sys| {
         let stop = |s: &Step<F>| s.u[eq].as_f64() / radius >= 1.0;
         let mut opts = ArcLengthOptions::new(F::of(0.05), F::of(50.0), &stop);
         opts.max_step_ratio = 2.0;

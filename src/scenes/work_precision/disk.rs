@@ -2,7 +2,7 @@
 use super::routes::{iterations, with_tangent, Route, Tangent};
 use super::{rel, row, timed, SceneStudy};
 use crate::scalar::Float;
-use crate::scenes::atlas::models::disk_axisym_model;
+use crate::scenes::atlas::models::disk_frusta;
 use crate::scenes::{disk, SceneError};
 use crate::solve::{ArcLengthOptions, Step};
 
@@ -12,7 +12,7 @@ fn disk_axisym<F: Float>(
     n: usize,
     t: Tangent,
 ) -> Result<(f64, usize), SceneError> {
-    let m = disk_axisym_model::<F>(p, n)?;
+    let m = disk_frusta::<F>(p, n)?;
     let p_ref = crate::scenes::atlas::models::disk_reference_pressure(p);
     let l0 = p.radius / n as f64;
     // free dofs of the pole height z₀ and of the first node (r₁, z₁): equations 0, 1, 2
@@ -20,7 +20,7 @@ fn disk_axisym<F: Float>(
         let (dr, dz) = (l0 + u[1].as_f64(), u[2].as_f64() - u[0].as_f64());
         (dr * dr + dz * dz).sqrt() / l0
     };
-    with_tangent(m, t, p.thickness, &|sys| {
+    with_tangent(&m, t, p.thickness, &|sys| {
         let stop = |s: &Step<F>| pole_stretch(&s.u) >= p.max_pole_stretch;
         let mut opts = ArcLengthOptions::new(F::of(0.02), F::of(1e6), &stop);
         opts.max_step_ratio = 4.0;

@@ -1,14 +1,15 @@
 //! The tangent routes a frustum model can run with (production AD, element-level AD, the
 //! paper's hand-derived matrices, a finite-difference Jacobian), for the disk and balloon studies.
-use crate::assemble::Assembler;
 use crate::material::Mooney;
 use crate::membrane::hand::{mooney_axisym_hand, pressure_axisym_hand};
 use crate::membrane::{Axisym2, Axisym2Error};
-use crate::model::{Element, ElementError, Model};
+use crate::model::Element;
 use crate::scalar::Float;
+use crate::scenes::atlas::models::Frusta;
 use crate::scenes::SceneError;
 use crate::solve::{
-    arc_length, locate_where, ArcLengthOptions, Equilibrium, FdJacobian, NewtonOptions, Step,
+    arc_length, locate_where, ArcLengthOptions, Equilibrium, FdJacobian, NewtonOptions, PathError,
+    Step,
 };
 use nalgebra::{SMatrix, SVector};
 
@@ -81,24 +82,6 @@ impl<F: Float> Element<F, Mooney<F>, 4> for Routed<F> {
     }
 }
 
-pub(crate) fn routed<F: Float>(
-    m: Model<F, Axisym2<F>, Mooney<F>, 4>,
-    route: Route,
-) -> Model<F, Routed<F>, Mooney<F>, 4> {
-    Model {
-        x_ref: m.x_ref,
-        elements: m
-            .elements
-            .into_iter()
-            .map(|element| Routed { element, route })
-            .collect(),
-        connectivity: m.connectivity,
-        material: m.material,
-        pressure: m.pressure,
-        constraints: m.constraints,
-    }
-}
-
 /// Tangent by a route or by finite differences.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Tangent {
@@ -126,9 +109,9 @@ impl Tangent {
     }
 }
 
-/// Run `f` on the frustum model with tangent `t`.
+/// Run `f` on the frusta `m` assembled with tangent `t` (every frustum [`Routed`]).
 pub(crate) fn with_tangent<F: Float, T>(
-    m: Model<F, Axisym2<F>, Mooney<F>, 4>,
+    m: &Frusta<F>,
     t: Tangent,
     scale: f64,
     f: &dyn Fn(&dyn Traced<F>) -> Result<T, SceneError>,
@@ -137,11 +120,13 @@ pub(crate) fn with_tangent<F: Float, T>(
         Tangent::Kernel(r) => r,
         Tangent::FiniteDifferences => Route::Production,
     };
-    let m = routed(m, route);
-    let asm = Assembler::new(&m)?;
+    let problem = m.problem_with(move |element| Routed { element, route })?;
     match t {
-        Tangent::FiniteDifferences => f(&FdJacobian { inner: &asm, scale }),
-        Tangent::Kernel(_) => f(&asm),
+        Tangent::FiniteDifferences => f(&FdJacobian {
+            inner: &problem,
+            scale,
+        }),
+        Tangent::Kernel(_) => f(&problem),
     }
 }
 
@@ -159,7 +144,10 @@ pub trait Traced<F: Float> {
     ) -> Option<Step<F>>;
 }
 
-impl<F: Float, S: Equilibrium<F, Error = ElementError>> Traced<F> for S {
+impl<F: Float, S: Equilibrium<F>> Traced<F> for S
+where
+    SceneError: From<PathError<F, S::Error>>,
+{
     fn arc(&self, opts: &ArcLengthOptions<'_, F>) -> Result<crate::solve::Path<F>, SceneError> {
         Ok(arc_length(self, opts)?)
     }
