@@ -1,6 +1,5 @@
 //! History-dependent and further membrane materials on the triangle and the frustum: AD = hand =
 //! finite differences for each kernel, rollback, scene checks against closed forms, bad input.
-use dualfem::assemble::Assembler;
 use dualfem::material::{
     ConstitutiveLaw, J2Plastic, LinearElastic, MaterialError, Membrane, Mooney, PlasticError,
     PlasticState,
@@ -263,31 +262,41 @@ fn elastic_membrane_law_is_hooke() {
 #[test]
 fn plastic_step_rollback_leaves_committed_state_unchanged() {
     let p = aluminium::Params::paper();
-    let m = aluminium::model(&p, 3, p.plastic::<f64>().unwrap(), 1.0).unwrap();
-    let asm = Assembler::new(&m).unwrap();
+    let (problem, _) = aluminium::problem::<f64, _>(
+        &p,
+        3,
+        p.plastic::<f64>().unwrap(),
+        aluminium::Load::Follower,
+    )
+    .unwrap();
+    let states = |h: &[dualfem::parts::PartHistory]| -> Vec<PlasticState<f64>> {
+        problem.states::<PlasticState<f64>>(h, 0).unwrap().to_vec()
+    };
     let mut lin = LinearSolver::new();
     let opts = NewtonOptions::for_precision::<f64>();
     // load into the plastic range in a few converged steps, committing each
-    let mut hist = asm.initial_history();
-    let mut u = vec![0.0; asm.n()];
+    let mut hist = problem.initial_history();
+    let mut u = vec![0.0; problem.n()];
     for lambda in [0.5, 1.0, 2.0, 4.0, 6.0] {
         let step = dualfem::solve::StepProblem {
-            system: &asm,
+            system: &problem,
             history: &hist,
             dt: 1.0,
         };
         u = newton(&step, &mut lin, u, lambda, &opts).unwrap().u;
-        hist = Evolution::advance(&asm, &u, lambda, &hist, 1.0).unwrap();
+        hist = Evolution::advance(&problem, &u, lambda, &hist, 1.0).unwrap();
     }
-    let virgin = asm.initial_history();
+    let virgin = states(&problem.initial_history());
     assert!(
-        hist.iter().zip(&virgin).any(|(a, b)| a != b),
+        states(&hist).iter().zip(&virgin).any(|(a, b)| a != b),
         "no plastic point"
     );
-    let committed = hist.clone();
+    let committed = states(&hist);
+    // an independent copy of the committed states, as a history of the problem's one part
+    let saved: Vec<dualfem::parts::PartHistory> = vec![std::sync::Arc::new(committed.clone())];
     // a failing step: far too large a load for two iterations
     let step = dualfem::solve::StepProblem {
-        system: &asm,
+        system: &problem,
         history: &hist,
         dt: 1.0,
     };
@@ -297,12 +306,13 @@ fn plastic_step_rollback_leaves_committed_state_unchanged() {
     };
     assert!(newton(&step, &mut lin, u.clone(), 60.0, &tight).is_err());
     assert_eq!(
-        hist, committed,
+        states(&hist),
+        committed,
         "a failed step changed the committed history"
     );
     // and the next step from it is the same as from the saved copy, bit for bit
-    let a = asm.evaluate_step(&u, 6.0, &hist, 1.0).unwrap();
-    let b = asm.evaluate_step(&u, 6.0, &committed, 1.0).unwrap();
+    let a = problem.evaluate_step(&u, 6.0, &hist, 1.0).unwrap();
+    let b = problem.evaluate_step(&u, 6.0, &saved, 1.0).unwrap();
     assert_eq!(a.residual, b.residual);
 }
 

@@ -12,9 +12,7 @@
 //! Newton solve. The path is a time integration (`solve::integrate`, full Newton) in which time is
 //! the pressure in kg/cm² (λ = t, the model's reference pressure is 1 kg/cm²), so the plastic
 //! history is committed at every converged load step and never by a failed one.
-use crate::assemble::Assembler;
 use crate::material::{ConstitutiveLaw, J2Plastic, LinearElastic};
-use crate::membrane::mesh::TriMesh;
 use crate::membrane::Tri3;
 use crate::mesh::Mesh;
 use crate::model::{Dof, Model, Problem};
@@ -99,45 +97,6 @@ pub enum Load {
     Dead,
 }
 
-/// A quarter-sheet model with n × n cells and a law.
-pub fn model<F: Float, L: ConstitutiveLaw<F, 3>>(
-    p: &Params,
-    n: usize,
-    law: L,
-    pressure: F,
-) -> Result<Model<F, Tri3<F>, L, 9>, SceneError> {
-    let half = p.side / 2.0;
-    let mesh = TriMesh::<F>::rectangle(F::of(half), F::of(half), n, n)?;
-    let (elements, connectivity) = mesh
-        .elements(F::of(p.thickness))
-        .map_err(|(e, err)| SceneError::Tri(e, err))?;
-    let tol = crate::scalar::node_tolerance::<F>(p.side);
-    let mut constraints = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-        if (xx - half).abs() <= tol || (yy - half).abs() <= tol {
-            for d in 0..3 {
-                constraints.push((3 * i + d, F::zero())); // fixed edge
-            }
-            continue;
-        }
-        if xx <= tol {
-            constraints.push((3 * i, F::zero())); // symmetry x = 0
-        }
-        if yy <= tol {
-            constraints.push((3 * i + 1, F::zero())); // symmetry y = 0
-        }
-    }
-    Ok(Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: law,
-        pressure,
-        constraints,
-    })
-}
-
 /// The quarter sheet on the model builder: n × n cells of `Mesh::rectangle`, the far edges
 /// `x1`, `y1` clamped, the symmetry planes `x0`, `y0`, and a pressure of 1 kg/cm² at λ = 1 on
 /// every triangle, follower or dead (the reference load, [`crate::model::ModelBuilder::dead_pressure`]).
@@ -151,10 +110,7 @@ where
     L: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
     L::State: 'static,
 {
-    let half = F::of(p.side / 2.0);
-    let mut mesh = Mesh::<F>::rectangle(half, half, n, n)?;
-    let tol = mesh.tolerance();
-    mesh.select_nodes("centre", |x| x.x.abs() <= tol && x.y.abs() <= tol)?;
+    let mesh = quarter_mesh::<F>(p, n)?;
     let sheet = Model::builder(&mesh)
         .membrane("sheet", "all", law, F::of(p.thickness))
         .fix("x1", &[Dof::X, Dof::Y, Dof::Z])
@@ -170,6 +126,16 @@ where
         .equation(mesh.node_set("centre")?[0], Dof::Z)
         .expect("centre deflection is free");
     Ok((problem, centre))
+}
+
+/// The quarter sheet's mesh: n × n cells of `Mesh::rectangle` over [0, a]², a the half side,
+/// with the sets of the rectangle and `centre` (the node at the sheet's centre).
+fn quarter_mesh<F: Float>(p: &Params, n: usize) -> Result<Mesh<F>, SceneError> {
+    let half = F::of(p.side / 2.0);
+    let mut mesh = Mesh::<F>::rectangle(half, half, n, n)?;
+    let tol = mesh.tolerance();
+    mesh.select_nodes("centre", |x| x.x.abs() <= tol && x.y.abs() <= tol)?;
+    Ok(mesh)
 }
 
 /// A pressure–centre-deflection path.
@@ -251,22 +217,46 @@ pub struct FirstYield {
     pub centre_ratio: f64,
 }
 
+/// The elastic sheet's triangles (as the builder makes them from the mesh) and its law: what
+/// the von Mises stress of every triangle needs beside the problem's displacements.
+struct Triangles<F: Float> {
+    elements: Vec<(Tri3<F>, [usize; 9])>,
+    law: LinearElastic<F>,
+}
+
+impl<F: Float> Triangles<F> {
+    fn new(mesh: &Mesh<F>, thickness: F, law: LinearElastic<F>) -> Result<Self, SceneError> {
+        let elements = mesh
+            .triangles
+            .iter()
+            .enumerate()
+            .map(|(cell, t)| {
+                let e = Tri3::new(t.map(|n| mesh.nodes[n]), thickness)
+                    .map_err(|err| SceneError::Tri(cell, err))?;
+                Ok((e, std::array::from_fn(|i| 3 * t[i / 3] + i % 3)))
+            })
+            .collect::<Result<_, SceneError>>()?;
+        Ok(Self { elements, law })
+    }
+}
+
 /// Von Mises stress of the 2nd Piola–Kirchhoff stress and the centroid of every triangle.
 fn von_mises<F: Float>(
-    asm: &Assembler<'_, F, Tri3<F>, LinearElastic<F>, 9>,
+    problem: &Problem<F>,
+    cells: &Triangles<F>,
     u: &[F],
     lambda: F,
 ) -> Vec<(f64, (f64, f64))> {
-    let m = asm.model();
-    let full = asm.full_displacement(u, lambda);
-    m.elements
+    let x_ref = problem.reference();
+    let full = problem.full_displacement(u, lambda);
+    cells
+        .elements
         .iter()
-        .zip(&m.connectivity)
         .map(|(e, conn)| {
-            let xr = SVector::<F, 9>::from_fn(|i, _| m.x_ref[conn[i]]);
+            let xr = SVector::<F, 9>::from_fn(|i, _| x_ref[conn[i]]);
             let ue = SVector::<F, 9>::from_fn(|i, _| full[conn[i]]);
             let eps = e.strain(&xr, &ue);
-            let s = m.material.response(&eps, &(), F::zero()).1;
+            let s = cells.law.response(&eps, &(), F::zero()).1;
             let st = [s[0], s[1], s[2] * F::HALF];
             let vm = J2Plastic::<F>::von_mises(&st).as_f64();
             let cx = (xr[0] + xr[3] + xr[6]).as_f64() / 3.0;
@@ -280,13 +270,13 @@ fn von_mises<F: Float>(
 /// which max σ_vM crosses σ_y, then secant iterations on the pressure (Newton at fixed pressure)
 /// to |max σ_vM/σ_y − 1| < 1e-9.
 pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYield, SceneError> {
-    let m = model(p, n, p.elastic::<F>()?, F::one())?;
-    let asm = Assembler::new(&m)?;
-    let centre = asm.dofs.equation[2].expect("centre deflection is free");
+    let law = p.elastic::<F>()?;
+    let (problem, centre) = problem(p, n, law, Load::Follower)?;
+    let cells = Triangles::new(&quarter_mesh(p, n)?, F::of(p.thickness), law)?;
     let history = LoadHistory::new(vec![(0.0, 0.0), (p_max, p_max)]).map_err(SceneError::from)?;
     let sy = p.yield_stress;
     let stop = |q: &crate::solve::TimePoint<F>| {
-        von_mises(&asm, &q.u, F::of(q.lambda))
+        von_mises(&problem, &cells, &q.u, F::of(q.lambda))
             .iter()
             .any(|v| v.0 >= sy)
     };
@@ -295,7 +285,7 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
     opts.steps_per_decade = p.steps_per_decade;
     opts.max_increment = f64::INFINITY;
     opts.stop = Some(&stop);
-    let run = integrate(&asm, &history, &opts).map_err(SceneError::from)?;
+    let run = integrate(&problem, &history, &opts).map_err(SceneError::from)?;
     let k = run.points.len() - 1;
     if k < 2 || !stop(&run.points[k]) {
         return Err(SceneError::Path(format!(
@@ -303,7 +293,7 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
         )));
     }
     let peak = |u: &[F], l: f64| {
-        von_mises(&asm, u, F::of(l))
+        von_mises(&problem, &cells, u, F::of(l))
             .into_iter()
             .fold((0.0, (0.0, 0.0)), |a, b| if b.0 > a.0 { b } else { a })
     };
@@ -323,14 +313,15 @@ pub fn first_yield<F: Float>(p: &Params, n: usize, p_max: f64) -> Result<FirstYi
             break;
         }
         let l2 = l1 - g1 * (l1 - l0) / (g1 - g0);
-        let r = newton(&asm, &mut lin, u.clone(), F::of(l2), &opts_n).map_err(SceneError::from)?;
+        let r =
+            newton(&problem, &mut lin, u.clone(), F::of(l2), &opts_n).map_err(SceneError::from)?;
         u = r.u;
         (l0, g0) = (l1, g1);
         l1 = l2;
         g1 = peak(&u, l1).0 / sy - 1.0;
     }
     let (_, location) = peak(&u, l1);
-    let vm = von_mises(&asm, &u, F::of(l1));
+    let vm = von_mises(&problem, &cells, &u, F::of(l1));
     let at_centre = vm
         .iter()
         .fold((f64::INFINITY, 0.0), |a, &(s, (x, y))| {
