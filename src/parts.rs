@@ -21,7 +21,7 @@
 //! Cost: each part's assembler makes its own full-length vectors (displacements, residual), and
 //! the sum adds O(n + nnz) per part; a single part is returned as it is (plus nodal loads).
 //! Scenes of one part use their `Assembler` directly and pay nothing.
-use crate::assemble::{Assembler, AssemblyError};
+use crate::assemble::{Assembler, AssemblyError, ResidualEvaluation};
 use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::dynamics::ModalError;
 use crate::material::MaterialError;
@@ -138,6 +138,19 @@ pub trait Part<F: Float>: Sync {
     fn metric(&self) -> Option<&SparseColMat<usize, F>>;
     /// Internal minus pressure forces at every dof (virgin history).
     fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError>;
+    /// The residual and energy alone at (u, λ), virgin history, without the tangent (the
+    /// assembler's residual-only pass; by default a full evaluation that keeps them).
+    fn residual(&self, u: &[F], lambda: F) -> Result<ResidualEvaluation<F>, PartsError> {
+        let ev = self.evaluate_step(u, lambda, &self.initial_history(), F::zero())?;
+        Ok(ResidualEvaluation {
+            residual: ev.residual,
+            energy: ev.energy,
+        })
+    }
+    /// Number of block colours of the part's parallel element loop (0 when it is sequential).
+    fn colors(&self) -> usize {
+        0
+    }
     /// The part's consistent mass over the free dofs at `density` and the full displacement
     /// `u_full`; `None` if its elements have none (bars).
     fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
@@ -238,6 +251,14 @@ where
         self.assembler
             .nodal_forces(u, lambda)
             .map_err(|source| self.element_error(source))
+    }
+    fn residual(&self, u: &[F], lambda: F) -> Result<ResidualEvaluation<F>, PartsError> {
+        self.assembler
+            .residual(u, lambda)
+            .map_err(|source| self.element_error(source))
+    }
+    fn colors(&self) -> usize {
+        self.assembler.colors()
     }
     fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
         self.mass
