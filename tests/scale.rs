@@ -8,7 +8,8 @@ use dualfem::material::Mooney;
 use dualfem::membrane::fields::membrane_fields;
 use dualfem::membrane::mesh::{check_rectangle, MeshError, TriMesh};
 use dualfem::membrane::Tri3;
-use dualfem::model::{Element, Model};
+use dualfem::mesh::Mesh;
+use dualfem::model::{Element, Model, Problem, XYZ};
 use dualfem::report::vtk::{read_vtu, write_vtu, Field, TriangleMesh, VtkError};
 use dualfem::scenes::scale::{self, free_dofs, Params, ScaleError};
 use dualfem::solve::linear::{LinearError, LinearSolver, Ordering, Storage};
@@ -16,19 +17,18 @@ use dualfem::solve::{newton, Equilibrium, NewtonOptions};
 use faer::sparse::SparseColMat;
 use nalgebra::{DMatrix, SVector};
 
-type Membrane = Model<f64, Tri3<f64>, Mooney<f64>, 9>;
-
-fn membrane(cells: usize) -> (TriMesh<f64>, Membrane) {
+fn membrane(cells: usize) -> (Mesh<f64>, Problem<f64>) {
     scale::build::<f64>(&Params::issue9(), cells).unwrap()
 }
 
 /// A deformed state: a bulge plus a little in-plane shear, at load factor λ.
-fn state(asm: &Assembler<'_, f64, Tri3<f64>, Mooney<f64>, 9>) -> Vec<f64> {
-    (0..asm.n())
+fn state(problem: &Problem<f64>) -> Vec<f64> {
+    let x_ref = problem.reference();
+    (0..problem.n())
         .map(|i| {
-            let d = asm.dofs.free[i];
-            let x = asm.model().x_ref[d - d % 3];
-            let y = asm.model().x_ref[d - d % 3 + 1];
+            let d = problem.dofs().free[i];
+            let x = x_ref[d - d % 3];
+            let y = x_ref[d - d % 3 + 1];
             let bump = (x * 0.314).sin() * (y * 0.314).sin();
             match d % 3 {
                 2 => 0.4 * bump,
@@ -39,30 +39,37 @@ fn state(asm: &Assembler<'_, f64, Tri3<f64>, Mooney<f64>, 9>) -> Vec<f64> {
         .collect()
 }
 
-/// R and K by a dense sum of element blocks over the free dofs (no rotations).
+/// R and K by a dense sum of element blocks over the free dofs (no rotations): the triangles of
+/// the mesh built one by one, the scale membrane's law and pressure.
 fn dense_reference(
-    model: &Membrane,
-    asm: &Assembler<'_, f64, Tri3<f64>, Mooney<f64>, 9>,
+    mesh: &Mesh<f64>,
+    problem: &Problem<f64>,
     u: &[f64],
     lambda: f64,
 ) -> (Vec<f64>, DMatrix<f64>) {
-    let n = asm.n();
-    let full = asm.full_displacement(u, lambda);
+    let params = Params::issue9();
+    let material = Mooney::new(params.c1, params.c2).unwrap();
+    let n = problem.n();
+    let full = problem.full_displacement(u, lambda);
+    let x_ref = problem.reference();
+    let equation = &problem.dofs().equation;
     let mut r = vec![0.0; n];
     let mut k = DMatrix::zeros(n, n);
-    let p = model.pressure * lambda;
-    for (e, conn) in model.elements.iter().zip(&model.connectivity) {
-        let xr = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]]);
+    let p = params.pressure * lambda;
+    for t in &mesh.triangles {
+        let e = Tri3::new(t.map(|n| mesh.nodes[n]), params.thickness).unwrap();
+        let conn: [usize; 9] = std::array::from_fn(|i| 3 * t[i / 3] + i % 3);
+        let xr = SVector::<f64, 9>::from_fn(|i, _| x_ref[conn[i]]);
         let ue = SVector::<f64, 9>::from_fn(|i, _| full[conn[i]]);
-        let (_, f, ke) = e.internal(&model.material, &xr, &ue, &[], 0.0).unwrap();
-        let (q, l) = Element::<f64, Mooney<f64>, 9>::pressure_load(e, &(xr + ue));
+        let (_, f, ke) = e.internal(&material, &xr, &ue, &[], 0.0).unwrap();
+        let (q, l) = Element::<f64, Mooney<f64>, 9>::pressure_load(&e, &(xr + ue));
         for a in 0..9 {
-            let Some(i) = asm.dofs.equation[conn[a]] else {
+            let Some(i) = equation[conn[a]] else {
                 continue;
             };
             r[i] += f[a] - q[a] * p;
             for b in 0..9 {
-                if let Some(j) = asm.dofs.equation[conn[b]] {
+                if let Some(j) = equation[conn[b]] {
                     k[(i, j)] += ke[(a, b)] - l[(a, b)] * p;
                 }
             }
@@ -86,17 +93,17 @@ fn to_dense(k: &SparseColMat<usize, f64>) -> DMatrix<f64> {
 fn assembly_equals_the_dense_sum_of_element_blocks() {
     // 4 × 4 cells: 32 elements, sequential; 20 × 20: 800 elements, coloured and parallel
     for cells in [4, 20] {
-        let (_, model) = membrane(cells);
-        let asm = Assembler::try_new(&model).unwrap();
-        assert_eq!(asm.n(), free_dofs(cells));
+        let (mesh, problem) = membrane(cells);
+        let part = problem.parts()[0];
+        assert_eq!(problem.n(), free_dofs(cells));
         assert_eq!(
-            asm.colors() > 0,
+            part.colors() > 0,
             cells == 20,
             "parallel path only for the larger mesh"
         );
-        let u = state(&asm);
-        let ev = asm.evaluate(&u, 0.7).unwrap();
-        let (r, k) = dense_reference(&model, &asm, &u, 0.7);
+        let u = state(&problem);
+        let ev = problem.evaluate(&u, 0.7).unwrap();
+        let (r, k) = dense_reference(&mesh, &problem, &u, 0.7);
         let kd = to_dense(&ev.tangent);
         let kmax = k.amax();
         assert!(
@@ -112,12 +119,13 @@ fn assembly_equals_the_dense_sum_of_element_blocks() {
             );
         }
         // the pattern holds exactly the couplings of the mesh: no entry beyond the elements'
-        assert_eq!(asm.nnz(), ev.tangent.as_ref().row_idx().len());
-        let structural = (0..asm.n())
-            .flat_map(|i| (0..asm.n()).map(move |j| (i, j)))
+        let nnz = part.pattern().row_idx().len();
+        assert_eq!(nnz, ev.tangent.as_ref().row_idx().len());
+        let structural = (0..problem.n())
+            .flat_map(|i| (0..problem.n()).map(move |j| (i, j)))
             .filter(|&(i, j)| k[(i, j)] != 0.0)
             .count();
-        assert!(structural <= asm.nnz());
+        assert!(structural <= nnz);
         // symmetric (clamped boundary: the pressure work is a potential), flagged as such
         assert!(ev.is_symmetric());
         assert_eq!(
@@ -129,15 +137,14 @@ fn assembly_equals_the_dense_sum_of_element_blocks() {
 
 #[test]
 fn parallel_assembly_does_not_depend_on_the_threads() {
-    let (_, model) = membrane(24);
-    let asm = Assembler::try_new(&model).unwrap();
-    let u = state(&asm);
-    let a = asm.evaluate(&u, 1.0).unwrap();
+    let (_, problem) = membrane(24);
+    let u = state(&problem);
+    let a = problem.evaluate(&u, 1.0).unwrap();
     let one = rayon::ThreadPoolBuilder::new()
         .num_threads(1)
         .build()
         .unwrap();
-    let b = one.install(|| asm.evaluate(&u, 1.0).unwrap());
+    let b = one.install(|| problem.evaluate(&u, 1.0).unwrap());
     assert_eq!(
         a.residual, b.residual,
         "same summation order on 1 and 2 threads"
@@ -200,11 +207,10 @@ fn rotated_frames_assemble_as_before() {
 #[test]
 fn residual_only_evaluation_equals_the_full_one() {
     for cells in [5, 20] {
-        let (_, model) = membrane(cells);
-        let asm = Assembler::try_new(&model).unwrap();
-        let u = state(&asm);
-        let full = asm.evaluate(&u, 0.9).unwrap();
-        let r = asm.residual(&u, 0.9).unwrap();
+        let (_, problem) = membrane(cells);
+        let u = state(&problem);
+        let full = problem.evaluate(&u, 0.9).unwrap();
+        let r = problem.parts()[0].residual(&u, 0.9).unwrap();
         assert_eq!(r.residual, full.residual, "same sums in the same order");
         assert_eq!(r.energy, full.energy);
         assert!(r.energy > 0.0);
@@ -221,9 +227,8 @@ fn negative_eigenvalues(k: &DMatrix<f64>) -> (usize, f64) {
 
 #[test]
 fn inertia_from_simplicial_and_supernodal_factors_is_the_eigenvalue_count() {
-    let (_, model) = membrane(10);
-    let asm = Assembler::try_new(&model).unwrap();
-    let ev = asm.evaluate(&state(&asm), 1.0).unwrap();
+    let (_, problem) = membrane(10);
+    let ev = problem.evaluate(&state(&problem), 1.0).unwrap();
     let kd = to_dense(&ev.tangent);
     let mut eig: Vec<f64> = ((&kd + kd.transpose()) * 0.5)
         .symmetric_eigen()
@@ -240,7 +245,7 @@ fn inertia_from_simplicial_and_supernodal_factors_is_the_eigenvalue_count() {
         let cp = shifted.as_ref().col_ptr().to_vec();
         let ri = shifted.as_ref().row_idx().to_vec();
         let v = shifted.val_mut();
-        for j in 0..asm.n() {
+        for j in 0..problem.n() {
             for p in cp[j]..cp[j + 1] {
                 if ri[p] == j {
                     v[p] -= sigma;
@@ -251,7 +256,7 @@ fn inertia_from_simplicial_and_supernodal_factors_is_the_eigenvalue_count() {
     let (neg, gap) = negative_eigenvalues(&to_dense(&shifted));
     assert_eq!(neg, m + 1);
     assert!(gap > 1e-8 * kd.amax(), "well separated from zero");
-    let rhs: Vec<f64> = (0..asm.n()).map(|i| (i as f64 * 0.1).cos()).collect();
+    let rhs: Vec<f64> = (0..problem.n()).map(|i| (i as f64 * 0.1).cos()).collect();
     let mut solutions = Vec::new();
     for storage in [Storage::Simplicial, Storage::Supernodal, Storage::Auto] {
         for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
@@ -281,12 +286,20 @@ fn inertia_from_simplicial_and_supernodal_factors_is_the_eigenvalue_count() {
 #[test]
 fn symmetric_only_factorisation_reports_a_singular_start_without_lu() {
     // the flat, unstressed interior: no transverse stiffness, so L D Lᵀ meets zero pivots
-    let (_, model) = membrane(6);
-    let mut m = model;
-    m.constraints.iter_mut().for_each(|c| c.1 = 0.0);
-    m.pressure = 0.0;
-    let asm = Assembler::try_new(&m).unwrap();
-    let ev = asm.evaluate(&vec![0.0; asm.n()], 1.0).unwrap();
+    // the scale membrane's mesh and law, its edge clamped with no pre-stretch and no pressure
+    let (mesh, _) = membrane(6);
+    let p = Params::issue9();
+    let problem = Model::builder(&mesh)
+        .membrane(
+            "membrane",
+            "all",
+            Mooney::new(p.c1, p.c2).unwrap(),
+            p.thickness,
+        )
+        .fix("edge", &XYZ)
+        .build()
+        .unwrap();
+    let ev = problem.evaluate(&vec![0.0; problem.n()], 1.0).unwrap();
     let mut lin = LinearSolver::new();
     assert!(matches!(
         lin.factor_symmetric(ev.tangent.as_ref()).map(|_| ()),
@@ -298,12 +311,11 @@ fn symmetric_only_factorisation_reports_a_singular_start_without_lu() {
 fn the_symbolic_analysis_follows_a_change_of_pattern() {
     let mut lin = LinearSolver::new();
     for cells in [6, 9, 6] {
-        let (_, model) = membrane(cells);
-        let asm = Assembler::try_new(&model).unwrap();
+        let (_, problem) = membrane(cells);
         let rep = newton(
-            &asm,
+            &problem,
             &mut lin,
-            vec![0.0; asm.n()],
+            vec![0.0; problem.n()],
             1.0,
             &NewtonOptions::for_precision::<f64>(),
         )
@@ -319,18 +331,17 @@ fn the_symbolic_analysis_follows_a_change_of_pattern() {
 #[test]
 fn the_pressurised_membrane_converges_and_bulges_symmetrically() {
     let cells = 8;
-    let (mesh, model) = membrane(cells);
-    let asm = Assembler::try_new(&model).unwrap();
+    let (mesh, problem) = membrane(cells);
     let mut lin = LinearSolver::new();
     let rep = newton(
-        &asm,
+        &problem,
         &mut lin,
-        vec![0.0; asm.n()],
+        vec![0.0; problem.n()],
         1.0,
         &NewtonOptions::for_precision::<f64>(),
     )
     .unwrap();
-    let x = asm.positions(&rep.u, 1.0);
+    let x = problem.positions(&rep.u, 1.0);
     let id = |i: usize, j: usize| j * (cells + 1) + i;
     let centre = x[3 * id(cells / 2, cells / 2) + 2];
     assert!(centre > 0.0, "the pressure pushes toward +z");
@@ -418,23 +429,27 @@ fn temp(name: &str) -> std::path::PathBuf {
 #[test]
 fn vtk_files_read_back_as_written() {
     let cells = 6;
-    let (mesh, model) = membrane(cells);
-    let asm = Assembler::try_new(&model).unwrap();
+    let (mesh, problem) = membrane(cells);
     let mut lin = LinearSolver::new();
     let rep = newton(
-        &asm,
+        &problem,
         &mut lin,
-        vec![0.0; asm.n()],
+        vec![0.0; problem.n()],
         1.0,
         &NewtonOptions::for_precision::<f64>(),
     )
     .unwrap();
-    let x = asm.positions(&rep.u, 1.0);
+    let x = problem.positions(&rep.u, 1.0);
+    let p = Params::issue9();
+    let (elements, connectivity) = TriMesh::<f64>::rectangle(p.side, p.side, cells, cells)
+        .unwrap()
+        .elements(p.thickness)
+        .unwrap();
     let vtk = membrane_fields(
-        &model.x_ref,
-        &model.elements,
-        &model.connectivity,
-        &model.material,
+        problem.reference(),
+        &elements,
+        &connectivity,
+        &Mooney::new(p.c1, p.c2).unwrap(),
         &x,
         &[],
     )

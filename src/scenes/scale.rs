@@ -3,12 +3,12 @@
 //! pre-stretch, under a follower pressure of 2·10⁻⁴ kg/cm². The interior starts flat and
 //! unstressed (no transverse stiffness), so the first Newton steps are damped (`solve::newton`);
 //! 3(n − 1)² unknowns.
-use crate::assemble::Assembler;
 use crate::material::Mooney;
-use crate::membrane::mesh::{check_rectangle, MeshError, TriMesh};
+use crate::membrane::mesh::{check_rectangle, MeshError};
 use crate::membrane::pressure::triangle_load_and_stiffness;
 use crate::membrane::Tri3;
-use crate::model::Model;
+use crate::mesh::Mesh;
+use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
 use crate::solve::linear::{LinearSolver, Ordering};
 use crate::solve::{newton, Equilibrium, NewtonOptions};
@@ -59,6 +59,12 @@ pub enum ScaleError {
     /// A triangle could not be built.
     #[error("triangle {0}: {1}")]
     Tri(usize, crate::membrane::Tri3Error),
+    /// The mesh's sets could not be named.
+    #[error(transparent)]
+    Sets(#[from] crate::mesh::MeshError),
+    /// The model could not be built on the mesh.
+    #[error(transparent)]
+    Build(#[from] crate::model::BuildError),
     /// The solve or the report failed (the message carries the numbers).
     #[error("{0}")]
     Solve(String),
@@ -78,14 +84,12 @@ pub fn cells_for_dofs(dofs: usize) -> usize {
 /// size check uses before anything is allocated.
 pub const SOLVE_BYTES_PER_CELL: u64 = 8 * 1024;
 
-/// The mesh and the model of an n × n membrane. The request is checked before anything is
-/// allocated: zero cells, bad sizes, and a solve that would not fit in the available memory
-/// (at [`SOLVE_BYTES_PER_CELL`]) are typed errors.
-#[allow(clippy::type_complexity)]
-pub fn build<F: Float>(
-    p: &Params,
-    cells: usize,
-) -> Result<(TriMesh<F>, Model<F, Tri3<F>, Mooney<F>, 9>), ScaleError> {
+/// The mesh and the problem of an n × n membrane: `Mesh::rectangle` with its whole boundary
+/// named `edge`, every edge node prescribed to the pre-stretch ū = e (X − c, Y − c, 0) about the
+/// centre c, the follower pressure on every triangle. The request is checked before anything is
+/// allocated: zero cells, bad sizes, and a solve that would not fit in the available memory (at
+/// [`SOLVE_BYTES_PER_CELL`]) are typed errors.
+pub fn build<F: Float>(p: &Params, cells: usize) -> Result<(Mesh<F>, Problem<F>), ScaleError> {
     check_rectangle(p.side, p.side, cells, cells, SOLVE_BYTES_PER_CELL)?;
     for (name, value) in [
         ("thickness", p.thickness),
@@ -97,31 +101,17 @@ pub fn build<F: Float>(
         }
     }
     let material = Mooney::new(F::of(p.c1), F::of(p.c2))?;
-    let mesh = TriMesh::<F>::rectangle(F::of(p.side), F::of(p.side), cells, cells)?;
-    let (elements, connectivity) = mesh
-        .elements(F::of(p.thickness))
-        .map_err(|(e, err)| ScaleError::Tri(e, err))?;
-    let tol = crate::scalar::node_tolerance::<F>(p.side);
-    let c = p.side / 2.0;
-    let mut constraints = Vec::new();
-    for (i, x) in mesh.nodes.iter().enumerate() {
-        let (xx, yy) = (x.x.as_f64(), x.y.as_f64());
-        let edge = xx <= tol || yy <= tol || xx >= p.side - tol || yy >= p.side - tol;
-        if edge {
-            constraints.push((3 * i, F::of(p.prestretch * (xx - c))));
-            constraints.push((3 * i + 1, F::of(p.prestretch * (yy - c))));
-            constraints.push((3 * i + 2, F::zero()));
-        }
-    }
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material,
-        pressure: F::of(p.pressure),
-        constraints,
-    };
-    Ok((mesh, model))
+    let mut mesh = Mesh::<F>::rectangle(F::of(p.side), F::of(p.side), cells, cells)?;
+    mesh.select_boundary_edges("edge", |_| true)?;
+    let (c, e) = (p.side / 2.0, p.prestretch);
+    let problem = Model::builder(&mesh)
+        .membrane("membrane", "all", material, F::of(p.thickness))
+        .prescribe_with("edge", Dof::X, move |x| e * (x.x - c))
+        .prescribe_with("edge", Dof::Y, move |x| e * (x.y - c))
+        .fix("edge", &[Dof::Z])
+        .follower_pressure("all", p.pressure)
+        .build()?;
+    Ok((mesh, problem))
 }
 
 // ---- the scale study: Newton from the flat start, one iteration timed at the converged state ----
@@ -196,25 +186,44 @@ fn solve_error(e: impl std::fmt::Display) -> ScaleError {
     ScaleError::Solve(e.to_string())
 }
 
-/// The element kernels of a model at displacements `full` (all dofs) without any assembly, in
-/// parallel: the floor that assembly is compared with.
-fn kernels_only(model: &crate::model::Model<f64, Tri3<f64>, Mooney<f64>, 9>, full: &[f64]) -> f64 {
-    model
-        .elements
+/// The membrane's triangles as the builder makes them from the mesh, with their dofs.
+fn triangles(mesh: &Mesh<f64>, thickness: f64) -> Result<Vec<(Tri3<f64>, [usize; 9])>, ScaleError> {
+    mesh.triangles
+        .iter()
+        .enumerate()
+        .map(|(cell, t)| {
+            let e = Tri3::new(t.map(|n| mesh.nodes[n]), thickness)
+                .map_err(|err| ScaleError::Tri(cell, err))?;
+            Ok((e, std::array::from_fn(|i| 3 * t[i / 3] + i % 3)))
+        })
+        .collect()
+}
+
+/// The element kernels of the membrane at displacements `full` (all dofs) without any
+/// assembly, in parallel: the floor that assembly is compared with.
+fn kernels_only(
+    p: &Params,
+    elements: &[(Tri3<f64>, [usize; 9])],
+    x_ref: &[f64],
+    full: &[f64],
+) -> Result<f64, ScaleError> {
+    let material = Mooney::new(p.c1, p.c2)?;
+    Ok(elements
         .par_iter()
-        .zip(&model.connectivity)
         .with_min_len(256)
         .map(|(e, conn)| {
-            let x_ref = SVector::<f64, 9>::from_fn(|i, _| model.x_ref[conn[i]]);
+            let x_ref = SVector::<f64, 9>::from_fn(|i, _| x_ref[conn[i]]);
             let u = SVector::<f64, 9>::from_fn(|i, _| full[conn[i]]);
             let x = x_ref + u;
-            let (w, f, k) = e
-                .force_and_stiffness(&model.material, &x_ref, &u)
-                .unwrap_or((0.0, SVector::zeros(), nalgebra::SMatrix::zeros()));
-            let (q, l) = triangle_load_and_stiffness(model.pressure, &x);
+            let (w, f, k) = e.force_and_stiffness(&material, &x_ref, &u).unwrap_or((
+                0.0,
+                SVector::zeros(),
+                nalgebra::SMatrix::zeros(),
+            ));
+            let (q, l) = triangle_load_and_stiffness(p.pressure, &x);
             w + f[0] + k[(0, 0)] + q[0] + l[(0, 1)]
         })
-        .sum()
+        .sum())
 }
 
 /// Solve the n × n membrane and time one iteration at the converged state. Returns the point
@@ -227,14 +236,13 @@ pub fn measure(
     progress: &mut dyn FnMut(String),
 ) -> Result<(ScalePoint, Vec<f64>), ScaleError> {
     reset_peak_memory();
-    let (_mesh, model) = build::<f64>(p, cells)?;
-    let asm = Assembler::try_new(&model).map_err(solve_error)?;
-    let n = asm.n();
+    let (mesh, problem) = build::<f64>(p, cells)?;
+    let n = problem.n();
     progress(format!("{n} dofs: Newton"));
     let mut lin = LinearSolver::with_ordering(ordering);
     let t = Instant::now();
     let rep = newton(
-        &asm,
+        &problem,
         &mut lin,
         vec![0.0; n],
         1.0,
@@ -246,11 +254,20 @@ pub fn measure(
     let iterations = rep.iterations;
     drop(rep.evaluation);
     progress(format!("{n} dofs: timing"));
-    let (ev, evaluate_s) = best(repeats, || asm.evaluate(&u, 1.0));
+    let (ev, evaluate_s) = best(repeats, || problem.evaluate(&u, 1.0));
     let ev = ev.map_err(solve_error)?;
-    let (_, residual_s) = best(repeats, || asm.residual(&u, 1.0).map(|r| r.residual[0]));
-    let full = asm.full_displacement(&u, 1.0);
-    let (_, kernels_s) = best(repeats, || kernels_only(&model, &full));
+    let membrane = problem.parts()[0];
+    let (_, residual_s) = best(repeats, || {
+        membrane.residual(&u, 1.0).map(|r| r.residual[0])
+    });
+    let full = problem.full_displacement(&u, 1.0);
+    // the kernels' own copy of the triangles lives only while they are timed
+    let elements = triangles(&mesh, p.thickness)?;
+    let (floor, kernels_s) = best(repeats, || {
+        kernels_only(p, &elements, problem.reference(), &full)
+    });
+    floor?;
+    drop(elements);
     let mut fresh = LinearSolver::with_ordering(ordering);
     let (info, analyse_s) = best(1, || fresh.analyse(ev.tangent.as_ref()));
     let info = info.map_err(solve_error)?;
@@ -269,9 +286,9 @@ pub fn measure(
     }
     let point = ScalePoint {
         cells,
-        elements: model.elements.len(),
+        elements: mesh.triangles.len(),
         dofs: n,
-        nnz: asm.nnz(),
+        nnz: ev.tangent.as_ref().row_idx().len(),
         factor_nnz: info.factor_nnz,
         iterations,
         newton_s,
@@ -295,9 +312,8 @@ pub fn compare_orderings(
     u: &[f64],
     max_factor_nnz: usize,
 ) -> Result<Vec<(Ordering, usize, f64, f64)>, ScaleError> {
-    let (_mesh, model) = build::<f64>(p, cells)?;
-    let asm = Assembler::try_new(&model).map_err(solve_error)?;
-    let ev = asm.evaluate(u, 1.0).map_err(solve_error)?;
+    let (_mesh, problem) = build::<f64>(p, cells)?;
+    let ev = problem.evaluate(u, 1.0).map_err(solve_error)?;
     let mut out = Vec::new();
     for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
         let mut lin = LinearSolver::with_ordering(ordering);

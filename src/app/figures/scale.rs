@@ -4,8 +4,8 @@
 //! and solve, the element kernels alone for comparison, and peak memory; CSV, PNG, VTK output,
 //! the measurement itself is [`crate::scenes::scale::measure`].
 use super::{Comparison, FigureError};
-use crate::assemble::Assembler;
-use crate::membrane::fields::membrane_fields;
+use crate::material::Mooney;
+use crate::model::fields::membrane_fields_on;
 use crate::report::progress::Progress;
 use crate::report::vtk::write_vtu;
 use crate::report::{write_csv, write_png_grid, Cell, Chart, ReportError, Series, Style, Table};
@@ -93,17 +93,10 @@ pub fn write_membrane_vtu(
     cells: usize,
     u: &[f64],
 ) -> Result<(), FigureError> {
-    let (_, model) = scale::build::<f64>(p, cells).map_err(scene)?;
-    let asm = Assembler::try_new(&model).map_err(|e| scene(ScaleError::Solve(e.to_string())))?;
-    let x = asm.positions(u, 1.0);
-    let vtk = membrane_fields(
-        &model.x_ref,
-        &model.elements,
-        &model.connectivity,
-        &model.material,
-        &x,
-        &[],
-    )?;
+    let (mesh, problem) = scale::build::<f64>(p, cells).map_err(scene)?;
+    let x = problem.positions(u, 1.0);
+    let law = Mooney::new(p.c1, p.c2).map_err(|e| scene(e.into()))?;
+    let vtk = membrane_fields_on(&mesh, "all", &law, p.thickness, &x, &[])?;
     Ok(write_vtu(
         path,
         "pressurised square membrane (issue 9)",
