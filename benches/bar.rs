@@ -1,14 +1,12 @@
 //! The bar kernel (§6.1 stiffeners): all-AD, production (material-level AD + exact chain rule)
 //! and the hand-derived closed form; and the cost of assembling a model as parts against one
-//! single-part model of the same elements. `cargo bench --bench bar`
+//! single-part model of the same elements, each posed on the builder. `cargo bench --bench bar`
 use criterion::{criterion_group, criterion_main, Criterion};
-use dualfem::assemble::Assembler;
 use dualfem::material::Hookean;
 use dualfem::membrane::bar::hand_force_and_stiffness;
-use dualfem::membrane::mesh::TriMesh;
 use dualfem::membrane::Bar2;
-use dualfem::model::Model;
-use dualfem::parts::Parts;
+use dualfem::mesh::{CellKind, Mesh};
+use dualfem::model::{Dof, Model, ModelBuilder};
 use dualfem::scalar::Float;
 use dualfem::solve::Equilibrium;
 use nalgebra::{SVector, Vector3};
@@ -34,34 +32,32 @@ fn bar_group<F: Float>(c: &mut Criterion, name: &str) {
 }
 
 fn assembly(c: &mut Criterion, (nx, ny): (usize, usize)) {
-    let mesh = TriMesh::<f64>::rectangle(76.2, 25.4, nx, ny).unwrap();
-    let (els, conn) = mesh.elements(0.127).unwrap();
-    let mut constraints = Vec::new();
-    for (k, x) in mesh.nodes.iter().enumerate() {
-        constraints.push((3 * k + 2, 0.0));
-        if x.x < 1e-9 {
-            constraints.push((3 * k, 0.0));
-            constraints.push((3 * k + 1, 0.0));
-        }
-    }
+    let mut mesh = Mesh::<f64>::rectangle(76.2, 25.4, nx, ny).unwrap();
+    let n = mesh.triangles.len();
+    mesh.add_cell_set("left", CellKind::Triangle, (0..n / 2).collect())
+        .unwrap();
+    mesh.add_cell_set("right", CellKind::Triangle, (n / 2..n).collect())
+        .unwrap();
     let m = Hookean::new(703_000.0, 0.3).unwrap();
-    let model = |r: std::ops::Range<usize>| Model {
-        x_ref: mesh.x_ref(),
-        elements: els[r.clone()].to_vec(),
-        connectivity: conn[r].to_vec(),
-        material: m,
-        pressure: 0.0,
-        constraints: constraints.clone(),
-    };
-    let n = els.len();
-    let (whole, left, right) = (model(0..n), model(0..n / 2), model(n / 2..n));
-    let one = Assembler::new(&whole).unwrap();
-    let single = Parts::builder().part("all", &whole).build().unwrap();
-    let two = Parts::builder()
-        .part("left", &left)
-        .part("right", &right)
+    // z held everywhere, the edge x = 0 clamped in the plane
+    fn held(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+        b.fix("all", &[Dof::Z]).fix("x0", &[Dof::X, Dof::Y])
+    }
+    let one = held(Model::builder(&mesh).membrane("all", "all", m, 0.127))
         .build()
         .unwrap();
+    // the same part through the sum of parts: a nodal force routes a single part through it
+    let single = held(Model::builder(&mesh).membrane("all", "all", m, 0.127))
+        .nodal_force("x1", [1e-9, 0.0, 0.0])
+        .build()
+        .unwrap();
+    let two = held(
+        Model::builder(&mesh)
+            .membrane("left", "left", m, 0.127)
+            .membrane("right", "right", m, 0.127),
+    )
+    .build()
+    .unwrap();
     let u: Vec<f64> = (0..one.n())
         .map(|i| 1e-3 * ((i * 7919) % 13) as f64)
         .collect();
