@@ -3,7 +3,6 @@
 //! the full one, inertia from simplicial and supernodal L D Lᵀ equals the dense eigenvalue count,
 //! the symbolic analysis follows a change of pattern, bad mesh requests are typed errors, and
 //! the VTK files read back as written.
-use dualfem::assemble::Assembler;
 use dualfem::material::Mooney;
 use dualfem::membrane::fields::membrane_fields;
 use dualfem::membrane::mesh::{check_rectangle, MeshError, TriMesh};
@@ -156,50 +155,55 @@ fn parallel_assembly_does_not_depend_on_the_threads() {
 #[test]
 fn rotated_frames_assemble_as_before() {
     // a disk sector with a skew symmetry plane (rotated frames), > 512 elements: the coloured
-    // path with rotations; R of the rotated model is T R of the plain one at the same state
-    let mesh = TriMesh::<f64>::sector(2.0, 30f64.to_radians(), 24, 1).unwrap();
-    let (elements, connectivity) = mesh.elements(0.02).unwrap();
-    assert!(elements.len() > 512);
+    // path with rotations; R of the rotated problem is T R of the plain one at the same state
     let beta = 30f64.to_radians();
-    let frames: Vec<(usize, usize, f64)> = mesh
-        .nodes
-        .iter()
-        .enumerate()
-        .filter(|(_, x)| x.x.hypot(x.y) > 1e-9 && (x.y.atan2(x.x) - beta).abs() < 1e-9)
-        .map(|(i, _)| (3 * i, 3 * i + 1, beta))
-        .collect();
-    let model = Model {
-        x_ref: mesh.x_ref(),
-        elements,
-        connectivity,
-        material: Mooney::new(1.75, 0.18).unwrap(),
-        pressure: 0.05,
-        constraints: vec![],
+    let mesh = Mesh::<f64>::sector(2.0, beta, 24, 1).unwrap();
+    assert!(mesh.triangles.len() > 512);
+    let pose = || {
+        Model::builder(&mesh)
+            .membrane("disk", "all", Mooney::new(1.75, 0.18).unwrap(), 0.02)
+            .follower_pressure("all", 0.05)
     };
-    let plain = Assembler::try_new(&model).unwrap();
-    let rotated = Assembler::with_frames(&model, &frames).unwrap();
-    assert!(rotated.colors() > 0);
-    let u: Vec<f64> = (0..plain.n())
+    let plain = pose().build().unwrap();
+    // the far plane's nodes in the frame (along, normal to) the ray θ = β, normal held
+    let rotated = pose()
+        .vertical_symmetry("symmetry_1", beta)
+        .build()
+        .unwrap();
+    assert!(rotated.parts()[0].colors() > 0);
+    let (c, s) = (beta.cos(), beta.sin());
+    let on_plane = plain.set("symmetry_1").unwrap().to_vec();
+    assert_eq!(rotated.n(), plain.n() - on_plane.len());
+    // a state that slides along the plane (no normal displacement there)
+    let mut u: Vec<f64> = (0..plain.n())
         .map(|i| 0.01 * ((i as f64) * 0.37).sin())
         .collect();
-    // the same physical state in the rotated unknowns: ũ = T u
+    for &node in &on_plane {
+        let (a, b) = (3 * node, 3 * node + 1);
+        let along = c * u[a] + s * u[b];
+        (u[a], u[b]) = (c * along, s * along);
+    }
+    // the same physical state in the rotated unknowns: ũ = T u, at the rotated problem's free dofs
     let mut ut = u.clone();
-    for &(a, b, beta) in &frames {
-        let (c, s) = (beta.cos(), beta.sin());
+    for &node in &on_plane {
+        let (a, b) = (3 * node, 3 * node + 1);
         ut[a] = c * u[a] + s * u[b];
         ut[b] = -s * u[a] + c * u[b];
     }
+    let free = &rotated.dofs().free;
+    let ut: Vec<f64> = free.iter().map(|&d| ut[d]).collect();
     let ra = plain.evaluate(&u, 1.0).unwrap();
     let rb = rotated.evaluate(&ut, 1.0).unwrap();
     let scale = ra.residual.iter().fold(0.0f64, |m, v| m.max(v.abs()));
     let mut expected = ra.residual.clone();
-    for &(a, b, beta) in &frames {
-        let (c, s) = (beta.cos(), beta.sin());
+    for &node in &on_plane {
+        let (a, b) = (3 * node, 3 * node + 1);
         expected[a] = c * ra.residual[a] + s * ra.residual[b];
         expected[b] = -s * ra.residual[a] + c * ra.residual[b];
     }
-    for (x, y) in rb.residual.iter().zip(&expected) {
-        assert!((x - y).abs() <= 1e-12 * scale, "{x} vs {y}");
+    for (x, &d) in rb.residual.iter().zip(free) {
+        let y = expected[d];
+        assert!((x - y).abs() <= 1e-12 * scale, "dof {d}: {x} vs {y}");
     }
     assert!((ra.energy - rb.energy).abs() <= 1e-12 * ra.energy.abs());
 }
