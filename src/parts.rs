@@ -151,6 +151,11 @@ pub trait Part<F: Float>: Sync {
     fn colors(&self) -> usize {
         0
     }
+    /// The part's discrete model (a `Model<F, E, M, N>`), for a caller who knows its element
+    /// and law types and wants its elements, say (`downcast_ref`); `None` if the part has none.
+    fn model(&self) -> Option<&dyn Any> {
+        None
+    }
     /// The part's consistent mass over the free dofs at `density` and the full displacement
     /// `u_full`; `None` if its elements have none (bars).
     fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
@@ -182,12 +187,15 @@ pub type MassFn<'m, F, E, M, const N: usize> = Box<
 impl<'m, F, E, M, const N: usize> Part<F> for NamedPart<'m, F, E, M, N>
 where
     F: Float,
-    M: Sync,
-    E: Element<F, M, N>,
+    M: Sync + 'static,
+    E: Element<F, M, N> + 'static,
     E::State: 'static,
 {
     fn name(&self) -> &str {
         &self.name
+    }
+    fn model(&self) -> Option<&dyn Any> {
+        Some(self.assembler.model())
     }
     fn ndof(&self) -> usize {
         self.assembler.model().x_ref.len()
@@ -304,8 +312,8 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
     /// [`PartsError::Assembly`] naming the part.
     pub fn part<E, M, const N: usize>(mut self, name: &str, model: &'m Model<F, E, M, N>) -> Self
     where
-        M: Sync + 'm,
-        E: Element<F, M, N> + 'm,
+        M: Sync + 'static,
+        E: Element<F, M, N> + 'static,
         E::State: 'static,
     {
         match Assembler::new(model) {
@@ -327,8 +335,8 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
         assembler: Assembler<'m, F, E, M, N>,
     ) -> Self
     where
-        M: Sync + 'm,
-        E: Element<F, M, N> + 'm,
+        M: Sync + 'static,
+        E: Element<F, M, N> + 'static,
         E::State: 'static,
     {
         self.parts.push(Box::new(NamedPart {

@@ -235,6 +235,36 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         self.error.get_or_insert(e);
     }
 
+    /// The kind of the cells of `set` if `call` builds parts on it (`allowed`), else the failure
+    /// recorded ([`BuildError::WrongCells`], or the mesh's error for a missing set).
+    pub(super) fn part_cells(
+        &mut self,
+        name: &str,
+        set: &str,
+        call: &'static str,
+        allowed: &[CellKind],
+        needs: &'static str,
+    ) -> Option<CellKind> {
+        let kind = match self.mesh.cell_set(set) {
+            Ok(s) => s.kind,
+            Err(e) => {
+                self.fail(e.into());
+                return None;
+            }
+        };
+        if allowed.contains(&kind) {
+            return Some(kind);
+        }
+        self.fail(BuildError::WrongCells {
+            part: name.to_string(),
+            set: set.to_string(),
+            kind,
+            call,
+            needs,
+        });
+        None
+    }
+
     /// A membrane part: the triangles of `set` (spatial membrane, `Tri3`) or the segments of a
     /// meridian (axisymmetric frusta, `Axisym2`), of uniform reference `thickness`, with the
     /// membrane law `law` (any law on the membrane strain: Mooney, neo-Hookean, Hookean, a
@@ -244,12 +274,10 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
         M::State: 'static,
     {
-        let kind = match self.mesh.cell_set(set) {
-            Ok(s) => s.kind,
-            Err(e) => {
-                self.fail(e.into());
-                return self;
-            }
+        let allowed = [CellKind::Triangle, CellKind::Segment];
+        let needs = "triangles or segments";
+        let Some(kind) = self.part_cells(name, set, "membrane", &allowed, needs) else {
+            return self;
         };
         let mesh = self.mesh;
         let (layout, factory): (Layout, Factory<'a, F>) = match kind {
@@ -274,37 +302,13 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                     finish_with_mass(c, part, elements, connectivity, law.clone(), p)
                 }),
             ),
-            CellKind::Segment => (
+            _ => (
                 Layout::Meridian,
                 Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
-                    let mut elements = Vec::with_capacity(cells.len());
-                    let mut connectivity = Vec::with_capacity(cells.len());
-                    for &cell in cells {
-                        let [a, b] = mesh.segments[cell];
-                        let (pa, pb) = (mesh.nodes[a], mesh.nodes[b]);
-                        let e =
-                            Axisym2::new(SVector::<F, 4>::new(pa.x, pa.y, pb.x, pb.y), thickness)
-                                .map_err(|source| BuildError::Frustum {
-                                part: part.to_string(),
-                                cell,
-                                source,
-                            })?;
-                        elements.push(e);
-                        connectivity.push([2 * a, 2 * a + 1, 2 * b, 2 * b + 1]);
-                    }
+                    let (elements, connectivity) = frusta(mesh, part, cells, thickness)?;
                     finish_with_mass(c, part, elements, connectivity, law.clone(), p)
                 }),
             ),
-            CellKind::Cubic => {
-                self.fail(BuildError::WrongCells {
-                    part: name.to_string(),
-                    set: set.to_string(),
-                    kind,
-                    call: "membrane",
-                    needs: "triangles or segments",
-                });
-                return self;
-            }
         };
         self.push_part(name, set, kind, layout, true, factory)
     }
@@ -315,23 +319,10 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
     where
         M: AxialEnergy<F> + Clone + Send + 'static,
     {
-        let kind = match self.mesh.cell_set(set) {
-            Ok(s) => s.kind,
-            Err(e) => {
-                self.fail(e.into());
-                return self;
-            }
-        };
-        if kind != CellKind::Segment {
-            self.fail(BuildError::WrongCells {
-                part: name.to_string(),
-                set: set.to_string(),
-                kind,
-                call: "bars",
-                needs: "segments",
-            });
+        let Some(kind) = self.part_cells(name, set, "bars", &[CellKind::Segment], "segments")
+        else {
             return self;
-        }
+        };
         let mesh = self.mesh;
         let factory: Factory<'a, F> =
             Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
@@ -364,23 +355,10 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
         M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,
         M::State: 'static,
     {
-        let kind = match self.mesh.cell_set(set) {
-            Ok(s) => s.kind,
-            Err(e) => {
-                self.fail(e.into());
-                return self;
-            }
-        };
-        if kind != CellKind::Cubic {
-            self.fail(BuildError::WrongCells {
-                part: name.to_string(),
-                set: set.to_string(),
-                kind,
-                call: "shell",
-                needs: "cubic segments",
-            });
+        let needs = "cubic segments";
+        let Some(kind) = self.part_cells(name, set, "shell", &[CellKind::Cubic], needs) else {
             return self;
-        }
+        };
         if let Err(source) = section.check(self.mesh.nodes.len()) {
             self.fail(BuildError::Section {
                 part: name.to_string(),
@@ -919,6 +897,32 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             n_dofs,
         ))
     }
+}
+
+/// The frusta of the listed segments of a meridian mesh, of reference `thickness`, and their
+/// (r, z) dofs; the first that cannot be built named by its cell.
+pub(super) fn frusta<F: Float>(
+    mesh: &Mesh<F>,
+    part: &str,
+    cells: &[usize],
+    thickness: F,
+) -> Result<(Vec<Axisym2<F>>, Vec<[usize; 4]>), BuildError> {
+    let mut elements = Vec::with_capacity(cells.len());
+    let mut connectivity = Vec::with_capacity(cells.len());
+    for &cell in cells {
+        let [a, b] = mesh.segments[cell];
+        let (pa, pb) = (mesh.nodes[a], mesh.nodes[b]);
+        let e = Axisym2::new(SVector::<F, 4>::new(pa.x, pa.y, pb.x, pb.y), thickness).map_err(
+            |source| BuildError::Frustum {
+                part: part.to_string(),
+                cell,
+                source,
+            },
+        )?;
+        elements.push(e);
+        connectivity.push([2 * a, 2 * a + 1, 2 * b, 2 * b + 1]);
+    }
+    Ok((elements, connectivity))
 }
 
 /// One part's model and owning assembler.

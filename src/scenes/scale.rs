@@ -186,36 +186,20 @@ fn solve_error(e: impl std::fmt::Display) -> ScaleError {
     ScaleError::Solve(e.to_string())
 }
 
-/// The membrane's triangles as the builder makes them from the mesh, with their dofs.
-fn triangles(mesh: &Mesh<f64>, thickness: f64) -> Result<Vec<(Tri3<f64>, [usize; 9])>, ScaleError> {
-    mesh.triangles
-        .iter()
-        .enumerate()
-        .map(|(cell, t)| {
-            let e = Tri3::new(t.map(|n| mesh.nodes[n]), thickness)
-                .map_err(|err| ScaleError::Tri(cell, err))?;
-            Ok((e, std::array::from_fn(|i| 3 * t[i / 3] + i % 3)))
-        })
-        .collect()
-}
-
 /// The element kernels of the membrane at displacements `full` (all dofs) without any
 /// assembly, in parallel: the floor that assembly is compared with.
-fn kernels_only(
-    p: &Params,
-    elements: &[(Tri3<f64>, [usize; 9])],
-    x_ref: &[f64],
-    full: &[f64],
-) -> Result<f64, ScaleError> {
-    let material = Mooney::new(p.c1, p.c2)?;
-    Ok(elements
+fn kernels_only(p: &Params, model: &Model<f64, Tri3<f64>, Mooney<f64>, 9>, full: &[f64]) -> f64 {
+    let (material, x_ref) = (&model.material, &model.x_ref);
+    model
+        .elements
         .par_iter()
+        .zip(&model.connectivity)
         .with_min_len(256)
         .map(|(e, conn)| {
             let x_ref = SVector::<f64, 9>::from_fn(|i, _| x_ref[conn[i]]);
             let u = SVector::<f64, 9>::from_fn(|i, _| full[conn[i]]);
             let x = x_ref + u;
-            let (w, f, k) = e.force_and_stiffness(&material, &x_ref, &u).unwrap_or((
+            let (w, f, k) = e.force_and_stiffness(material, &x_ref, &u).unwrap_or((
                 0.0,
                 SVector::zeros(),
                 nalgebra::SMatrix::zeros(),
@@ -223,7 +207,7 @@ fn kernels_only(
             let (q, l) = triangle_load_and_stiffness(p.pressure, &x);
             w + f[0] + k[(0, 0)] + q[0] + l[(0, 1)]
         })
-        .sum())
+        .sum()
 }
 
 /// Solve the n × n membrane and time one iteration at the converged state. Returns the point
@@ -261,13 +245,12 @@ pub fn measure(
         membrane.residual(&u, 1.0).map(|r| r.residual[0])
     });
     let full = problem.full_displacement(&u, 1.0);
-    // the kernels' own copy of the triangles lives only while they are timed
-    let elements = triangles(&mesh, p.thickness)?;
-    let (floor, kernels_s) = best(repeats, || {
-        kernels_only(p, &elements, problem.reference(), &full)
-    });
-    floor?;
-    drop(elements);
+    // the problem's own triangles: its one part is a membrane of Tri3 in Mooney
+    let model = membrane
+        .model()
+        .and_then(|m| m.downcast_ref::<Model<f64, Tri3<f64>, Mooney<f64>, 9>>())
+        .ok_or_else(|| ScaleError::Solve("the scale model is one Mooney membrane".into()))?;
+    let (_, kernels_s) = best(repeats, || kernels_only(p, model, &full));
     let mut fresh = LinearSolver::with_ordering(ordering);
     let (info, analyse_s) = best(1, || fresh.analyse(ev.tangent.as_ref()));
     let info = info.map_err(solve_error)?;
