@@ -273,6 +273,73 @@ pub fn inflated_disk_with_steps(
     })
 }
 
+/// The exact shape at the pressure `pressure` — the first crossing of p(λ₀) = `pressure` for
+/// λ₀ ∈ (1, stretch_max], the state a load-controlled path reaches first: scans 40 equal
+/// intervals of λ₀ for the first sign change of p(λ₀) − `pressure`, then refines it by Illinois
+/// regula falsi to |Δp| ≤ 1e-13·p (p(λ₀) is smooth; λ₀ is the shooting parameter, the pressure
+/// is not, since p(λ₀) need not be monotone). [`ExactError::NotReached`] if the scan never
+/// reaches it.
+pub fn inflated_disk_at_pressure(
+    c1: f64,
+    c2: f64,
+    radius: f64,
+    thickness: f64,
+    pressure: f64,
+    stretch_max: f64,
+) -> Result<DiskSolution, ExactError> {
+    check_positive("pressure", pressure)?;
+    if !(stretch_max.is_finite() && stretch_max > 1.0) {
+        return Err(ExactError::InvalidInput {
+            name: "stretch_max",
+            value: stretch_max,
+        });
+    }
+    let g = |l: f64| inflated_disk(c1, c2, radius, thickness, l).map(|s| s.pressure - pressure);
+    let n = 40;
+    let lam = |i: usize| 1.0 + (stretch_max - 1.0) * i as f64 / n as f64;
+    // p(1⁺) = 0 < pressure: start below it
+    let mut lo = (1.0, -pressure);
+    let mut bracket = None;
+    for i in 1..=n {
+        let next = (lam(i), g(lam(i))?);
+        if next.1 >= 0.0 {
+            bracket = Some((lo, next));
+            break;
+        }
+        lo = next;
+    }
+    let Some((mut a, mut b)) = bracket else {
+        return Err(ExactError::NotReached {
+            pressure,
+            stretch_max,
+        });
+    };
+    // Illinois regula falsi on g(λ₀) = p(λ₀) − pressure, g(a) < 0 ≤ g(b)
+    let mut side = 0i8;
+    for _ in 0..200 {
+        let l = (a.0 * b.1 - b.0 * a.1) / (b.1 - a.1);
+        let gl = g(l)?;
+        if gl.abs() <= 1e-13 * pressure || (b.0 - a.0) <= 1e-14 * l {
+            return inflated_disk(c1, c2, radius, thickness, l);
+        }
+        if gl < 0.0 {
+            a = (l, gl);
+            if side == -1 {
+                b.1 *= 0.5;
+            }
+            side = -1;
+        } else {
+            b = (l, gl);
+            if side == 1 {
+                a.1 *= 0.5;
+            }
+            side = 1;
+        }
+    }
+    let l = 0.5 * (a.0 + b.0);
+    inflated_disk(c1, c2, radius, thickness, l)
+}
+
 /// First local maximum of the disk pressure p(λ₀) for λ₀ ∈ (1, stretch_max]: returns
 /// (λ₀ at the maximum, p_max). Scans 40 equal intervals of λ₀, then refines the first
 /// interior maximum by golden-section search (λ₀ to ~1e-7, p to ~1e-13 relative).
@@ -473,6 +540,32 @@ mod tests {
     const C2: f64 = 1.75 / 9.5;
     const A: f64 = 2.54;
     const H: f64 = 0.02;
+
+    #[test]
+    fn the_state_at_a_pressure_is_the_state_of_its_stretch() {
+        // round trip: the pressure of λ₀ = 5.5 gives back λ₀ = 5.5 and the same shape
+        let at = inflated_disk(C1, C2, A, H, 5.5).unwrap();
+        let back = inflated_disk_at_pressure(C1, C2, A, H, at.pressure, 12.0).unwrap();
+        assert!(
+            (back.stretches[0].0 - 5.5).abs() < 1e-8,
+            "{:?}",
+            back.stretches[0]
+        );
+        assert!((back.pole_height - at.pole_height).abs() < 1e-8 * at.pole_height);
+        assert!((back.pressure / at.pressure - 1.0).abs() < 1e-12);
+        // the paper's profile pressure lies past 5.5 (0.0927 < 0.097)
+        let p = inflated_disk_at_pressure(C1, C2, A, H, 0.097, 12.0).unwrap();
+        assert!(p.stretches[0].0 > 5.5 && p.stretches[0].0 < 7.0);
+        // a pressure not reached below the scanned stretch, and bad input
+        assert!(matches!(
+            inflated_disk_at_pressure(C1, C2, A, H, 0.097, 3.0),
+            Err(ExactError::NotReached { .. })
+        ));
+        for bad in [0.0, -1.0, f64::NAN] {
+            assert!(inflated_disk_at_pressure(C1, C2, A, H, bad, 12.0).is_err());
+        }
+        assert!(inflated_disk_at_pressure(C1, C2, A, H, 0.097, 1.0).is_err());
+    }
 
     #[test]
     fn exact_disk_boundary_conditions_and_shape() {

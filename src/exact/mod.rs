@@ -82,6 +82,14 @@ pub enum ExactError {
         /// Largest free residual when it failed (NaN if not evaluated).
         residual: f64,
     },
+    /// p(λ₀) does not reach the asked pressure on the scanned interval.
+    #[error("the pressure {pressure} is not reached for pole stretch in (1, {stretch_max}]")]
+    NotReached {
+        /// The pressure asked for.
+        pressure: f64,
+        /// Upper end of the scanned pole-stretch interval.
+        stretch_max: f64,
+    },
     /// p(λ₀) has no interior local maximum on the scanned interval.
     #[error("no local pressure maximum for pole stretch in (1, {stretch_max}]")]
     NoMaximum {

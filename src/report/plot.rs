@@ -49,8 +49,9 @@ pub struct Chart {
     pub y_range: Option<(f64, f64)>,
     /// Logarithmic x axis (base 10).
     pub log_x: bool,
-    /// Same data units per pixel on both axes (the smaller range is extended
-    /// symmetrically). Ignored when `log_x` is set.
+    /// Same data units per pixel on both axes (the smaller range is extended symmetrically, or
+    /// upward only if that axis has a fixed range: its lower end stays where it was set).
+    /// Ignored when `log_x` is set.
     pub equal_aspect: bool,
 }
 
@@ -237,18 +238,28 @@ fn widen(v: f64, log: bool) -> (f64, f64) {
 }
 
 /// Extend the smaller range so both axes have the same data-per-pixel scale.
-fn equalize(x: (f64, f64), y: (f64, f64), (w, h): (u32, u32)) -> ((f64, f64), (f64, f64)) {
+/// An axis whose `keep` flag is set is extended upward only.
+fn equalize(
+    x: (f64, f64),
+    y: (f64, f64),
+    (w, h): (u32, u32),
+    (keep_x, keep_y): (bool, bool),
+) -> ((f64, f64), (f64, f64)) {
     let (w, h) = (w.max(1) as f64, h.max(1) as f64);
     let sx = (x.1 - x.0) / w;
     let sy = (y.1 - y.0) / h;
+    let extend = |r: (f64, f64), len: f64, keep: bool| {
+        if keep {
+            (r.0, r.0 + len)
+        } else {
+            let c = 0.5 * (r.0 + r.1);
+            (c - 0.5 * len, c + 0.5 * len)
+        }
+    };
     if sx > sy {
-        let c = 0.5 * (y.0 + y.1);
-        let half = 0.5 * sx * h;
-        (x, (c - half, c + half))
+        (x, extend(y, sx * h, keep_y))
     } else {
-        let c = 0.5 * (x.0 + x.1);
-        let half = 0.5 * sy * w;
-        ((c - half, c + half), y)
+        (extend(x, sy * w, keep_x), y)
     }
 }
 
@@ -477,7 +488,8 @@ where
     area.fill(&WHITE)?;
 
     if chart.equal_aspect && !chart.log_x {
-        (xr, yr) = equalize(xr, yr, plot_px);
+        let keep = (chart.x_range.is_some(), chart.y_range.is_some());
+        (xr, yr) = equalize(xr, yr, plot_px, keep);
     }
     let legend_pos = best_legend_corner(chart, &runs, xr, yr, plot_px);
 
@@ -995,11 +1007,15 @@ mod tests {
 
     #[test]
     fn report_equalize_scales() {
-        let (x, y) = equalize((0.0, 1.0), (0.0, 1.0), (800, 400));
+        let (x, y) = equalize((0.0, 1.0), (0.0, 1.0), (800, 400), (false, false));
         let sx = (x.1 - x.0) / 800.0;
         let sy = (y.1 - y.0) / 400.0;
         assert!((sx - sy).abs() < 1e-12);
         assert_eq!(y, (0.0, 1.0));
+        assert_eq!(x, (-0.5, 1.5), "extended symmetrically");
+        // a fixed lower end stays: extended upward only
+        let (x, _) = equalize((0.0, 1.0), (0.0, 1.0), (800, 400), (true, false));
+        assert_eq!(x, (0.0, 2.0));
     }
 
     #[test]

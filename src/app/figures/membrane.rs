@@ -2,7 +2,7 @@
 //! balloon through its pressure maximum, each against its closed form or the paper's numbers.
 use super::{chart, series, Comparison, FigureError};
 use crate::report::{write_csv, write_png, write_png_grid, Cell, ReportError, Style, Table};
-use crate::scenes::{balloon, disk, sheet};
+use crate::scenes::{balloon, disk, sheet, SceneError};
 use std::path::Path;
 
 /// Balloon: FE against the closed form, Mooney and neo-Hookean, through the pressure maximum.
@@ -243,13 +243,34 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ));
         }
     }
-    if let Some(e) = &exact {
-        s2.push(series(
-            "exact membrane solution at pole stretch 5.5",
-            e.profile.iter().map(|q| (q.1, q.2)).collect(),
-            Style::Dashed,
-        ));
+    // the exact shape at the FE profiles' own state: the first crossing of the profile pressure
+    let exact_profile = crate::exact::inflated_disk::inflated_disk_at_pressure(
+        p.c1,
+        p.c2,
+        p.radius,
+        p.thickness,
+        p.profile_pressure,
+        12.0,
+    )
+    .map_err(SceneError::from)?;
+    // every RK4 node would be 4000 rows: one in 40, and the clamp
+    let n = exact_profile.profile.len();
+    let exact_points: Vec<(f64, f64)> = exact_profile
+        .profile
+        .iter()
+        .enumerate()
+        .filter(|(i, _)| i % 40 == 0 || *i + 1 == n)
+        .map(|(_, q)| (q.1, q.2))
+        .collect();
+    for &(x, z) in &exact_points {
+        prof.push(vec![Cell::from("exact"), x.into(), z.into()])?;
     }
+    let exact_stretch = exact_profile.stretches.first().map_or(f64::NAN, |s| s.0);
+    s2.push(series(
+        format!("exact membrane solution (pole stretch {exact_stretch:.3})"),
+        exact_points,
+        Style::Dashed,
+    ));
     s1.push(series(
         "experiment (Hart-Smith & Crisp): 5.5 at 0.097",
         vec![(5.5, 0.097)],
@@ -289,12 +310,20 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "pressure (kg/cm2)",
         s1,
     );
-    let mut c2 = chart(
-        "Profiles: FE at 0.097 kg/cm2 (pole stretch ~6); exact at stretch 5.5 (0.0927)",
-        "r (cm)",
-        "z (cm)",
-        s2,
+    let top = |pick: fn(&(f64, f64)) -> f64| {
+        s2.iter()
+            .flat_map(|s| s.points.iter().map(pick))
+            .fold(0.0f64, f64::max)
+    };
+    let (r_top, z_top) = (top(|q| q.0), top(|q| q.1));
+    let title = format!(
+        "Profiles at {} kg/cm2, FE and exact at the same pressure",
+        p.profile_pressure
     );
+    let mut c2 = chart(&title, "r (cm)", "z (cm)", s2);
+    // r from the axis, z from the clamped plane; equal scales, extended away from the axis
+    c2.x_range = Some((0.0, 1.05 * r_top));
+    c2.y_range = Some((0.0, 1.05 * z_top));
     c2.equal_aspect = true;
     write_png_grid(&dir.join("disk_inflation.png"), &[c1, c2], 2)?;
     out.push(Comparison::new(
