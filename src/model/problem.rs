@@ -216,7 +216,9 @@ impl<F: Float> Problem<F> {
             .collect())
     }
 
-    /// The current position of each node of a set.
+    /// The current position of each node of a set (components in the layout's order: (x, y, z);
+    /// (r, z, 0) on a meridian; (r, z, α) on a shell, whose third unknown is the director
+    /// rotation from its reference angle).
     pub fn position(&self, set: &str, u: &[F], lambda: F) -> Result<Vec<[f64; 3]>, ProblemError> {
         let nodes = self.set(set)?;
         self.check_unknowns(u)?;
