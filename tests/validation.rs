@@ -2,9 +2,9 @@
 use dualfem::exact;
 use dualfem::material::Mooney;
 use dualfem::mesh::Mesh;
-use dualfem::model::{Model, XYZ};
+use dualfem::model::{Dof, Model, XYZ};
 use dualfem::scenes::{balloon, disk, sheet};
-use dualfem::solve::{asymmetry, Equilibrium};
+use dualfem::solve::{asymmetry, load_control, Equilibrium, NewtonOptions};
 
 #[test]
 fn balloon_follows_the_closed_form_through_its_pressure_maximum() {
@@ -151,11 +151,51 @@ fn sheet_edge_force_converges_monotonically_from_above() {
 
 #[test]
 fn sheet_with_sliding_grips_is_exact_uniaxial_tension() {
-    // closed form: a homogeneous state; any CST mesh reproduces it
+    // the paper's sheet (side 20, λ = 4), its grip free to slide laterally: the state is
+    // homogeneous uniaxial tension, which every CST mesh reproduces — here a quarter mesh whose
+    // interior nodes are moved off the grid. The grip force against the closed form
+    // 2 h W (λ − λ⁻²)(C₁ + C₂/λ), written here from the Mooney energy, not taken from the scene.
     let p = sheet::Params::paper(20.0);
+    let half = p.side / 2.0;
+    let mut mesh = Mesh::<f64>::rectangle(half, half, 4, 4).unwrap();
+    let boundary: Vec<usize> = ["x0", "x1", "y0", "y1"]
+        .iter()
+        .flat_map(|s| mesh.node_set(s).unwrap().to_vec())
+        .collect();
+    for (i, x) in mesh.nodes.iter_mut().enumerate() {
+        if !boundary.contains(&i) {
+            x.x += 0.3 * (1.7 * i as f64).sin();
+            x.y += 0.3 * (2.3 * i as f64).cos();
+        }
+    }
+    mesh.validate().unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane(
+            "sheet",
+            "all",
+            Mooney::new(p.c1, p.c2).unwrap(),
+            p.thickness,
+        )
+        .fix("all", &[Dof::Z])
+        .symmetry_plane("x0", [1.0, 0.0, 0.0])
+        .symmetry_plane("y0", [0.0, 1.0, 0.0])
+        .prescribe("x1", Dof::X, (p.stretch - 1.0) * half)
+        .build()
+        .unwrap();
+    let loads: Vec<f64> = (1..=16).map(|k| k as f64 / 16.0).collect();
+    let path = load_control(&problem, &loads, &NewtonOptions::for_precision::<f64>()).unwrap();
+    let last = path.steps.last().unwrap();
+    let force = 2.0 * problem.reaction("x1", &last.u, last.lambda).unwrap()[0];
     let l = p.stretch;
-    let nominal = 2.0 * (l - 1.0 / (l * l)) * (p.c1 + p.c2 / l);
-    assert!((sheet::uniaxial_force(&p) - nominal * p.thickness * p.side).abs() < 1e-12);
+    let exact = 2.0 * p.thickness * p.side * (l - 1.0 / (l * l)) * (p.c1 + p.c2 / l);
+    assert!(
+        ((force - exact) / exact).abs() < 1e-9,
+        "{force} against {exact}"
+    );
+    // and the lateral grip contracted by λ^(−1/2) everywhere on the far edge
+    let y1 = problem.displacement("y1", &last.u, last.lambda).unwrap();
+    let contraction = half * (1.0 / l.sqrt() - 1.0);
+    assert!(y1.iter().all(|d| (d[1] - contraction).abs() < 1e-9 * half));
 }
 
 #[test]
