@@ -167,7 +167,6 @@ pub enum PressureKind {
 
 /// What the builder has resolved when the parts are built: the common dofs, supports and frames.
 pub(super) struct Common<F: Float> {
-    pub(super) layout: Layout,
     pub(super) x_ref: Vec<F>,
     pub(super) constraints: Vec<(usize, F)>,
     pub(super) frames: Vec<(usize, usize, F)>,
@@ -340,7 +339,8 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                     elements.push(e);
                     connectivity.push([3 * a, 3 * a + 1, 3 * a + 2, 3 * b, 3 * b + 1, 3 * b + 2]);
                 }
-                finish(c, part, elements, connectivity, law.clone(), p)
+                let bars = named_part(c, part, elements, connectivity, law.clone(), p)?;
+                Ok(Box::new(bars))
             });
         self.push_part(name, set, kind, Layout::Spatial, false, factory)
     }
@@ -830,7 +830,6 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             }
         }
         let common = Common {
-            layout,
             x_ref,
             constraints,
             frames,
@@ -925,8 +924,8 @@ pub(super) fn frusta<F: Float>(
     Ok((elements, connectivity))
 }
 
-/// One part's model and owning assembler.
-fn named_part<F, E, M, const N: usize>(
+/// One part's model and owning assembler (no mass: bars, a wrapped kernel).
+pub(super) fn named_part<F, E, M, const N: usize>(
     c: &Common<F>,
     part: &str,
     elements: Vec<E>,
@@ -955,37 +954,11 @@ where
         }
     })?;
     assembler.set_pressure_tangent(c.pressure_tangent);
-    let _ = c.layout;
     Ok(NamedPart {
         name: part.to_string(),
         assembler,
         mass: None,
     })
-}
-
-/// One part of elements without a mass (bars), boxed.
-fn finish<F, E, M, const N: usize>(
-    c: &Common<F>,
-    part: &str,
-    elements: Vec<E>,
-    connectivity: Vec<[usize; N]>,
-    material: M,
-    pressure: F,
-) -> Result<Box<dyn Part<F>>, BuildError>
-where
-    F: Float + 'static,
-    M: Sync + Send + 'static,
-    E: Element<F, M, N> + 'static,
-    E::State: 'static,
-{
-    Ok(Box::new(named_part(
-        c,
-        part,
-        elements,
-        connectivity,
-        material,
-        pressure,
-    )?))
 }
 
 /// One part of elements with a consistent mass (membrane triangles, frusta, shells), boxed with

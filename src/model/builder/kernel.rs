@@ -3,7 +3,7 @@
 //! [`Axisym2`] handed to `wrap` before it is assembled — for a study that compares kernels
 //! (automatic differentiation of the whole element, the paper's hand-derived matrices) on the
 //! same structure.
-use super::{finish, frusta, Common, Factory, ModelBuilder};
+use super::{frusta, named_part, Common, Factory, ModelBuilder};
 use crate::discrete::Element;
 use crate::membrane::Axisym2;
 use crate::mesh::CellKind;
@@ -39,7 +39,8 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
                 let (elements, connectivity) = frusta(mesh, part, cells, thickness)?;
                 let elements = elements.into_iter().map(&wrap).collect();
-                finish(c, part, elements, connectivity, material.clone(), p)
+                let part = named_part(c, part, elements, connectivity, material.clone(), p)?;
+                Ok(Box::new(part))
             });
         self.push_part(name, set, kind, Layout::Meridian, true, factory)
     }
