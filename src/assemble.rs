@@ -146,6 +146,8 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     virgin: Vec<E::State>,
     /// Which follower-pressure stiffness enters the tangent (the residual is unchanged).
     pressure_tangent: PressureTangent,
+    /// A follower pressure held whatever the load factor, beside λ times the model's.
+    held_pressure: F,
 }
 
 /// The load stiffness −p ∂Q/∂x of a follower pressure in the tangent: exact (the non-symmetric
@@ -420,6 +422,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             rotations,
             element_rotations,
             pressure_tangent: PressureTangent::Exact,
+            held_pressure: F::zero(),
         };
         for &(d, v) in &this.dofs.fixed {
             this.prescribed[d] = F::of(v);
@@ -455,6 +458,33 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     /// Choose the follower-pressure stiffness of the tangent (default [`PressureTangent::Exact`]).
     pub fn set_pressure_tangent(&mut self, mode: PressureTangent) {
         self.pressure_tangent = mode;
+    }
+
+    /// Hold a follower pressure and the displacements of constrained dofs at their values at
+    /// every load factor: the pressure acts as p_held + λ·p (its load stiffness with it) and the
+    /// dofs move to ū_held + λ·ū, while the path's load vector q = −∂R/∂λ sees only the
+    /// ramped parts — a prestress kept while another load ramps. A non-finite pressure, or a
+    /// held displacement on a free dof, is an error (see [`DofMap::hold`]).
+    pub fn set_held(
+        &mut self,
+        pressure: F,
+        displacements: &[(usize, f64)],
+    ) -> Result<(), AssemblyError> {
+        if !pressure.is_finite() {
+            return Err(AssemblyError::NonFinite {
+                what: "held pressure",
+                index: 0,
+                value: pressure.as_f64(),
+            });
+        }
+        self.dofs.hold(displacements)?;
+        self.held_pressure = pressure;
+        Ok(())
+    }
+
+    /// The follower pressure at load factor λ: λ·p + p_held.
+    fn pressure_at(&self, lambda: F) -> F {
+        self.model().pressure * lambda + self.held_pressure
     }
 
     /// The CSC pattern of the tangent.
@@ -532,13 +562,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     /// If `u` has fewer entries than the model has unknowns (the evaluations check this and
     /// return [`ElementError::Unknowns`] instead).
     pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
-        let mut full = vec![F::zero(); self.model().x_ref.len()];
-        for (i, &d) in self.dofs.free.iter().enumerate() {
-            full[d] = u[i];
-        }
-        for &(d, v) in &self.dofs.fixed {
-            full[d] = F::of(v) * lambda;
-        }
+        let mut full = self.dofs.expand(u, lambda);
         // rotated frames: u = Tᵀ ũ
         for &(a, b, c, s) in &self.rotations {
             let (ua, ub) = (full[a], full[b]);
@@ -658,7 +682,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             .map(|(a, b)| *a + *b)
             .collect();
         let mut out = vec![F::zero(); x.len()];
-        let p = self.model().pressure * lambda;
+        let p = self.pressure_at(lambda);
         for (idx, (e, conn)) in self
             .model
             .elements
@@ -941,9 +965,9 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             .zip(&full)
             .map(|(a, b)| *a + *b)
             .collect();
-        let pressurised = model.pressure != F::zero();
+        let pressurised = model.pressure != F::zero() || self.held_pressure != F::zero();
         let n = self.n();
-        let p = model.pressure * lambda;
+        let p = self.pressure_at(lambda);
         let mut r = vec![F::zero(); n];
         let mut magnitude = vec![0.0f64; n];
         let mut internal = vec![0.0f64; n];
@@ -1018,8 +1042,8 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             .zip(&full)
             .map(|(a, b)| *a + *b)
             .collect();
-        let pressurised = model.pressure != F::zero();
-        let p = model.pressure * lambda;
+        let pressurised = model.pressure != F::zero() || self.held_pressure != F::zero();
+        let p = self.pressure_at(lambda);
         let mut r = vec![F::zero(); self.n()];
         let rp = Shared(r.as_mut_ptr());
         let energy = self.for_each_element(|idx| {

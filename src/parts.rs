@@ -302,6 +302,7 @@ where
 pub struct PartsBuilder<'m, F: Float> {
     parts: Vec<Box<dyn Part<F> + 'm>>,
     nodal_loads: Vec<(usize, F)>,
+    held_loads: Vec<(usize, F)>,
     /// The first part whose model could not be assembled: [`Self::build`] reports it.
     error: Option<PartsError>,
 }
@@ -359,6 +360,14 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
         self
     }
 
+    /// Dead point loads held at their value whatever the load factor (a prestress kept while
+    /// other loads ramp): in the residual at every λ, λ = 0 included, and not in the path's load
+    /// vector q = −∂R/∂λ. (global dof, force), on free dofs.
+    pub fn held_loads(mut self, loads: Vec<(usize, F)>) -> Self {
+        self.held_loads.extend(loads);
+        self
+    }
+
     /// Check the parts against each other and analyse the union tangent pattern.
     pub fn build(self) -> Result<Parts<'m, F>, PartsError> {
         if let Some(e) = self.error {
@@ -381,7 +390,7 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
                 });
             }
             let d = p.dofs();
-            if d.equation != dofs0.equation || d.fixed != dofs0.fixed {
+            if d.equation != dofs0.equation || d.fixed != dofs0.fixed || d.held != dofs0.held {
                 return Err(PartsError::Constraints {
                     part: p.name().to_string(),
                     first: name0.clone(),
@@ -389,30 +398,35 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
             }
         }
         let n = dofs0.free.len();
-        let mut loads = vec![F::zero(); n];
-        for &(dof, f) in &self.nodal_loads {
-            match dofs0.equation.get(dof) {
-                None => {
-                    return Err(PartsError::Load {
-                        dof,
-                        reason: "no such dof",
-                    })
+        let on_free_dofs = |list: &[(usize, F)]| -> Result<Vec<F>, PartsError> {
+            let mut loads = vec![F::zero(); n];
+            for &(dof, f) in list {
+                match dofs0.equation.get(dof) {
+                    None => {
+                        return Err(PartsError::Load {
+                            dof,
+                            reason: "no such dof",
+                        })
+                    }
+                    Some(None) => {
+                        return Err(PartsError::Load {
+                            dof,
+                            reason: "the dof is constrained",
+                        })
+                    }
+                    Some(Some(_)) if !f.is_finite() => {
+                        return Err(PartsError::Load {
+                            dof,
+                            reason: "the load is not finite",
+                        })
+                    }
+                    Some(Some(i)) => loads[*i] += f,
                 }
-                Some(None) => {
-                    return Err(PartsError::Load {
-                        dof,
-                        reason: "the dof is constrained",
-                    })
-                }
-                Some(Some(_)) if !f.is_finite() => {
-                    return Err(PartsError::Load {
-                        dof,
-                        reason: "the load is not finite",
-                    })
-                }
-                Some(Some(i)) => loads[*i] += f,
             }
-        }
+            Ok(loads)
+        };
+        let loads = on_free_dofs(&self.nodal_loads)?;
+        let held = on_free_dofs(&self.held_loads)?;
         // union pattern and each part's value positions in it, once
         let patterns: Vec<SymbolicSparseColMat<usize>> =
             self.parts.iter().map(|p| p.pattern()).collect();
@@ -452,6 +466,7 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
             parts: self.parts,
             dofs: dofs0,
             loads,
+            held,
             symbolic,
             patterns,
             positions,
@@ -484,6 +499,8 @@ pub struct Parts<'m, F: Float> {
     pub dofs: DofMap,
     /// Nodal loads at load factor 1 on the free dofs.
     loads: Vec<F>,
+    /// Nodal loads held at every load factor, on the free dofs.
+    held: Vec<F>,
     symbolic: SymbolicSparseColMat<usize>,
     patterns: Vec<SymbolicSparseColMat<usize>>,
     /// Position in the union values of each value of each part's tangent.
@@ -499,6 +516,7 @@ impl<'m, F: Float> Parts<'m, F> {
         PartsBuilder {
             parts: Vec::new(),
             nodal_loads: Vec::new(),
+            held_loads: Vec::new(),
             error: None,
         }
     }
@@ -520,8 +538,8 @@ impl<'m, F: Float> Parts<'m, F> {
             && m.symbolic().row_idx() == s.row_idx()
     }
 
-    /// Internal minus pressure forces of all parts minus λ times the nodal loads, at every dof
-    /// (reactions at constrained dofs), virgin history.
+    /// Internal minus pressure forces of all parts minus λ times the nodal loads and the held
+    /// loads, at every dof (reactions at constrained dofs), virgin history.
     pub fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
         let mut out = vec![F::zero(); self.parts[0].ndof()];
         for p in &self.parts {
@@ -530,15 +548,15 @@ impl<'m, F: Float> Parts<'m, F> {
             }
         }
         for (i, &d) in self.dofs.free.iter().enumerate() {
-            out[d] -= self.loads[i] * lambda;
+            out[d] -= self.loads[i] * lambda + self.held[i];
         }
         Ok(out)
     }
 
     fn add_loads(&self, ev: &mut Evaluation<F>, lambda: F) {
-        for (i, &f) in self.loads.iter().enumerate() {
-            if f != F::zero() {
-                ev.residual[i] -= f * lambda;
+        for (i, (&f, &h)) in self.loads.iter().zip(&self.held).enumerate() {
+            if f != F::zero() || h != F::zero() {
+                ev.residual[i] -= f * lambda + h;
                 ev.load[i] += f;
             }
         }

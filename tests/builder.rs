@@ -706,3 +706,176 @@ fn shell_parts_are_checked_and_their_sections_follow_the_geometry() {
         "the follower load adds a stiffness: {diff} of {scale}"
     );
 }
+
+/// The quarter of a 20 × 20 cm Mooney sheet (symmetry planes x = 0 and y = 0, the far edges
+/// held in z), stretched by 20 % in both directions at its far edges — by grips (`grips`) or by
+/// edge tractions — and with a follower pressure on its face; what is held and what ramps is
+/// up to `pose`.
+fn stretched_sheet(
+    mesh: &Mesh<f64>,
+    pose: impl FnOnce(ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64>,
+) -> dualfem::model::Problem<f64> {
+    let b = Model::builder(mesh)
+        .membrane("sheet", "all", mooney(), 0.127)
+        .symmetry_plane("x0", [1.0, 0.0, 0.0])
+        .symmetry_plane("y0", [0.0, 1.0, 0.0])
+        .fix("x1", &[Dof::Z])
+        .fix("y1", &[Dof::Z]);
+    pose(b).build().unwrap()
+}
+
+fn max_abs(v: &[f64]) -> f64 {
+    v.iter().fold(0.0f64, |m, x| m.max(x.abs()))
+}
+
+/// A prestress held while a pressure ramps (`ModelBuilder::held`): the prestress solved alone
+/// first, then held at every λ while the pressure ramps from that state
+/// (`load_control_from`), ends in the state of the same structure with both ramped together
+/// (a hyperelastic membrane: one equilibrium at the full loads), to 1e-9 of the displacement,
+/// for a prestretch by grips and by edge tractions. At λ = 0 the held problem is in equilibrium
+/// in the prestressed state, and its load vector is the pressure's alone: q = −∂R/∂λ
+/// (central differences, 1e-6) with the held loads outside it.
+#[test]
+fn a_held_prestress_then_a_ramped_pressure_ends_where_both_ramped_end() {
+    use dualfem::solve::load_control_from;
+    let mesh = Mesh::<f64>::rectangle(10.0, 10.0, 4, 4).unwrap();
+    let p = 0.01;
+    fn grips(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+        b.prescribe("x1", Dof::X, 2.0).prescribe("y1", Dof::Y, 2.0)
+    }
+    fn tractions(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+        b.edge_force("x1", [0.5, 0.0, 0.0])
+            .edge_force("y1", [0.0, 0.5, 0.0])
+    }
+    type Pose = for<'a> fn(ModelBuilder<'a, f64>) -> ModelBuilder<'a, f64>;
+    let opts = NewtonOptions::for_precision::<f64>();
+    let ramp: Vec<f64> = (1..=4).map(|k| k as f64 / 4.0).collect();
+    for (name, prestress) in [("grips", grips as Pose), ("tractions", tractions as Pose)] {
+        let alone = stretched_sheet(&mesh, prestress);
+        let stage1 = load_control(&alone, &ramp, &opts).unwrap();
+        let prestressed = stage1.steps.last().unwrap().u.clone();
+        assert!(
+            max_abs(&prestressed) > 1.0,
+            "{name}: the sheet is stretched"
+        );
+        let held = stretched_sheet(&mesh, |b| b.held(prestress).follower_pressure("all", p));
+        assert_eq!(held.n(), alone.n(), "{name}: the same unknowns");
+        // in equilibrium at λ = 0 in the prestressed state
+        let start = held.evaluate(&prestressed, 0.0).unwrap();
+        assert!(
+            max_abs(&start.residual) <= 1e-9 * start.internal_magnitude,
+            "{name}: residual {} at the start of the held path",
+            max_abs(&start.residual)
+        );
+        let stage2 = load_control_from(&held, prestressed, 0.0, &ramp, &opts).unwrap();
+        let last = stage2.steps.last().unwrap();
+        let both = stretched_sheet(&mesh, |b| prestress(b).follower_pressure("all", p));
+        let steps: Vec<f64> = (1..=8).map(|k| k as f64 / 8.0).collect();
+        let together = load_control(&both, &steps, &opts).unwrap();
+        let reference = &together.steps.last().unwrap().u;
+        let diff: Vec<f64> = last.u.iter().zip(reference).map(|(a, b)| a - b).collect();
+        assert!(
+            max_abs(&diff) <= 1e-9 * max_abs(reference),
+            "{name}: {} apart of {}",
+            max_abs(&diff),
+            max_abs(reference)
+        );
+        let w = held.displacement("x0", &last.u, 1.0).unwrap();
+        assert!(
+            w.iter().any(|d| d[2] > 0.1),
+            "{name}: the pressure inflated it"
+        );
+        // q = −∂R/∂λ at a state on the held path, and only the pressure's
+        let mid = &stage2.steps[1];
+        let q = held.evaluate(&mid.u, mid.lambda).unwrap().load;
+        let h = 1e-4;
+        let (rp, rm) = (
+            held.evaluate(&mid.u, mid.lambda + h).unwrap().residual,
+            held.evaluate(&mid.u, mid.lambda - h).unwrap().residual,
+        );
+        let fd: Vec<f64> = rp
+            .iter()
+            .zip(&rm)
+            .map(|(a, b)| -(a - b) / (2.0 * h))
+            .collect();
+        let err: Vec<f64> = q.iter().zip(&fd).map(|(a, b)| a - b).collect();
+        assert!(
+            max_abs(&err) <= 1e-6 * max_abs(&q),
+            "{name}: q against −∂R/∂λ"
+        );
+        if name == "tractions" {
+            // nothing prescribed: the load vector is the pressure's, bit for bit
+            let pressure_only = stretched_sheet(&mesh, |b| b.follower_pressure("all", p));
+            let q_p = pressure_only.evaluate(&mid.u, mid.lambda).unwrap().load;
+            assert_eq!(q, q_p, "{name}: held loads stay out of q");
+        }
+    }
+}
+
+/// A follower pressure held beside a ramped one on the same cells acts as p_held + λ·p: residual
+/// and tangent (load stiffness included) are those of the single pressure p_held + λ·p, and the
+/// load vector is the ramped pressure's share of it. A ramped and a held prescription of one
+/// dof to different motions is a conflict, named.
+#[test]
+fn a_held_pressure_adds_to_the_ramped_one() {
+    let mesh = Mesh::<f64>::rectangle(4.0, 2.0, 4, 2).unwrap();
+    let (held_p, ramped_p, lambda) = (0.3, 0.2, 0.6);
+    fn clamp(b: ModelBuilder<'_, f64>) -> ModelBuilder<'_, f64> {
+        b.membrane("skin", "all", mooney(), 0.1)
+            .fix("x0", &XYZ)
+            .fix("x1", &XYZ)
+            .fix("y0", &XYZ)
+            .fix("y1", &XYZ)
+    }
+    let both = clamp(Model::builder(&mesh))
+        .held(|b| b.follower_pressure("all", held_p))
+        .follower_pressure("all", ramped_p)
+        .build()
+        .unwrap();
+    let total = held_p + lambda * ramped_p;
+    let single = clamp(Model::builder(&mesh))
+        .follower_pressure("all", total)
+        .build()
+        .unwrap();
+    let u: Vec<f64> = (0..both.n())
+        .map(|i| 0.05 * (((i * 5) % 11) as f64 - 5.0) / 5.0)
+        .collect();
+    let (a, b) = (
+        both.evaluate(&u, lambda).unwrap(),
+        single.evaluate(&u, 1.0).unwrap(),
+    );
+    let scale = max_abs(&b.residual);
+    for (x, y) in a.residual.iter().zip(&b.residual) {
+        assert!((x - y).abs() <= 1e-13 * scale, "{x} against {y}");
+    }
+    let kscale = max_abs(b.tangent.val());
+    for (x, y) in a.tangent.val().iter().zip(b.tangent.val()) {
+        assert!((x - y).abs() <= 1e-13 * kscale);
+    }
+    let unloaded = clamp(Model::builder(&mesh)).build().unwrap();
+    let k0 = unloaded.evaluate(&u, lambda).unwrap().tangent;
+    let stiffening = a
+        .tangent
+        .val()
+        .iter()
+        .zip(k0.val())
+        .map(|(x, y)| (x - y).abs());
+    assert!(
+        stiffening.fold(0.0, f64::max) > 1e-3 * kscale,
+        "the load stiffness is there"
+    );
+    for (x, y) in a.load.iter().zip(&b.load) {
+        assert!((x - y * ramped_p / total).abs() <= 1e-13 * max_abs(&b.load));
+    }
+    let conflict = Model::builder(&mesh)
+        .membrane("skin", "all", mooney(), 0.1)
+        .fix("x0", &XYZ)
+        .prescribe("x1", Dof::X, 0.1)
+        .held(|b| b.prescribe("x1", Dof::X, 0.1))
+        .build();
+    assert!(
+        matches!(conflict, Err(BuildError::ConflictingSupport { .. })),
+        "{:?}",
+        conflict.err()
+    );
+}

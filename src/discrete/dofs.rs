@@ -34,6 +34,9 @@ pub enum AssemblyError {
     /// The same dof is constrained twice to different displacements.
     #[error("dof {dof} is constrained twice, to {first} and to {second}")]
     ConflictingConstraint { dof: usize, first: f64, second: f64 },
+    /// A displacement held on a dof that no constraint holds.
+    #[error("dof {dof} is free: only a constrained dof can be held at a displacement")]
+    HeldFree { dof: usize },
     /// A rotated nodal frame names a dof the model does not have, or the same dof twice.
     #[error("rotated frame {frame} names dofs ({a}, {b}), the model has {ndof}")]
     FrameOutOfRange {
@@ -67,6 +70,9 @@ pub struct DofMap {
     pub free: Vec<usize>,
     /// Constrained global dofs with their prescribed displacement at load factor 1, as f64.
     pub fixed: Vec<(usize, f64)>,
+    /// Constrained global dofs held at a displacement whatever the load factor (a prestretch
+    /// kept while a load ramps), as f64: added to λ times their entry of `fixed`.
+    pub held: Vec<(usize, f64)>,
 }
 
 impl DofMap {
@@ -116,6 +122,55 @@ impl DofMap {
             equation,
             free,
             fixed,
+            held: Vec::new(),
         })
+    }
+
+    /// Hold constrained dofs at displacements that do not scale with the load factor: (global
+    /// dof, value). A dof that is free or out of range, or a value that is not finite, is an
+    /// error; holding a dof twice adds the values.
+    pub fn hold(&mut self, held: &[(usize, f64)]) -> Result<(), AssemblyError> {
+        let ndof = self.equation.len();
+        for (constraint, &(dof, value)) in held.iter().enumerate() {
+            match self.equation.get(dof) {
+                None => {
+                    return Err(AssemblyError::ConstraintOutOfRange {
+                        constraint,
+                        dof,
+                        ndof,
+                    })
+                }
+                Some(Some(_)) => return Err(AssemblyError::HeldFree { dof }),
+                Some(None) if !value.is_finite() => {
+                    return Err(AssemblyError::NonFinite {
+                        what: "held displacement of constraint",
+                        index: constraint,
+                        value,
+                    })
+                }
+                Some(None) => self.held.push((dof, value)),
+            }
+        }
+        Ok(())
+    }
+
+    /// The displacement of every global dof at load factor λ, in the dofs' own frames (rotated
+    /// frames not turned back): the unknowns `u` at the free dofs, λ·ū + ū_held at the
+    /// constrained ones.
+    ///
+    /// # Panics
+    /// If `u` has fewer entries than there are free dofs.
+    pub fn expand<F: Float>(&self, u: &[F], lambda: F) -> Vec<F> {
+        let mut full = vec![F::zero(); self.equation.len()];
+        for (i, &d) in self.free.iter().enumerate() {
+            full[d] = u[i];
+        }
+        for &(d, v) in &self.fixed {
+            full[d] = F::of(v) * lambda;
+        }
+        for &(d, v) in &self.held {
+            full[d] += F::of(v);
+        }
+        full
     }
 }

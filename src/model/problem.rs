@@ -163,21 +163,14 @@ impl<F: Float> Problem<F> {
         }
     }
 
-    /// Displacement of every global dof (held ones at λ times their value), in the global
-    /// frame (rotated nodal frames turned back).
+    /// Displacement of every global dof (constrained ones at λ times their prescribed value plus
+    /// any held value), in the global frame (rotated nodal frames turned back).
     ///
     /// # Panics
     /// If `u` has fewer entries than the problem has unknowns (the outputs by set below check
     /// it and return [`ProblemError::Unknowns`]).
     pub fn full_displacement(&self, u: &[F], lambda: F) -> Vec<F> {
-        let dofs = self.dofs();
-        let mut full = vec![F::zero(); self.n_dofs];
-        for (i, &d) in dofs.free.iter().enumerate() {
-            full[d] = u[i];
-        }
-        for &(d, v) in &dofs.fixed {
-            full[d] = F::of(v) * lambda;
-        }
+        let mut full = self.dofs().expand(u, lambda);
         for &(a, b, c, s) in &self.frames {
             let (ua, ub) = (full[a], full[b]);
             full[a] = c * ua - s * ub;

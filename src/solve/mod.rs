@@ -12,8 +12,8 @@ pub use error::SolveError;
 pub use linear::{Inertia, LinearSolver};
 pub use newton::{newton, NewtonOptions, NewtonReport};
 pub use path::{
-    arc_length, arc_length_from, load_control, load_reversal, locate_where, ArcLengthOptions,
-    CriticalKind, CriticalPoint, Path, PathError, Step,
+    arc_length, arc_length_from, load_control, load_control_from, load_reversal, locate_where,
+    ArcLengthOptions, CriticalKind, CriticalPoint, Path, PathError, Step,
 };
 pub use time::{
     integrate, Evolution, IntegrateError, LoadHistory, Scheme, Snap, StepProblem, TimeError,

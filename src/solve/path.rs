@@ -74,20 +74,66 @@ pub struct PathError<F: Float, E: std::error::Error + 'static> {
 }
 
 /// Load control: Newton at each load factor in turn, with a tangent predictor
-/// u ← u + Δλ K⁻¹q (exact to first order, also for prescribed displacements).
+/// u ← u + Δλ K⁻¹q (exact to first order, also for prescribed displacements), from u = 0.
 pub fn load_control<F: Float, S: Equilibrium<F>>(
     sys: &S,
     load_factors: &[F],
     opts: &NewtonOptions,
 ) -> Result<Path<F>, PathError<F, S::Error>> {
+    let u = vec![F::zero(); sys.n()];
+    load_steps(
+        sys,
+        &mut LinearSolver::new(),
+        u,
+        F::zero(),
+        None,
+        load_factors,
+        opts,
+    )
+}
+
+/// [`load_control`] from a converged state (u₀, λ₀) — the end of an earlier path, such as a
+/// prestress now held while another load ramps (`ModelBuilder::held`) — with the tangent
+/// predictor from the first step on. The start state is not repeated in the path's steps. A
+/// start state that cannot be evaluated is the path's error, with no step converged.
+pub fn load_control_from<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    u0: Vec<F>,
+    lambda0: F,
+    load_factors: &[F],
+    opts: &NewtonOptions,
+) -> Result<Path<F>, PathError<F, S::Error>> {
+    let path = Path {
+        steps: Vec::new(),
+        critical: Vec::new(),
+    };
+    let start = match sys.evaluate(&u0, lambda0) {
+        Ok(ev) => ev,
+        Err(e) => {
+            return Err(PathError {
+                converged: path,
+                source: SolveError::Model(e),
+            })
+        }
+    };
     let mut lin = LinearSolver::new();
+    load_steps(sys, &mut lin, u0, lambda0, Some(start), load_factors, opts)
+}
+
+/// Newton at each load factor from (u, λ_prev), predicting from `last` where there is one.
+fn load_steps<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    mut u: Vec<F>,
+    mut lambda_prev: F,
+    mut last: Option<Evaluation<F>>,
+    load_factors: &[F],
+    opts: &NewtonOptions,
+) -> Result<Path<F>, PathError<F, S::Error>> {
     let mut path = Path {
         steps: Vec::new(),
         critical: Vec::new(),
     };
-    let mut u = vec![F::zero(); sys.n()];
-    let mut lambda_prev = F::zero();
-    let mut last: Option<Evaluation<F>> = None;
     for &lambda in load_factors {
         let mut guess = u.clone();
         if let Some(ev) = &last {
@@ -105,9 +151,9 @@ pub fn load_control<F: Float, S: Equilibrium<F>>(
                 }
             }
         }
-        match newton(sys, &mut lin, guess, lambda, opts) {
+        match newton(sys, lin, guess, lambda, opts) {
             Ok(rep) => {
-                let neg = inertia(&mut lin, &rep.evaluation).map(|i| i.negative);
+                let neg = inertia(lin, &rep.evaluation).map(|i| i.negative);
                 path.steps.push(Step {
                     u: rep.u.clone(),
                     lambda,

@@ -3,7 +3,9 @@
 //! [`Axisym2`] handed to `wrap` before it is assembled — for a study that compares kernels
 //! (automatic differentiation of the whole element, the paper's hand-derived matrices) on the
 //! same structure.
-use super::{frusta, named_part, Common, Factory, ModelBuilder};
+use super::loads::CellPressure;
+use super::parts::{frusta, named_part, Common, Factory};
+use super::ModelBuilder;
 use crate::discrete::Element;
 use crate::membrane::Axisym2;
 use crate::mesh::CellKind;
@@ -35,13 +37,14 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
             return self;
         };
         let mesh = self.mesh;
-        let factory: Factory<'a, F> =
-            Box::new(move |c: &Common<F>, part: &str, cells: &[usize], p: F| {
+        let factory: Factory<'a, F> = Box::new(
+            move |c: &Common<F>, part: &str, cells: &[usize], p: CellPressure| {
                 let (elements, connectivity) = frusta(mesh, part, cells, thickness)?;
                 let elements = elements.into_iter().map(&wrap).collect();
                 let part = named_part(c, part, elements, connectivity, material.clone(), p)?;
                 Ok(Box::new(part))
-            });
+            },
+        );
         self.push_part(name, set, kind, Layout::Meridian, true, factory)
     }
 }
