@@ -6,9 +6,9 @@
 //! A **part** is a cell set with an element kind, a law and a section: membrane triangles
 //! ([`ModelBuilder::membrane`] on a triangle set), axisymmetric frusta (the same call on a set of
 //! segments of a meridian), bars ([`ModelBuilder::bars`]), the cubic shell of revolution
-//! ([`ModelBuilder::shell`] on a set of cubic segments, with a [`ShellSection`]). The law's type
-//! must fit the kind — a membrane or a shell takes a [`ConstitutiveLaw<F, 3>`] of its strain
-//! vector, a bar an [`AxialEnergy`] — so a law that does not fit is a compile error (the types
+//! ([`ModelBuilder::shell`] on a set of cubic segments, with a [`ShellSection`](crate::shell::ShellSection)). The law's type
+//! must fit the kind — a membrane or a shell takes a [`ConstitutiveLaw<F, 3>`](crate::material::ConstitutiveLaw) of its strain
+//! vector, a bar an [`AxialEnergy`](crate::material::AxialEnergy) — so a law that does not fit is a compile error (the types
 //! cannot tell a membrane's strain from a shell's: both are three components). Several parts
 //! share the nodes and their dofs.
 //!
@@ -35,95 +35,24 @@ mod error;
 mod kernel;
 mod loads;
 mod parts;
+mod posed;
+mod records;
 mod supports;
 
 pub use error::BuildError;
 pub use loads::PressureKind;
+pub use posed::ModelBuilder;
 
 use super::layout::Layout;
 use super::problem::{Inner, Problem};
-use crate::assemble::PressureTangent;
-use crate::discrete::Model;
-use crate::mesh::{CellKind, Mesh};
+use crate::mesh::CellKind;
 use crate::parts::{Part, Parts};
 use crate::scalar::Float;
-use loads::{CellPressure, Load};
 use nalgebra::Vector3;
-use parts::{Common, PendingPart};
+use records::{CellPressure, Common, Load};
 use std::collections::BTreeMap;
-use supports::Support;
-
-/// Collects parts, supports and loads on the sets of one mesh; [`Self::build`] checks them.
-pub struct ModelBuilder<'a, F: Float> {
-    mesh: &'a Mesh<F>,
-    parts: Vec<PendingPart<'a, F>>,
-    /// Each support on its set, and whether it was posed inside [`Self::held`].
-    supports: Vec<(String, Support<'a>, bool)>,
-    pressures: Vec<Load<f64>>,
-    dead_pressures: Vec<Load<f64>>,
-    nodal: Vec<Load<[f64; 3]>>,
-    edge: Vec<Load<[f64; 3]>>,
-    pressure_tangent: PressureTangent,
-    /// Inside [`Self::held`]: loads posed now act at every λ.
-    at_every_lambda: bool,
-    error: Option<BuildError>,
-}
-
-impl<F: Float> Model<F, (), (), 0> {
-    /// Start a model on a mesh.
-    pub fn builder(mesh: &Mesh<F>) -> ModelBuilder<'_, F> {
-        ModelBuilder::new(mesh)
-    }
-}
 
 impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
-    /// Start a model on a mesh.
-    pub fn new(mesh: &'a Mesh<F>) -> Self {
-        Self {
-            mesh,
-            parts: Vec::new(),
-            supports: Vec::new(),
-            pressures: Vec::new(),
-            dead_pressures: Vec::new(),
-            nodal: Vec::new(),
-            edge: Vec::new(),
-            pressure_tangent: PressureTangent::Exact,
-            at_every_lambda: false,
-            error: None,
-        }
-    }
-
-    fn fail(&mut self, e: BuildError) {
-        self.error.get_or_insert(e);
-    }
-
-    /// Which follower-pressure stiffness enters the tangent (default exact).
-    pub fn pressure_tangent(mut self, mode: PressureTangent) -> Self {
-        self.pressure_tangent = mode;
-        self
-    }
-
-    /// The nodes a support or load names: a node set, else the nodes of a cell set.
-    fn nodes_of(&self, set: &str) -> Result<Vec<usize>, BuildError> {
-        if let Ok(n) = self.mesh.node_set(set) {
-            return Ok(n.to_vec());
-        }
-        match self.mesh.cell_set(set) {
-            Ok(cs) => {
-                let cells = self.mesh.cells(cs.kind);
-                let mut nodes: Vec<usize> = cs
-                    .cells
-                    .iter()
-                    .flat_map(|&c| cells[c].iter().copied())
-                    .collect();
-                nodes.sort_unstable();
-                nodes.dedup();
-                Ok(nodes)
-            }
-            Err(_) => Err(self.mesh.node_set(set).map(|_| ()).unwrap_err().into()),
-        }
-    }
-
     /// Check everything, build every part's elements, number the dofs and analyse the tangent
     /// pattern: the owning [`Problem`].
     pub fn build(self) -> Result<Problem<F>, BuildError> {

@@ -2,7 +2,7 @@
 //! cell set, at the positions a [`Problem`](super::Problem) returns — so that a model built on
 //! named sets writes its stretches, thickness, stresses and state variables without anyone
 //! assembling element lists by hand.
-use super::BuildError;
+use super::builder::BuildError;
 use crate::material::ConstitutiveLaw;
 use crate::membrane::fields::{membrane_fields, FieldsError};
 use crate::membrane::Tri3;

@@ -116,7 +116,7 @@ impl<F: Float> Problem<F> {
     }
 
     /// The equation numbering.
-    pub fn dofs(&self) -> &crate::model::DofMap {
+    pub fn dofs(&self) -> &crate::discrete::DofMap {
         match &self.inner {
             Inner::One(p) => p.dofs(),
             Inner::Many(p) => &p.dofs,

@@ -2,7 +2,7 @@
 use crate::assemble::AssemblyError;
 use crate::membrane::{Axisym2Error, Bar2Error, Tri3Error};
 use crate::mesh::{CellKind, MeshError};
-use crate::model::{Dof, Layout};
+use crate::model::layout::{Dof, Layout};
 use crate::parts::PartsError;
 use crate::shell::{SectionError, ShellError};
 

@@ -3,13 +3,13 @@
 //! [`Axisym2`] handed to `wrap` before it is assembled — for a study that compares kernels
 //! (automatic differentiation of the whole element, the paper's hand-derived matrices) on the
 //! same structure.
-use super::loads::CellPressure;
-use super::parts::{frusta, named_part, Common, Factory};
-use super::ModelBuilder;
+use super::parts::{frusta, named_part};
+use super::posed::ModelBuilder;
+use super::records::{CellPressure, Common, Factory};
 use crate::discrete::Element;
 use crate::membrane::Axisym2;
 use crate::mesh::CellKind;
-use crate::model::Layout;
+use crate::model::layout::Layout;
 use crate::scalar::Float;
 
 impl<'a, F: Float + 'static> ModelBuilder<'a, F> {

@@ -2,11 +2,13 @@
 //! forces on edge sets, each at λ times its magnitude or, posed inside
 //! [`ModelBuilder::held`], at its full magnitude whatever λ; resolved into the nodal load vectors
 //! and each cell's pressure.
+use super::error::BuildError;
+use super::posed::ModelBuilder;
+use super::records::{CellPressure, Load};
 use super::supports::Resolved;
-use super::{BuildError, ModelBuilder};
 use crate::membrane::pressure::{axisym_load, triangle_load};
 use crate::mesh::CellKind;
-use crate::model::Layout;
+use crate::model::layout::Layout;
 use crate::scalar::Float;
 use crate::shell::pressure::shell_load;
 use nalgebra::SVector;
@@ -21,20 +23,6 @@ pub enum PressureKind {
     Follower,
     /// The reference load, fixed in magnitude and direction: no load stiffness.
     Dead,
-}
-
-/// A load as posed: its set, its magnitude at λ = 1, and whether it is held at every λ.
-pub(super) struct Load<T> {
-    pub(super) set: String,
-    pub(super) value: T,
-    pub(super) at_every_lambda: bool,
-}
-
-/// The follower pressure on one cell: λ·`ramped` + `held`.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
-pub(super) struct CellPressure {
-    pub(super) ramped: f64,
-    pub(super) held: f64,
 }
 
 /// The dead nodal loads, (global dof → force): scaled by λ, and held at every λ.

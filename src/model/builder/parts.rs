@@ -1,45 +1,20 @@
 //! Parts by set: membrane triangles or frusta, bars, cubic shells (and, in `kernel`, frusta of
 //! a caller's kernel); each posed with its law and section, and built — elements, model,
 //! owning assembler, consistent mass on demand — once the supports are resolved.
-use super::loads::CellPressure;
-use super::{BuildError, ModelBuilder};
-use crate::assemble::PressureTangent;
+use super::error::BuildError;
+use super::posed::ModelBuilder;
+use super::records::{CellPressure, Common, Factory, PendingPart};
 use crate::discrete::{ConsistentMass, Element, Model};
 use crate::dynamics::{MassAssembler, ModalError};
 use crate::material::{AxialEnergy, ConstitutiveLaw};
 use crate::membrane::{Axisym2, Bar2, Tri3};
 use crate::mesh::{CellKind, Mesh};
-use crate::model::Layout;
+use crate::model::layout::Layout;
 use crate::parts::{NamedPart, Part};
 use crate::scalar::Float;
 use crate::shell::mesh::shell_elements;
 use crate::shell::ShellSection;
 use nalgebra::SVector;
-
-/// What the builder has resolved when the parts are built: the common dofs, supports and frames.
-pub(super) struct Common<F: Float> {
-    pub(super) x_ref: Vec<F>,
-    pub(super) constraints: Vec<(usize, F)>,
-    /// Constrained dofs held at a displacement at every λ.
-    pub(super) held_displacements: Vec<(usize, f64)>,
-    pub(super) frames: Vec<(usize, usize, F)>,
-    pub(super) pressure_tangent: PressureTangent,
-}
-
-/// Builds a part's elements on some of its cells, at one follower pressure.
-pub(super) type Factory<'a, F> = Box<
-    dyn Fn(&Common<F>, &str, &[usize], CellPressure) -> Result<Box<dyn Part<F>>, BuildError> + 'a,
->;
-
-/// A part as posed, built by [`ModelBuilder::build`] once the supports are resolved.
-pub(super) struct PendingPart<'a, F: Float> {
-    pub(super) name: String,
-    pub(super) set: String,
-    pub(super) kind: CellKind,
-    pub(super) layout: Layout,
-    pub(super) pressurable: bool,
-    pub(super) factory: Factory<'a, F>,
-}
 
 impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
     /// The kind of the cells of `set` if `call` builds parts on it (`allowed`), else the failure
@@ -161,7 +136,7 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
     /// segments of `set`, each node's normal angle and thickness and the Gauss rule from
     /// `section`, with a law on the shell's strain vector (E_ss, E_θθ, E_st) — linear elastic
     /// (Eq. 7), a Prony series (Eqs. 11–16), a user's energy. The nodes carry (u, w, α)
-    /// ([`Layout::Shell`]: [`Dof::R`], [`Dof::Z`], [`Dof::Rotation`]).
+    /// ([`Layout::Shell`]: [`Dof::R`](crate::model::Dof::R), [`Dof::Z`](crate::model::Dof::Z), [`Dof::Rotation`](crate::model::Dof::Rotation)).
     pub fn shell<M>(mut self, name: &str, set: &str, law: M, section: &ShellSection<F>) -> Self
     where
         M: ConstitutiveLaw<F, 3> + Clone + Sync + Send + 'static,

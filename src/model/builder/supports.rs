@@ -1,21 +1,13 @@
 //! Supports by set and component: fixed, prescribed at the load factor (or held), symmetry
 //! planes with the rotated nodal frames they need; resolved into the constraints and frames of
 //! the assembler, with every conflict named.
-use super::{BuildError, ModelBuilder};
-use crate::model::{Dof, Layout};
+use super::error::BuildError;
+use super::posed::ModelBuilder;
+use super::records::Support;
+use crate::model::layout::{Dof, Layout};
 use crate::scalar::Float;
 use nalgebra::Vector3;
 use std::collections::BTreeMap;
-
-/// A support as posed, on the nodes of one set.
-pub(super) enum Support<'a> {
-    Fix(Vec<Dof>),
-    Prescribe(Dof, f64),
-    /// A displacement at λ = 1 that varies with the node's reference position.
-    PrescribeField(Dof, Box<dyn Fn(Vector3<f64>) -> f64 + 'a>),
-    /// Normal in the x–y plane: the frame angle β with ũ_b along (−sin β, cos β).
-    Frame(f64),
-}
 
 /// A held global dof: its displacement, whether it is held at every λ (else λ times it), and
 /// the set that holds it.
