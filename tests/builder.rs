@@ -767,6 +767,11 @@ fn a_held_prestress_then_a_ramped_pressure_ends_where_both_ramped_end() {
             "{name}: residual {} at the start of the held path",
             max_abs(&start.residual)
         );
+        let short = load_control_from(&held, vec![0.0; 3], 0.0, &ramp, &opts);
+        assert!(
+            short.is_err_and(|e| e.converged.steps.is_empty()),
+            "{name}: a start state of the wrong length is the path's error"
+        );
         let stage2 = load_control_from(&held, prestressed, 0.0, &ramp, &opts).unwrap();
         let last = stage2.steps.last().unwrap();
         let both = stretched_sheet(&mesh, |b| prestress(b).follower_pressure("all", p));
@@ -815,7 +820,7 @@ fn a_held_prestress_then_a_ramped_pressure_ends_where_both_ramped_end() {
 /// A follower pressure held beside a ramped one on the same cells acts as p_held + λ·p: residual
 /// and tangent (load stiffness included) are those of the single pressure p_held + λ·p, and the
 /// load vector is the ramped pressure's share of it. A ramped and a held prescription of one
-/// dof to different motions is a conflict, named.
+/// dof (λ·ū against ū) is a conflict, named.
 #[test]
 fn a_held_pressure_adds_to_the_ramped_one() {
     let mesh = Mesh::<f64>::rectangle(4.0, 2.0, 4, 2).unwrap();
@@ -874,7 +879,8 @@ fn a_held_pressure_adds_to_the_ramped_one() {
         .held(|b| b.prescribe("x1", Dof::X, 0.1))
         .build();
     assert!(
-        matches!(conflict, Err(BuildError::ConflictingSupport { .. })),
+        matches!(&conflict, Err(BuildError::RampedAndHeld { dof: Dof::X, ramped_set, held_set, .. })
+            if ramped_set == "x1" && held_set == "x1"),
         "{:?}",
         conflict.err()
     );

@@ -99,7 +99,8 @@ proptest! {
     })]
 
     /// A membrane sheet: random sides, cells, thickness, Mooney constants, supports (indices
-    /// possibly out of range, values possibly NaN), pressure and load factor.
+    /// possibly out of range, values possibly NaN), pressure and load factor; each support and
+    /// the pressure ramped or held at every λ at random.
     #[test]
     fn membrane_sheet_never_panics(
         side in maybe_bad(0.5, 5.0),
@@ -111,6 +112,7 @@ proptest! {
         constraints in supports(),
         pressure in maybe_bad(0.001, 0.1),
         lambda in maybe_bad(0.1, 1.0),
+        held in proptest::collection::vec(any::<bool>(), 4),
     ) {
         let mesh = Mesh::<f64>::rectangle(side, side, nx, ny);
         // invalid requests are errors, valid ones are not
@@ -138,10 +140,18 @@ proptest! {
         }
         let mut builder = Model::builder(&mesh)
             .membrane("sheet", "all", material, thickness)
-            .fix("corner", &XYZ)
-            .follower_pressure("all", pressure);
-        for (name, dof, v) in &named {
-            builder = builder.prescribe(name, *dof, *v);
+            .fix("corner", &XYZ);
+        builder = if held[3] {
+            builder.held(|b| b.follower_pressure("all", pressure))
+        } else {
+            builder.follower_pressure("all", pressure)
+        };
+        for ((name, dof, v), &at_every_lambda) in named.iter().zip(&held) {
+            builder = if at_every_lambda {
+                builder.held(|b| b.prescribe(name, *dof, *v))
+            } else {
+                builder.prescribe(name, *dof, *v)
+            };
         }
         let asm = builder.build();
         // invalid inputs are errors, named; a conflicting pair of random supports may also be
@@ -152,7 +162,7 @@ proptest! {
                 prop_assert!(!valid(thickness))
             }
             Err(BuildError::NonFinite { .. }) => prop_assert!(!inputs_ok),
-            Err(BuildError::ConflictingSupport { .. }) => {}
+            Err(BuildError::ConflictingSupport { .. } | BuildError::RampedAndHeld { .. }) => {}
             Err(e) => prop_assert!(false, "unexpected {}", e),
         }
         let Ok(asm) = asm else { return Ok(()) };

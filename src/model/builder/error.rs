@@ -69,6 +69,15 @@ pub enum BuildError {
         second: f64,
         second_set: String,
     },
+    /// The same dof prescribed to λ·ū by one support and held at ū at every λ by another.
+    #[error("node {node}, {dof:?}: prescribed to λ·{value} by set `{ramped_set}` and held at {value} at every λ by `{held_set}`")]
+    RampedAndHeld {
+        node: usize,
+        dof: Dof,
+        value: f64,
+        ramped_set: String,
+        held_set: String,
+    },
     /// A force on a node whose component is held: the support would take it silently.
     #[error("force on set `{set}`: node {node}, {dof:?} is held by a support")]
     ForceOnSupport { set: String, node: usize, dof: Dof },

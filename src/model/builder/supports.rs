@@ -150,16 +150,28 @@ impl<'a, F: Float + 'static> ModelBuilder<'a, F> {
                 // zero is zero at every λ; any other value held at every λ differs from λ times it
                 let every = every && value != 0.0;
                 match held.get(&(k * node + c)) {
-                    Some(h) if h.value != value || h.at_every_lambda != every => {
-                        Err(BuildError::ConflictingSupport {
+                    Some(h) if h.value == value && h.at_every_lambda != every => {
+                        let (ramped_set, held_set) = if every {
+                            (h.set.clone(), set.to_string())
+                        } else {
+                            (set.to_string(), h.set.clone())
+                        };
+                        Err(BuildError::RampedAndHeld {
                             node,
                             dof,
-                            first: h.value,
-                            first_set: h.set.clone(),
-                            second: value,
-                            second_set: set.to_string(),
+                            value,
+                            ramped_set,
+                            held_set,
                         })
                     }
+                    Some(h) if h.value != value => Err(BuildError::ConflictingSupport {
+                        node,
+                        dof,
+                        first: h.value,
+                        first_set: h.set.clone(),
+                        second: value,
+                        second_set: set.to_string(),
+                    }),
                     Some(_) => Ok(()),
                     None => {
                         held.insert(
