@@ -1019,6 +1019,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             roundoff,
             internal_magnitude: internal.iter().map(|m| m * m).sum::<f64>().sqrt(),
             symmetric: std::cell::OnceCell::from(symmetric),
+            bordered: 0,
         })
     }
 

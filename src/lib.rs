@@ -8,6 +8,7 @@ pub mod assemble;
 pub mod discrete;
 pub mod dynamics;
 pub mod exact;
+pub mod gas;
 pub mod material;
 pub mod membrane;
 pub mod mesh;

@@ -618,6 +618,7 @@ impl<'m, F: Float> Parts<'m, F> {
             roundoff,
             internal_magnitude: internal,
             symmetric: std::cell::OnceCell::new(),
+            bordered: 0,
         };
         self.add_loads(&mut ev, lambda);
         Ok(ev)

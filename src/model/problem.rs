@@ -14,7 +14,7 @@ use faer::sparse::SparseColMat;
 use std::collections::BTreeMap;
 
 /// The cells of one cell set, by node.
-enum Surface {
+pub(crate) enum Surface {
     Triangles(Vec<[usize; 3]>),
     Segments(Vec<[usize; 2]>),
     /// Cells of a kind with no volume formula here (cubic shell segments).
@@ -98,6 +98,20 @@ impl<F: Float> Problem<F> {
             n_dofs,
             virgin,
         }
+    }
+
+    /// The cells of a cell set by node (triangles, segments), for the volume they bound.
+    pub(crate) fn surface(&self, set: &str) -> Result<&Surface, ProblemError> {
+        Ok(self.surfaces.get(set).ok_or_else(|| MeshError::NoSuchSet {
+            kind: crate::mesh::SetKind::Cell,
+            name: set.to_string(),
+            available: self.surfaces.keys().cloned().collect(),
+        })?)
+    }
+
+    /// The rotated nodal frames: global dof pairs (a, b) with cos β, sin β.
+    pub(crate) fn frames(&self) -> &[(usize, usize, F, F)] {
+        &self.frames
     }
 
     /// How the nodes carry their unknowns.
@@ -238,11 +252,7 @@ impl<F: Float> Problem<F> {
     /// frusta: (2π/3) Σ ∫₀¹ r (−r z′ + z r′) dξ (two Gauss points, exact). For a closed surface
     /// that is the volume it encloses, for an open one the volume of the cone from the origin.
     fn volume_at(&self, set: &str, x: &[F]) -> Result<f64, ProblemError> {
-        let surface = self.surfaces.get(set).ok_or_else(|| MeshError::NoSuchSet {
-            kind: crate::mesh::SetKind::Cell,
-            name: set.to_string(),
-            available: self.surfaces.keys().cloned().collect(),
-        })?;
+        let surface = self.surface(set)?;
         let k = self.layout.dofs_per_node();
         let at = |n: usize, c: usize| x[k * n + c].as_f64();
         match (surface, self.layout) {

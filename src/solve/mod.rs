@@ -46,9 +46,18 @@ pub struct Evaluation<F: Float> {
     pub internal_magnitude: f64,
     /// Whether the tangent is symmetric to round-off, checked once on first use.
     pub symmetric: std::cell::OnceCell<bool>,
+    /// Negative eigenvalues that a bordering of the tangent adds and the structure does not have
+    /// (one per sealed gas chamber, see [`crate::gas`]): the inertia the solvers report is the
+    /// factor's less these.
+    pub bordered: usize,
 }
 
 impl<F: Float> Evaluation<F> {
+    /// The structure's negative eigenvalues from the factor's count of negative pivots.
+    pub fn negative_eigenvalues(&self, pivots: usize) -> usize {
+        pivots.saturating_sub(self.bordered)
+    }
+
     /// Whether the tangent is symmetric to round-off (computed once per evaluation).
     pub fn is_symmetric(&self) -> bool {
         *self.symmetric.get_or_init(|| is_symmetric(&self.tangent))

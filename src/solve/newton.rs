@@ -272,5 +272,11 @@ pub fn inertia<F: Float>(lin: &mut LinearSolver, ev: &Evaluation<F>) -> Option<I
     if !ev.is_symmetric() {
         return None;
     }
-    lin.factor(k.as_ref(), true).ok().and_then(|f| f.inertia)
+    lin.factor(k.as_ref(), true)
+        .ok()
+        .and_then(|f| f.inertia)
+        .map(|i| Inertia {
+            negative: ev.negative_eigenvalues(i.negative),
+            ..i
+        })
 }

@@ -232,7 +232,7 @@ fn path_tangent<F: Float>(
     prev: Option<&Tangent<F>>,
 ) -> Result<(Tangent<F>, Option<usize>), LinearError> {
     let f = lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
-    let neg = f.inertia.map(|i| i.negative);
+    let neg = f.inertia.map(|i| ev.negative_eigenvalues(i.negative));
     let v = f.solve(&ev.load)?;
     let len = (dot(&v, &v) + psi * psi).sqrt();
     let mut t = Tangent {
@@ -689,7 +689,7 @@ pub fn load_reversal<F: Float, S: Equilibrium<F>>(
                 SolveError::Input("load reversal needs a symmetric tangent with known inertia"),
             );
         };
-        let neg = inertia.negative;
+        let neg = ev.negative_eigenvalues(inertia.negative);
         if let Some(p) = parity {
             if p % 2 != neg % 2 {
                 // det K changed sign between the last two states: a limit point was passed

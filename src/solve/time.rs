@@ -666,7 +666,7 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
             .map_err(SolveError::Model)?;
         super::error::check_finite(&ev, F::of(lambda))?;
         let f = self.lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
-        let neg = f.inertia.map(|i| i.negative);
+        let neg = f.inertia.map(|i| ev.negative_eigenvalues(i.negative));
         let minus_r: Vec<F> = match offset {
             Some(r0) => ev.residual.iter().zip(r0).map(|(x, y)| *y - *x).collect(),
             None => ev.residual.iter().map(|x| -*x).collect(),

@@ -1,0 +1,398 @@
+//! Gas in pneumatic structures: the enclosed volume over the scalar (its AD gradient and Hessian
+//! are the follower load and its stiffness), the gas laws, and the sealed problem (the bordered
+//! tangent is the Jacobian of its residual; a sealed balloon pumped full has no limit point).
+use dualfem::exact::balloon::balloon_pressure;
+use dualfem::gas::volume::{
+    frustum_volume, frustum_volume_hessian, triangle_volume, triangle_volume_hessian,
+};
+use dualfem::gas::{Adiabatic, Chamber, ChamberError, GasError, GasLaw, Isothermal, Sealed};
+use dualfem::material::Mooney;
+use dualfem::membrane::pressure::{
+    axisym_load, axisym_load_and_stiffness, triangle_load, triangle_load_and_stiffness,
+};
+use dualfem::mesh::Mesh;
+use dualfem::model::{Dof, Model};
+use dualfem::scenes::balloon;
+use dualfem::solve::{load_control_from, Equilibrium, NewtonOptions};
+use nalgebra::{DMatrix, DVector, SVector};
+
+/// A pseudo-random number in [−1, 1) from an index (reproducible, no dependency).
+fn wobble(i: usize) -> f64 {
+    let x = ((i as f64 + 1.0) * 12.9898).sin() * 43758.5453;
+    2.0 * (x - x.floor()) - 1.0
+}
+
+fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
+    v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
+}
+
+/// The regular octahedron |x| + |y| + |z| ≤ 1, normals out.
+fn octahedron() -> (Vec<[f64; 3]>, Vec<[usize; 3]>) {
+    let nodes = vec![
+        [1.0, 0.0, 0.0],
+        [-1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, -1.0, 0.0],
+        [0.0, 0.0, 1.0],
+        [0.0, 0.0, -1.0],
+    ];
+    let tris = vec![
+        [0, 2, 4],
+        [2, 1, 4],
+        [1, 3, 4],
+        [3, 0, 4],
+        [2, 0, 5],
+        [1, 2, 5],
+        [3, 1, 5],
+        [0, 3, 5],
+    ];
+    (nodes, tris)
+}
+
+/// Over a closed surface the AD gradient of V is the follower load at unit pressure and its AD
+/// Hessian the load stiffness, assembled (element by element they differ), to round-off — on a
+/// deformed octahedron of triangles and a deformed meridian of frusta from pole to pole. The
+/// undeformed volumes are exact: 4/3 and the polygon of revolution's.
+#[test]
+fn volume_gradient_and_hessian_are_the_follower_load_and_its_stiffness() {
+    let (nodes, tris) = octahedron();
+    let volume = |x: &[f64]| -> f64 {
+        tris.iter()
+            .map(|t| triangle_volume::<f64, f64>(&SVector::from_fn(|i, _| x[3 * t[i / 3] + i % 3])))
+            .sum()
+    };
+    let x0: Vec<f64> = nodes.iter().flatten().copied().collect();
+    assert!((volume(&x0) - 4.0 / 3.0).abs() < 1e-15);
+    let x: Vec<f64> = x0
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v + 0.2 * wobble(i))
+        .collect();
+    let n = x.len();
+    let (mut g, mut q) = (DVector::<f64>::zeros(n), DVector::<f64>::zeros(n));
+    let (mut h, mut l) = (DMatrix::<f64>::zeros(n, n), DMatrix::<f64>::zeros(n, n));
+    for t in &tris {
+        let dofs: [usize; 9] = std::array::from_fn(|i| 3 * t[i / 3] + i % 3);
+        let xe = SVector::<f64, 9>::from_fn(|i, _| x[dofs[i]]);
+        let (_, ge, he) = triangle_volume_hessian(&xe);
+        let (qe, le) = triangle_load_and_stiffness(1.0, &xe);
+        assert_eq!(triangle_load(1.0, &xe), qe);
+        for a in 0..9 {
+            g[dofs[a]] += ge[a];
+            q[dofs[a]] += qe[a];
+            for b in 0..9 {
+                h[(dofs[a], dofs[b])] += he[(a, b)];
+                l[(dofs[a], dofs[b])] += le[(a, b)];
+            }
+        }
+    }
+    assert!((&g - &q).amax() <= 1e-14 * q.amax(), "{}", (&g - &q).amax());
+    assert!((&h - &l).amax() <= 1e-14 * l.amax(), "{}", (&h - &l).amax());
+    // element by element they differ: the sum is what agrees
+    let xe = SVector::<f64, 9>::from_fn(|i, _| x[3 * tris[0][i / 3] + i % 3]);
+    assert!((triangle_volume_hessian(&xe).1 - triangle_load(1.0, &xe)).amax() > 1e-3);
+    // f32 goes through the same function
+    let v32 = triangle_volume::<f32, f32>(&SVector::from_fn(|i, _| {
+        x0[3 * tris[0][i / 3] + i % 3] as f32
+    }));
+    assert!((v32 - 1.0 / 6.0).abs() < 1e-7);
+
+    // a meridian of frusta from pole (0, 1) to pole (0, −1), n = (−z′, r′) outward
+    let m = 12;
+    let pts: Vec<(f64, f64)> = (0..=m)
+        .map(|i| {
+            let th = std::f64::consts::PI * i as f64 / m as f64;
+            (th.sin(), th.cos())
+        })
+        .collect();
+    let xm: Vec<f64> = pts.iter().flat_map(|&(r, z)| [r, z]).collect();
+    let vm: f64 = (0..m)
+        .map(|e| frustum_volume::<f64, f64>(&SVector::from_fn(|i, _| xm[2 * e + i])))
+        .sum();
+    // the polygon of revolution: a sum of cones' frusta, π/3 Δz (r₀² + r₀r₁ + r₁²)
+    let cones: f64 = (0..m)
+        .map(|e| {
+            let ((r0, z0), (r1, z1)) = (pts[e], pts[e + 1]);
+            std::f64::consts::PI / 3.0 * (z0 - z1) * (r0 * r0 + r0 * r1 + r1 * r1)
+        })
+        .sum();
+    assert!((vm - cones).abs() < 1e-14 * cones, "{vm} against {cones}");
+    let xd: Vec<f64> = xm
+        .iter()
+        .enumerate()
+        .map(|(i, v)| {
+            // the poles stay on the axis
+            if i % 2 == 0 && (i == 0 || i == 2 * m) {
+                *v
+            } else {
+                v + 0.05 * wobble(i + 100)
+            }
+        })
+        .collect();
+    let nm = xd.len();
+    let (mut g, mut q) = (DVector::<f64>::zeros(nm), DVector::<f64>::zeros(nm));
+    let (mut h, mut l) = (DMatrix::<f64>::zeros(nm, nm), DMatrix::<f64>::zeros(nm, nm));
+    for e in 0..m {
+        let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
+        let xe = SVector::<f64, 4>::from_fn(|i, _| xd[dofs[i]]);
+        let (_, ge, he) = frustum_volume_hessian(&xe);
+        let (qe, le) = axisym_load_and_stiffness(1.0, &xe);
+        assert_eq!(axisym_load(1.0, &xe), qe);
+        for a in 0..4 {
+            g[dofs[a]] += ge[a];
+            q[dofs[a]] += qe[a];
+            for b in 0..4 {
+                h[(dofs[a], dofs[b])] += he[(a, b)];
+                l[(dofs[a], dofs[b])] += le[(a, b)];
+            }
+        }
+    }
+    // the pole's radial entries aside (the poles are held on the axis; there the two differ by
+    // the closing term of a surface that is closed only with r = 0)
+    let interior = |i: usize| !(i == 0 || i == 2 * m);
+    let dg = max_abs((0..nm).filter(|&i| interior(i)).map(|i| g[i] - q[i]));
+    assert!(dg <= 1e-13 * q.amax(), "{dg}");
+    let dh = max_abs(
+        (0..nm)
+            .filter(|&i| interior(i))
+            .flat_map(|i| (0..nm).filter(|&j| interior(j)).map(move |j| (i, j)))
+            .map(|(i, j)| h[(i, j)] - l[(i, j)]),
+    );
+    assert!(dh <= 1e-13 * l.amax(), "{dh}");
+}
+
+/// The laws' derivatives against central differences, their inverse, and bad constants.
+#[test]
+fn gas_laws_are_consistent_and_refuse_bad_constants() {
+    let laws: [Box<dyn GasLaw>; 2] = [
+        Box::new(Isothermal::new(1.0332).unwrap()),
+        Box::new(Adiabatic::new(1.0332, 1.4).unwrap()),
+    ];
+    for law in &laws {
+        let (p, n) = (1.7, 250.0);
+        let (v, dv_dp, dv_dn) = law.volume(p, n);
+        let h = 1e-5;
+        let fd_p = (law.volume(p + h, n).0 - law.volume(p - h, n).0) / (2.0 * h);
+        let fd_n = (law.volume(p, n + h).0 - law.volume(p, n - h).0) / (2.0 * h);
+        assert!((dv_dp - fd_p).abs() <= 1e-8 * fd_p.abs());
+        assert!((dv_dn - fd_n).abs() <= 1e-8 * fd_n.abs());
+        assert!((law.pressure(v, n) - p).abs() <= 1e-14 * p);
+        // the free-air volume at ambient pressure is the amount
+        assert!((law.volume(law.ambient(), n).0 - n).abs() <= 1e-13 * n);
+    }
+    assert!(matches!(
+        Isothermal::new(0.0),
+        Err(GasError::NotPositive { .. })
+    ));
+    assert!(matches!(
+        Adiabatic::new(1.0, f64::NAN),
+        Err(GasError::NotPositive { .. })
+    ));
+    let iso = Isothermal::new(1.0).unwrap();
+    assert!(matches!(
+        Chamber::new("c", "all", iso, -1.0),
+        Err(ChamberError::Gas { .. })
+    ));
+}
+
+fn sealed_balloon(elements: usize, law: impl GasLaw + 'static, ratio: f64) -> (Sealed<f64>, usize) {
+    let p = balloon::Params {
+        elements,
+        ..balloon::Params::standard()
+    };
+    let (problem, equator) =
+        balloon::problem::<f64, _>(&p, Mooney::new(p.c1, p.c2).unwrap(), 0.0).unwrap();
+    let v0 = problem.volume("all", &vec![0.0; problem.n()], 0.0).unwrap();
+    let chamber = Chamber::new("gas", "all", law, ratio * v0).unwrap();
+    (Sealed::new(problem, vec![chamber]).unwrap(), equator)
+}
+
+/// The sealed balloon's bordered tangent is the Jacobian of its residual (central differences,
+/// 1e-6 relative, on random inflated states, isothermal and adiabatic), symmetric, and its load
+/// vector is −∂R/∂λ; the gas row reads the law: at rest with the amount that fills the reference
+/// volume, the residual vanishes.
+#[test]
+fn a_sealed_balloon_tangent_is_the_jacobian_of_its_residual() {
+    let laws: [(&str, Box<dyn Fn() -> Box<dyn GasLaw>>); 2] = [
+        (
+            "isothermal",
+            Box::new(|| Box::new(Isothermal::new(1.0332).unwrap())),
+        ),
+        (
+            "adiabatic",
+            Box::new(|| Box::new(Adiabatic::new(1.0332, 1.4).unwrap())),
+        ),
+    ];
+    for (name, law) in laws {
+        struct Boxed(Box<dyn GasLaw>);
+        impl GasLaw for Boxed {
+            fn ambient(&self) -> f64 {
+                self.0.ambient()
+            }
+            fn volume(&self, p: f64, n: f64) -> (f64, f64, f64) {
+                self.0.volume(p, n)
+            }
+            fn pressure(&self, v: f64, n: f64) -> f64 {
+                self.0.pressure(v, n)
+            }
+        }
+        let (sealed, _) = sealed_balloon(6, Boxed(law()), 3.0);
+        let lambda = 1.0 / 3.0;
+        let rest = sealed.rest_state(lambda);
+        let r0 = sealed.evaluate(&rest, lambda).unwrap().residual;
+        assert!(max_abs(r0.iter().copied()) < 1e-12, "{name}: {r0:?}");
+        let u: Vec<f64> = rest
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.3 + 0.2 * wobble(i))
+            .collect();
+        let ev = sealed.evaluate(&u, lambda).unwrap();
+        assert_eq!(ev.bordered, 1);
+        assert!(ev.is_symmetric(), "{name}");
+        let n = u.len();
+        let k = ev.tangent.to_dense();
+        let h = 1e-6;
+        let mut worst: f64 = 0.0;
+        for j in 0..n {
+            let (mut up, mut um) = (u.clone(), u.clone());
+            up[j] += h;
+            um[j] -= h;
+            let (rp, rm) = (
+                sealed.evaluate(&up, lambda).unwrap().residual,
+                sealed.evaluate(&um, lambda).unwrap().residual,
+            );
+            for i in 0..n {
+                worst = worst.max(((rp[i] - rm[i]) / (2.0 * h) - k[(i, j)]).abs());
+            }
+        }
+        let scale = max_abs(
+            (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .map(|(i, j)| k[(i, j)]),
+        );
+        assert!(worst <= 1e-6 * scale, "{name}: {worst} of {scale}");
+        let (rp, rm) = (
+            sealed.evaluate(&u, lambda + h).unwrap().residual,
+            sealed.evaluate(&u, lambda - h).unwrap().residual,
+        );
+        let dq = max_abs((0..n).map(|i| ev.load[i] + (rp[i] - rm[i]) / (2.0 * h)));
+        assert!(
+            dq <= 1e-6 * max_abs(ev.load.iter().copied()),
+            "{name}: q {dq}"
+        );
+    }
+}
+
+/// A sealed balloon pumped with an isothermal gas from V_air/V₀ = 1 to 60 never snaps: the
+/// stretch grows with the amount through the pressure maximum (stretch ≈ 1.38 neo-Hookean,
+/// here Mooney), the tangent with its gas stays positive definite (0 negative eigenvalues at
+/// every step), and each state is the closed form's — the amount that holds the sphere at the
+/// FE stretch, V_air/V₀ = (p(λ) + p_a) λ³ / p_a with p(λ) the balloon's pressure, to 2e-3 (the
+/// FE pressure of 32 frusta against the sphere's).
+#[test]
+fn a_sealed_balloon_pumped_full_has_no_limit_point() {
+    let p = balloon::Params::standard();
+    let ambient = 1.0332;
+    let ratio = 60.0;
+    let (sealed, equator) = sealed_balloon(32, Isothermal::new(ambient).unwrap(), ratio);
+    let start = 1.0 / ratio;
+    let steps: Vec<f64> = (2..=60).map(|k| k as f64 / ratio).collect();
+    let opts = NewtonOptions::for_precision::<f64>();
+    let path = load_control_from(&sealed, sealed.rest_state(start), start, &steps, &opts).unwrap();
+    let mut last_stretch = 1.0;
+    let mut worst: f64 = 0.0;
+    for step in &path.steps {
+        let stretch = 1.0 + step.u[equator] / p.radius;
+        assert!(stretch > last_stretch, "the stretch grows with the amount");
+        last_stretch = stretch;
+        assert_eq!(
+            step.negative_eigenvalues,
+            Some(0),
+            "stable at λ = {}",
+            step.lambda
+        );
+        let pressure = sealed.pressure(0, &step.u);
+        let exact_p = balloon_pressure(p.c1, p.c2, p.radius, p.thickness, stretch);
+        let exact_ratio = (exact_p + ambient) * stretch.powi(3) / ambient;
+        worst = worst.max((step.lambda * ratio - exact_ratio).abs() / exact_ratio);
+        assert!(
+            (pressure - exact_p).abs() <= 2e-3 * exact_p,
+            "p {pressure} against {exact_p} at stretch {stretch}"
+        );
+    }
+    assert!(worst <= 2e-3, "amount off the closed form by {worst}");
+    // past the pressure maximum of the pressure-controlled balloon
+    assert!(last_stretch > 2.0, "{last_stretch}");
+}
+
+/// Chambers that bound no definite volume are typed errors, as are a state of the wrong length
+/// and a gas pressure below vacuum.
+#[test]
+fn bad_chambers_are_typed_errors() {
+    let p = balloon::Params {
+        elements: 4,
+        ..balloon::Params::standard()
+    };
+    let iso = || Isothermal::new(1.0332).unwrap();
+    // the equator free in z: the half balloon is open there
+    let mesh = balloon::meridian::<f64>(&p).unwrap();
+    let open = Model::builder(&mesh)
+        .membrane(
+            "balloon",
+            "all",
+            Mooney::new(p.c1, p.c2).unwrap(),
+            p.thickness,
+        )
+        .fix("axis", &[Dof::R])
+        .fix("axis", &[Dof::Z])
+        .build()
+        .unwrap();
+    let chamber = Chamber::new("gas", "all", iso(), 100.0).unwrap();
+    assert!(matches!(
+        Sealed::new(open, vec![chamber.clone()]),
+        Err(ChamberError::Open { node: 4, .. })
+    ));
+    // the meridian run from the equator to the pole: the normals point in
+    let points: Vec<(f64, f64)> = (0..=4)
+        .map(|i| {
+            let th = std::f64::consts::FRAC_PI_2 * (4 - i) as f64 / 4.0;
+            (10.0 * th.sin(), 10.0 * th.cos())
+        })
+        .collect();
+    let mut reversed = Mesh::<f64>::meridian(&points).unwrap();
+    reversed.add_node_set("pole", vec![4]).unwrap();
+    reversed.add_node_set("equator", vec![0]).unwrap();
+    let inward = Model::builder(&reversed)
+        .membrane(
+            "balloon",
+            "all",
+            Mooney::new(p.c1, p.c2).unwrap(),
+            p.thickness,
+        )
+        .fix("pole", &[Dof::R])
+        .fix("equator", &[Dof::Z])
+        .build()
+        .unwrap();
+    assert!(matches!(
+        Sealed::new(inward, vec![chamber.clone()]),
+        Err(ChamberError::Volume { .. })
+    ));
+    let (problem, _) =
+        balloon::problem::<f64, _>(&p, Mooney::new(p.c1, p.c2).unwrap(), 0.0).unwrap();
+    let missing = Chamber::new("gas", "no such set", iso(), 100.0).unwrap();
+    assert!(matches!(
+        Sealed::new(problem, vec![missing]),
+        Err(ChamberError::Surface { .. })
+    ));
+    let (sealed, _) = sealed_balloon(4, iso(), 2.0);
+    assert!(matches!(
+        sealed.evaluate(&[0.0; 3], 1.0),
+        Err(ChamberError::Unknowns { .. })
+    ));
+    let mut vacuum = sealed.rest_state(1.0);
+    *vacuum.last_mut().unwrap() = -1e3;
+    assert!(matches!(
+        sealed.evaluate(&vacuum, 1.0),
+        Err(ChamberError::Vacuum { .. })
+    ));
+}
