@@ -396,3 +396,169 @@ fn bad_chambers_are_typed_errors() {
         Err(ChamberError::Vacuum { .. })
     ));
 }
+
+/// The gas_balloon scene (issue 20, item 5) against the closed forms of
+/// `exact::sealed_balloon`: the amount-controlled path stable throughout (no negative
+/// eigenvalue) with stretch and pressure at each amount within 2e-3 of the closed form's; the
+/// breathing ω² with the gas isothermal and adiabatic within 2e-3 of (λ²p′ + 3κλp_abs)/(ρHR),
+/// with the pressure held within 2e-3 of its value at rest (it passes through zero at p_max),
+/// each chosen mode the one of largest overlap with the uniform expansion (≥ 0.5: see the
+/// crossings below); the pressure-controlled path stops at p_max (its last state at 0.9995 p_max
+/// within 0.5 % of p_max, its ω² there below 2 % of ω² at rest), and the step to 1.02 p_max does
+/// not converge to a state of that branch.
+#[test]
+fn the_sealed_balloon_breathes_as_the_closed_form() {
+    use dualfem::scenes::gas_balloon::{self, Params};
+    let p = Params::standard();
+    let o = gas_balloon::run(&p).unwrap();
+    let e = p.exact();
+    let held_scale = e.breathing_omega2(1.0, 0.0);
+    assert_eq!(o.gas.len(), p.gas_steps + 1);
+    assert_eq!(o.gas[0].v_air_ratio, 1.0);
+    assert_eq!(o.gas[0].stretch, 1.0);
+    assert!((o.gas.last().unwrap().v_air_ratio - 60.0).abs() < 1e-9);
+    for s in &o.gas {
+        assert_eq!(
+            s.negative_eigenvalues,
+            Some(0),
+            "stable at {}",
+            s.v_air_ratio
+        );
+        let l = e.stretch_at(s.v_air_ratio).unwrap();
+        assert!(
+            (s.stretch - l).abs() <= 2e-3 * (l - 1.0).max(1e-2),
+            "{} {l}",
+            s.stretch
+        );
+        assert!((s.pressure - e.pressure(l)).abs() <= 2e-3 * e.pressure(l));
+        for (&(gas, w2), &overlap) in s.omega2.iter().zip(&s.overlap) {
+            // near a crossing with a volume-preserving mode of nearly the same ω² the two
+            // share the breathing (down to 0.74 at V_air/V0 = 49, adiabatic): the one chosen
+            // carries most of it
+            assert!(
+                overlap >= 0.5,
+                "{gas} at {}: overlap {overlap}",
+                s.v_air_ratio
+            );
+            let (exact, scale) = match gas {
+                "isothermal" => (e.breathing_omega2(s.stretch, 1.0), None),
+                "adiabatic" => (e.breathing_omega2(s.stretch, p.gamma), None),
+                "none" => (e.breathing_omega2(s.stretch, 0.0), Some(held_scale)),
+                other => panic!("{other}"),
+            };
+            let scale = scale.unwrap_or(exact);
+            assert!(
+                (w2 - exact).abs() <= 2e-3 * scale,
+                "{gas} at V_air/V0 = {}: {w2} against {exact}",
+                s.v_air_ratio
+            );
+        }
+    }
+    // the held breathing changes sign at p_max, where the gas path goes on stable
+    let held: Vec<f64> = o.gas.iter().map(|s| s.omega2[2].1).collect();
+    assert!(held.first().unwrap() > &0.0 && held.iter().any(|&w| w < 0.0));
+    let b = &p.balloon;
+    let (_, p_max) =
+        dualfem::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
+            .unwrap();
+    let top = o.pressure.last().unwrap();
+    assert!(
+        (top.pressure - p_max).abs() <= 5e-3 * p_max,
+        "{}",
+        top.pressure
+    );
+    // at 0.9995 p_max, ω² ∝ √(p_max − p) is down to 1.6 % of its value at rest
+    assert!(top.omega2[0].1 > 0.0 && top.omega2[0].1 <= 2e-2 * held_scale);
+    assert!(o.pressure_stop.is_some(), "a step past p_max is the snap");
+    for s in &o.pressure {
+        let exact = e.breathing_omega2(s.stretch, 0.0);
+        assert!((s.omega2[0].1 - exact).abs() <= 2e-3 * held_scale);
+    }
+}
+
+/// The gas terms a vibration uses are the Schur complement of the bordered tangent: with the
+/// chamber's own law, K + c g gᵀ = K_uu − K_uπ K_ππ⁻¹ K_πu entry by entry (1e-12 of the largest);
+/// isothermal, `Polytropic(1)` gives the same c; `Held` no term. The Arnoldi route's Woodbury
+/// solve gives the dense route's modes nearest a shift (1e-9), breathing mode included.
+#[test]
+fn the_gas_stiffness_of_a_vibration_is_the_schur_complement_of_the_bordered_tangent() {
+    use dualfem::dynamics::{dense_modes_with, shift_invert_modes_with, EigenOptions};
+    use dualfem::gas::Response;
+    let ambient = 1.0332;
+    let (sealed, _) = sealed_balloon(32, Isothermal::new(ambient).unwrap(), 20.0);
+    let start = 1.0 / 20.0;
+    let steps: Vec<f64> = (2..=8).map(|k| k as f64 / 20.0).collect();
+    let opts = NewtonOptions::for_precision::<f64>();
+    let path = load_control_from(&sealed, sealed.rest_state(start), start, &steps, &opts).unwrap();
+    let state = path.steps.last().unwrap();
+    let (u, lambda) = (&state.u, state.lambda);
+    let n = sealed.problem().n();
+    let ev = sealed.evaluate(u, lambda).unwrap();
+    let full = ev.tangent.to_dense();
+    let (k, terms) = sealed.vibration(u, lambda, Response::Law).unwrap();
+    assert_eq!(terms.len(), 1);
+    let k = k.to_dense();
+    let mut worst: f64 = 0.0;
+    let mut largest: f64 = 0.0;
+    for i in 0..n {
+        for j in 0..n {
+            let schur = full[(i, j)] - full[(i, n)] * full[(n, j)] / full[(n, n)];
+            let ours = k[(i, j)] + terms[0].coefficient * terms[0].vector[i] * terms[0].vector[j];
+            worst = worst.max((schur - ours).abs());
+            largest = largest.max(schur.abs());
+        }
+    }
+    assert!(worst <= 1e-12 * largest, "{worst} of {largest}");
+    let (_, iso) = sealed
+        .vibration(u, lambda, Response::Polytropic(1.0))
+        .unwrap();
+    assert!((iso[0].coefficient - terms[0].coefficient).abs() <= 1e-10 * terms[0].coefficient);
+    let (_, none) = sealed.vibration(u, lambda, Response::Held).unwrap();
+    assert!(none.is_empty());
+    // Woodbury against dense, about a shift near the breathing mode
+    let (k, terms) = sealed
+        .vibration(u, lambda, Response::Polytropic(1.4))
+        .unwrap();
+    let m = sealed
+        .problem()
+        .mass(1e-6, sealed.displacements(u), lambda)
+        .unwrap();
+    let all = dense_modes_with(&k, &terms, &m, &EigenOptions::new(n)).unwrap();
+    // the breathing mode: the one that changes the volume most, g·φ
+    let g = &terms[0].vector;
+    let volume_change = |shape: &[f64]| shape.iter().zip(g).map(|(a, b)| a * b).sum::<f64>().abs();
+    let breathing = all
+        .modes
+        .iter()
+        .max_by(|a, b| volume_change(&a.shape).total_cmp(&volume_change(&b.shape)))
+        .unwrap()
+        .omega2;
+    let near = EigenOptions {
+        shift: Some(0.99 * breathing),
+        ..EigenOptions::new(3)
+    };
+    let arnoldi = shift_invert_modes_with(&k, &terms, &m, &near).unwrap();
+    assert!(arnoldi
+        .modes
+        .iter()
+        .any(|md| (md.omega2 - breathing).abs() <= 1e-9 * breathing));
+    for md in &arnoldi.modes {
+        let closest = all
+            .modes
+            .iter()
+            .map(|d| (d.omega2 - md.omega2).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            closest <= 1e-9 * md.omega2.abs(),
+            "{} off by {closest}",
+            md.omega2
+        );
+    }
+    // without the terms the same shift finds other modes: the terms act
+    let plain = shift_invert_modes_with(&k, &[], &m, &near).unwrap();
+    assert!(plain
+        .modes
+        .iter()
+        .zip(&arnoldi.modes)
+        .any(|(a, b)| (a.omega2 - b.omega2).abs() > 1e-6 * b.omega2.abs()));
+}

@@ -16,7 +16,7 @@ const MEASURED: [&str; 6] = [
 ];
 
 /// Scenes cheap enough to run twice in a test (each well under a second in release).
-const CHEAP: [&str; 8] = [
+const CHEAP: [&str; 9] = [
     "sheet_stretch",
     "balloon",
     "shallow_cap",
@@ -25,6 +25,7 @@ const CHEAP: [&str; 8] = [
     "stiffened_panel",
     "voigt_creep",
     "balloon_modes",
+    "gas_balloon",
 ];
 
 fn fresh_dir(tag: &str) -> PathBuf {

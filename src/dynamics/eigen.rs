@@ -20,6 +20,12 @@
 //! ARPACK bindings (`arpack-ng`, `eigs`) need the Fortran library, `linfa-linalg`'s LOBPCG is
 //! symmetric-only on ndarray; hence this Arnoldi.
 //!
+//! A stiffness may carry symmetric rank-one terms c g gᵀ beside its sparse part ([`RankOne`]: a
+//! sealed gas, c = κ p_abs/V, g = ∂V/∂u, see [`crate::gas`]), never formed: the dense route adds
+//! them to its dense K, the Arnoldi route applies them as products and solves K − σM + G C Gᵀ by
+//! the Woodbury identity on the sparse factor of K − σM (one solve per term, once; each Krylov
+//! step then costs one solve and a few dot products), see [`modes_with`].
+//!
 //! Which modes: the `count` eigenvalues ω² of least modulus (the lowest frequencies, and any
 //! unstable ω² < 0 near zero), reported in ascending real part. A mode with |ω²| below
 //! `rigid_tolerance` × the largest diagonal ratio K_ii/M_ii is [`ModeKind::Rigid`] (ω = 0: a rigid
@@ -145,6 +151,78 @@ fn to_f64<F: Float>(a: &SparseColMat<usize, F>) -> SparseColMat<usize, f64> {
     SparseColMat::new(a.symbolic().to_owned().expect("alloc"), vals)
 }
 
+/// A symmetric rank-one term c g gᵀ of a stiffness on the free unknowns, kept apart from the
+/// sparse part: a sealed gas adds κ p_abs/V · g gᵀ, g = ∂V/∂u (see [`crate::gas::Sealed::vibration`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct RankOne {
+    /// c.
+    pub coefficient: f64,
+    /// g, one entry per free unknown.
+    pub vector: Vec<f64>,
+}
+
+/// A sparse stiffness with its rank-one terms: K + Σ c g gᵀ.
+struct Stiffness<'a> {
+    sparse: SparseColMat<usize, f64>,
+    terms: &'a [RankOne],
+}
+
+impl Stiffness<'_> {
+    /// y = (K + Σ c g gᵀ) x.
+    fn apply(&self, x: &[f64], y: &mut [f64]) {
+        matvec(&self.sparse, x, y);
+        for t in self.terms {
+            let a = t.coefficient * dot(&t.vector, x);
+            y.iter_mut().zip(&t.vector).for_each(|(y, g)| *y += a * g);
+        }
+    }
+
+    /// The 1-norm, bounded by ‖K‖₁ + Σ |c| ‖g‖∞ ‖g‖₁.
+    fn norm1(&self) -> f64 {
+        norm1(&self.sparse)
+            + self
+                .terms
+                .iter()
+                .map(|t| {
+                    let (inf, one) = t
+                        .vector
+                        .iter()
+                        .fold((0.0f64, 0.0), |(i, o), g| (i.max(g.abs()), o + g.abs()));
+                    t.coefficient.abs() * inf * one
+                })
+                .sum::<f64>()
+    }
+
+    /// The diagonal K_ii + Σ c g_i².
+    fn diagonal(&self) -> Vec<f64> {
+        let mut d = diagonal(&self.sparse);
+        for t in self.terms {
+            d.iter_mut()
+                .zip(&t.vector)
+                .for_each(|(d, g)| *d += t.coefficient * g * g);
+        }
+        d
+    }
+}
+
+/// The terms that act (c ≠ 0), each checked: one entry per unknown, finite.
+fn check_terms(terms: &[RankOne], n: usize) -> Result<Vec<RankOne>, ModalError> {
+    if let Some(t) = terms.iter().find(|t| {
+        t.vector.len() != n || !t.coefficient.is_finite() || t.vector.iter().any(|g| !g.is_finite())
+    }) {
+        return Err(ModalError::RankOne {
+            expected: n,
+            got: t.vector.len(),
+            coefficient: t.coefficient,
+        });
+    }
+    Ok(terms
+        .iter()
+        .filter(|t| t.coefficient != 0.0)
+        .cloned()
+        .collect())
+}
+
 fn symmetrized(k: &SparseColMat<usize, f64>) -> SparseColMat<usize, f64> {
     let kr = k.as_ref();
     let (cp, ri, v) = (kr.col_ptr(), kr.row_idx(), kr.val());
@@ -194,19 +272,20 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
 
-fn diag_ratio(k: &SparseColMat<usize, f64>, m: &SparseColMat<usize, f64>) -> f64 {
-    let diag = |a: &SparseColMat<usize, f64>| -> Vec<f64> {
-        let a = a.as_ref();
-        (0..a.ncols())
-            .map(|j| {
-                let r = &a.row_idx()[a.col_ptr()[j]..a.col_ptr()[j + 1]];
-                r.binary_search(&j)
-                    .map(|q| a.val()[a.col_ptr()[j] + q])
-                    .unwrap_or(0.0)
-            })
-            .collect()
-    };
-    let (kd, md) = (diag(k), diag(m));
+fn diagonal(a: &SparseColMat<usize, f64>) -> Vec<f64> {
+    let a = a.as_ref();
+    (0..a.ncols())
+        .map(|j| {
+            let r = &a.row_idx()[a.col_ptr()[j]..a.col_ptr()[j + 1]];
+            r.binary_search(&j)
+                .map(|q| a.val()[a.col_ptr()[j] + q])
+                .unwrap_or(0.0)
+        })
+        .collect()
+}
+
+fn diag_ratio(k: &Stiffness<'_>, m: &SparseColMat<usize, f64>) -> f64 {
+    let (kd, md) = (k.diagonal(), diagonal(m));
     kd.iter()
         .zip(&md)
         .filter(|(_, m)| **m > 0.0)
@@ -230,7 +309,7 @@ pub(crate) fn check_count(count: usize, n: usize) -> Result<(), ModalError> {
 /// Classify and finish one eigenpair (λ, re + i·im): true residual, M-normalised real part.
 #[allow(clippy::too_many_arguments)]
 fn finish_mode(
-    k: &SparseColMat<usize, f64>,
+    k: &Stiffness<'_>,
     m: &SparseColMat<usize, f64>,
     lam: (f64, f64),
     re: Vec<f64>,
@@ -240,8 +319,8 @@ fn finish_mode(
 ) -> Mode {
     let n = re.len();
     let (mut kr, mut ki, mut mr, mut mi) = (vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]);
-    matvec(k, &re, &mut kr);
-    matvec(k, &im, &mut ki);
+    k.apply(&re, &mut kr);
+    k.apply(&im, &mut ki);
     matvec(m, &re, &mut mr);
     matvec(m, &im, &mut mi);
     let (lr, li) = lam;
@@ -254,7 +333,7 @@ fn finish_mode(
     // normwise backward error: ‖r‖ / ((‖K‖ + |ω²|‖M‖)‖Φ‖), 1-norms of the matrices
     let xn = (dot(&re, &re) + dot(&im, &im)).sqrt();
     let lmod = lr.hypot(li);
-    let residual = rr.sqrt() / ((norm1(k) + lmod * norm1(m)) * xn).max(f64::MIN_POSITIVE);
+    let residual = rr.sqrt() / ((k.norm1() + lmod * norm1(m)) * xn).max(f64::MIN_POSITIVE);
     let kind = if lmod <= opts.rigid_tolerance * scale {
         ModeKind::Rigid
     } else if li.abs() > opts.complex_tolerance * lmod {
@@ -298,15 +377,29 @@ pub fn dense_modes<F: Float>(
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
+    dense_modes_with(k, &[], m, opts)
+}
+
+/// [`dense_modes`] of K + Σ c g gᵀ (the rank-one terms added to the dense K).
+pub fn dense_modes_with<F: Float>(
+    k: &SparseColMat<usize, F>,
+    terms: &[RankOne],
+    m: &SparseColMat<usize, F>,
+    opts: &EigenOptions,
+) -> Result<Spectrum, ModalError> {
     let n = k.nrows();
     check_count(opts.count, n)?;
+    let terms = &check_terms(terms, n)?;
     let k64 = to_f64(k);
     let m64 = to_f64(m);
     let asym = asymmetry(&k64);
-    let kk = if opts.symmetrize {
-        symmetrized(&k64)
-    } else {
-        k64
+    let kk = Stiffness {
+        sparse: if opts.symmetrize {
+            symmetrized(&k64)
+        } else {
+            k64
+        },
+        terms,
     };
     let scale = diag_ratio(&kk, &m64);
     let md: Mat<f64> = m64.to_dense();
@@ -315,7 +408,14 @@ pub fn dense_modes<F: Float>(
         .map_err(|_| ModalError::MassNotPositive)?;
     let l = llt.L();
     // A = L⁻¹ K L⁻ᵀ: Y = L⁻¹K, Aᵀ = L⁻¹Yᵀ
-    let mut y: Mat<f64> = kk.to_dense();
+    let mut y: Mat<f64> = kk.sparse.to_dense();
+    for t in terms {
+        for j in 0..n {
+            for i in 0..n {
+                y[(i, j)] += t.coefficient * t.vector[i] * t.vector[j];
+            }
+        }
+    }
     l.solve_lower_triangular_in_place(&mut y);
     let mut at: Mat<f64> = y.transpose().to_owned();
     l.solve_lower_triangular_in_place(&mut at);
@@ -394,39 +494,71 @@ pub fn dense_modes<F: Float>(
     })
 }
 
-/// The `count` modes nearest the shift by shift-invert Arnoldi (see the module doc). K and M
-/// must share their sparsity pattern (as [`MassAssembler`] guarantees for an assembler's K).
+/// The `count` modes nearest the shift by shift-invert Arnoldi (see the module doc).
 pub fn shift_invert_modes<F: Float>(
     k: &SparseColMat<usize, F>,
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
+    shift_invert_modes_with(k, &[], m, opts)
+}
+
+/// K − σM of two sparse matrices, on K's pattern when M shares it (as [`MassAssembler`]
+/// guarantees for an assembler's K), else on the union of the two.
+fn shifted(
+    k: &SparseColMat<usize, f64>,
+    m: &SparseColMat<usize, f64>,
+    sigma: f64,
+) -> SparseColMat<usize, f64> {
+    if k.col_ptr() == m.col_ptr() && k.row_idx() == m.row_idx() {
+        return SparseColMat::new(
+            k.symbolic().to_owned().expect("alloc"),
+            k.val()
+                .iter()
+                .zip(m.val())
+                .map(|(a, b)| a - sigma * b)
+                .collect(),
+        );
+    }
+    let mut t = Vec::with_capacity(k.val().len() + m.val().len());
+    for (a, c) in [(k, 1.0), (m, -sigma)] {
+        let a = a.as_ref();
+        for j in 0..a.ncols() {
+            for (&i, &v) in a.row_idx_of_col_raw(j).iter().zip(a.val_of_col(j)) {
+                t.push(faer::sparse::Triplet::new(i, j, c * v));
+            }
+        }
+    }
+    SparseColMat::try_new_from_triplets(k.nrows(), k.ncols(), &t).expect("indices in range")
+}
+
+/// [`shift_invert_modes`] of K + G C Gᵀ (the rank-one terms, C diagonal): the operator
+/// (K − σM + G C Gᵀ)⁻¹ M by the Woodbury identity, A⁻¹b − Z (C⁻¹ + GᵀZ)⁻¹ Gᵀ A⁻¹b with
+/// A = K − σM factored once and Z = A⁻¹G solved once (C⁻¹ + GᵀZ is as small as the terms).
+pub fn shift_invert_modes_with<F: Float>(
+    k: &SparseColMat<usize, F>,
+    terms: &[RankOne],
+    m: &SparseColMat<usize, F>,
+    opts: &EigenOptions,
+) -> Result<Spectrum, ModalError> {
     let n = k.nrows();
     check_count(opts.count, n)?;
+    let terms = &check_terms(terms, n)?;
     let k64 = to_f64(k);
     let m64 = to_f64(m);
-    assert_eq!(
-        k64.row_idx(),
-        m64.row_idx(),
-        "K and M must share one pattern"
-    );
     let asym = asymmetry(&k64);
-    let kk = if opts.symmetrize {
-        symmetrized(&k64)
-    } else {
-        k64
+    let kk = Stiffness {
+        sparse: if opts.symmetrize {
+            symmetrized(&k64)
+        } else {
+            k64
+        },
+        terms,
     };
     let symmetric = opts.symmetrize || asym <= 1e-12;
     let scale = diag_ratio(&kk, &m64);
     let sigma = opts.shift.unwrap_or(-1e-8 * scale);
-    let shifted = SparseColMat::new(
-        kk.symbolic().to_owned().expect("alloc"),
-        kk.val()
-            .iter()
-            .zip(m64.val())
-            .map(|(a, b)| a - sigma * b)
-            .collect(),
-    );
+    let shifted = shifted(&kk.sparse, &m64, sigma);
     let singular = ModalError::SingularShift { shift: sigma };
     // the crate's linear solver: L D Lᵀ with its fill-reducing ordering when K is symmetric
     // (the usual case: follower pressure on a closed boundary), LU otherwise
@@ -434,9 +566,35 @@ pub fn shift_invert_modes<F: Float>(
     let fac = lin
         .factor(shifted.as_ref(), symmetric)
         .map_err(|_| singular.clone())?;
+    // Woodbury: Z = A⁻¹G and the capacitance S = C⁻¹ + GᵀZ, LU-factored (as small as the terms)
+    let z: Vec<Vec<f64>> = terms
+        .iter()
+        .map(|t| {
+            let mut z = t.vector.clone();
+            fac.solve_in_place(&mut z).map(|_| z)
+        })
+        .collect::<Result<_, _>>()
+        .map_err(|_| singular.clone())?;
+    let r = terms.len();
+    let capacitance = Mat::<f64>::from_fn(r, r, |i, j| {
+        let inverse = if i == j {
+            1.0 / terms[i].coefficient
+        } else {
+            0.0
+        };
+        inverse + dot(&terms[i].vector, &z[j])
+    });
+    let capacitance = capacitance.partial_piv_lu();
     let op = |x: &[f64], out: &mut [f64]| -> Result<(), ModalError> {
         matvec(&m64, x, out);
         fac.solve_in_place(out).map_err(|_| singular.clone())?;
+        if r > 0 {
+            let mut c = Mat::<f64>::from_fn(r, 1, |i, _| dot(&terms[i].vector, out));
+            c = faer::linalg::solvers::Solve::solve(&capacitance, c.as_ref());
+            for (zi, ci) in z.iter().zip(c.col(0).iter()) {
+                out.iter_mut().zip(zi).for_each(|(o, z)| *o -= ci * z);
+            }
+        }
         if out.iter().all(|v| v.is_finite()) {
             Ok(())
         } else {
@@ -517,7 +675,7 @@ pub fn shift_invert_modes<F: Float>(
         // Rayleigh–Ritz on K in the M-orthonormal basis: G = Wᵀ K W
         while kw.len() < w.len() {
             let j = kw.len();
-            matvec(&kk, &w[j], &mut tmp);
+            kk.apply(&w[j], &mut tmp);
             kw.push(tmp.clone());
         }
         let d = w.len();
@@ -627,10 +785,21 @@ pub fn modes<F: Float>(
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
+    modes_with(k, &[], m, opts)
+}
+
+/// [`modes`] of K + Σ c g gᵀ: dense up to `opts.dense_limit` unknowns ([`dense_modes_with`]),
+/// shift-invert Arnoldi with the Woodbury solve above ([`shift_invert_modes_with`]).
+pub fn modes_with<F: Float>(
+    k: &SparseColMat<usize, F>,
+    terms: &[RankOne],
+    m: &SparseColMat<usize, F>,
+    opts: &EigenOptions,
+) -> Result<Spectrum, ModalError> {
     if k.nrows() <= opts.dense_limit {
-        dense_modes(k, m, opts)
+        dense_modes_with(k, terms, m, opts)
     } else {
-        shift_invert_modes(k, m, opts)
+        shift_invert_modes_with(k, terms, m, opts)
     }
 }
 

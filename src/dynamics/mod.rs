@@ -13,8 +13,9 @@ pub mod transient;
 
 pub(crate) use eigen::check_count;
 pub use eigen::{
-    check_base_state, dense_modes, m_product, modes, modes_about, shift_invert_modes, EigenOptions,
-    Method, Mode, ModeKind, Spectrum,
+    check_base_state, dense_modes, dense_modes_with, m_product, modes, modes_about, modes_with,
+    shift_invert_modes, shift_invert_modes_with, EigenOptions, Method, Mode, ModeKind, RankOne,
+    Spectrum,
 };
 pub use mass::{ConsistentMass, MassAssembler};
 
@@ -46,6 +47,14 @@ pub enum ModalError {
     /// The model cannot be assembled (an index out of range, a non-finite input …).
     #[error(transparent)]
     Assembly(#[from] crate::assemble::AssemblyError),
+    /// A rank-one stiffness term whose vector is not one entry per unknown, or whose
+    /// coefficient is not finite.
+    #[error("rank-one stiffness term of {got} entries (coefficient {coefficient}) on {expected} unknowns")]
+    RankOne {
+        expected: usize,
+        got: usize,
+        coefficient: f64,
+    },
     /// The mass matrix is not positive definite (Cholesky failed).
     #[error("mass matrix not positive definite")]
     MassNotPositive,

@@ -32,6 +32,7 @@ pub mod disk_ritz;
 pub mod inflated_disk;
 pub mod pressurised_membrane;
 pub mod reissner_cap;
+pub mod sealed_balloon;
 pub mod shallow_cap;
 pub mod shear_lag;
 pub mod sheet_reference;

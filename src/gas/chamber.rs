@@ -71,6 +71,9 @@ pub enum ChamberError {
     /// The structure's evaluation failed.
     #[error(transparent)]
     Parts(#[from] PartsError),
+    /// The structure's mass or a modal solve failed.
+    #[error(transparent)]
+    Problem(#[from] ProblemError),
 }
 
 /// A chamber as posed: a cell set of the problem, a gas law and an amount (free-air volume).
@@ -78,7 +81,7 @@ pub enum ChamberError {
 pub struct Chamber {
     name: String,
     set: String,
-    law: Arc<dyn GasLaw>,
+    pub(super) law: Arc<dyn GasLaw>,
     amount: f64,
     sealed: bool,
 }
@@ -124,14 +127,14 @@ impl Chamber {
 }
 
 /// A chamber resolved on the problem's dofs.
-struct Resolved<F: Float> {
-    chamber: Chamber,
+pub(super) struct Resolved<F: Float> {
+    pub(super) chamber: Chamber,
     /// Triangles (9 dofs) or frusta (4 dofs), as global dofs.
     cells: Cells,
     /// The constant volume of the closure (a base plate on the fixed boundary, the axis).
     closure: F,
     /// p = s π.
-    scale: F,
+    pub(super) scale: F,
 }
 
 enum Cells {
@@ -142,8 +145,8 @@ enum Cells {
 /// A problem with chambers of gas: the unknowns are the problem's, then one gauge pressure per
 /// chamber (scaled: p = s π, see the module doc).
 pub struct Sealed<F: Float> {
-    problem: Problem<F>,
-    chambers: Vec<Resolved<F>>,
+    pub(super) problem: Problem<F>,
+    pub(super) chambers: Vec<Resolved<F>>,
     metric: Option<SparseColMat<usize, F>>,
 }
 

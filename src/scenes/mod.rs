@@ -79,6 +79,29 @@ pub enum SceneError {
     /// point that was not found.
     #[error("{0}")]
     Path(String),
+    /// A chamber of gas could not be sealed or evaluated.
+    #[error(transparent)]
+    Gas(#[from] crate::gas::ChamberError),
+    /// A path of a sealed problem stopped after `steps` converged steps.
+    #[error("sealed path stopped after {steps} converged steps: {source}")]
+    GasStopped {
+        /// Converged steps before the failure.
+        steps: usize,
+        /// The failure.
+        #[source]
+        source: crate::solve::SolveError<crate::gas::ChamberError>,
+    },
+}
+
+impl<F: crate::scalar::Float> From<crate::solve::PathError<F, crate::gas::ChamberError>>
+    for SceneError
+{
+    fn from(e: crate::solve::PathError<F, crate::gas::ChamberError>) -> Self {
+        SceneError::GasStopped {
+            steps: e.converged.steps.len(),
+            source: e.source,
+        }
+    }
 }
 
 impl<F: crate::scalar::Float, H: std::fmt::Debug>
@@ -185,6 +208,7 @@ impl SceneError {
 pub mod aluminium;
 pub mod atlas;
 pub mod disk;
+pub mod gas_balloon;
 pub mod modes;
 pub mod panel;
 pub mod scale;

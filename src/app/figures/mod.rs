@@ -6,6 +6,7 @@ use crate::scenes::SceneError;
 
 pub mod atlas;
 pub mod creep;
+pub mod gas;
 pub mod membrane;
 pub mod membrane_materials;
 pub mod modes;
@@ -15,6 +16,7 @@ pub mod shell;
 pub mod vtk_scenes;
 
 pub use creep::{creep_buckling, creep_life};
+pub use gas::gas_balloon;
 pub use membrane::{balloon, disk_inflation, natural_rubber_disk, sheet_stretch};
 pub use membrane_materials::{aluminium_membrane, voigt_creep};
 pub use modes::{balloon_modes, inflated_disk_modes, prestressed_disk_modes};
@@ -46,7 +48,7 @@ pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
 
 /// Every scene of the two papers (and of the issues that grew from them), by name, in the
 /// order `--example paper` runs them.
-pub const SCENES: [(&str, SceneFn); 16] = [
+pub const SCENES: [(&str, SceneFn); 17] = [
     ("sheet_stretch", sheet_stretch),
     ("disk_inflation", disk_inflation),
     ("natural_rubber_disk", natural_rubber_disk),
@@ -63,6 +65,7 @@ pub const SCENES: [(&str, SceneFn); 16] = [
     ("prestressed_disk_modes", prestressed_disk_modes),
     ("inflated_disk_modes", inflated_disk_modes),
     ("balloon_modes", balloon_modes),
+    ("gas_balloon", gas_balloon),
 ];
 
 /// Run the named scenes (all of [`SCENES`] when `names` is empty) into `dir`; failures are

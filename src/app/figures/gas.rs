@@ -1,0 +1,218 @@
+//! Pneumatic structures with their gas sealed (issue 20): the balloon pumped full against the
+//! balloon under a held pressure, and its breathing with the gas responding.
+use super::{chart, series, Comparison, FigureError};
+use crate::report::{write_csv, write_png_grid, Cell, Style, Table};
+use crate::scenes::gas_balloon::{self, Params, State};
+use std::path::Path;
+
+/// ω with the sign of ω²: −√(−ω²) marks a state unstable in that mode.
+fn signed_omega(omega2: f64) -> f64 {
+    omega2.signum() * omega2.abs().sqrt()
+}
+
+/// `figures/gas_balloon.{csv,png}`: stretch, pressure and breathing frequency against the gas
+/// pumped in, FE against [`crate::exact::sealed_balloon`].
+pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    let p = Params::standard();
+    let o = gas_balloon::run(&p)?;
+    let e = p.exact();
+    let kappa = |gas: &str| match gas {
+        "isothermal" => 1.0,
+        "adiabatic" => p.gamma,
+        _ => 0.0,
+    };
+    let mut t = Table::new(&[
+        "model",
+        "control",
+        "gas",
+        "v_air_ratio",
+        "stretch",
+        "pressure_kg_cm2",
+        "omega_rad_s",
+    ]);
+    // the closed form's state matched by the control variable: the amount, or the pressure
+    let exact_state = |control: &str, s: &State| -> Option<(f64, f64)> {
+        let l = match control {
+            "gas" => e.stretch_at(s.v_air_ratio)?,
+            _ => e.stretch_at_pressure(s.pressure)?,
+        };
+        Some((l, e.free_air_ratio(l)))
+    };
+    let mut omega_fe: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 4];
+    let mut omega_exact: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 4];
+    for (control, states) in [("gas", &o.gas), ("pressure", &o.pressure)] {
+        for s in states {
+            let exact = exact_state(control, s);
+            for (k, &(gas, w2)) in s.omega2.iter().enumerate() {
+                let w = signed_omega(w2);
+                t.push(vec![
+                    Cell::from("fe"),
+                    control.into(),
+                    gas.into(),
+                    s.v_air_ratio.into(),
+                    s.stretch.into(),
+                    s.pressure.into(),
+                    w.into(),
+                ])?;
+                let panel = if control == "pressure" { 3 } else { k };
+                omega_fe[panel].push((s.v_air_ratio, w));
+                if let Some((l, ratio)) = exact {
+                    let we = signed_omega(e.breathing_omega2(l, kappa(gas)));
+                    t.push(vec![
+                        Cell::from("exact"),
+                        control.into(),
+                        gas.into(),
+                        ratio.into(),
+                        l.into(),
+                        e.pressure(l).into(),
+                        we.into(),
+                    ])?;
+                    omega_exact[panel].push((ratio, we));
+                }
+            }
+        }
+    }
+    write_csv(&dir.join("gas_balloon.csv"), &t)?;
+    // closed-form curves over the whole range of amounts
+    let ratios: Vec<f64> = (0..=200)
+        .map(|i| p.max_ratio.powf(i as f64 / 200.0))
+        .collect();
+    let stretches: Vec<(f64, f64)> = ratios
+        .iter()
+        .filter_map(|&r| Some((r, e.stretch_at(r)?)))
+        .collect();
+    let b = &p.balloon;
+    let (l_max, p_max) =
+        crate::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
+            .map_err(crate::scenes::SceneError::from)?;
+    let ratio_max = e.free_air_ratio(l_max);
+    let points = |states: &[State], f: &dyn Fn(&State) -> f64| -> Vec<(f64, f64)> {
+        states.iter().map(|s| (s.v_air_ratio, f(s))).collect()
+    };
+    let fe = format!("FE, {} frusta", b.elements);
+    let mut stretch_chart = chart(
+        "Equatorial stretch against the gas pumped in",
+        "free-air volume of the gas V_air/V0 (log)",
+        "equatorial stretch r/R",
+        vec![
+            series(
+                "closed form, sealed gas (isothermal)",
+                stretches.clone(),
+                Style::Line,
+            ),
+            series(
+                format!("{fe}, amount controlled"),
+                points(&o.gas, &|s| s.stretch),
+                Style::Markers,
+            ),
+            series(
+                format!("{fe}, pressure controlled"),
+                points(&o.pressure, &|s| s.stretch),
+                Style::Markers,
+            ),
+            series(
+                "pressure maximum (closed form): the snap",
+                vec![(ratio_max, l_max)],
+                Style::Markers,
+            ),
+        ],
+    );
+    stretch_chart.log_x = true;
+    let mut pressure_chart = chart(
+        "Gauge pressure against the gas pumped in",
+        "free-air volume of the gas V_air/V0 (log)",
+        "gauge pressure (kg/cm2)",
+        vec![
+            series(
+                "closed form p(stretch)",
+                stretches.iter().map(|&(r, l)| (r, e.pressure(l))).collect(),
+                Style::Line,
+            ),
+            series(
+                format!("{fe}, amount controlled"),
+                points(&o.gas, &|s| s.pressure),
+                Style::Markers,
+            ),
+            series(
+                format!("{fe}, pressure controlled"),
+                points(&o.pressure, &|s| s.pressure),
+                Style::Markers,
+            ),
+            series(
+                "pressure maximum (closed form): the snap",
+                vec![(ratio_max, p_max)],
+                Style::Markers,
+            ),
+        ],
+    );
+    pressure_chart.log_x = true;
+    let names = ["gas isothermal", "gas adiabatic (1.4)", "pressure held"];
+    let mut omega_series = Vec::new();
+    for (k, name) in names.iter().enumerate() {
+        let curve: Vec<(f64, f64)> = stretches
+            .iter()
+            .map(|&(r, l)| {
+                (
+                    r,
+                    signed_omega(
+                        e.breathing_omega2(l, kappa(["isothermal", "adiabatic", "none"][k])),
+                    ),
+                )
+            })
+            .collect();
+        omega_series.push(series(format!("closed form, {name}"), curve, Style::Line));
+        omega_series.push(series(
+            format!("FE, {name}"),
+            omega_fe[k].clone(),
+            Style::Markers,
+        ));
+    }
+    omega_series.push(series(
+        "FE, pressure controlled, pressure held",
+        omega_fe[3].clone(),
+        Style::Markers,
+    ));
+    let mut omega_chart = chart(
+        "Breathing frequency (negative: -sqrt(-omega^2), unstable)",
+        "free-air volume of the gas V_air/V0 (log)",
+        "breathing frequency omega (rad/s)",
+        omega_series,
+    );
+    omega_chart.log_x = true;
+    write_png_grid(
+        &dir.join("gas_balloon.png"),
+        &[stretch_chart, pressure_chart, omega_chart],
+        3,
+    )?;
+    // comparison rows: the end of the amount-controlled path, and the snap
+    let mut out = Vec::new();
+    if let Some(last) = o.gas.last() {
+        let l = e.stretch_at(last.v_air_ratio);
+        out.push(Comparison::new(
+            "gas_balloon",
+            format!("stretch at V_air/V0 = {:.0}", last.v_air_ratio),
+            l,
+            last.stretch,
+        ));
+        for &(gas, w2) in last.omega2.iter().take(2) {
+            out.push(Comparison::new(
+                "gas_balloon",
+                format!(
+                    "breathing omega {gas} at V_air/V0 = {:.0} rad/s",
+                    last.v_air_ratio
+                ),
+                l.map(|l| e.breathing_omega2(l, kappa(gas)).sqrt()),
+                signed_omega(w2),
+            ));
+        }
+    }
+    if let Some(top) = o.pressure.last() {
+        out.push(Comparison::new(
+            "gas_balloon",
+            "pressure control: last converged pressure (snap) kg/cm2",
+            Some(p_max),
+            top.pressure,
+        ));
+    }
+    Ok(out)
+}
