@@ -562,3 +562,60 @@ fn the_gas_stiffness_of_a_vibration_is_the_schur_complement_of_the_bordered_tang
         .zip(&arnoldi.modes)
         .any(|(a, b)| (a.omega2 - b.omega2).abs() > 1e-6 * b.omega2.abs()));
 }
+
+/// The §6.4 disk sealed on its base (issue 20, item 7): with the gas response `Held` its modes
+/// are today's pressure-held ones (1e-9); the gas adds a positive rank-one stiffness, so by
+/// Cauchy interlacing each sealed ω lies between the held ω of its own index and the next
+/// (the axisymmetric modes all pump volume, and a stiff gas pushes each up to the next), and
+/// the adiabatic ω are above the isothermal ones. A flat chamber (zero volume at rest) seals.
+#[test]
+fn the_sealed_disk_interlaces_the_held_modes() {
+    use dualfem::scenes::modes::{inflated_disk_axisym, InflatedParams};
+    use dualfem::scenes::sealed_disk::sealed_disk_modes;
+    let ip = InflatedParams {
+        variants: false,
+        ..InflatedParams::standard()
+    };
+    let sealed = sealed_disk_modes(&ip, 100, 1.0332, 1.4).unwrap();
+    let held = inflated_disk_axisym::<f64>(&ip, 100).unwrap();
+    for (s, h) in sealed.iter().zip(&held.pressures) {
+        assert_eq!(s.pressure, h.pressure);
+        assert!(s.volume > 0.0);
+        let by = |name: &str| &s.omega.iter().find(|(g, _)| *g == name).unwrap().1;
+        let (none, iso, adi) = (by("none"), by("isothermal"), by("adiabatic"));
+        for (a, b) in none.iter().zip(&h.omega) {
+            assert!((a - b).abs() <= 1e-9 * b, "held {a} against {b}");
+        }
+        for i in 0..none.len() {
+            let slack = 1e-9 * none[i];
+            assert!(iso[i] >= none[i] - slack && adi[i] >= iso[i] - slack);
+            if i + 1 < none.len() {
+                assert!(adi[i] <= none[i + 1] + slack, "mode {i}: {} > {}", adi[i], none[i + 1]);
+            }
+        }
+        // the lowest mode pumps volume: the gas stiffens it by more than 30 %
+        assert!(iso[0] > 1.3 * none[0], "{} {}", iso[0], none[0]);
+    }
+}
+
+/// Sealing needs one pressure per chamber and a state of the structure's length.
+#[test]
+fn sealing_at_a_state_checks_its_lengths() {
+    let (mut sealed, _) = sealed_balloon(8, Isothermal::new(1.0332).unwrap(), 2.0);
+    let n = sealed.problem().n();
+    assert!(matches!(
+        sealed.seal_at(&vec![0.0; n], 0.0, &[]),
+        Err(ChamberError::Unknowns { .. })
+    ));
+    assert!(matches!(
+        sealed.seal_at(&vec![0.0; n + 1], 0.0, &[0.01]),
+        Err(ChamberError::Unknowns { .. })
+    ));
+    assert!(matches!(
+        sealed.seal_at(&vec![0.0; n], 0.0, &[-2.0]),
+        Err(ChamberError::Vacuum { .. })
+    ));
+    let u = sealed.seal_at(&vec![0.0; n], 0.0, &[0.0]).unwrap();
+    assert_eq!(u.len(), n + 1);
+    assert!((sealed.pressure(0, &u)).abs() <= 1e-15);
+}

@@ -16,7 +16,7 @@ const MEASURED: [&str; 6] = [
 ];
 
 /// Scenes cheap enough to run twice in a test (each well under a second in release).
-const CHEAP: [&str; 9] = [
+const CHEAP: [&str; 10] = [
     "sheet_stretch",
     "balloon",
     "shallow_cap",
@@ -26,6 +26,7 @@ const CHEAP: [&str; 9] = [
     "voigt_creep",
     "balloon_modes",
     "gas_balloon",
+    "sealed_disk_modes",
 ];
 
 fn fresh_dir(tag: &str) -> PathBuf {

@@ -4,7 +4,8 @@
 //! With p the gauge pressure of a chamber (absolute p + p_a) and V(x) its volume:
 //! - R_u = f_int(u) − λ f_ext − p g(x), g = ∂V/∂x (the follower load at unit pressure);
 //! - R_π = −s (V(x) − V_gas(p + p_a, n)), the gas law as an equation, with p = s π: π is the
-//!   unknown, s = 1/V₀^{1/3} (V₀ the chamber's reference volume) puts π in the units of a
+//!   unknown, s = 1/L with L = max(V₀^{1/3}, a tenth of the surface's extent) (V₀ the chamber's
+//!   reference volume, zero for a flat surface on its base) puts π in the units of a
 //!   length times a pressure and R_π in those of a force over the structure's size.
 //!
 //! The Jacobian is symmetric wherever the structure's is ([K − pH, −s g; −s gᵀ, s² ∂V_gas/∂p],
@@ -238,14 +239,18 @@ impl<F: Float> Sealed<F> {
                 closure,
                 scale: F::one(),
             };
-            let v0 = this.volume(&x_ref);
-            if !(v0.as_f64() > 0.0) {
+            let v0 = this.volume(&x_ref).as_f64();
+            let extent = this.extent(&x_ref);
+            // a flat surface on its base (a cushion, the inflated disk) encloses nothing at
+            // rest: V₀ = 0 to round-off is allowed, a negative one is not (normals in)
+            if !(v0 >= -1e-12 * extent.powi(3)) {
                 return Err(ChamberError::Volume {
                     chamber: name,
-                    volume: v0.as_f64(),
+                    volume: v0,
                 });
             }
-            this.scale = F::one() / v0.cbrt();
+            // the length of p = sπ: V₀^{1/3}, or a tenth of the surface's extent if larger
+            this.scale = F::of(1.0 / v0.max(0.0).cbrt().max(0.1 * extent));
             resolved.push(this);
         }
         let n = problem.n();
@@ -289,6 +294,68 @@ impl<F: Float> Sealed<F> {
         self.chambers[k].volume(&x)
     }
 
+    /// Seal the gas of a structure inflated under a held pressure: each chamber's amount set so
+    /// that at the structural state (u, λ) its gas at gauge pressure `pressures[k]` fills its
+    /// volume, and held at every λ from then on ([`Chamber::sealed`]). Returns the sealed state
+    /// (u, then each chamber's unknown). The amount is found by Newton on V_gas(p, n) = V from
+    /// the ideal-gas guess n = (p + p_a)V/p_a (exact for the isothermal law).
+    pub fn seal_at(
+        &mut self,
+        u: &[F],
+        lambda: F,
+        pressures: &[f64],
+    ) -> Result<Vec<F>, ChamberError> {
+        let n = self.problem.n();
+        if u.len() != n || pressures.len() != self.chambers.len() {
+            return Err(ChamberError::Unknowns {
+                expected: n + self.chambers.len(),
+                got: u.len() + pressures.len(),
+            });
+        }
+        let x = self.problem.positions(u, lambda);
+        let mut state = u.to_vec();
+        for (c, &p) in self.chambers.iter_mut().zip(pressures) {
+            let law = &c.chamber.law;
+            let p_abs = p + law.ambient();
+            let name = &c.chamber.name;
+            if !(p_abs > 0.0 && p_abs.is_finite()) {
+                return Err(ChamberError::Vacuum {
+                    chamber: name.clone(),
+                    pressure: p_abs,
+                });
+            }
+            let volume = c.volume(&x).as_f64();
+            if !(volume > 0.0) {
+                return Err(ChamberError::Volume {
+                    chamber: name.clone(),
+                    volume,
+                });
+            }
+            let mut amount = p_abs * volume / law.ambient();
+            for _ in 0..50 {
+                let (v, _, dv_dn) = law.volume(p_abs, amount);
+                let step = (v - volume) / dv_dn;
+                amount -= step;
+                if step.abs() <= 1e-14 * amount.abs() {
+                    break;
+                }
+            }
+            if !(amount.is_finite() && amount > 0.0) {
+                return Err(ChamberError::Gas {
+                    chamber: name.clone(),
+                    source: GasError::NotPositive {
+                        what: "gas amount",
+                        value: amount,
+                    },
+                });
+            }
+            c.chamber.amount = amount;
+            c.chamber.sealed = true;
+            state.push(F::of(p) / c.scale);
+        }
+        Ok(state)
+    }
+
     /// The start of a path: the structure at rest (u = 0) with each chamber's gauge pressure
     /// such that its gas at λ (times its amount, or all of it when sealed) fills the reference
     /// volume.
@@ -313,6 +380,22 @@ impl<F: Float> Resolved<F> {
         } else {
             self.chamber.amount * lambda
         }
+    }
+
+    /// The largest coordinate range of the surface's nodes.
+    fn extent(&self, x: &[F]) -> f64 {
+        let (dim, dofs): (usize, Vec<usize>) = match &self.cells {
+            Cells::Triangles(c) => (3, c.iter().flatten().copied().collect()),
+            Cells::Frusta(c) => (2, c.iter().flatten().copied().collect()),
+        };
+        let mut lo = [f64::INFINITY; 3];
+        let mut hi = [f64::NEG_INFINITY; 3];
+        for (i, &d) in dofs.iter().enumerate() {
+            let c = i % dim;
+            lo[c] = lo[c].min(x[d].as_f64());
+            hi[c] = hi[c].max(x[d].as_f64());
+        }
+        (0..dim).map(|c| hi[c] - lo[c]).fold(0.0, f64::max)
     }
 
     fn volume(&self, x: &[F]) -> F {

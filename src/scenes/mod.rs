@@ -212,6 +212,7 @@ pub mod gas_balloon;
 pub mod modes;
 pub mod panel;
 pub mod scale;
+pub mod sealed_disk;
 pub mod sheet;
 pub mod voigt;
 pub mod work_precision;

@@ -372,7 +372,7 @@ pub struct InflatedModes {
 }
 
 /// Trace the disk by arc length to the largest pressure and locate each pressure on the path.
-fn inflated_states<F: Float, S: Equilibrium<F>>(
+pub(crate) fn inflated_states<F: Float, S: Equilibrium<F>>(
     sys: &S,
     p_ref: f64,
     pressures: &[f64],
@@ -414,11 +414,12 @@ fn stiffness_variants<F: Float>(
 }
 
 /// The §6.4 disk as `n` frusta along a radius (pole on the axis, rim clamped), the follower
-/// pressure p_ref at λ = 1 with load stiffness `tangent`.
-fn inflated_axisym_problem<F: Float>(
+/// pressure `pressure` at λ = 1 with load stiffness `tangent`.
+pub(crate) fn inflated_axisym_problem<F: Float>(
     p: &disk::Params,
     n: usize,
     tangent: PressureTangent,
+    pressure: f64,
 ) -> Result<Problem<F>, SceneError> {
     let pts: Vec<(F, F)> = (0..=n)
         .map(|i| (F::of(p.radius * i as f64 / n as f64), F::zero()))
@@ -433,7 +434,7 @@ fn inflated_axisym_problem<F: Float>(
         )
         .fix("axis", &[Dof::R])
         .fix("end", &[Dof::R, Dof::Z])
-        .follower_pressure("all", disk::reference_pressure(p))
+        .follower_pressure("all", pressure)
         .pressure_tangent(tangent)
         .build()?)
 }
@@ -445,8 +446,8 @@ pub fn inflated_disk_axisym<F: Float>(
 ) -> Result<InflatedModes, SceneError> {
     let p = &ip.disk;
     let p_ref = disk::reference_pressure(p);
-    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact)?;
-    let none = inflated_axisym_problem::<F>(p, n, PressureTangent::None)?;
+    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact, p_ref)?;
+    let none = inflated_axisym_problem::<F>(p, n, PressureTangent::None, p_ref)?;
     let states = inflated_states(&asm, p_ref, &ip.pressures)?;
     let rho = F::of(ip.density);
     let mut out = Vec::new();
@@ -718,7 +719,7 @@ pub fn sudden_pressure_disk<F: Float>(
 ) -> Result<SuddenPressure, SceneError> {
     let p = &ip.disk;
     let p_ref = disk::reference_pressure(p);
-    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact)?;
+    let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact, p_ref)?;
     let states = inflated_states(&asm, p_ref, &[p0, p1])?;
     let (s0, s1) = (&states[0], &states[1]);
     let rho = F::of(ip.density);

@@ -216,3 +216,83 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     }
     Ok(out)
 }
+
+/// `figures/sealed_disk_modes.{csv,png}`: the §6.4 disk's lowest axisymmetric modes with its
+/// gas sealed at each pressure, against those with the pressure held
+/// ([`crate::scenes::sealed_disk`], 400 frusta as in `inflated_disk_modes`).
+pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    use crate::scenes::modes::InflatedParams;
+    let ip = InflatedParams::standard();
+    let runs = crate::scenes::sealed_disk::sealed_disk_modes(&ip, 400, AMBIENT, GAMMA)?;
+    let mut t = Table::new(&[
+        "model",
+        "pressure_kg_cm2",
+        "mode",
+        "gas",
+        "omega_rad_s",
+        "stiffening",
+    ]);
+    let mut s = Vec::new();
+    // held (lines) and adiabatic (markers); the isothermal modes, in the CSV, lie within 0.3 %
+    // of the adiabatic ones
+    for mode in 0..ip.count {
+        for (k, label, style) in [
+            (0, "pressure held", Style::Line),
+            (2, "gas sealed, adiabatic", Style::Markers),
+        ] {
+            let pts: Vec<(f64, f64)> = runs
+                .iter()
+                .map(|r| (r.pressure, r.omega[k].1[mode]))
+                .collect();
+            s.push(series(format!("mode {}, {label}", mode + 1), pts, style));
+        }
+    }
+    for r in &runs {
+        let held = &r.omega[0].1;
+        for (gas, omega) in &r.omega {
+            for (i, w) in omega.iter().enumerate() {
+                t.push(vec![
+                    Cell::from("axisym-400"),
+                    r.pressure.into(),
+                    Cell::Int(i as i64 + 1),
+                    (*gas).into(),
+                    (*w).into(),
+                    (w / held[i]).into(),
+                ])?;
+            }
+        }
+    }
+    write_csv(&dir.join("sealed_disk_modes.csv"), &t)?;
+    write_png_grid(
+        &dir.join("sealed_disk_modes.png"),
+        &[chart(
+            "Inflated disk (6.4) on its base, 400 frusta: lowest modes",
+            "gauge pressure at which the gas is sealed (kg/cm2)",
+            "omega (rad/s)",
+            s,
+        )],
+        1,
+    )?;
+    let top = runs.last().expect("pressures");
+    Ok(top
+        .omega
+        .iter()
+        .skip(1)
+        .map(|(gas, w)| {
+            Comparison::new(
+                "sealed_disk_modes",
+                format!(
+                    "lowest omega at p = {} sealed, {gas}, rad/s (reference: held)",
+                    top.pressure
+                ),
+                Some(top.omega[0].1[0]),
+                w[0],
+            )
+        })
+        .collect())
+}
+
+/// Ambient pressure of the gas scenes, kg/cm² (1 atm).
+pub const AMBIENT: f64 = 1.0332;
+/// γ of air.
+pub const GAMMA: f64 = 1.4;
