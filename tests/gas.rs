@@ -590,7 +590,12 @@ fn the_sealed_disk_interlaces_the_held_modes() {
             let slack = 1e-9 * none[i];
             assert!(iso[i] >= none[i] - slack && adi[i] >= iso[i] - slack);
             if i + 1 < none.len() {
-                assert!(adi[i] <= none[i + 1] + slack, "mode {i}: {} > {}", adi[i], none[i + 1]);
+                assert!(
+                    adi[i] <= none[i + 1] + slack,
+                    "mode {i}: {} > {}",
+                    adi[i],
+                    none[i + 1]
+                );
             }
         }
         // the lowest mode pumps volume: the gas stiffens it by more than 30 %
