@@ -574,3 +574,19 @@ fn every_membrane_route_agrees_f32_with_f64_on_the_thin_flat_disk_near_its_refer
     println!("frusta [production, element AD, hand]: {worst:.2?} ε_f32");
     assert!(worst.iter().all(|&w| w < 2.0), "{worst:?}");
 }
+
+/// The twin balloons' row: plain continuation in the amount converges on the symmetric states
+/// past the bifurcation, which the inertia calls unstable (`unstable`, one negative eigenvalue);
+/// the branch switch converges on the asymmetric branch, its smaller stretch within 2e-3 of the
+/// closed form's.
+#[test]
+fn twin_balloons_load_control_converges_on_unstable_states_the_branch_switch_does_not() {
+    use dualfem::scenes::atlas::gas::twin_paths;
+    let c = twin_paths().unwrap();
+    let lc = cell(&c, "load control");
+    assert_eq!(lc.outcome, Outcome::Unstable, "{lc:?}");
+    assert!(lc.reason.contains("1 negative eigenvalue"), "{lc:?}");
+    let bs = cell(&c, "inertia + branch switch");
+    assert_eq!(bs.outcome, Outcome::Converged, "{bs:?}");
+    assert!(bs.error.unwrap() < 2e-3, "{bs:?}");
+}

@@ -622,5 +622,75 @@ fn sealing_at_a_state_checks_its_lengths() {
     ));
     let u = sealed.seal_at(&vec![0.0; n], 0.0, &[0.0]).unwrap();
     assert_eq!(u.len(), n + 1);
+    // a combination control of weights of the wrong length stops before any step
+    let e = dualfem::solve::combination_control_from(
+        &sealed,
+        u.clone(),
+        0.0,
+        &[1.0],
+        &[0.1],
+        &NewtonOptions::for_precision::<f64>(),
+    )
+    .unwrap_err();
+    assert!(e.converged.steps.is_empty());
     assert!((sealed.pressure(0, &u)).abs() <= 1e-15);
+}
+
+/// The twin balloons (issue 20, item 6): the symmetric path by plain continuation converges on
+/// every state, stable (0 negative eigenvalues) up to the pressure maximum and unstable (1) past
+/// it, with no limit point in the amount; the change of inertia, bisected, lies at the closed
+/// form's λ_max to 1e-4 in stretch and 1e-4 in amount; the branch traced from it along the
+/// tangent's eigenvector is asymmetric (one balloon grows, the other shrinks), stable, and on
+/// the closed form of equal pressures: at each larger stretch the smaller one within 2e-3 of
+/// its stretch above 1, the pressure and the amount within 2e-3.
+#[test]
+fn the_twin_balloons_bifurcate_at_the_pressure_maximum() {
+    use dualfem::scenes::{gas_balloon, twin_balloons};
+    let p = twin_balloons::Params::standard();
+    let o = twin_balloons::run(&p).unwrap();
+    let e = gas_balloon::Params::standard().exact();
+    let b = &p.balloon;
+    let (l_max, _) =
+        dualfem::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
+            .unwrap();
+    for w in o.symmetric.windows(2) {
+        assert!(w[1].v_air_ratio > w[0].v_air_ratio && w[1].stretch_1 > w[0].stretch_1);
+    }
+    for s in &o.symmetric {
+        assert!((s.stretch_1 - s.stretch_2).abs() <= 1e-9);
+        let expected = if s.stretch_1 < l_max { 0 } else { 1 };
+        assert_eq!(s.negative_eigenvalues, Some(expected), "at {}", s.stretch_1);
+        assert_eq!(
+            e.twin_negative_eigenvalues(s.stretch_1, s.stretch_2),
+            expected
+        );
+    }
+    let f = &o.bifurcation;
+    assert!((f.stretch_1 - l_max).abs() <= 1e-4, "{}", f.stretch_1);
+    let ratio = e.free_air_ratio(l_max);
+    assert!(
+        (f.v_air_ratio - ratio).abs() <= 1e-4 * ratio,
+        "{}",
+        f.v_air_ratio
+    );
+    assert!(o.branch_stop.is_none());
+    assert!(o.asymmetric.len() >= p.branch_steps / 2);
+    assert!(o.asymmetric.last().unwrap().stretch_2 >= p.branch_stretch);
+    for s in &o.asymmetric {
+        assert!(s.stretch_2 > l_max && s.stretch_1 < l_max);
+        assert_eq!(s.negative_eigenvalues, Some(0));
+        let (small, pressure, ratio) = e.twin_asymmetric(s.stretch_2).unwrap();
+        assert_eq!(e.twin_negative_eigenvalues(small, s.stretch_2), 0);
+        assert!(
+            (s.stretch_1 - small).abs() <= 2e-3 * (small - 1.0),
+            "{} against {small}",
+            s.stretch_1
+        );
+        assert!((s.pressure - pressure).abs() <= 2e-3 * pressure);
+        assert!(
+            (s.v_air_ratio - ratio).abs() <= 2e-3 * ratio,
+            "{} against {ratio}",
+            s.v_air_ratio
+        );
+    }
 }

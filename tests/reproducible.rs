@@ -16,7 +16,7 @@ const MEASURED: [&str; 6] = [
 ];
 
 /// Scenes cheap enough to run twice in a test (each well under a second in release).
-const CHEAP: [&str; 10] = [
+const CHEAP: [&str; 11] = [
     "sheet_stretch",
     "balloon",
     "shallow_cap",
@@ -27,6 +27,7 @@ const CHEAP: [&str; 10] = [
     "balloon_modes",
     "gas_balloon",
     "sealed_disk_modes",
+    "twin_balloons",
 ];
 
 fn fresh_dir(tag: &str) -> PathBuf {

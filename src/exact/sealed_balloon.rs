@@ -27,6 +27,22 @@
 //! κ = 0 for the pressure held (ω² → 0 at p_max, negative past it: the snap). The held part
 //! λ²p′/(ρHR) = (W″ − 2W′/λ)/(ρR²) is [`balloon_breathing_omega2`] (with HW′ = Rλ²p).
 //!
+//! **Two balloons sharing their gas.** Two equal balloons joined by a tube hold one amount at one
+//! pressure. The symmetric states are the single balloon's (the amount per reference volume 2V₀
+//! as above). Exchanging volume at a fixed total, δλ₁ = −δλ₂, leaves the pressure unchanged to
+//! first order, so its stiffness is that of each balloon with the pressure held, ∝ p′(λ): the
+//! symmetric path loses stability at the pressure maximum λ_max, where no limit point in the
+//! amount occurs (a bifurcation). The asymmetric states have p(λ₁) = p(λ₂) with λ₁ < λ_max < λ₂
+//! and hold V_air/(2V₀) = (p + p_a)(λ₁³ + λ₂³)/(2p_a); λ₁ is the root of p(λ₁) = p(λ₂) on the
+//! rising branch, for every λ₂ > λ_max whose p(λ₂) ≤ p_max.
+//!
+//! **Their stability** among spherical states: the Hessian of the potential in (r₁, r₂) is
+//! diag(k₁, k₂) + c (g₁, g₂)(g₁, g₂)ᵀ with k_i = 4πRλ_i² p′(λ_i) (each balloon, pressure held),
+//! g_i = 4πr_i² and the gas's c = p_abs/V, V = V₀(λ₁³ + λ₂³): [[k₁ + c g₁², c g₁g₂], [c g₁g₂,
+//! k₂ + c g₂²]]. Its negative eigenvalues are those of the twins (their non-spherical modes are
+//! stable, the membranes being in tension): one on the symmetric path past λ_max, and on the
+//! asymmetric branch wherever det = k₁k₂ + c(k₁g₂² + k₂g₁²) < 0.
+//!
 //! The tests check the whole stiffness, held and polytropic, against finite differences of the
 //! potential: the stored energy and the gas's work.
 use super::balloon::balloon_pressure;
@@ -99,6 +115,50 @@ impl SealedBalloon {
             }
         }
         Some(0.5 * (a + b))
+    }
+
+    /// The asymmetric state of two balloons sharing their gas whose larger stretch is `larger`
+    /// (> λ_max): (smaller stretch, pressure, V_air/(2V₀)); `None` below λ_max or where p(larger)
+    /// exceeds p_max.
+    pub fn twin_asymmetric(&self, larger: f64) -> Option<(f64, f64, f64)> {
+        let (l_max, _) =
+            super::balloon::balloon_pressure_maximum(self.c1, self.c2, self.radius, self.thickness)
+                .ok()?;
+        if !(larger > l_max) {
+            return None;
+        }
+        let p = self.pressure(larger);
+        let smaller = self.stretch_at_pressure(p)?;
+        let ratio = (p + self.ambient) * (smaller.powi(3) + larger.powi(3)) / (2.0 * self.ambient);
+        Some((smaller, p, ratio))
+    }
+
+    /// Negative eigenvalues of the twins' Hessian among spherical states at stretches (λ₁, λ₂)
+    /// and their common pressure (see the module doc).
+    pub fn twin_negative_eigenvalues(&self, stretch_1: f64, stretch_2: f64) -> usize {
+        use std::f64::consts::PI;
+        let r = self.radius;
+        // p′(λ) from the held breathing ω² = λ²p′/(ρHR) at unit density
+        let slope = |l: f64| {
+            balloon_breathing_omega2(self.c1, self.c2, r, 1.0, l) * self.thickness * r / (l * l)
+        };
+        let k = |l: f64| 4.0 * PI * r * l * l * slope(l);
+        let g = |l: f64| 4.0 * PI * (r * l).powi(2);
+        let p_abs = self.pressure(stretch_1) + self.ambient;
+        let volume = 4.0 / 3.0 * PI * r.powi(3) * (stretch_1.powi(3) + stretch_2.powi(3));
+        let c = p_abs / volume;
+        let (g1, g2) = (g(stretch_1), g(stretch_2));
+        let (a, d, b) = (
+            k(stretch_1) + c * g1 * g1,
+            k(stretch_2) + c * g2 * g2,
+            c * g1 * g2,
+        );
+        let (trace, det) = (a + d, a * d - b * b);
+        match (det < 0.0, trace < 0.0) {
+            (true, _) => 1,
+            (false, true) => 2,
+            (false, false) => 0,
+        }
     }
 
     /// ω² of the breathing mode about the state of stretch λ with the gas compressed
@@ -183,5 +243,15 @@ mod tests {
             assert!((at - l).abs() <= 1e-10, "{at} {l}");
         }
         assert_eq!(b.stretch_at_pressure(1.0), None);
+        // the asymmetric twin states: equal pressures, the amount of both balloons
+        let (small, p, ratio) = b.twin_asymmetric(2.0).unwrap();
+        assert!(small < 1.46 && (b.pressure(small) - p).abs() <= 1e-12);
+        let both = (b.free_air_ratio(small) + b.free_air_ratio(2.0)) / 2.0;
+        assert!((ratio - both).abs() <= 1e-12 * ratio);
+        assert_eq!(b.twin_asymmetric(1.2), None);
+        // the symmetric twins lose stability at the pressure maximum, once
+        assert_eq!(b.twin_negative_eigenvalues(1.4, 1.4), 0);
+        assert_eq!(b.twin_negative_eigenvalues(1.5, 1.5), 1);
+        assert_eq!(b.twin_negative_eigenvalues(2.0, 2.0), 1);
     }
 }

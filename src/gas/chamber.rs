@@ -53,8 +53,8 @@ pub enum ChamberError {
         distance: f64,
         size: f64,
     },
-    /// A meridian that is not one chain of segments from start to end.
-    #[error("chamber `{chamber}`: its segments are not one chain (node {node})")]
+    /// A meridian whose segments branch (two start or end at one node) or do not form chains.
+    #[error("chamber `{chamber}`: its segments are not chains from start to end (node {node})")]
     Chain { chamber: String, node: usize },
     /// The enclosed volume is not positive: the surface's normal points inwards (see
     /// `Mesh::orient`, or reverse the meridian).
@@ -498,8 +498,9 @@ fn triangle_closure<F: Float>(
     Ok(v)
 }
 
-/// The volume of the closure of a meridian: nothing where it starts and ends on the axis, else the
-/// flat ends from its fixed end nodes to the axis.
+/// The volume of the closure of a meridian of one or several chains (several bodies of revolution
+/// sharing one gas): nothing where a chain starts and ends on the axis, else the flat ends from
+/// its fixed end nodes to the axis.
 fn meridian_closure<F: Float>(
     problem: &Problem<F>,
     name: &str,
@@ -521,26 +522,22 @@ fn meridian_closure<F: Float>(
             }
         }
     }
-    let first: Vec<usize> = starts
-        .keys()
-        .filter(|n| !ends.contains_key(n))
-        .copied()
-        .collect();
-    let last: Vec<usize> = ends
-        .keys()
-        .filter(|n| !starts.contains_key(n))
-        .copied()
-        .collect();
-    if first.len() != 1 || last.len() != 1 {
-        let node = first
-            .get(1)
-            .or(last.get(1))
-            .or(first.first())
-            .copied()
-            .unwrap_or(0);
+    // each chain from a node that no segment ends at to one that no segment starts at (a
+    // closed loop, a torus, needs no closure)
+    let next: BTreeMap<usize, usize> = s.iter().map(|&[a, b]| (a, b)).collect();
+    let mut chains = Vec::new();
+    for &first in starts.keys().filter(|n| !ends.contains_key(n)) {
+        let mut last = first;
+        while let Some(&b) = next.get(&last) {
+            last = b;
+        }
+        chains.push((first, last));
+    }
+    let unreached = ends.keys().filter(|n| !starts.contains_key(n)).count();
+    if unreached != chains.len() {
         return Err(ChamberError::Chain {
             chamber: name.to_string(),
-            node,
+            node: chains.first().map(|c| c.0).unwrap_or(0),
         });
     }
     let size = s
@@ -549,7 +546,10 @@ fn meridian_closure<F: Float>(
         .map(|n| x[k * n].as_f64().abs().max(x[k * n + 1].as_f64().abs()))
         .fold(0.0, f64::max);
     let mut v = F::zero();
-    for (n, to_axis) in [(last[0], true), (first[0], false)] {
+    let ends = chains
+        .iter()
+        .flat_map(|&(first, last)| [(last, true), (first, false)]);
+    for (n, to_axis) in ends {
         let (r, z) = (x[k * n], x[k * n + 1]);
         // on the axis, or on the plane z = 0 and held there: the closing disk adds nothing
         if r.as_f64().abs() <= 1e-12 * size

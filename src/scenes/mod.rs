@@ -214,5 +214,6 @@ pub mod panel;
 pub mod scale;
 pub mod sealed_disk;
 pub mod sheet;
+pub mod twin_balloons;
 pub mod voigt;
 pub mod work_precision;

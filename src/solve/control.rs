@@ -88,13 +88,73 @@ pub fn displacement_control<F: Float, S: Equilibrium<F>>(
     targets: &[F],
     opts: &NewtonOptions,
 ) -> Result<Path<F>, PathError<F, S::Error>> {
+    let u = vec![F::zero(); sys.n()];
+    controlled(sys, u, F::zero(), &Control::Dof(dof), targets, opts)
+}
+
+/// Control of a combination cᵀu of the unknowns, from a converged state (u₀, λ₀): as
+/// [`displacement_control`] with cᵀ(u + Δu) = target, Δλ = (target − cᵀu − cᵀa)/cᵀb. With c an
+/// eigenvector of a bifurcation's tangent (and u₀ the bifurcation state moved along it), it traces
+/// the branch that leaves there, whose amplitude along c grows (the symmetric branch keeps cᵀu
+/// fixed); cᵀb → 0 where that amplitude turns back.
+pub fn combination_control_from<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    u0: Vec<F>,
+    lambda0: F,
+    weights: &[F],
+    targets: &[F],
+    opts: &NewtonOptions,
+) -> Result<Path<F>, PathError<F, S::Error>> {
+    if u0.len() != sys.n() || weights.len() != sys.n() {
+        return Err(PathError {
+            converged: Path {
+                steps: Vec::new(),
+                critical: Vec::new(),
+            },
+            source: SolveError::Input("start state or weights of the wrong length"),
+        });
+    }
+    controlled(
+        sys,
+        u0,
+        lambda0,
+        &Control::Combination(weights),
+        targets,
+        opts,
+    )
+}
+
+/// What a controlled path drives.
+enum Control<'a, F> {
+    /// One unknown, set exactly after each update.
+    Dof(usize),
+    /// cᵀu.
+    Combination(&'a [F]),
+}
+
+impl<F: Float> Control<'_, F> {
+    fn of(&self, v: &[F]) -> F {
+        match self {
+            Control::Dof(d) => v[*d],
+            Control::Combination(c) => c.iter().zip(v).fold(F::zero(), |s, (a, b)| s + *a * *b),
+        }
+    }
+}
+
+/// The Newton of [`displacement_control`] and [`combination_control_from`].
+fn controlled<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    mut u: Vec<F>,
+    mut lambda: F,
+    control: &Control<'_, F>,
+    targets: &[F],
+    opts: &NewtonOptions,
+) -> Result<Path<F>, PathError<F, S::Error>> {
     let mut lin = LinearSolver::new();
     let mut path = Path {
         steps: Vec::new(),
         critical: Vec::new(),
     };
-    let mut u = vec![F::zero(); sys.n()];
-    let mut lambda = F::zero();
     let fail = |path: Path<F>, source| {
         Err(PathError {
             converged: path,
@@ -123,7 +183,7 @@ pub fn displacement_control<F: Float, S: Equilibrium<F>>(
                     },
                 );
             }
-            let off = (target - u[dof]).as_f64().abs();
+            let off = (target - control.of(&u)).as_f64().abs();
             let on_target = off <= 1e-9 * target.as_f64().abs().max(f64::MIN_POSITIVE);
             if iterations > 0
                 && on_target
@@ -169,7 +229,7 @@ pub fn displacement_control<F: Float, S: Equilibrium<F>>(
                 Ok(ab) => ab,
                 Err(e) => return fail(path, SolveError::Linear(e)),
             };
-            let dl = (target - u[dof] - a[dof]) / b[dof];
+            let dl = (target - control.of(&u) - control.of(&a)) / control.of(&b);
             if !dl.is_finite() {
                 return fail(
                     path,
@@ -183,7 +243,9 @@ pub fn displacement_control<F: Float, S: Equilibrium<F>>(
             let du: Vec<F> = a.iter().zip(&b).map(|(x, y)| *x + *y * dl).collect();
             last_update = norm(&du).as_f64();
             u.iter_mut().zip(&du).for_each(|(x, d)| *x += *d);
-            u[dof] = target;
+            if let Control::Dof(dof) = control {
+                u[*dof] = target;
+            }
             lambda += dl;
             iterations += 1;
         }

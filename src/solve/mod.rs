@@ -7,7 +7,7 @@ pub mod newton;
 pub mod path;
 pub mod time;
 
-pub use control::{displacement_control, FdJacobian, Undamped};
+pub use control::{combination_control_from, displacement_control, FdJacobian, Undamped};
 pub use error::SolveError;
 pub use linear::{Inertia, LinearSolver};
 pub use newton::{newton, NewtonOptions, NewtonReport};

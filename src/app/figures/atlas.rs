@@ -14,6 +14,7 @@ fn colour(o: Outcome) -> (u8, u8, u8) {
         Outcome::Converged => (44, 160, 44),
         Outcome::Inaccurate => (188, 189, 34),
         Outcome::Oscillating => (255, 187, 120),
+        Outcome::Unstable => (23, 190, 207),
         Outcome::WrongBranch => (255, 127, 14),
         Outcome::Stalled => (214, 39, 40),
         Outcome::Diverged => (140, 20, 20),

@@ -296,3 +296,221 @@ pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
 pub const AMBIENT: f64 = 1.0332;
 /// γ of air.
 pub const GAMMA: f64 = 1.4;
+
+/// `figures/twin_balloons.{csv,png}`: the two balloons sharing their gas, the symmetric path
+/// through the bifurcation and the asymmetric branch from it, FE against the closed forms.
+pub fn twin_balloons(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
+    use crate::scenes::twin_balloons::{self, TwinState};
+    let p = twin_balloons::Params::standard();
+    let o = twin_balloons::run(&p)?;
+    let gp = Params {
+        balloon: p.balloon.clone(),
+        ambient: p.ambient,
+        ..Params::standard()
+    };
+    let e = gp.exact();
+    let mut t = Table::new(&[
+        "model",
+        "branch",
+        "v_air_ratio",
+        "stretch_1",
+        "stretch_2",
+        "pressure_kg_cm2",
+        "negative_eigenvalues",
+    ]);
+    let count = |n: Option<usize>| n.map(|n| Cell::Int(n as i64)).unwrap_or(Cell::from(""));
+    let mut row = |model: &str, branch: &str, s: &TwinState| {
+        t.push(vec![
+            Cell::from(model),
+            branch.into(),
+            s.v_air_ratio.into(),
+            s.stretch_1.into(),
+            s.stretch_2.into(),
+            s.pressure.into(),
+            count(s.negative_eigenvalues),
+        ])
+    };
+    // the closed form matched by the control: the amount on the symmetric path, the larger
+    // stretch on the asymmetric branch
+    let symmetric_exact = |s: &TwinState| -> Option<TwinState> {
+        let l = e.stretch_at(s.v_air_ratio)?;
+        Some(TwinState {
+            v_air_ratio: s.v_air_ratio,
+            stretch_1: l,
+            stretch_2: l,
+            pressure: e.pressure(l),
+            negative_eigenvalues: Some(e.twin_negative_eigenvalues(l, l)),
+        })
+    };
+    let asymmetric_exact = |s: &TwinState| -> Option<TwinState> {
+        let (small, pressure, ratio) = e.twin_asymmetric(s.stretch_2)?;
+        Some(TwinState {
+            v_air_ratio: ratio,
+            stretch_1: small,
+            stretch_2: s.stretch_2,
+            pressure,
+            negative_eigenvalues: Some(e.twin_negative_eigenvalues(small, s.stretch_2)),
+        })
+    };
+    for s in &o.symmetric {
+        row("fe", "symmetric", s)?;
+        if let Some(x) = symmetric_exact(s) {
+            row("exact", "symmetric", &x)?;
+        }
+    }
+    row("fe", "bifurcation", &o.bifurcation)?;
+    for s in &o.asymmetric {
+        row("fe", "asymmetric", s)?;
+        if let Some(x) = asymmetric_exact(s) {
+            row("exact", "asymmetric", &x)?;
+        }
+    }
+    let b = &p.balloon;
+    let (l_max, p_max) =
+        crate::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
+            .map_err(crate::scenes::SceneError::from)?;
+    let ratio_max = e.free_air_ratio(l_max);
+    t.push(vec![
+        Cell::from("exact"),
+        "bifurcation".into(),
+        ratio_max.into(),
+        l_max.into(),
+        l_max.into(),
+        p_max.into(),
+        Cell::Int(0),
+    ])?;
+    write_csv(&dir.join("twin_balloons.csv"), &t)?;
+    // closed-form curves
+    let sym_curve: Vec<(f64, f64, f64)> = (0..=200)
+        .map(|i| p.max_ratio.powf(i as f64 / 200.0))
+        .filter_map(|r| {
+            let l = e.stretch_at(r)?;
+            Some((r, l, e.pressure(l)))
+        })
+        .collect();
+    let top = o
+        .asymmetric
+        .last()
+        .map(|s| s.stretch_2)
+        .unwrap_or(p.branch_stretch);
+    let asym_curve: Vec<(f64, f64, f64, f64)> = (1..=200)
+        .map(|i| l_max + (top - l_max) * i as f64 / 200.0)
+        .filter_map(|l2| {
+            let (l1, pr, r) = e.twin_asymmetric(l2)?;
+            Some((r, l1, l2, pr))
+        })
+        .collect();
+    let fe_points = |states: &[TwinState], f: &dyn Fn(&TwinState) -> f64| -> Vec<(f64, f64)> {
+        states.iter().map(|s| (s.v_air_ratio, f(s))).collect()
+    };
+    let stable: Vec<TwinState> = o
+        .symmetric
+        .iter()
+        .filter(|s| s.negative_eigenvalues == Some(0))
+        .copied()
+        .collect();
+    let unstable: Vec<TwinState> = o
+        .symmetric
+        .iter()
+        .filter(|s| s.negative_eigenvalues.is_some_and(|n| n > 0))
+        .copied()
+        .collect();
+    let mut stretch_chart = chart(
+        "Twin balloons sharing one gas: equatorial stretches",
+        "free-air volume of the gas V_air/(2 V0) (log)",
+        "equatorial stretch r/R",
+        vec![
+            series(
+                "closed form, symmetric",
+                sym_curve.iter().map(|&(r, l, _)| (r, l)).collect(),
+                Style::Dashed,
+            ),
+            series(
+                "closed form, asymmetric: larger",
+                asym_curve.iter().map(|&(r, _, l2, _)| (r, l2)).collect(),
+                Style::Line,
+            ),
+            series(
+                "closed form, asymmetric: smaller",
+                asym_curve.iter().map(|&(r, l1, _, _)| (r, l1)).collect(),
+                Style::Line,
+            ),
+            series(
+                "FE symmetric, stable",
+                fe_points(&stable, &|s| s.stretch_1),
+                Style::Markers,
+            ),
+            series(
+                "FE symmetric, 1 negative eigenvalue (unstable)",
+                fe_points(&unstable, &|s| s.stretch_1),
+                Style::Markers,
+            ),
+            series(
+                "FE asymmetric, balloon 2",
+                fe_points(&o.asymmetric, &|s| s.stretch_2),
+                Style::Markers,
+            ),
+            series(
+                "FE asymmetric, balloon 1",
+                fe_points(&o.asymmetric, &|s| s.stretch_1),
+                Style::Markers,
+            ),
+            series(
+                "bifurcation: FE (located) and closed form",
+                vec![
+                    (o.bifurcation.v_air_ratio, o.bifurcation.stretch_1),
+                    (ratio_max, l_max),
+                ],
+                Style::Markers,
+            ),
+        ],
+    );
+    stretch_chart.log_x = true;
+    let mut pressure_chart = chart(
+        "Twin balloons: the shared pressure",
+        "free-air volume of the gas V_air/(2 V0) (log)",
+        "gauge pressure (kg/cm2)",
+        vec![
+            series(
+                "closed form, symmetric",
+                sym_curve.iter().map(|&(r, _, pr)| (r, pr)).collect(),
+                Style::Dashed,
+            ),
+            series(
+                "closed form, asymmetric",
+                asym_curve.iter().map(|&(r, _, _, pr)| (r, pr)).collect(),
+                Style::Line,
+            ),
+            series(
+                "FE symmetric",
+                fe_points(&o.symmetric, &|s| s.pressure),
+                Style::Markers,
+            ),
+            series(
+                "FE asymmetric",
+                fe_points(&o.asymmetric, &|s| s.pressure),
+                Style::Markers,
+            ),
+        ],
+    );
+    pressure_chart.log_x = true;
+    write_png_grid(
+        &dir.join("twin_balloons.png"),
+        &[stretch_chart, pressure_chart],
+        2,
+    )?;
+    Ok(vec![
+        Comparison::new(
+            "twin_balloons",
+            "bifurcation stretch (inertia change, bisected)",
+            Some(l_max),
+            o.bifurcation.stretch_1,
+        ),
+        Comparison::new(
+            "twin_balloons",
+            "bifurcation amount V_air/(2 V0)",
+            Some(ratio_max),
+            o.bifurcation.v_air_ratio,
+        ),
+    ])
+}

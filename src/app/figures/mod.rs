@@ -16,7 +16,7 @@ pub mod shell;
 pub mod vtk_scenes;
 
 pub use creep::{creep_buckling, creep_life};
-pub use gas::{gas_balloon, sealed_disk_modes};
+pub use gas::{gas_balloon, sealed_disk_modes, twin_balloons};
 pub use membrane::{balloon, disk_inflation, natural_rubber_disk, sheet_stretch};
 pub use membrane_materials::{aluminium_membrane, voigt_creep};
 pub use modes::{balloon_modes, inflated_disk_modes, prestressed_disk_modes};
@@ -48,7 +48,7 @@ pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
 
 /// Every scene of the two papers (and of the issues that grew from them), by name, in the
 /// order `--example paper` runs them.
-pub const SCENES: [(&str, SceneFn); 18] = [
+pub const SCENES: [(&str, SceneFn); 19] = [
     ("sheet_stretch", sheet_stretch),
     ("disk_inflation", disk_inflation),
     ("natural_rubber_disk", natural_rubber_disk),
@@ -67,6 +67,7 @@ pub const SCENES: [(&str, SceneFn); 18] = [
     ("balloon_modes", balloon_modes),
     ("gas_balloon", gas_balloon),
     ("sealed_disk_modes", sealed_disk_modes),
+    ("twin_balloons", twin_balloons),
 ];
 
 /// Run the named scenes (all of [`SCENES`] when `names` is empty) into `dir`; failures are

@@ -751,5 +751,6 @@ pub fn all() -> Result<Vec<AtlasCell>, SceneError> {
     out.extend(precision()?);
     out.extend(reduced_gauss()?);
     out.extend(creep_schemes()?);
+    out.extend(super::gas::twin_paths()?);
     Ok(out)
 }

@@ -5,6 +5,7 @@
 //! a history that reverses direction (`oscillating`), a converged answer far from the reference
 //! (`inaccurate`), or `converged`. Pure data; the figure is drawn by `app::figures::atlas`.
 pub mod cells;
+pub mod gas;
 pub mod models;
 
 use crate::solve::SolveError;
@@ -28,6 +29,9 @@ pub enum Outcome {
     Inverted,
     /// A time history whose response reverses direction repeatedly under constant load.
     Oscillating,
+    /// Converged, on an equilibrium the tangent's inertia calls unstable, reached with no limit
+    /// point on the way: a bifurcation passed unseen.
+    Unstable,
 }
 
 impl Outcome {
@@ -42,13 +46,15 @@ impl Outcome {
             Outcome::Stalled => "stalled",
             Outcome::Inverted => "inverted",
             Outcome::Oscillating => "oscillating",
+            Outcome::Unstable => "unstable",
         }
     }
     /// Every outcome, in legend order.
-    pub fn all() -> [Outcome; 8] {
+    pub fn all() -> [Outcome; 9] {
         [
             Outcome::Converged,
             Outcome::Inaccurate,
+            Outcome::Unstable,
             Outcome::Oscillating,
             Outcome::WrongBranch,
             Outcome::Stalled,
