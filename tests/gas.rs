@@ -694,3 +694,56 @@ fn the_twin_balloons_bifurcate_at_the_pressure_maximum() {
         );
     }
 }
+
+/// A chamber over cells that no part stiffens (here half the meridian has no membrane): the
+/// gas's load stiffness lands outside the structure's pattern, the tangent is assembled through
+/// triplets instead, and is still the Jacobian of the residual (central differences, 1e-6).
+#[test]
+fn a_chamber_beyond_the_structure_pattern_still_has_the_jacobian_as_tangent() {
+    let p = balloon::Params {
+        elements: 6,
+        ..balloon::Params::standard()
+    };
+    let mut mesh = balloon::meridian::<f64>(&p).unwrap();
+    mesh.add_cell_set("cap", dualfem::mesh::CellKind::Segment, vec![0, 1, 2])
+        .unwrap();
+    let problem = Model::builder(&mesh)
+        .membrane("cap", "cap", Mooney::new(p.c1, p.c2).unwrap(), p.thickness)
+        .fix("axis", &[Dof::R])
+        .fix("end", &[Dof::Z])
+        .build()
+        .unwrap();
+    let v0 = problem.volume("all", &vec![0.0; problem.n()], 0.0).unwrap();
+    let chamber = Chamber::new("gas", "all", Isothermal::new(1.0332).unwrap(), 2.0 * v0).unwrap();
+    let sealed = Sealed::new(problem, vec![chamber]).unwrap();
+    let lambda = 0.5;
+    let u: Vec<f64> = sealed
+        .rest_state(lambda)
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v + 0.2 + 0.1 * wobble(i))
+        .collect();
+    let ev = sealed.evaluate(&u, lambda).unwrap();
+    let n = u.len();
+    let k = ev.tangent.to_dense();
+    let h = 1e-6;
+    let mut worst: f64 = 0.0;
+    for j in 0..n {
+        let (mut up, mut um) = (u.clone(), u.clone());
+        up[j] += h;
+        um[j] -= h;
+        let (rp, rm) = (
+            sealed.evaluate(&up, lambda).unwrap().residual,
+            sealed.evaluate(&um, lambda).unwrap().residual,
+        );
+        for i in 0..n {
+            worst = worst.max(((rp[i] - rm[i]) / (2.0 * h) - k[(i, j)]).abs());
+        }
+    }
+    let scale = max_abs(
+        (0..n)
+            .flat_map(|i| (0..n).map(move |j| (i, j)))
+            .map(|(i, j)| k[(i, j)]),
+    );
+    assert!(worst <= 1e-6 * scale, "{worst} of {scale}");
+}

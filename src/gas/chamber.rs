@@ -19,12 +19,11 @@
 //! λ is a path in the amount (q_π = s ∂V_gas/∂n · n₁); a sealed chamber holds n₁ at every λ.
 use super::law::{GasError, GasLaw};
 use super::volume::{frustum_volume, triangle_volume};
-use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::model::problem::Surface;
 use crate::model::{Layout, Problem, ProblemError};
 use crate::parts::PartsError;
 use crate::scalar::Float;
-use crate::solve::{Equilibrium, Evaluation};
+use crate::solve::Equilibrium;
 use faer::sparse::{SparseColMat, Triplet};
 use nalgebra::{SVector, Vector3};
 use std::collections::BTreeMap;
@@ -80,11 +79,11 @@ pub enum ChamberError {
 /// A chamber as posed: a cell set of the problem, a gas law and an amount (free-air volume).
 #[derive(Clone)]
 pub struct Chamber {
-    name: String,
+    pub(super) name: String,
     set: String,
     pub(super) law: Arc<dyn GasLaw>,
-    amount: f64,
-    sealed: bool,
+    pub(super) amount: f64,
+    pub(super) sealed: bool,
 }
 
 impl Chamber {
@@ -131,14 +130,14 @@ impl Chamber {
 pub(super) struct Resolved<F: Float> {
     pub(super) chamber: Chamber,
     /// Triangles (9 dofs) or frusta (4 dofs), as global dofs.
-    cells: Cells,
+    pub(super) cells: Cells,
     /// The constant volume of the closure (a base plate on the fixed boundary, the axis).
     closure: F,
     /// p = s π.
     pub(super) scale: F,
 }
 
-enum Cells {
+pub(super) enum Cells {
     Triangles(Vec<[usize; 9]>),
     Frusta(Vec<[usize; 4]>),
 }
@@ -148,7 +147,9 @@ enum Cells {
 pub struct Sealed<F: Float> {
     pub(super) problem: Problem<F>,
     pub(super) chambers: Vec<Resolved<F>>,
-    metric: Option<SparseColMat<usize, F>>,
+    pub(super) metric: Option<SparseColMat<usize, F>>,
+    /// Where the bordered tangent's entries go, for the structure's pattern last seen.
+    pub(super) layout: super::bordered::LayoutCache,
 }
 
 /// Whether global dof `d` is held at zero displacement at every λ.
@@ -270,6 +271,7 @@ impl<F: Float> Sealed<F> {
             problem,
             chambers: resolved,
             metric,
+            layout: Default::default(),
         })
     }
 
@@ -374,7 +376,7 @@ impl<F: Float> Sealed<F> {
 }
 
 impl<F: Float> Resolved<F> {
-    fn amount(&self, lambda: f64) -> f64 {
+    pub(super) fn amount(&self, lambda: f64) -> f64 {
         if self.chamber.sealed {
             self.chamber.amount
         } else {
@@ -398,7 +400,7 @@ impl<F: Float> Resolved<F> {
         (0..dim).map(|c| hi[c] - lo[c]).fold(0.0, f64::max)
     }
 
-    fn volume(&self, x: &[F]) -> F {
+    pub(super) fn volume(&self, x: &[F]) -> F {
         let mut v = self.closure;
         match &self.cells {
             Cells::Triangles(c) => {
@@ -571,117 +573,4 @@ fn meridian_closure<F: Float>(
         v += frustum_volume::<F, F>(&seg);
     }
     Ok(v)
-}
-
-impl<F: Float> Equilibrium<F> for Sealed<F> {
-    type Error = ChamberError;
-    fn n(&self) -> usize {
-        self.problem.n() + self.chambers.len()
-    }
-
-    fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, ChamberError> {
-        let n = self.problem.n();
-        let m = self.chambers.len();
-        if u.len() != n + m {
-            return Err(ChamberError::Unknowns {
-                expected: n + m,
-                got: u.len(),
-            });
-        }
-        let (us, pis) = u.split_at(n);
-        let ev = self.problem.evaluate(us, lambda)?;
-        let x = self.problem.positions(us, lambda);
-        let equation = &self.problem.dofs().equation;
-        let mut residual = ev.residual;
-        let mut load = ev.load;
-        let mut triplets: Vec<Triplet<usize, usize, F>> =
-            Vec::with_capacity(ev.tangent.val().len());
-        {
-            let k = ev.tangent.as_ref();
-            for j in 0..n {
-                for (&i, &v) in k.row_idx_of_col_raw(j).iter().zip(k.val_of_col(j)) {
-                    triplets.push(Triplet::new(i, j, v));
-                }
-            }
-        }
-        let mut roundoff = ev.roundoff;
-        for (c, (chamber, &pi)) in self.chambers.iter().zip(pis).enumerate() {
-            let s = chamber.scale;
-            let p = s * pi;
-            let law = &chamber.chamber.law;
-            let p_abs = p.as_f64() + law.ambient();
-            if !(p_abs > 0.0) {
-                return Err(ChamberError::Vacuum {
-                    chamber: chamber.chamber.name.clone(),
-                    pressure: p_abs,
-                });
-            }
-            // g = ∂V/∂u at the free dofs and −p ∂²V/∂u² into the tangent, cell by cell
-            let mut g = vec![F::zero(); n];
-            let mut scatter = |dofs: &[usize], q: &[F], l: &dyn Fn(usize, usize) -> F| {
-                for (a, &da) in dofs.iter().enumerate() {
-                    let Some(i) = equation[da] else { continue };
-                    g[i] += q[a];
-                    for (b, &db) in dofs.iter().enumerate() {
-                        if let Some(j) = equation[db] {
-                            triplets.push(Triplet::new(i, j, -p * l(a, b)));
-                        }
-                    }
-                }
-            };
-            match &chamber.cells {
-                Cells::Triangles(cells) => {
-                    for t in cells {
-                        let xe = SVector::<F, 9>::from_fn(|i, _| x[t[i]]);
-                        let (q, l) = triangle_load_and_stiffness(F::one(), &xe);
-                        scatter(t, q.as_slice(), &|a, b| l[(a, b)]);
-                    }
-                }
-                Cells::Frusta(cells) => {
-                    for f in cells {
-                        let xe = SVector::<F, 4>::from_fn(|i, _| x[f[i]]);
-                        let (q, l) = axisym_load_and_stiffness(F::one(), &xe);
-                        scatter(f, q.as_slice(), &|a, b| l[(a, b)]);
-                    }
-                }
-            }
-            let row = n + c;
-            for (i, &gi) in g.iter().enumerate() {
-                residual[i] -= p * gi;
-                if gi != F::zero() {
-                    triplets.push(Triplet::new(i, row, -s * gi));
-                    triplets.push(Triplet::new(row, i, -s * gi));
-                }
-            }
-            let volume = chamber.volume(&x);
-            let amount = chamber.amount(lambda.as_f64());
-            let (v_gas, dv_dp, dv_dn) = law.volume(p_abs, amount);
-            residual.push(-s * (volume - F::of(v_gas)));
-            triplets.push(Triplet::new(row, row, s * s * F::of(dv_dp)));
-            let dn_dlambda = if chamber.chamber.sealed {
-                0.0
-            } else {
-                chamber.chamber.amount
-            };
-            // q = −∂R/∂λ of R_π = −s (V − V_gas(p, λ n₁))
-            load.push(-s * F::of(dv_dn * dn_dlambda));
-            roundoff += crate::scalar::epsilon::<F>() * (s * volume).as_f64().abs();
-        }
-        let tangent =
-            SparseColMat::try_new_from_triplets(n + m, n + m, &triplets).expect("indices in range");
-        Ok(Evaluation {
-            residual,
-            tangent,
-            load,
-            energy: ev.energy,
-            roundoff,
-            internal_magnitude: ev.internal_magnitude,
-            symmetric: std::cell::OnceCell::new(),
-            bordered: m,
-        })
-    }
-
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
-        self.metric.as_ref()
-    }
 }

@@ -6,6 +6,7 @@
 //! A fixed pressure acts as if the gas came from an infinite reservoir. A sealed amount of gas
 //! stiffens the structure by κ p/V g gᵀ (g = ∂V/∂x): it removes a balloon's snap, stiffens its
 //! breathing, and lets two balloons joined by a tube share their gas.
+pub mod bordered;
 pub mod chamber;
 pub mod law;
 pub mod vibration;

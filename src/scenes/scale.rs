@@ -86,7 +86,7 @@ pub const SOLVE_BYTES_PER_CELL: u64 = 8 * 1024;
 
 /// The mesh and the problem of an n × n membrane: `Mesh::rectangle` with its whole boundary
 /// named `edge`, every edge node prescribed to the pre-stretch ū = e (X − c, Y − c, 0) about the
-/// centre c, the follower pressure on every triangle. The request is checked before anything is
+/// centre c, the follower pressure on every triangle (none at pressure 0). The request is checked before anything is
 /// allocated: zero cells, bad sizes, and a solve that would not fit in the available memory (at
 /// [`SOLVE_BYTES_PER_CELL`]) are typed errors.
 pub fn build<F: Float>(p: &Params, cells: usize) -> Result<(Mesh<F>, Problem<F>), ScaleError> {
@@ -104,13 +104,16 @@ pub fn build<F: Float>(p: &Params, cells: usize) -> Result<(Mesh<F>, Problem<F>)
     let mut mesh = Mesh::<F>::rectangle(F::of(p.side), F::of(p.side), cells, cells)?;
     mesh.select_boundary_edges("edge", |_| true)?;
     let (c, e) = (p.side / 2.0, p.prestretch);
-    let problem = Model::builder(&mesh)
+    let mut builder = Model::builder(&mesh)
         .membrane("membrane", "all", material, F::of(p.thickness))
         .prescribe_with("edge", Dof::X, move |x| e * (x.x - c))
         .prescribe_with("edge", Dof::Y, move |x| e * (x.y - c))
-        .fix("edge", &[Dof::Z])
-        .follower_pressure("all", p.pressure)
-        .build()?;
+        .fix("edge", &[Dof::Z]);
+    // no pressure at all: the structure under a sealed gas, whose chamber brings its own
+    if p.pressure != 0.0 {
+        builder = builder.follower_pressure("all", p.pressure);
+    }
+    let problem = builder.build()?;
     Ok((mesh, problem))
 }
 
