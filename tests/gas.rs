@@ -334,6 +334,18 @@ fn bad_chambers_are_typed_errors() {
         ..balloon::Params::standard()
     };
     let iso = || Isothermal::new(1.0332).unwrap();
+    // an amount given as a mass: m R T / p_a of free air; bad constants are typed
+    let air = Chamber::of_mass("gas", "all", iso(), 2.0, 3.0, 4.0).unwrap();
+    assert!((air.amount() - 24.0 / 1.0332).abs() <= 1e-12);
+    for (m, r, t) in [(0.0, 3.0, 4.0), (2.0, -1.0, 4.0), (2.0, 3.0, f64::NAN)] {
+        assert!(matches!(
+            Chamber::of_mass("gas", "all", iso(), m, r, t),
+            Err(ChamberError::Gas {
+                source: GasError::NotPositive { .. },
+                ..
+            })
+        ));
+    }
     // the equator free in z: the half balloon is open there
     let mesh = balloon::meridian::<f64>(&p).unwrap();
     let open = Model::builder(&mesh)
@@ -746,4 +758,35 @@ fn a_chamber_beyond_the_structure_pattern_still_has_the_jacobian_as_tangent() {
             .map(|(i, j)| k[(i, j)]),
     );
     assert!(worst <= 1e-6 * scale, "{worst} of {scale}");
+}
+
+/// A chamber is one more item of the model builder: `.chamber(c).build()` gives the same sealed
+/// problem as `Sealed::new(built, chambers)`, and a bad model under it is a typed error.
+#[test]
+fn a_chamber_is_an_item_of_the_model_builder() {
+    use dualfem::gas::WithChambers;
+    let p = balloon::Params {
+        elements: 8,
+        ..balloon::Params::standard()
+    };
+    let mesh = balloon::meridian::<f64>(&p).unwrap();
+    let pose = || {
+        Model::builder(&mesh)
+            .membrane("skin", "all", Mooney::new(p.c1, p.c2).unwrap(), p.thickness)
+            .fix("axis", &[Dof::R])
+            .fix("end", &[Dof::Z])
+    };
+    let gas = || Chamber::new("gas", "all", Isothermal::new(1.0332).unwrap(), 3000.0).unwrap();
+    let built = pose().chamber(gas()).build().unwrap();
+    let by_hand = Sealed::new(pose().build().unwrap(), vec![gas()]).unwrap();
+    let u = built.rest_state(0.7);
+    assert_eq!(u, by_hand.rest_state(0.7));
+    assert_eq!(
+        built.evaluate(&u, 0.7).unwrap().residual,
+        by_hand.evaluate(&u, 0.7).unwrap().residual
+    );
+    let missing = pose().fix("nowhere", &[Dof::R]).chamber(gas()).build();
+    assert!(matches!(missing, Err(ChamberError::Build(_))));
+    let two = pose().chamber(gas()).chamber(gas()).build().unwrap();
+    assert_eq!(two.n(), built.n() + 1);
 }

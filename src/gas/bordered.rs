@@ -3,7 +3,7 @@
 //! it is, with one border entry per chamber whose surface holds that unknown appended below,
 //! and one border column per chamber appended on the right; the gas's load stiffness −p ∂²V/∂u²
 //! is added into the copied entries. Where each entry goes is worked out once per pattern of
-//! the structure's tangent ([`LayoutCache`]); an evaluation then copies the structure's values,
+//! the structure's tangent (cached); an evaluation then copies the structure's values,
 //! computes the cells' load and stiffness in parallel and adds them at known places: no triplets
 //! are sorted. A load-stiffness entry outside the structure's pattern (a chamber over cells that
 //! no part stiffens) sends the whole matrix through triplets instead.
@@ -38,9 +38,9 @@ pub(crate) struct Layout {
     incomplete: bool,
 }
 
-/// The [`Layout`] of the pattern last seen, made on first use.
+/// The layout of the pattern last seen, made on first use.
 #[derive(Default)]
-pub struct LayoutCache(Mutex<Option<Arc<Layout>>>);
+pub(crate) struct LayoutCache(Mutex<Option<Arc<Layout>>>);
 
 fn cell_dofs(cells: &Cells) -> Box<dyn Iterator<Item = &[usize]> + '_> {
     match cells {

@@ -71,6 +71,9 @@ pub enum ChamberError {
     /// The structure's evaluation failed.
     #[error(transparent)]
     Parts(#[from] PartsError),
+    /// The model under the chambers could not be built.
+    #[error(transparent)]
+    Build(#[from] crate::model::BuildError),
     /// The structure's mass or a modal solve failed.
     #[error(transparent)]
     Problem(#[from] ProblemError),
@@ -112,6 +115,39 @@ impl Chamber {
             amount,
             sealed: false,
         })
+    }
+
+    /// A chamber holding a mass `mass` of an ideal gas of specific gas constant `gas_constant`
+    /// at temperature `temperature` (p V = m R T): its free-air volume m R T / p_a at the law's
+    /// ambient pressure p_a (consistent units: kg·s²/cm, kg·cm/(kg·s²/cm·K) … as the model's).
+    /// Non-positive or non-finite constants are errors.
+    pub fn of_mass(
+        name: &str,
+        set: &str,
+        law: impl GasLaw + 'static,
+        mass: f64,
+        gas_constant: f64,
+        temperature: f64,
+    ) -> Result<Self, ChamberError> {
+        for (what, value) in [
+            ("gas mass", mass),
+            ("gas constant", gas_constant),
+            ("temperature", temperature),
+        ] {
+            if !(value.is_finite() && value > 0.0) {
+                return Err(ChamberError::Gas {
+                    chamber: name.to_string(),
+                    source: GasError::NotPositive { what, value },
+                });
+            }
+        }
+        let amount = mass * gas_constant * temperature / law.ambient();
+        Self::new(name, set, law, amount)
+    }
+
+    /// The free-air volume of the gas at λ = 1.
+    pub fn amount(&self) -> f64 {
+        self.amount
     }
 
     /// The amount held at every load factor (a sealed chamber while another load ramps).

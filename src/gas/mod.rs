@@ -7,11 +7,13 @@
 //! stiffens the structure by κ p/V g gᵀ (g = ∂V/∂x): it removes a balloon's snap, stiffens its
 //! breathing, and lets two balloons joined by a tube share their gas.
 pub mod bordered;
+pub mod builder;
 pub mod chamber;
 pub mod law;
 pub mod vibration;
 pub mod volume;
 
+pub use builder::{SealedBuilder, WithChambers};
 pub use chamber::{Chamber, ChamberError, Sealed};
 pub use law::{Adiabatic, GasError, GasLaw, Isothermal};
 pub use vibration::Response;
