@@ -7,149 +7,14 @@
 //! computes the cells' load and stiffness in parallel and adds them at known places: no triplets
 //! are sorted. A load-stiffness entry outside the structure's pattern (a chamber over cells that
 //! no part stiffens) sends the whole matrix through triplets instead.
-use super::chamber::{Cells, ChamberError, Sealed};
+use super::chamber::{ChamberError, Sealed};
+use super::pattern::{cell_dofs, Cells, Layout, NOWHERE};
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation};
-use faer::sparse::{SparseColMat, SymbolicSparseColMat, Triplet};
+use faer::sparse::{SparseColMat, Triplet};
 use nalgebra::SVector;
 use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
-
-/// Marks a cell entry whose (i, j) is not in the structure's pattern (or a fixed dof).
-const NOWHERE: usize = usize::MAX;
-
-/// The bordered tangent's pattern for one pattern of the structure's tangent.
-pub(crate) struct Layout {
-    /// (unknowns, stored entries) of the structure's tangent it was made for.
-    key: (usize, usize),
-    symbolic: SymbolicSparseColMat<usize>,
-    /// Start of each column of the bordered matrix, and the structure's entries in it.
-    col_ptr: Vec<usize>,
-    structural: Vec<usize>,
-    /// Per chamber: its free unknowns on the surface, in order (the border rows and column).
-    surface: Vec<Vec<usize>>,
-    /// Per chamber, per surface unknown: the border entry's place in its column.
-    border_row: Vec<Vec<usize>>,
-    /// Per chamber, per cell, per (a, b) of the cell's dofs (row-major): the place of
-    /// (equation a, equation b), [`NOWHERE`] if either is fixed or the pattern lacks it.
-    cell_entries: Vec<Vec<usize>>,
-    /// Whether some free entry of a cell is missing from the structure's pattern.
-    incomplete: bool,
-}
-
-/// The layout of the pattern last seen, made on first use.
-#[derive(Default)]
-pub(crate) struct LayoutCache(Mutex<Option<Arc<Layout>>>);
-
-fn cell_dofs(cells: &Cells) -> Box<dyn Iterator<Item = &[usize]> + '_> {
-    match cells {
-        Cells::Triangles(c) => Box::new(c.iter().map(|t| &t[..])),
-        Cells::Frusta(c) => Box::new(c.iter().map(|f| &f[..])),
-    }
-}
-
-impl<F: Float> Sealed<F> {
-    /// The layout for a structure's tangent of this pattern (cached).
-    fn layout(&self, k: &SparseColMat<usize, F>) -> Arc<Layout> {
-        let key = (k.ncols(), k.row_idx().len());
-        let mut cache = self.layout.0.lock().expect("layout lock");
-        if let Some(l) = cache.as_ref().filter(|l| l.key == key) {
-            return l.clone();
-        }
-        let l = Arc::new(self.make_layout(k));
-        *cache = Some(l.clone());
-        l
-    }
-
-    fn make_layout(&self, k: &SparseColMat<usize, F>) -> Layout {
-        let n = self.problem.n();
-        let m = self.chambers.len();
-        let equation = &self.problem.dofs().equation;
-        let k = k.as_ref();
-        let (cp, ri) = (k.col_ptr(), k.row_idx());
-        let on: Vec<Vec<bool>> = self
-            .chambers
-            .iter()
-            .map(|c| {
-                let mut on = vec![false; n];
-                for dofs in cell_dofs(&c.cells) {
-                    for &d in dofs {
-                        if let Some(i) = equation[d] {
-                            on[i] = true;
-                        }
-                    }
-                }
-                on
-            })
-            .collect();
-        let mut col_ptr = Vec::with_capacity(n + m + 1);
-        let mut rows = Vec::with_capacity(ri.len() + 3 * n);
-        let mut structural = Vec::with_capacity(n);
-        for j in 0..n {
-            col_ptr.push(rows.len());
-            structural.push(cp[j + 1] - cp[j]);
-            rows.extend_from_slice(&ri[cp[j]..cp[j + 1]]);
-            rows.extend((0..m).filter(|&c| on[c][j]).map(|c| n + c));
-        }
-        let mut surface = Vec::with_capacity(m);
-        let mut border_row = Vec::with_capacity(m);
-        for c in 0..m {
-            col_ptr.push(rows.len());
-            let s: Vec<usize> = (0..n).filter(|&i| on[c][i]).collect();
-            // column j's border rows follow its structure's entries in chamber order
-            border_row.push(
-                s.iter()
-                    .map(|&j| col_ptr[j] + structural[j] + (0..c).filter(|&c2| on[c2][j]).count())
-                    .collect(),
-            );
-            rows.extend_from_slice(&s);
-            rows.push(n + c);
-            surface.push(s);
-        }
-        col_ptr.push(rows.len());
-        let mut incomplete = false;
-        let cell_entries = self
-            .chambers
-            .iter()
-            .map(|c| {
-                let mut places = Vec::new();
-                for dofs in cell_dofs(&c.cells) {
-                    for &da in dofs {
-                        for &db in dofs {
-                            let place = match (equation[da], equation[db]) {
-                                (Some(i), Some(j)) => {
-                                    let start = col_ptr[j];
-                                    match rows[start..start + structural[j]].binary_search(&i) {
-                                        Ok(q) => start + q,
-                                        Err(_) => {
-                                            incomplete = true;
-                                            NOWHERE
-                                        }
-                                    }
-                                }
-                                _ => NOWHERE,
-                            };
-                            places.push(place);
-                        }
-                    }
-                }
-                places
-            })
-            .collect();
-        let size = n + m;
-        Layout {
-            key: (n, ri.len()),
-            symbolic: SymbolicSparseColMat::new_checked(size, size, col_ptr.clone(), None, rows),
-            col_ptr,
-            structural,
-            surface,
-            border_row,
-            cell_entries,
-            incomplete,
-        }
-    }
-}
 
 impl<F: Float> Equilibrium<F> for Sealed<F> {
     type Error = ChamberError;
@@ -170,7 +35,10 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
         let ev = self.problem.evaluate(us, lambda)?;
         let x = self.problem.positions(us, lambda);
         let equation = &self.problem.dofs().equation;
-        let layout = self.layout(&ev.tangent);
+        let layout = self.layout.get((n, ev.tangent.row_idx().len()), || {
+            let cells: Vec<&Cells> = self.chambers.iter().map(|c| &c.cells).collect();
+            Layout::new(equation, &cells, ev.tangent.symbolic())
+        });
         // the structure's values in place, the border zero
         let k = ev.tangent.as_ref();
         let (cp, kv) = (k.col_ptr(), k.val());

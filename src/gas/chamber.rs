@@ -18,6 +18,7 @@
 //! The amount n (a free-air volume) is pumped in with the load factor, n(λ) = λ n₁, so a path in
 //! λ is a path in the amount (q_π = s ∂V_gas/∂n · n₁); a sealed chamber holds n₁ at every λ.
 use super::law::{GasError, GasLaw};
+use super::pattern::{Cells, LayoutCache};
 use super::volume::{frustum_volume, triangle_volume};
 use crate::model::problem::Surface;
 use crate::model::{Layout, Problem, ProblemError};
@@ -173,11 +174,6 @@ pub(super) struct Resolved<F: Float> {
     pub(super) scale: F,
 }
 
-pub(super) enum Cells {
-    Triangles(Vec<[usize; 9]>),
-    Frusta(Vec<[usize; 4]>),
-}
-
 /// A problem with chambers of gas: the unknowns are the problem's, then one gauge pressure per
 /// chamber (scaled: p = s π, see the module doc).
 pub struct Sealed<F: Float> {
@@ -185,7 +181,7 @@ pub struct Sealed<F: Float> {
     pub(super) chambers: Vec<Resolved<F>>,
     pub(super) metric: Option<SparseColMat<usize, F>>,
     /// Where the bordered tangent's entries go, for the structure's pattern last seen.
-    pub(super) layout: super::bordered::LayoutCache,
+    pub(super) layout: LayoutCache,
 }
 
 /// Whether global dof `d` is held at zero displacement at every λ.

@@ -10,6 +10,7 @@ pub mod bordered;
 pub mod builder;
 pub mod chamber;
 pub mod law;
+mod pattern;
 pub mod vibration;
 pub mod volume;
 
