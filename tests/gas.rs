@@ -26,6 +26,32 @@ fn max_abs(v: impl IntoIterator<Item = f64>) -> f64 {
     v.into_iter().fold(0.0, |m, x| m.max(x.abs()))
 }
 
+/// The largest difference between the sealed tangent at (u, λ) and central differences of the
+/// residual (step h), and the largest tangent entry.
+fn tangent_against_differences(sealed: &Sealed<f64>, u: &[f64], lambda: f64, h: f64) -> (f64, f64) {
+    let n = u.len();
+    let k = sealed.evaluate(u, lambda).unwrap().tangent.to_dense();
+    let mut worst: f64 = 0.0;
+    for j in 0..n {
+        let (mut up, mut um) = (u.to_vec(), u.to_vec());
+        up[j] += h;
+        um[j] -= h;
+        let (rp, rm) = (
+            sealed.evaluate(&up, lambda).unwrap().residual,
+            sealed.evaluate(&um, lambda).unwrap().residual,
+        );
+        for i in 0..n {
+            worst = worst.max(((rp[i] - rm[i]) / (2.0 * h) - k[(i, j)]).abs());
+        }
+    }
+    let scale = max_abs(
+        (0..n)
+            .flat_map(|i| (0..n).map(move |j| (i, j)))
+            .map(|(i, j)| k[(i, j)]),
+    );
+    (worst, scale)
+}
+
 /// The regular octahedron |x| + |y| + |z| ≤ 1, normals out.
 fn octahedron() -> (Vec<[f64; 3]>, Vec<[usize; 3]>) {
     let nodes = vec![
@@ -250,26 +276,8 @@ fn a_sealed_balloon_tangent_is_the_jacobian_of_its_residual() {
         assert_eq!(ev.bordered, 1);
         assert!(ev.is_symmetric(), "{name}");
         let n = u.len();
-        let k = ev.tangent.to_dense();
         let h = 1e-6;
-        let mut worst: f64 = 0.0;
-        for j in 0..n {
-            let (mut up, mut um) = (u.clone(), u.clone());
-            up[j] += h;
-            um[j] -= h;
-            let (rp, rm) = (
-                sealed.evaluate(&up, lambda).unwrap().residual,
-                sealed.evaluate(&um, lambda).unwrap().residual,
-            );
-            for i in 0..n {
-                worst = worst.max(((rp[i] - rm[i]) / (2.0 * h) - k[(i, j)]).abs());
-            }
-        }
-        let scale = max_abs(
-            (0..n)
-                .flat_map(|i| (0..n).map(move |j| (i, j)))
-                .map(|(i, j)| k[(i, j)]),
-        );
+        let (worst, scale) = tangent_against_differences(&sealed, &u, lambda, h);
         assert!(worst <= 1e-6 * scale, "{name}: {worst} of {scale}");
         let (rp, rm) = (
             sealed.evaluate(&u, lambda + h).unwrap().residual,
@@ -735,28 +743,7 @@ fn a_chamber_beyond_the_structure_pattern_still_has_the_jacobian_as_tangent() {
         .enumerate()
         .map(|(i, v)| v + 0.2 + 0.1 * wobble(i))
         .collect();
-    let ev = sealed.evaluate(&u, lambda).unwrap();
-    let n = u.len();
-    let k = ev.tangent.to_dense();
-    let h = 1e-6;
-    let mut worst: f64 = 0.0;
-    for j in 0..n {
-        let (mut up, mut um) = (u.clone(), u.clone());
-        up[j] += h;
-        um[j] -= h;
-        let (rp, rm) = (
-            sealed.evaluate(&up, lambda).unwrap().residual,
-            sealed.evaluate(&um, lambda).unwrap().residual,
-        );
-        for i in 0..n {
-            worst = worst.max(((rp[i] - rm[i]) / (2.0 * h) - k[(i, j)]).abs());
-        }
-    }
-    let scale = max_abs(
-        (0..n)
-            .flat_map(|i| (0..n).map(move |j| (i, j)))
-            .map(|(i, j)| k[(i, j)]),
-    );
+    let (worst, scale) = tangent_against_differences(&sealed, &u, lambda, 1e-6);
     assert!(worst <= 1e-6 * scale, "{worst} of {scale}");
 }
 

@@ -115,6 +115,23 @@ fn structure<F: Float>(p: &Params, pressure: f64) -> Result<(Problem<F>, usize),
     balloon::problem::<F, _>(b, Mooney::new(F::of(b.c1), F::of(b.c2))?, pressure)
 }
 
+/// The cell set `all` of `problem` sealed with an isothermal gas at ambient `ambient`, pumped in
+/// with the load factor up to `max_ratio` times the reference volume V₀ of free air at λ = 1 (so
+/// at λ = 1/max_ratio it fills V₀ at rest).
+pub(crate) fn pumped(
+    problem: Problem<f64>,
+    ambient: f64,
+    max_ratio: f64,
+) -> Result<Sealed<f64>, SceneError> {
+    let v0 = problem.volume("all", &vec![0.0; problem.n()], 0.0)?;
+    let law = Isothermal::new(ambient).map_err(|source| crate::gas::ChamberError::Gas {
+        chamber: "gas".into(),
+        source,
+    })?;
+    let chamber = Chamber::new("gas", "all", law, max_ratio * v0)?;
+    Ok(Sealed::new(problem, vec![chamber])?)
+}
+
 /// The breathing mode of a spectrum: the one most like the uniform expansion `b`.
 fn breathing(spec: &Spectrum, m: &faer::sparse::SparseColMat<usize, f64>, b: &[f64]) -> (f64, f64) {
     let bb = m_product(m, b, b);
@@ -137,14 +154,7 @@ pub fn run(p: &Params) -> Result<Outcome, SceneError> {
     // amount control: the sealed balloon pumped up from the amount that fills V₀
     let (problem, equator) = structure::<f64>(p, 0.0)?;
     let v0 = problem.volume("all", &vec![0.0; problem.n()], 0.0)?;
-    let law = Isothermal::new(p.ambient).map_err(|source| crate::gas::ChamberError::Gas {
-        chamber: "gas".into(),
-        source,
-    })?;
-    let sealed = Sealed::new(
-        problem,
-        vec![Chamber::new("gas", "all", law, p.max_ratio * v0)?],
-    )?;
+    let sealed = pumped(problem, p.ambient, p.max_ratio)?;
     let n = sealed.problem().n();
     // every mode, densely (64 unknowns): with the gas the breathing mode is far above the
     // lowest, volume-preserving ones, which the gas does not stiffen

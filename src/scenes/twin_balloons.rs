@@ -13,7 +13,7 @@
 //! The closed forms are [`crate::exact::sealed_balloon`]'s: bifurcation at λ_max, the asymmetric
 //! states at equal pressures on either side of it.
 use crate::dynamics::{dense_modes_with, EigenOptions};
-use crate::gas::{Chamber, Isothermal, Response, Sealed};
+use crate::gas::Response;
 use crate::material::Mooney;
 use crate::mesh::{CellKind, Mesh};
 use crate::model::{Dof, Model};
@@ -131,15 +131,7 @@ pub fn run(p: &Params) -> Result<Outcome, SceneError> {
             .ok_or_else(|| SceneError::Path(format!("{set}: radius not free")))
     };
     let (e1, e2) = (equator("equator_1")?, equator("equator_2")?);
-    let v0 = problem.volume("all", &vec![0.0; problem.n()], 0.0)?;
-    let law = Isothermal::new(p.ambient).map_err(|source| crate::gas::ChamberError::Gas {
-        chamber: "gas".into(),
-        source,
-    })?;
-    let sealed = Sealed::new(
-        problem,
-        vec![Chamber::new("gas", "all", law, p.max_ratio * v0)?],
-    )?;
+    let sealed = super::gas_balloon::pumped(problem, p.ambient, p.max_ratio)?;
     let n = sealed.problem().n();
     let state = |s: &Step<f64>| TwinState {
         v_air_ratio: s.lambda * p.max_ratio,
