@@ -162,16 +162,37 @@ pub struct RankOne {
 }
 
 /// A sparse stiffness with its rank-one terms: K + Σ c g gᵀ.
-struct Stiffness<'a> {
+struct Stiffness {
     sparse: SparseColMat<usize, f64>,
-    terms: &'a [RankOne],
+    terms: Vec<RankOne>,
 }
 
-impl Stiffness<'_> {
+/// The checked inputs of a modal solve in f64: K (symmetrised if asked) with its acting rank-one
+/// terms, M, and the asymmetry of K as given.
+fn prepare<F: Float>(
+    k: &SparseColMat<usize, F>,
+    terms: &[RankOne],
+    m: &SparseColMat<usize, F>,
+    opts: &EigenOptions,
+) -> Result<(Stiffness, SparseColMat<usize, f64>, f64), ModalError> {
+    let n = k.nrows();
+    check_count(opts.count, n)?;
+    let terms = check_terms(terms, n)?;
+    let k64 = to_f64(k);
+    let asym = asymmetry(&k64);
+    let sparse = if opts.symmetrize {
+        symmetrized(&k64)
+    } else {
+        k64
+    };
+    Ok((Stiffness { sparse, terms }, to_f64(m), asym))
+}
+
+impl Stiffness {
     /// y = (K + Σ c g gᵀ) x.
     fn apply(&self, x: &[f64], y: &mut [f64]) {
         matvec(&self.sparse, x, y);
-        for t in self.terms {
+        for t in &self.terms {
             let a = t.coefficient * dot(&t.vector, x);
             y.iter_mut().zip(&t.vector).for_each(|(y, g)| *y += a * g);
         }
@@ -196,7 +217,7 @@ impl Stiffness<'_> {
     /// The diagonal K_ii + Σ c g_i².
     fn diagonal(&self) -> Vec<f64> {
         let mut d = diagonal(&self.sparse);
-        for t in self.terms {
+        for t in &self.terms {
             d.iter_mut()
                 .zip(&t.vector)
                 .for_each(|(d, g)| *d += t.coefficient * g * g);
@@ -284,7 +305,7 @@ fn diagonal(a: &SparseColMat<usize, f64>) -> Vec<f64> {
         .collect()
 }
 
-fn diag_ratio(k: &Stiffness<'_>, m: &SparseColMat<usize, f64>) -> f64 {
+fn diag_ratio(k: &Stiffness, m: &SparseColMat<usize, f64>) -> f64 {
     let (kd, md) = (k.diagonal(), diagonal(m));
     kd.iter()
         .zip(&md)
@@ -309,7 +330,7 @@ pub(crate) fn check_count(count: usize, n: usize) -> Result<(), ModalError> {
 /// Classify and finish one eigenpair (λ, re + i·im): true residual, M-normalised real part.
 #[allow(clippy::too_many_arguments)]
 fn finish_mode(
-    k: &Stiffness<'_>,
+    k: &Stiffness,
     m: &SparseColMat<usize, f64>,
     lam: (f64, f64),
     re: Vec<f64>,
@@ -388,19 +409,8 @@ pub fn dense_modes_with<F: Float>(
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
     let n = k.nrows();
-    check_count(opts.count, n)?;
-    let terms = &check_terms(terms, n)?;
-    let k64 = to_f64(k);
-    let m64 = to_f64(m);
-    let asym = asymmetry(&k64);
-    let kk = Stiffness {
-        sparse: if opts.symmetrize {
-            symmetrized(&k64)
-        } else {
-            k64
-        },
-        terms,
-    };
+    let (kk, m64, asym) = prepare(k, terms, m, opts)?;
+    let terms = &kk.terms;
     let scale = diag_ratio(&kk, &m64);
     let md: Mat<f64> = m64.to_dense();
     let llt = md
@@ -542,19 +552,8 @@ pub fn shift_invert_modes_with<F: Float>(
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
     let n = k.nrows();
-    check_count(opts.count, n)?;
-    let terms = &check_terms(terms, n)?;
-    let k64 = to_f64(k);
-    let m64 = to_f64(m);
-    let asym = asymmetry(&k64);
-    let kk = Stiffness {
-        sparse: if opts.symmetrize {
-            symmetrized(&k64)
-        } else {
-            k64
-        },
-        terms,
-    };
+    let (kk, m64, asym) = prepare(k, terms, m, opts)?;
+    let terms = &kk.terms;
     let symmetric = opts.symmetrize || asym <= 1e-12;
     let scale = diag_ratio(&kk, &m64);
     let sigma = opts.shift.unwrap_or(-1e-8 * scale);

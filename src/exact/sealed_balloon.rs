@@ -48,6 +48,19 @@
 use super::balloon::balloon_pressure;
 use super::vibration::balloon_breathing_omega2;
 
+/// The x in [a, b] where the rising f reaches `target`, by bisection (200 halvings: to round-off).
+fn rising_root(f: impl Fn(f64) -> f64, target: f64, mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if f(m) < target {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
 /// The balloon's constants (kg, cm, s).
 #[derive(Debug, Clone, Copy)]
 pub struct SealedBalloon {
@@ -80,19 +93,10 @@ impl SealedBalloon {
     /// bisection on [1, 100] (the amount rises monotonically for a balloon whose isothermal
     /// breathing is stable); `None` outside that range.
     pub fn stretch_at(&self, ratio: f64) -> Option<f64> {
-        let (mut a, mut b) = (1.0, 100.0);
-        if !(ratio >= self.free_air_ratio(a) && ratio <= self.free_air_ratio(b)) {
+        if !(ratio >= self.free_air_ratio(1.0) && ratio <= self.free_air_ratio(100.0)) {
             return None;
         }
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if self.free_air_ratio(m) < ratio {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        Some(0.5 * (a + b))
+        Some(rising_root(|l| self.free_air_ratio(l), ratio, 1.0, 100.0))
     }
 
     /// The stretch of gauge pressure `pressure` on the rising branch [1, λ_max] of p(λ), by
@@ -105,16 +109,7 @@ impl SealedBalloon {
         if !(pressure >= 0.0 && pressure <= p_max.min(self.pressure(top))) {
             return None;
         }
-        let (mut a, mut b) = (1.0, top);
-        for _ in 0..200 {
-            let m = 0.5 * (a + b);
-            if self.pressure(m) < pressure {
-                a = m;
-            } else {
-                b = m;
-            }
-        }
-        Some(0.5 * (a + b))
+        Some(rising_root(|l| self.pressure(l), pressure, 1.0, top))
     }
 
     /// The asymmetric state of two balloons sharing their gas whose larger stretch is `larger`
