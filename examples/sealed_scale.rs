@@ -1,12 +1,13 @@
 //! What sealing the gas costs at scale (issue 20): the scale membrane of issue 9 (n × n cells,
 //! 3(n − 1)² unknowns; n = 140 is 57 963) solved under its held pressure, then its gas sealed at
 //! that state (`Sealed::seal_at`), and one Newton iteration timed both ways at the same state:
-//! evaluation (residual, tangent, load), factorisation and solve, alternating held and sealed
-//! `repeats` times in one run; prints the medians and their ratios.
+//! evaluation (residual, tangent, load), factorisation and solve, alternating held, sealed (the
+//! border eliminated by its Schur complement) and sealed factored whole (the default),
+//! `repeats` times in one run; prints the medians and their ratios to the held iteration.
 //! `cargo run --release --example sealed_scale [-- CELLS REPEATS]`
 use dualfem::gas::{Chamber, Isothermal, Sealed};
 use dualfem::scenes::scale::{build, Params};
-use dualfem::solve::linear::LinearSolver;
+use dualfem::solve::linear::{Bordering, LinearSolver};
 use dualfem::solve::{newton, Equilibrium, NewtonOptions};
 use std::time::Instant;
 
@@ -21,9 +22,7 @@ fn iteration<S: Equilibrium<f64>>(sys: &S, lin: &mut LinearSolver, u: &[f64]) ->
     let ev = sys.evaluate(u, 1.0).expect("evaluates");
     let evaluate = t.elapsed().as_secs_f64();
     let t = Instant::now();
-    let f = lin
-        .factor(ev.tangent.as_ref(), ev.is_symmetric())
-        .expect("factors");
+    let f = lin.factor_tangent(&ev).expect("factors");
     let factor = t.elapsed().as_secs_f64();
     let minus_r: Vec<f64> = ev.residual.iter().map(|r| -r).collect();
     let t = Instant::now();
@@ -72,33 +71,43 @@ fn main() {
         p.pressure,
         sealed.volume(0, &us, 1.0)
     );
-    let mut lin_sealed = LinearSolver::new();
-    // warm up both (symbolic analysis once per pattern)
+    let mut lin_schur = LinearSolver::new().with_bordering(Bordering::Schur);
+    let mut lin_whole = LinearSolver::new().with_bordering(Bordering::Whole);
+    // warm up all three (symbolic analysis once per pattern)
     iteration(&held, &mut lin, &u);
-    iteration(&sealed, &mut lin_sealed, &us);
-    let (mut a, mut b) = (Vec::new(), Vec::new());
+    iteration(&sealed, &mut lin_schur, &us);
+    iteration(&sealed, &mut lin_whole, &us);
+    let mut runs = [Vec::new(), Vec::new(), Vec::new()];
     for _ in 0..repeats {
-        a.push(iteration(&held, &mut lin, &u));
-        b.push(iteration(&sealed, &mut lin_sealed, &us));
+        runs[0].push(iteration(&held, &mut lin, &u));
+        runs[1].push(iteration(&sealed, &mut lin_schur, &us));
+        runs[2].push(iteration(&sealed, &mut lin_whole, &us));
     }
     let names = ["evaluate", "factor", "solve"];
-    let mut total = [0.0, 0.0];
+    let mut total = [0.0; 3];
     for (k, name) in names.iter().enumerate() {
-        let (h, s) = (
-            median(a.iter().map(|x| x[k]).collect()),
-            median(b.iter().map(|x| x[k]).collect()),
-        );
-        total[0] += h;
-        total[1] += s;
+        let m: Vec<f64> = runs
+            .iter()
+            .map(|r| median(r.iter().map(|x| x[k]).collect()))
+            .collect();
+        for (t, v) in total.iter_mut().zip(&m) {
+            *t += v;
+        }
         println!(
-            "{name:>9}: held {h:.4} s, sealed {s:.4} s, ratio {:.3}",
-            s / h
+            "{name:>9}: held {:.4} s, sealed Schur {:.4} s (ratio {:.3}), sealed whole {:.4} s (ratio {:.3})",
+            m[0],
+            m[1],
+            m[1] / m[0],
+            m[2],
+            m[2] / m[0]
         );
     }
     println!(
-        "iteration: held {:.4} s, sealed {:.4} s, ratio {:.3} (medians of {repeats}, alternating)",
+        "iteration: held {:.4} s, sealed Schur {:.4} s (ratio {:.3}), sealed whole {:.4} s (ratio {:.3}); medians of {repeats}, alternating",
         total[0],
         total[1],
-        total[1] / total[0]
+        total[1] / total[0],
+        total[2],
+        total[2] / total[0]
     );
 }

@@ -264,16 +264,10 @@ fn analyse<const N: usize>(
     } else {
         connectivity.iter().flat_map(block).collect()
     };
-    let transpose_of = |j: usize| -> Vec<u32> {
-        (col_ptr[j]..col_ptr[j + 1])
-            .map(|p| find(j, row_idx[p]))
-            .collect()
-    };
-    let transpose: Vec<u32> = if ne >= PARALLEL_THRESHOLD {
-        (0..n).into_par_iter().flat_map_iter(transpose_of).collect()
-    } else {
-        (0..n).flat_map(transpose_of).collect()
-    };
+    let transpose = crate::solve::symmetry::transpose_map(
+        faer::sparse::SymbolicSparseColMatRef::new_checked(n, n, &col_ptr, None, &row_idx),
+        ne >= PARALLEL_THRESHOLD,
+    );
     // blocks of BLOCK consecutive elements (neighbours in the mesh numbering, so a block's
     // writes stay in cache), coloured greedily: no two blocks of one colour share a free dof
     let mut colors: Vec<Vec<u32>> = Vec::new();
@@ -916,34 +910,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     /// Whether assembled values are symmetric to round-off, max|K − Kᵀ| ≤ tol · max|K| (tol 1e-10
     /// in f64, 1e-5 in f32: the test of [`Evaluation::is_symmetric`]), with the transpose map.
     fn values_symmetric(&self, vals: &[F]) -> bool {
-        let tol = crate::scalar::tolerance::<F>(1e-5, 1e-10);
-        let part = |(c, chunk): (usize, &[F])| -> (f64, f64) {
-            let base = c * 4096;
-            chunk
-                .iter()
-                .enumerate()
-                .fold((0.0f64, 0.0f64), |(kmax, dmax), (o, v)| {
-                    let t = vals[self.transpose[base + o] as usize];
-                    (
-                        kmax.max(v.as_f64().abs()),
-                        dmax.max((v.as_f64() - t.as_f64()).abs()),
-                    )
-                })
-        };
-        let merge = |a: (f64, f64), b: (f64, f64)| (a.0.max(b.0), a.1.max(b.1));
-        let (kmax, dmax) = if self.colors.is_empty() {
-            vals.chunks(4096)
-                .enumerate()
-                .map(part)
-                .fold((0.0, 0.0), merge)
-        } else {
-            vals.par_chunks(4096)
-                .enumerate()
-                .map(part)
-                .reduce(|| (0.0, 0.0), merge)
-        };
-        let asym = if kmax > 0.0 { dmax / kmax } else { 0.0 };
-        asym <= tol
+        crate::solve::symmetry::symmetric_values(vals, &self.transpose, !self.colors.is_empty())
     }
 
     /// R, K and q at the end of a step of length `dt` from the committed `history` (the

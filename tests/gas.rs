@@ -777,3 +777,192 @@ fn a_chamber_is_an_item_of_the_model_builder() {
     let two = pose().chamber(gas()).chamber(gas()).build().unwrap();
     assert_eq!(two.n(), built.n() + 1);
 }
+
+/// The bordered tangent factored by the Schur complement of its border is the bordered
+/// tangent factored whole (the default): on the sealed balloon uniformly stretched to s = 0.9 … 2.5
+/// (both sides of the pressure maximum, s ≈ 1.44; at s = 0.9 the membrane is compressed and
+/// the tangent has negative eigenvalues), at gas pressures off equilibrium, the same inertia
+/// and the same solution to 1e-9 relative; and the Schur route factors the structure's block
+/// alone (`Factorization::Schur`).
+#[test]
+fn the_schur_complement_factor_is_the_whole_bordered_factor() {
+    use dualfem::solve::linear::{Bordering, Factorization, LinearSolver};
+    let (sealed, _) = sealed_balloon(16, Isothermal::new(1.0332).unwrap(), 20.0);
+    let problem = sealed.problem();
+    let n = problem.n();
+    let reference = problem.positions(&vec![0.0; n], 0.0);
+    let free = &problem.dofs().free;
+    let mut seen = [false; 2];
+    for (stretch, pressure) in [
+        (0.9, 0.01),
+        (1.2, 0.03),
+        (1.4, 0.06),
+        (1.6, 0.065),
+        (2.5, 0.05),
+    ] {
+        let mut u: Vec<f64> = free
+            .iter()
+            .map(|&d| (stretch - 1.0) * reference[d])
+            .collect();
+        let mut unit = vec![0.0; n + 1];
+        unit[n] = 1.0;
+        u.push(pressure / sealed.pressure(0, &unit));
+        let ev = sealed.evaluate(&u, 1.0).unwrap();
+        let rhs: Vec<f64> = (0..=n).map(|i| 1.0 + wobble(i)).collect();
+        let mut schur = LinearSolver::new().with_bordering(Bordering::Schur);
+        let mut whole = LinearSolver::new();
+        let fs = schur.factor_tangent(&ev).unwrap();
+        let fw = whole.factor_tangent(&ev).unwrap();
+        assert_eq!(fs.kind(), Factorization::Schur, "at stretch {stretch}");
+        assert_eq!(fw.kind(), Factorization::Ldlt);
+        let (is, iw) = (fs.inertia.unwrap(), fw.inertia.unwrap());
+        assert_eq!(is, iw, "at stretch {stretch}");
+        seen[ev.negative_eigenvalues(is.negative).min(1)] = true;
+        let (xs, xw) = (fs.solve(&rhs).unwrap(), fw.solve(&rhs).unwrap());
+        let diff = max_abs(xs.iter().zip(&xw).map(|(a, b)| a - b));
+        assert!(
+            diff <= 1e-9 * max_abs(xw.iter().copied()),
+            "at stretch {stretch}: {diff}"
+        );
+    }
+    assert_eq!(
+        seen,
+        [true, true],
+        "states on both sides of the pressure maximum"
+    );
+}
+
+/// The gas's part of the sealed residual through the verification harness: on a balloon of
+/// three frusta, R_u = −p ∂V/∂u and R_π = −s (V(x) − V_gas(p_abs, n)), written here over dual
+/// numbers from the crate's frustum volume and follower load (the law's V_gas enters by its own
+/// derivative ∂V_gas/∂p, the chain rule of AD for a function given with its derivative),
+/// against the production evaluation less the structure's (the structure's kernels are checked
+/// by the harness in tests/verify.rs): residual and bordered tangent equal AD to 1e-10 and
+/// central differences to 1e-6, on 12 states sampled about an inflated sphere (stretch 1.5,
+/// each displacement ±0.3 cm, pressure ±30 %).
+#[test]
+fn the_gas_residual_and_its_tangent_pass_the_verification_harness() {
+    use dualfem::verify::{Check, States};
+    use num_dual::{DualSVec64, DualVec};
+    const N: usize = 7;
+    let law = Isothermal::new(1.0332).unwrap();
+    let (sealed, _) = sealed_balloon(3, law, 5.0);
+    let problem = sealed.problem();
+    let n = problem.n();
+    assert_eq!(n + 1, N, "three frusta: six free dofs and the pressure");
+    let lambda = 1.0;
+    let reference = problem.positions(&vec![0.0; n], 0.0);
+    let free = problem.dofs().free.clone();
+    let mut unit = vec![0.0; N];
+    unit[n] = 1.0;
+    let s = sealed.pressure(0, &unit);
+    let v0 = sealed.volume(0, &[0.0; N], 0.0);
+    let amount = 5.0 * v0 * lambda;
+    // the gas residual over dual numbers, from x = X + u at the free dofs
+    let gas = |w: SVector<DualSVec64<N>, N>| -> SVector<DualSVec64<N>, N> {
+        let mut x: Vec<DualSVec64<N>> = reference.iter().map(|&v| DualVec::from_re(v)).collect();
+        for (i, &d) in free.iter().enumerate() {
+            x[d] += w[i];
+        }
+        let p = w[n] * s;
+        let mut out = SVector::<DualSVec64<N>, N>::zeros();
+        let mut volume = DualVec::from_re(0.0);
+        for e in 0..3 {
+            let dofs = [2 * e, 2 * e + 1, 2 * e + 2, 2 * e + 3];
+            let xe = SVector::<DualSVec64<N>, 4>::from_fn(|i, _| x[dofs[i]]);
+            volume += frustum_volume::<f64, _>(&xe);
+            let q = axisym_load(1.0, &xe);
+            for (a, &d) in dofs.iter().enumerate() {
+                if let Some(i) = free.iter().position(|&f| f == d) {
+                    out[i] -= p * q[a];
+                }
+            }
+        }
+        let (v_gas, dv_dp, _) = Isothermal::new(1.0332)
+            .unwrap()
+            .volume(p.re + 1.0332, amount);
+        let v_gas = DualVec::new(v_gas, p.eps * dv_dp);
+        out[n] = -(volume - v_gas) * s;
+        out
+    };
+    // the production residual and tangent less the structure's
+    let production = |w: &SVector<f64, N>| {
+        let ev = sealed.evaluate(w.as_slice(), lambda).unwrap();
+        let es = problem.evaluate(&w.as_slice()[..n], lambda).unwrap();
+        let mut r = SVector::<f64, N>::from_column_slice(&ev.residual);
+        let mut k = nalgebra::SMatrix::<f64, N, N>::zeros();
+        for (tangent, sign) in [(&ev.tangent, 1.0), (&es.tangent, -1.0)] {
+            let t = tangent.as_ref();
+            for j in 0..t.ncols() {
+                for p in t.col_ptr()[j]..t.col_ptr()[j + 1] {
+                    k[(t.row_idx()[p], j)] += sign * t.val()[p];
+                }
+            }
+        }
+        for i in 0..n {
+            r[i] -= es.residual[i];
+        }
+        (r, k)
+    };
+    let mut centre = SVector::<f64, N>::zeros();
+    for (i, &d) in free.iter().enumerate() {
+        centre[i] = 0.5 * reference[d];
+    }
+    centre[n] = 0.04 / s;
+    let mut amplitude = SVector::<f64, N>::repeat(0.3);
+    amplitude[n] = 0.3 * centre[n];
+    let report = Check::residual(gas)
+        .name("sealed gas")
+        .candidate("production", production)
+        .states(States::perturb(centre, amplitude))
+        .count(12)
+        .run();
+    assert!(report.passed(), "{report}");
+}
+
+/// A prescribed displacement that ramps with λ on the chamber's surface (the balloon's pole
+/// pushed in along the axis) changes the volume and the gas's load with λ: the load vector is
+/// still −∂R/∂λ (central differences, 1e-6), for a sealed amount and for one pumped in.
+#[test]
+fn a_ramped_displacement_on_the_surface_enters_the_gas_load() {
+    use dualfem::gas::WithChambers;
+    let p = balloon::Params {
+        elements: 8,
+        ..balloon::Params::standard()
+    };
+    let mesh = balloon::meridian::<f64>(&p).unwrap();
+    for sealed_amount in [true, false] {
+        let gas = Chamber::new("gas", "all", Isothermal::new(1.0332).unwrap(), 6000.0).unwrap();
+        let gas = if sealed_amount { gas.sealed() } else { gas };
+        let sys = Model::builder(&mesh)
+            .membrane("skin", "all", Mooney::new(p.c1, p.c2).unwrap(), p.thickness)
+            .fix("axis", &[Dof::R])
+            .fix("end", &[Dof::Z])
+            .prescribe("axis", Dof::Z, -2.0)
+            .chamber(gas)
+            .build()
+            .unwrap();
+        let lambda = 0.6;
+        let u: Vec<f64> = sys
+            .rest_state(lambda)
+            .iter()
+            .enumerate()
+            .map(|(i, v)| v + 0.4 + 0.2 * wobble(i))
+            .collect();
+        let ev = sys.evaluate(&u, lambda).unwrap();
+        let h = 1e-6;
+        let (rp, rm) = (
+            sys.evaluate(&u, lambda + h).unwrap().residual,
+            sys.evaluate(&u, lambda - h).unwrap().residual,
+        );
+        let n = u.len();
+        let dq = max_abs((0..n).map(|i| ev.load[i] + (rp[i] - rm[i]) / (2.0 * h)));
+        let scale = max_abs(ev.load.iter().copied());
+        assert!(
+            dq <= 1e-6 * scale,
+            "sealed {sealed_amount}: {dq} of {scale}"
+        );
+        // the gas row's load is not zero: the pushed pole changes the volume with λ
+        assert!(ev.load[n - 1].abs() > 1e-3 * scale, "{}", ev.load[n - 1]);
+    }
+}

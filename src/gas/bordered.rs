@@ -11,9 +11,10 @@ use super::chamber::{ChamberError, Sealed};
 use super::pattern::{cell_dofs, Cells, Layout, NOWHERE};
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::scalar::Float;
+use crate::solve::symmetry::symmetric_values;
 use crate::solve::{Equilibrium, Evaluation};
 use faer::sparse::{SparseColMat, Triplet};
-use nalgebra::SVector;
+use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
 impl<F: Float> Equilibrium<F> for Sealed<F> {
@@ -51,6 +52,15 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
         let mut residual = ev.residual;
         let mut load = ev.load;
         let mut roundoff = ev.roundoff;
+        // the rate ẋ = ∂x/∂λ of each global dof that a prescribed displacement ramps with λ
+        let fixed = &self.problem.dofs().fixed;
+        let ramp: Option<Vec<F>> = fixed.iter().any(|&(_, v)| v != 0.0).then(|| {
+            let mut r = vec![F::zero(); equation.len()];
+            for &(d, v) in fixed {
+                r[d] = F::of(v);
+            }
+            r
+        });
         for (c, (chamber, &pi)) in self.chambers.iter().zip(pis).enumerate() {
             let s = chamber.scale;
             let p = s * pi;
@@ -63,30 +73,27 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
                 });
             }
             // the cells' load and stiffness at unit pressure, in parallel (column-major l)
-            let kernels: Vec<(Vec<F>, Vec<F>)> = match &chamber.cells {
-                Cells::Triangles(cells) => cells
-                    .par_iter()
-                    .map(|t| {
-                        let xe = SVector::<F, 9>::from_fn(|i, _| x[t[i]]);
-                        let (q, l) = triangle_load_and_stiffness(F::one(), &xe);
-                        (q.as_slice().to_vec(), l.as_slice().to_vec())
-                    })
-                    .collect(),
-                Cells::Frusta(cells) => cells
-                    .par_iter()
-                    .map(|f| {
-                        let xe = SVector::<F, 4>::from_fn(|i, _| x[f[i]]);
-                        let (q, l) = axisym_load_and_stiffness(F::one(), &xe);
-                        (q.as_slice().to_vec(), l.as_slice().to_vec())
-                    })
-                    .collect(),
+            let (size, qs, ls) = match &chamber.cells {
+                Cells::Triangles(cells) => unit_kernels(cells, |t: &[usize; 9]| {
+                    let xe = SVector::<F, 9>::from_fn(|i, _| x[t[i]]);
+                    triangle_load_and_stiffness(F::one(), &xe)
+                }),
+                Cells::Frusta(cells) => unit_kernels(cells, |f: &[usize; 4]| {
+                    let xe = SVector::<F, 4>::from_fn(|i, _| x[f[i]]);
+                    axisym_load_and_stiffness(F::one(), &xe)
+                }),
             };
             // g = ∂V/∂u at the free unknowns, −p ∂²V/∂u² into the structure's block
             let mut g = vec![F::zero(); n];
             let places = &layout.cell_entries[c];
             let mut at = 0;
-            for (dofs, (q, l)) in cell_dofs(&chamber.cells).zip(&kernels) {
-                let size = dofs.len();
+            let kernels = qs.chunks(size).zip(ls.chunks(size * size));
+            // ∂V/∂λ = gᵀẋ over the ramped dofs
+            let mut dv_dlambda = F::zero();
+            for (dofs, (q, l)) in cell_dofs(&chamber.cells).zip(kernels) {
+                if let Some(rate) = &ramp {
+                    ramp_terms(dofs, q, l, equation, rate, p, &mut load, &mut dv_dlambda);
+                }
                 for (a, &da) in dofs.iter().enumerate() {
                     if let Some(i) = equation[da] {
                         g[i] += q[a];
@@ -128,12 +135,15 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
             } else {
                 chamber.chamber.amount
             };
-            // q = −∂R/∂λ of R_π = −s (V − V_gas(p, λ n₁))
-            load.push(-s * F::of(dv_dn * dn_dlambda));
+            // q = −∂R/∂λ of R_π = −s (V(x(λ)) − V_gas(p, λ n₁))
+            load.push(s * dv_dlambda - s * F::of(dv_dn * dn_dlambda));
             roundoff += crate::scalar::epsilon::<F>() * (s * volume).as_f64().abs();
         }
         let size = n + m;
+        let symmetric = std::cell::OnceCell::new();
         let tangent = if extra.is_empty() {
+            // the test of Evaluation::is_symmetric by the layout's transpose map, in one pass
+            let _ = symmetric.set(symmetric_values(&vals, &layout.transpose, layout.parallel));
             SparseColMat::new(layout.symbolic.clone(), vals)
         } else {
             debug_assert!(layout.incomplete);
@@ -152,12 +162,59 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
             energy: ev.energy,
             roundoff,
             internal_magnitude: ev.internal_magnitude,
-            symmetric: std::cell::OnceCell::new(),
+            symmetric,
             bordered: m,
         })
     }
 
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         self.metric.as_ref()
+    }
+}
+
+/// Each cell's load q (D entries) and load stiffness l (D × D, column-major) at unit pressure,
+/// computed in parallel into two flat arrays: (D, q's, l's).
+fn unit_kernels<F: Float, const D: usize>(
+    cells: &[[usize; D]],
+    kernel: impl Fn(&[usize; D]) -> (SVector<F, D>, SMatrix<F, D, D>) + Sync,
+) -> (usize, Vec<F>, Vec<F>) {
+    let mut qs = vec![F::zero(); cells.len() * D];
+    let mut ls = vec![F::zero(); cells.len() * D * D];
+    qs.par_chunks_mut(D)
+        .zip(ls.par_chunks_mut(D * D))
+        .zip(cells.par_iter())
+        .for_each(|((q, l), cell)| {
+            let (qe, le) = kernel(cell);
+            q.copy_from_slice(qe.as_slice());
+            l.copy_from_slice(le.as_slice());
+        });
+    (D, qs, ls)
+}
+
+/// A cell's share of the path load where prescribed displacements ramp with λ (rate ẋ at the
+/// fixed dofs): R_u = −p q(x) gives −∂R_u/∂λ = p (∂q/∂x) ẋ at the free rows, and V(x) gives
+/// ∂V/∂λ = qᵀẋ (q = ∂V/∂x, the load at unit pressure).
+#[allow(clippy::too_many_arguments)]
+fn ramp_terms<F: Float>(
+    dofs: &[usize],
+    q: &[F],
+    l: &[F],
+    equation: &[Option<usize>],
+    rate: &[F],
+    p: F,
+    load: &mut [F],
+    dv_dlambda: &mut F,
+) {
+    let size = dofs.len();
+    for (b, &db) in dofs.iter().enumerate() {
+        if equation[db].is_some() || rate[db] == F::zero() {
+            continue;
+        }
+        *dv_dlambda += q[b] * rate[db];
+        for (a, &da) in dofs.iter().enumerate() {
+            if let Some(i) = equation[da] {
+                load[i] += p * l[a + size * b] * rate[db];
+            }
+        }
     }
 }

@@ -2,6 +2,7 @@
 //! once per sparsity pattern of the structure's tangent: the copied structure's columns with
 //! their border rows, the border columns, and the place of each entry of each chamber cell's
 //! load stiffness.
+use crate::solve::symmetry::transpose_map;
 use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
 use std::sync::{Arc, Mutex};
 
@@ -10,6 +11,9 @@ pub(super) enum Cells {
     Triangles(Vec<[usize; 9]>),
     Frusta(Vec<[usize; 4]>),
 }
+
+/// From this many stored entries the symmetry test of a bordered tangent runs in parallel.
+const PARALLEL_ENTRIES: usize = 100_000;
 
 /// Marks a cell entry whose (i, j) is not in the structure's pattern (or a fixed dof).
 pub(super) const NOWHERE: usize = usize::MAX;
@@ -31,6 +35,10 @@ pub(super) struct Layout {
     pub(super) cell_entries: Vec<Vec<usize>>,
     /// Whether some free entry of a cell is missing from the structure's pattern.
     pub(super) incomplete: bool,
+    /// The position of each entry's transpose (the symmetry test).
+    pub(super) transpose: Vec<u32>,
+    /// Whether the symmetry test runs in parallel chunks (a large pattern).
+    pub(super) parallel: bool,
 }
 
 /// The layout of the pattern last seen, made on first use.
@@ -137,9 +145,13 @@ impl Layout {
             })
             .collect();
         let size = n + m;
+        let symbolic = SymbolicSparseColMat::new_checked(size, size, col_ptr.clone(), None, rows);
+        let parallel = symbolic.row_idx().len() >= PARALLEL_ENTRIES;
         Layout {
             key: (n, ri.len()),
-            symbolic: SymbolicSparseColMat::new_checked(size, size, col_ptr.clone(), None, rows),
+            transpose: transpose_map(symbolic.as_ref(), parallel),
+            parallel,
+            symbolic,
             col_ptr,
             structural,
             surface,

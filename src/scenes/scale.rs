@@ -264,7 +264,9 @@ pub fn measure(
     let mut solve_s = f64::INFINITY;
     for _ in 0..repeats.clamp(1, 2) {
         let t = Instant::now();
-        let f = lin.factor(ev.tangent.as_ref(), sym).map_err(solve_error)?;
+        let f = lin
+            .factor_bordered(ev.tangent.as_ref(), sym, ev.bordered)
+            .map_err(solve_error)?;
         factor_s = factor_s.min(t.elapsed().as_secs_f64());
         let (x, s) = best(repeats, || f.solve(&minus_r));
         x.map_err(solve_error)?;

@@ -219,12 +219,10 @@ fn controlled<F: Float, S: Equilibrium<F>>(
                     },
                 );
             }
-            let solved = lin
-                .factor(ev.tangent.as_ref(), ev.is_symmetric())
-                .and_then(|f| {
-                    let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
-                    Ok((f.solve(&minus_r)?, f.solve(&ev.load)?))
-                });
+            let solved = lin.factor_tangent(&ev).and_then(|f| {
+                let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
+                Ok((f.solve(&minus_r)?, f.solve(&ev.load)?))
+            });
             let (a, b) = match solved {
                 Ok(ab) => ab,
                 Err(e) => return fail(path, SolveError::Linear(e)),

@@ -5,6 +5,7 @@ pub mod error;
 pub mod linear;
 pub mod newton;
 pub mod path;
+pub(crate) mod symmetry;
 pub mod time;
 
 pub use control::{combination_control_from, displacement_control, FdJacobian, Undamped};

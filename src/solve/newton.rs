@@ -178,9 +178,9 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
                 // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
                 // (near-)singular matrix, where the problem has a metric to damp with
                 let factored = if sym && sys.metric().is_some() {
-                    lin.factor_symmetric(k.as_ref())
+                    lin.factor_symmetric_bordered(k.as_ref(), ev.bordered)
                 } else {
-                    lin.factor(k.as_ref(), sym)
+                    lin.factor_bordered(k.as_ref(), sym, ev.bordered)
                 };
                 factored.and_then(|f| {
                     let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
@@ -272,7 +272,7 @@ pub fn inertia<F: Float>(lin: &mut LinearSolver, ev: &Evaluation<F>) -> Option<I
     if !ev.is_symmetric() {
         return None;
     }
-    lin.factor(k.as_ref(), true)
+    lin.factor_bordered(k.as_ref(), true, ev.bordered)
         .ok()
         .and_then(|f| f.inertia)
         .map(|i| Inertia {

@@ -137,10 +137,7 @@ fn load_steps<F: Float, S: Equilibrium<F>>(
     for &lambda in load_factors {
         let mut guess = u.clone();
         if let Some(ev) = &last {
-            if let Ok(v) = lin
-                .factor(ev.tangent.as_ref(), ev.is_symmetric())
-                .and_then(|f| f.solve(&ev.load))
-            {
+            if let Ok(v) = lin.factor_tangent(ev).and_then(|f| f.solve(&ev.load)) {
                 let dl = lambda - lambda_prev;
                 let trial: Vec<F> = u.iter().zip(&v).map(|(a, b)| *a + *b * dl).collect();
                 // a predictor that overflows is dropped (Newton starts from the last state)
@@ -231,7 +228,7 @@ fn path_tangent<F: Float>(
     psi: F,
     prev: Option<&Tangent<F>>,
 ) -> Result<(Tangent<F>, Option<usize>), LinearError> {
-    let f = lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
+    let f = lin.factor_tangent(ev)?;
     let neg = f.inertia.map(|i| ev.negative_eigenvalues(i.negative));
     let v = f.solve(&ev.load)?;
     let len = (dot(&v, &v) + psi * psi).sqrt();
@@ -286,7 +283,7 @@ fn corrector<F: Float, S: Equilibrium<F>>(
             // converged, or stagnant at round-off just above the tolerance
             return Ok((uk, lk, it, ev));
         }
-        let f = lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
+        let f = lin.factor_tangent(&ev)?;
         let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
         let a = f.solve(&minus_r)?;
         let b = f.solve(&ev.load)?;
@@ -679,7 +676,7 @@ pub fn load_reversal<F: Float, S: Equilibrium<F>>(
             Ok(ev) => ev,
             Err(e) => return fail(path, SolveError::Model(e)),
         };
-        let f = match lin.factor(ev.tangent.as_ref(), true) {
+        let f = match lin.factor_bordered(ev.tangent.as_ref(), true, ev.bordered) {
             Ok(f) => f,
             Err(e) => return fail(path, SolveError::Linear(e)),
         };

@@ -665,7 +665,7 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
             .evaluate_step(u, F::of(lambda), history, F::of(dt))
             .map_err(SolveError::Model)?;
         super::error::check_finite(&ev, F::of(lambda))?;
-        let f = self.lin.factor(ev.tangent.as_ref(), ev.is_symmetric())?;
+        let f = self.lin.factor_tangent(&ev)?;
         let neg = f.inertia.map(|i| ev.negative_eigenvalues(i.negative));
         let minus_r: Vec<F> = match offset {
             Some(r0) => ev.residual.iter().zip(r0).map(|(x, y)| *y - *x).collect(),

@@ -90,9 +90,7 @@ fn first_jump<F: Float, S: Equilibrium<F>>(sys: &S, path: &Path<F>) -> Option<(u
     let mut prev: (Vec<F>, F) = (vec![F::zero(); sys.n()], F::zero());
     for (k, s) in path.steps.iter().enumerate() {
         let ev = sys.evaluate(&prev.0, prev.1).ok()?;
-        let v = lin
-            .factor(ev.tangent.as_ref(), ev.is_symmetric())
-            .and_then(|f| f.solve(&ev.load));
+        let v = lin.factor_tangent(&ev).and_then(|f| f.solve(&ev.load));
         if let (Ok(v), true) = (v, k > 0) {
             let dl = (s.lambda - prev.1).as_f64();
             let pred = dl.abs() * v.iter().map(|x| x.as_f64().powi(2)).sum::<f64>().sqrt();

@@ -1,0 +1,588 @@
+//! Sparse linear solves of the tangent system, on faer.
+//!
+//! The symbolic factorisations are computed once per sparsity pattern and reused across Newton
+//! iterations and path steps (a solver that meets a different pattern analyses it afresh). A
+//! symmetric tangent (the assembled follower-pressure stiffness is symmetric when the boundary is
+//! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`]: AMD, or METIS's
+//! nested dissection for large systems),
+//! simplicial or supernodal as faer judges from the flop count, in parallel (rayon) for large
+//! systems. Its diagonal D gives the tangent's inertia — the number of negative pivots is the
+//! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
+//! non-symmetric tangent, or one whose L D Lᵀ meets a zero pivot, falls back to sparse LU with
+//! partial pivoting, unless the caller asks for the symmetric factorisation only
+//! ([`LinearSolver::factor_symmetric`]: Newton's damped start prefers K + μG to an LU of a
+//! singular K).
+//!
+//! A tangent bordered by extra unknowns at its end (a sealed gas chamber's pressure, see
+//! [`crate::gas`]) is factored whole, or by block elimination ([`Bordering::Schur`]): the
+//! structure's block on its own, the border through its Schur complement
+//! ([`LinearSolver::factor_bordered`]).
+mod metis;
+mod schur;
+
+use crate::scalar::Float;
+use faer::dyn_stack::{MemBuffer, MemStack};
+use faer::linalg::cholesky::ldlt::factor::LdltRegularization;
+use faer::linalg::solvers::Solve;
+use faer::sparse::linalg::cholesky::{
+    factorize_symbolic_cholesky, CholeskySymbolicParams, LdltRef, SymbolicCholesky,
+    SymbolicCholeskyRaw, SymmetricOrdering,
+};
+use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
+use faer::sparse::linalg::SupernodalThreshold;
+use faer::sparse::SparseColMatRef;
+use faer::{Conj, MatMut, Par, Side};
+use metis::metis_order;
+
+/// Systems with at least this many equations are factored and solved in parallel.
+const PARALLEL_MIN: usize = 20_000;
+
+/// Below this many equations [`Storage::Auto`] factors column by column.
+const SUPERNODAL_MIN: usize = 1000;
+
+/// From this many equations [`Ordering::Auto`] orders by METIS instead of AMD.
+const METIS_MIN: usize = 50_000;
+
+/// Fill-reducing ordering of the symmetric factorisation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Ordering {
+    /// AMD below 50 000 equations, METIS from there on (fewer factor entries on large meshes:
+    /// −23 % at 119 k dofs on the issue-9 membrane; at small sizes AMD's fill is lower).
+    #[default]
+    Auto,
+    /// Approximate minimum degree (faer's AMD).
+    Amd,
+    /// The equation numbering as it is (for a mesh numbered row by row: a band).
+    Natural,
+    /// METIS's nested dissection on the node graph (faer has no graph partitioner).
+    Metis,
+}
+
+/// How a tangent with border rows and columns ([`LinearSolver::factor_bordered`]) is factored.
+///
+/// Measured on the issue-9 membrane sealed at 140 × 140 cells (57 963 unknowns, one border;
+/// `examples/sealed_scale`, three runs on 2 cores under load 1.7–1.9): the factorisation costs
+/// 1.02–1.16× the structure's factored whole and 1.15–1.19× by the Schur complement — the
+/// dense border row adds little fill, and the Schur route's extra solve costs about as much.
+/// Whole is the default; the Schur route keeps the structure's block and its factor apart (a
+/// factor that could be reused while only the border changes).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Bordering {
+    /// The bordered matrix factored as any other (its dense border rows join the supernodes
+    /// below them).
+    #[default]
+    Whole,
+    /// The structure's block by L D Lᵀ on its own pattern, the border by block elimination
+    /// through its dense Schur complement S = C − BᵀA⁻¹B (m extra solves per factorisation
+    /// for m border columns, none per solve); inertia In(A) + In(S) (Haynsworth). The whole
+    /// bordered matrix where the block is singular to round-off or the matrix is not
+    /// symmetric.
+    Schur,
+}
+
+/// Linear-algebra failures.
+#[derive(Debug, Clone, thiserror::Error)]
+pub enum LinearError {
+    /// The tangent is singular to working precision (LU found no usable pivot, or the solution
+    /// is not finite).
+    #[error("singular tangent matrix ({n} equations): the model is unconstrained or at a critical point")]
+    Singular { n: usize },
+    /// The matrix or the right-hand side holds a NaN or an infinity (`what` says which, `index`
+    /// the first equation where it sits): a non-finite input reached the model — a NaN
+    /// pressure, load, material constant or displacement — or the state overflowed. Detected
+    /// before factorisation; not a singular matrix.
+    #[error("non-finite entry in the {what} at equation {index} (a NaN or infinite input reached the model)")]
+    NonFinite { what: &'static str, index: usize },
+    /// faer reported a structural or allocation error.
+    #[error("sparse factorisation failed: {0}")]
+    Faer(String),
+}
+
+/// [`LinearError::NonFinite`] at the first column of `k` holding a NaN or an infinity.
+fn check_matrix<F: Float>(k: SparseColMatRef<'_, usize, F>) -> Result<(), LinearError> {
+    let (cp, vals) = (k.col_ptr(), k.val());
+    match vals.iter().position(|v| !v.is_finite()) {
+        None => Ok(()),
+        Some(p) => Err(LinearError::NonFinite {
+            what: "matrix",
+            // the column holding value p: the last j with col_ptr[j] ≤ p
+            index: cp.partition_point(|&c| c <= p).saturating_sub(1),
+        }),
+    }
+}
+
+/// The inertia of a symmetric tangent: counts of negative and zero pivots of L D Lᵀ.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Inertia {
+    /// Number of negative eigenvalues.
+    pub negative: usize,
+    /// Number of pivots that are zero to round-off (|d| ≤ 1e-13·max|d| in f64).
+    pub zero: usize,
+}
+
+/// Which factorisation a solve used.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Factorization {
+    /// L D Lᵀ of a symmetric tangent (inertia known).
+    Ldlt,
+    /// LU with partial pivoting (non-symmetric or LDLᵀ broke down; inertia unknown).
+    Lu,
+    /// L D Lᵀ of the structure's block and the dense Schur complement of its border (inertia
+    /// known).
+    Schur,
+}
+
+enum Factor<F: Float> {
+    Ldlt(Vec<F>),
+    Schur(Box<schur::Schur<F>>),
+    // boxed: faer's LU is large beside the L D Lᵀ values
+    Lu(Box<Lu<usize, F>>),
+}
+
+/// A factored tangent, ready for any number of right-hand sides.
+pub struct Factored<'a, F: Float> {
+    solver: &'a LinearSolver,
+    factor: Factor<F>,
+    /// Inertia when the factorisation was L D Lᵀ.
+    pub inertia: Option<Inertia>,
+    n: usize,
+    /// The factored matrix itself, for the backward-error check of each solve.
+    matrix: SparseColMatRef<'a, usize, F>,
+}
+
+/// Storage of the L D Lᵀ factor: faer's choice from the flop count, or forced.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Storage {
+    /// Supernodal where the factor is dense enough to pay for blocks (faer's flop-count test),
+    /// simplicial below a thousand equations.
+    #[default]
+    Auto,
+    /// Column by column.
+    Simplicial,
+    /// Dense blocks of columns with the same pattern.
+    Supernodal,
+}
+
+/// Reusable symbolic factorisations for one sparsity pattern.
+#[derive(Default)]
+pub struct LinearSolver {
+    ordering: Ordering,
+    storage: Storage,
+    bordering: Bordering,
+    /// (n, nnz) of the analysed pattern and its symbolic L D Lᵀ.
+    ldlt: Option<(Key, SymbolicCholesky<usize>)>,
+    lu: Option<(Key, SymbolicLu<usize>)>,
+    /// The structure's block of a bordered pattern, with its own symbolic L D Lᵀ.
+    block: Option<schur::Block>,
+}
+
+/// (equations, stored entries) of a pattern: what tells a solver that the pattern changed.
+type Key = (usize, usize);
+
+/// What the symbolic L D Lᵀ analysis found.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SymbolicInfo {
+    /// Stored entries of L.
+    pub factor_nnz: usize,
+    /// Whether faer chose the supernodal (blocked) factorisation.
+    pub supernodal: bool,
+}
+
+fn parallelism(n: usize) -> Par {
+    if n >= PARALLEL_MIN && rayon::current_num_threads() > 1 {
+        Par::rayon(0)
+    } else {
+        Par::Seq
+    }
+}
+
+fn key<F>(k: SparseColMatRef<'_, usize, F>) -> Key {
+    (k.nrows(), k.row_idx().len())
+}
+
+impl LinearSolver {
+    /// A solver with no symbolic analysis yet (made on first use), [`Ordering::Auto`].
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// A solver with the given fill-reducing ordering.
+    pub fn with_ordering(ordering: Ordering) -> Self {
+        Self {
+            ordering,
+            ..Self::default()
+        }
+    }
+
+    /// A solver with the given ordering and factor storage.
+    pub fn with_options(ordering: Ordering, storage: Storage) -> Self {
+        Self {
+            ordering,
+            storage,
+            ..Self::default()
+        }
+    }
+
+    /// The same solver with the bordered tangents factored as `bordering` says.
+    pub fn with_bordering(self, bordering: Bordering) -> Self {
+        Self { bordering, ..self }
+    }
+
+    /// Factor `k`; `symmetric` says whether L D Lᵀ may be tried (LU if not, or if it breaks down).
+    /// A NaN or infinite entry is [`LinearError::NonFinite`], found before factorisation.
+    pub fn factor<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+        symmetric: bool,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        self.factor_bordered(k, symmetric, 0)
+    }
+
+    /// Factor the tangent of an evaluation with its border ([`Evaluation::bordered`]) as the
+    /// solver's [`Bordering`] says.
+    ///
+    /// [`Evaluation::bordered`]: crate::solve::Evaluation::bordered
+    pub fn factor_tangent<'a, F: Float>(
+        &'a mut self,
+        ev: &'a crate::solve::Evaluation<F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        self.factor_bordered(ev.tangent.as_ref(), ev.is_symmetric(), ev.bordered)
+    }
+
+    /// Factor `k` whose last `border` rows and columns border the structure's block
+    /// ([`Bordering`]); as [`LinearSolver::factor`] otherwise.
+    pub fn factor_bordered<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+        symmetric: bool,
+        border: usize,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        check_matrix(k)?;
+        if symmetric {
+            if let Some((factor, inertia)) = self.try_symmetric(k, border)? {
+                return Ok(self.factored(k, factor, Some(inertia)));
+            }
+        }
+        self.lu(k)
+    }
+
+    /// Factor a symmetric `k` by L D Lᵀ only: a zero pivot is reported as
+    /// [`LinearError::Singular`] instead of falling back to LU.
+    pub fn factor_symmetric<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        self.factor_symmetric_bordered(k, 0)
+    }
+
+    /// [`LinearSolver::factor_symmetric`] of a bordered `k` ([`LinearSolver::factor_bordered`]).
+    pub fn factor_symmetric_bordered<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+        border: usize,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        check_matrix(k)?;
+        match self.try_symmetric(k, border)? {
+            Some((factor, inertia)) => Ok(self.factored(k, factor, Some(inertia))),
+            None => Err(LinearError::Singular { n: k.nrows() }),
+        }
+    }
+
+    /// The symmetric factorisation of `k`: by the Schur complement of its border if it has
+    /// one, whole if not or where that fails; None at a zero pivot.
+    fn try_symmetric<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+        border: usize,
+    ) -> Result<Option<(Factor<F>, Inertia)>, LinearError> {
+        if let Some(s) = self.schur_if_bordered(k, border)? {
+            let inertia = s.inertia;
+            return Ok(Some((Factor::Schur(Box::new(s)), inertia)));
+        }
+        Ok(self
+            .try_ldlt(k)?
+            .map(|(values, inertia)| (Factor::Ldlt(values), inertia)))
+    }
+
+    fn factored<'a, F: Float>(
+        &'a self,
+        k: SparseColMatRef<'a, usize, F>,
+        factor: Factor<F>,
+        inertia: Option<Inertia>,
+    ) -> Factored<'a, F> {
+        Factored {
+            solver: self,
+            factor,
+            inertia,
+            n: k.nrows(),
+            matrix: k,
+        }
+    }
+
+    fn schur_if_bordered<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+        border: usize,
+    ) -> Result<Option<schur::Schur<F>>, LinearError> {
+        if border == 0 || border >= k.nrows() || self.bordering != Bordering::Schur {
+            return Ok(None);
+        }
+        self.try_schur(k, border)
+    }
+
+    /// The symbolic L D Lᵀ analysis of `k`'s pattern (made now if not yet).
+    pub fn analyse<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<SymbolicInfo, LinearError> {
+        let sym = self.symbolic_ldlt(k)?;
+        Ok(SymbolicInfo {
+            factor_nnz: sym.len_val(),
+            supernodal: matches!(sym.raw(), SymbolicCholeskyRaw::Supernodal(_)),
+        })
+    }
+
+    fn lu<'a, F: Float>(
+        &'a mut self,
+        k: SparseColMatRef<'a, usize, F>,
+    ) -> Result<Factored<'a, F>, LinearError> {
+        let n = k.nrows();
+        if self.lu.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            let s = SymbolicLu::try_new(k.symbolic())
+                .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
+            self.lu = Some((key(k), s));
+        }
+        let symbolic = self.lu.as_ref().expect("set above").1.clone();
+        let lu = Lu::try_new_with_symbolic(symbolic, k).map_err(|_| LinearError::Singular { n })?;
+        Ok(Factored {
+            solver: self,
+            factor: Factor::Lu(Box::new(lu)),
+            inertia: None,
+            n,
+            matrix: k,
+        })
+    }
+
+    fn symbolic_ldlt<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<&SymbolicCholesky<usize>, LinearError> {
+        analyse_ldlt(&mut self.ldlt, self.ordering, self.storage, k)
+    }
+
+    fn try_ldlt<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
+        let sym = self.symbolic_ldlt(k)?;
+        numeric_ldlt(sym, k)
+    }
+}
+
+/// The symbolic L D Lᵀ of `k`'s pattern, kept in `slot` (made afresh when the pattern changed).
+fn analyse_ldlt<'s, F: Float>(
+    slot: &'s mut Option<(Key, SymbolicCholesky<usize>)>,
+    ordering: Ordering,
+    storage: Storage,
+    k: SparseColMatRef<'_, usize, F>,
+) -> Result<&'s SymbolicCholesky<usize>, LinearError> {
+    if slot.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+        // the natural and METIS orders as explicit permutations (faer's `Identity` skips
+        // the step that reads only the `side` triangle of a full symmetric matrix)
+        let chosen = match ordering {
+            Ordering::Auto if k.nrows() >= METIS_MIN => Ordering::Metis,
+            Ordering::Auto => Ordering::Amd,
+            other => other,
+        };
+        let fwd: Vec<usize> = match chosen {
+            Ordering::Natural => (0..k.nrows()).collect(),
+            Ordering::Metis => metis_order(k.symbolic())?,
+            Ordering::Amd | Ordering::Auto => Vec::new(),
+        };
+        let mut inv = vec![0usize; fwd.len()];
+        for (new, &old) in fwd.iter().enumerate() {
+            inv[old] = new;
+        }
+        let ordering = match chosen {
+            Ordering::Amd | Ordering::Auto => SymmetricOrdering::Amd,
+            _ => SymmetricOrdering::Custom(faer::perm::PermRef::new_checked(&fwd, &inv, k.nrows())),
+        };
+        let params = CholeskySymbolicParams {
+            supernodal_flop_ratio_threshold: match storage {
+                // small systems: the blocked factorisation's set-up costs more than it saves
+                Storage::Auto if k.nrows() < SUPERNODAL_MIN => {
+                    SupernodalThreshold::FORCE_SIMPLICIAL
+                }
+                Storage::Auto => SupernodalThreshold::AUTO,
+                Storage::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
+                Storage::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
+            },
+            ..Default::default()
+        };
+        let s = factorize_symbolic_cholesky(k.symbolic(), Side::Upper, ordering, params)
+            .map_err(|e| LinearError::Faer(format!("{e:?}")))?;
+        *slot = Some((key(k), s));
+    }
+    Ok(&slot.as_ref().expect("set above").1)
+}
+
+/// The numeric L D Lᵀ of `k` on its symbolic factor, with the inertia; None at a zero pivot.
+fn numeric_ldlt<F: Float>(
+    sym: &SymbolicCholesky<usize>,
+    k: SparseColMatRef<'_, usize, F>,
+) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
+    let n = k.nrows();
+    let mut values = Vec::new();
+    values.try_reserve_exact(sym.len_val()).map_err(|_| {
+        LinearError::Faer(format!("no memory for {} factor entries", sym.len_val()))
+    })?;
+    values.resize(sym.len_val(), F::zero());
+    let par = parallelism(n);
+    let req = sym.factorize_numeric_ldlt_scratch::<F>(par, Default::default());
+    let mut buf = MemBuffer::try_new(req)
+        .map_err(|_| LinearError::Faer("no memory for the factorisation workspace".into()))?;
+    let res = sym.factorize_numeric_ldlt(
+        &mut values,
+        k,
+        Side::Upper,
+        LdltRegularization::default(),
+        par,
+        MemStack::new(&mut buf),
+        Default::default(),
+    );
+    drop(buf);
+    if res.is_err() {
+        return Ok(None);
+    }
+    let d: Vec<f64> = match sym.raw() {
+        // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
+        SymbolicCholeskyRaw::Simplicial(s) => {
+            let col_ptr = s.col_ptr();
+            (0..n).map(|j| values[col_ptr[j]].as_f64()).collect()
+        }
+        // supernodal storage: supernode s is a column-major block of (pattern + width) rows
+        // and `width` columns whose square top holds L's unit diagonal block with D on it
+        SymbolicCholeskyRaw::Supernodal(s) => {
+            let (begin, end) = (s.supernode_begin(), s.supernode_end());
+            let val_ptr = s.col_ptr_for_val();
+            let mut d = Vec::with_capacity(n);
+            for sn in 0..s.n_supernodes() {
+                let width = end[sn] - begin[sn];
+                let rows = (val_ptr[sn + 1] - val_ptr[sn]) / width.max(1);
+                for jj in 0..width {
+                    d.push(values[val_ptr[sn] + jj * rows + jj].as_f64());
+                }
+            }
+            d
+        }
+    };
+    let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !dmax.is_finite() {
+        return Ok(None);
+    }
+    let eps = crate::scalar::tolerance::<F>(1e-6, 1e-13) * dmax;
+    let zero = d.iter().filter(|x| x.abs() <= eps).count();
+    if zero > 0 {
+        // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
+        return Ok(None);
+    }
+    let negative = d.iter().filter(|x| **x < 0.0).count();
+    Ok(Some((values, Inertia { negative, zero })))
+}
+
+impl<F: Float> Factored<'_, F> {
+    /// Which factorisation this is.
+    pub fn kind(&self) -> Factorization {
+        match self.factor {
+            Factor::Ldlt(_) => Factorization::Ldlt,
+            Factor::Lu(_) => Factorization::Lu,
+            Factor::Schur(_) => Factorization::Schur,
+        }
+    }
+
+    /// Solve K x = b in place (b overwritten by x); errors if the result is not finite or does not
+    /// satisfy the system (LU of an exactly singular matrix returns finite garbage: the backward
+    /// error |K x − b| / (|K|∞|x| + |b|) tells, checked against 1e-8 in f64, 1e-3 in f32).
+    pub fn solve_in_place(&self, b: &mut [F]) -> Result<(), LinearError> {
+        let n = self.n;
+        if let Some(index) = b.iter().position(|v| !v.is_finite()) {
+            return Err(LinearError::NonFinite {
+                what: "right-hand side",
+                index,
+            });
+        }
+        let rhs = b.to_vec();
+        self.apply(b);
+        // block elimination loses digits where the structure's block is ill-conditioned (near
+        // a pressure maximum, which the border makes regular): up to two steps of refinement
+        let refinements = if matches!(self.factor, Factor::Schur(_)) {
+            2
+        } else {
+            0
+        };
+        for step in 0..=refinements {
+            if !b.iter().all(|x| x.is_finite()) {
+                break;
+            }
+            let (residual, small) = self.backward_error(&rhs, b);
+            if small {
+                return Ok(());
+            }
+            if step < refinements {
+                let mut d: Vec<F> = residual.into_iter().map(F::of).collect();
+                self.apply(&mut d);
+                b.iter_mut().zip(&d).for_each(|(x, dx)| *x += *dx);
+            }
+        }
+        Err(LinearError::Singular { n })
+    }
+
+    /// x = K⁻¹b in place by the factor, unchecked.
+    fn apply(&self, b: &mut [F]) {
+        let n = self.n;
+        match &self.factor {
+            Factor::Ldlt(values) => {
+                let sym = &self.solver.ldlt.as_ref().expect("factored").1;
+                let par = parallelism(n);
+                let req = sym.solve_in_place_scratch::<F>(1, par);
+                let mut buf = MemBuffer::new(req);
+                LdltRef::new(sym, values).solve_in_place_with_conj(
+                    Conj::No,
+                    MatMut::from_column_major_slice_mut(b, n, 1),
+                    par,
+                    MemStack::new(&mut buf),
+                );
+            }
+            Factor::Lu(lu) => lu.solve_in_place(MatMut::from_column_major_slice_mut(b, n, 1)),
+            Factor::Schur(s) => s.solve_in_place(self.solver, b),
+        }
+    }
+
+    /// The residual b − K x (in f64) and whether the backward error |K x − b| / (|K|∞|x|√n + |b|)
+    /// is below 1e-8 (f64) or 1e-3 (f32).
+    fn backward_error(&self, rhs: &[F], x: &[F]) -> (Vec<f64>, bool) {
+        let (n, k) = (self.n, self.matrix);
+        let mut r = rhs.iter().map(|v| v.as_f64()).collect::<Vec<f64>>();
+        let mut kmax = 0.0f64;
+        for j in 0..n {
+            for p in k.col_ptr()[j]..k.col_ptr()[j + 1] {
+                let v = k.val()[p].as_f64();
+                kmax = kmax.max(v.abs());
+                r[k.row_idx()[p]] -= v * x[j].as_f64();
+            }
+        }
+        let err = r.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+        let xmax = x.iter().fold(0.0f64, |m, v| m.max(v.as_f64().abs()));
+        let bmax = rhs.iter().fold(0.0f64, |m, v| m.max(v.as_f64().abs()));
+        let tol = crate::scalar::tolerance::<F>(1e-3, 1e-8);
+        let small = err <= tol * (kmax * xmax * (n as f64).sqrt() + bmax);
+        (r, small)
+    }
+
+    /// Solve K x = b, returning x.
+    pub fn solve(&self, b: &[F]) -> Result<Vec<F>, LinearError> {
+        let mut x = b.to_vec();
+        self.solve_in_place(&mut x)?;
+        Ok(x)
+    }
+}
