@@ -27,6 +27,7 @@
 //!
 //! Units: any consistent set; the Oden–Kubitza scenes use kg/cm² and cm, so tensions come
 //! out in kg/cm and pressures in kg/cm².
+pub mod annulus_torsion;
 pub mod balloon;
 pub mod disk_ritz;
 pub mod inflated_disk;

@@ -24,6 +24,7 @@ mod neo_hookean;
 pub mod plastic;
 pub mod prony;
 pub mod prony_hand;
+pub mod relaxed;
 pub use hookean::{AxialEnergy, Hookean};
 pub mod voigt;
 pub use fabric::Fabric;
@@ -35,6 +36,7 @@ pub use mooney::Mooney;
 pub use neo_hookean::NeoHookean;
 pub use plastic::{J2Plastic, PlasticError, PlasticState};
 pub use prony::{Prony, PronyState};
+pub use relaxed::{Isotropic, Relaxed, Tension, WrinkleState};
 pub use voigt::{Voigt, VoigtState};
 
 /// Bad material constants, reported by the constructors.

@@ -1,0 +1,265 @@
+//! Tension-field theory as a relaxed energy (issue 21, `material::relaxed`): the three states,
+//! the uniaxial response the wrinkled state must give, AD against finite differences through the
+//! verification harness in each state, equal principal stretches, and a strip through the
+//! finite elements.
+use dualfem::material::membrane_law::{cauchy_green, membrane_response};
+use dualfem::material::relaxed::axial_derivative;
+use dualfem::material::{
+    Hookean, Isotropic, Membrane, MembraneEnergy, Mooney, NeoHookean, Relaxed, Tension,
+};
+use dualfem::mesh::Mesh;
+use dualfem::model::{Dof, Model};
+use dualfem::solve::{newton, Equilibrium, LinearSolver, NewtonOptions};
+use dualfem::verify::{Check, States};
+use nalgebra::{Matrix2, SVector, Vector3};
+
+/// E = (C − I)/2 as the strain vector (E₁₁, E₂₂, E₁₂).
+fn strain(c: &Matrix2<f64>) -> SVector<f64, 3> {
+    SVector::from([
+        (c[(0, 0)] - 1.0) * 0.5,
+        (c[(1, 1)] - 1.0) * 0.5,
+        c[(0, 1)] * 0.5,
+    ])
+}
+
+/// C with principal values (c₁, c₂), the major direction at angle φ.
+fn rotated(c1: f64, c2: f64, phi: f64) -> Matrix2<f64> {
+    let q = Matrix2::new(phi.cos(), -phi.sin(), phi.sin(), phi.cos());
+    q * Matrix2::new(c1, 0.0, 0.0, c2) * q.transpose()
+}
+
+/// The 2nd Piola–Kirchhoff stress tensor from σ = (S₁₁, S₂₂, 2S₁₂)... here σ = ∂ψ/∂e with e
+/// = (E₁₁, E₂₂, E₁₂) tensor shear, so σ₃ = 2 S₁₂.
+fn stress<W: Isotropic<f64>>(w: &Relaxed<W>, c: &Matrix2<f64>) -> Matrix2<f64> {
+    let (_, s, _) = membrane_response(w, &strain(c));
+    Matrix2::new(s[0], s[2] * 0.5, s[2] * 0.5, s[1])
+}
+
+/// Neo-Hookean and Hookean strips in uniaxial tension along a direction at 0.3 rad, their
+/// width below the natural one: the point is wrinkled, the lateral stress is zero (to 1e-13
+/// of the axial), and the axial stress is the law's uniaxial response in closed form —
+/// neo-Hookean S₁ = 2C(1 − λ⁻³) with the natural width c̃₂ = λ⁻¹, Hookean S₁ = E γ₁ with
+/// c̃₂ = 1 − ν(c₁ − 1) — to 1e-12; the wrinkle strain is √c̃₂ − √c₂.
+#[test]
+fn a_wrinkled_point_carries_the_uniaxial_tension_of_its_law() {
+    let phi = 0.3;
+    let nh = Relaxed::new(NeoHookean::new(1.0).unwrap());
+    for stretch in [1.1, 1.5, 3.0] {
+        let c1: f64 = stretch * stretch;
+        let natural = nh.natural_width(c1);
+        assert!((natural - 1.0 / stretch).abs() <= 1e-14, "{natural}");
+        let c2 = 0.8 * natural;
+        let c = rotated(c1, c2, phi);
+        let state = nh.state(&c);
+        assert_eq!(state.tension, Tension::Wrinkled);
+        assert!((state.wrinkle_strain - (natural.sqrt() - c2.sqrt())).abs() <= 1e-14);
+        assert!((state.direction[1].atan2(state.direction[0]) - phi).abs() <= 1e-12);
+        let s = stress(&nh, &c);
+        let (d, n) = (
+            Vector3::new(phi.cos(), phi.sin(), 0.0).xy(),
+            Vector3::new(-phi.sin(), phi.cos(), 0.0).xy(),
+        );
+        let (axial, lateral, shear) = (d.dot(&(s * d)), n.dot(&(s * n)), d.dot(&(s * n)));
+        let exact = 2.0 * (1.0 - stretch.powi(-3));
+        assert!(
+            (axial - exact).abs() <= 1e-12 * exact,
+            "{axial} against {exact}"
+        );
+        assert!(lateral.abs() <= 1e-13 * exact && shear.abs() <= 1e-13 * exact);
+    }
+    let (e, nu): (f64, f64) = (700.0, 0.3);
+    let hk = Relaxed::new(Hookean::new(e, nu).unwrap());
+    for gamma in [1e-4f64, 1e-3, 0.02] {
+        let c1 = 1.0 + 2.0 * gamma;
+        let natural = hk.natural_width(c1);
+        assert!((natural - (1.0 - nu * (c1 - 1.0))).abs() <= 1e-14);
+        let c = rotated(c1, natural - 3.0 * gamma, phi);
+        assert_eq!(hk.state(&c).tension, Tension::Wrinkled);
+        let s = stress(&hk, &c);
+        let d = nalgebra::Vector2::new(phi.cos(), phi.sin());
+        let n = nalgebra::Vector2::new(-phi.sin(), phi.cos());
+        let axial = d.dot(&(s * d));
+        assert!((axial - e * gamma).abs() <= 1e-10 * e * gamma, "{axial}");
+        assert!(n.dot(&(s * n)).abs() <= 1e-12 * e * gamma);
+        // the axial derivative of W at the natural width is the same S₁/2
+        let a = axial_derivative(hk.law(), c1, natural);
+        assert!((2.0 * a - e * gamma).abs() <= 1e-10 * e * gamma);
+    }
+}
+
+/// Taut: the law itself, bit for bit; slack: no energy, stress or stiffness; the boundaries:
+/// the relaxed energy is C¹ (stress continuous across taut–wrinkled and wrinkled–slack).
+#[test]
+fn taut_is_the_law_slack_is_nothing_and_the_energy_is_c1() {
+    let law = Mooney::new(1.75, 0.15).unwrap();
+    let relaxed = Relaxed::new(law);
+    let c = rotated(1.8, 1.3, 0.7);
+    assert_eq!(relaxed.state(&c).tension, Tension::Taut);
+    assert_eq!(
+        membrane_response(&relaxed, &strain(&c)),
+        membrane_response(&law, &strain(&c))
+    );
+    let slack = rotated(0.9, 0.7, 0.2);
+    assert_eq!(relaxed.state(&slack).tension, Tension::Slack);
+    let (psi, s, d) = membrane_response(&relaxed, &strain(&slack));
+    assert_eq!((psi, s.amax(), d.amax()), (0.0, 0.0, 0.0));
+    // across the taut–wrinkled boundary at c₁ = 2: the stress from either side
+    let c1 = 2.0;
+    let natural = relaxed.natural_width(c1);
+    let h = 1e-7;
+    let above = stress(&relaxed, &rotated(c1, natural * (1.0 + h), 0.4));
+    let below = stress(&relaxed, &rotated(c1, natural * (1.0 - h), 0.4));
+    assert_eq!(
+        relaxed
+            .state(&rotated(c1, natural * (1.0 + h), 0.4))
+            .tension,
+        Tension::Taut
+    );
+    assert_eq!(
+        relaxed
+            .state(&rotated(c1, natural * (1.0 - h), 0.4))
+            .tension,
+        Tension::Wrinkled
+    );
+    assert!(
+        (above - below).amax() <= 1e-5 * above.amax(),
+        "{}",
+        (above - below).amax()
+    );
+    // across the wrinkled–slack boundary at c₁ = 1: the stress vanishes from both sides
+    let near = stress(&relaxed, &rotated(1.0 + h, 0.8, 0.4));
+    assert!(near.amax() <= 1e-5, "{}", near.amax());
+}
+
+/// Equal principal stretches (C = s I, where the principal directions are undefined and the
+/// square root of the discriminant has no derivative): stress and tangent are finite — taut
+/// (s > 1: the law's own), slack (s < 1: zero) and at s = 1 (zero stress, the law's initial
+/// stiffness, taut by the ≥ of the test).
+#[test]
+fn equal_principal_stretches_give_finite_derivatives() {
+    for law in [NeoHookean::new(1.0).unwrap()] {
+        let relaxed = Relaxed::new(law);
+        for s in [1.3, 1.0, 0.8] {
+            let c = Matrix2::new(s, 0.0, 0.0, s);
+            let (psi, sig, d) = membrane_response(&relaxed, &strain(&c));
+            assert!(psi.is_finite() && sig.iter().all(|v| v.is_finite()));
+            assert!(d.iter().all(|v| v.is_finite()), "at s = {s}: {d}");
+            if s > 1.0 {
+                assert_eq!((psi, sig, d), membrane_response(&law, &strain(&c)));
+            } else if s < 1.0 {
+                assert_eq!(sig.amax(), 0.0);
+            }
+        }
+    }
+}
+
+/// The relaxed energy's gradient and Hessian through the verification harness, in each state
+/// away from its boundaries (where the Hessian is not defined): AD against central differences
+/// to 1e-6, and the material route the elements use (`membrane_response`) against AD to
+/// 1e-10, on 12 sampled strains per state, for neo-Hookean, Mooney and Hookean sheets.
+#[test]
+fn the_relaxed_energy_passes_the_harness_in_each_state() {
+    fn check<W: Isotropic<f64> + Copy>(name: &str, law: W, scale: f64) {
+        let relaxed = Relaxed::new(law);
+        for want in [Tension::Taut, Tension::Wrinkled, Tension::Slack] {
+            let sample = move |rng: &mut dualfem::verify::Rng| {
+                use rand::Rng;
+                let c1: f64 = match want {
+                    Tension::Slack => rng.random_range(0.5..0.95),
+                    _ => 1.0 + scale * rng.random_range(0.2..2.0),
+                };
+                let natural = relaxed.natural_width(c1.max(1.0 + 1e-9));
+                let c2 = match want {
+                    Tension::Taut => natural + rng.random_range(0.1..0.9) * (c1 - natural),
+                    Tension::Wrinkled => natural * rng.random_range(0.5..0.95),
+                    Tension::Slack => c1 * rng.random_range(0.5..0.95),
+                };
+                strain(&rotated(c1, c2, rng.random_range(0.0..3.0)))
+            };
+            let report = Check::energy(|e: SVector<num_dual::Dual2SVec64<3>, 3>| {
+                relaxed.energy(&cauchy_green::<f64, _>(&e))
+            })
+            .name(format!("{name} {want:?}"))
+            .candidate("material route", |e| {
+                let (_, s, d) = membrane_response(&relaxed, e);
+                (s, d)
+            })
+            .states(States::custom(sample))
+            .accept(move |e| {
+                let c = cauchy_green::<f64, f64>(e);
+                relaxed.state(&c).tension == want
+            })
+            .count(12)
+            .run();
+            assert!(report.passed(), "{report}");
+        }
+    }
+    check("neo-Hookean", NeoHookean::new(1.0).unwrap(), 1.0);
+    check("Mooney", Mooney::new(1.75, 0.15).unwrap(), 1.0);
+    check("Hookean", Hookean::new(700.0, 0.3).unwrap(), 1e-2);
+}
+
+/// A neo-Hookean strip (4 × 1 cm, 0.1 cm, 32 triangles, C = 1) pulled to 1.5 times its length
+/// while its width is held at 0.75 of the reference (narrower than the natural width 1/√1.5 =
+/// 0.816 of uniaxial tension): with the relaxed law the lateral edge carries no force (to 1e-12
+/// of the axial) and the axial force is the uniaxial λ S₁ h W₀ = 2C(λ − λ⁻²) h W₀ to 1e-12;
+/// the plain law pushes on the lateral edge.
+#[test]
+fn a_strip_held_narrow_carries_only_its_uniaxial_force() {
+    let mesh = Mesh::<f64>::rectangle(4.0, 1.0, 8, 2).unwrap();
+    let (stretch, width, h) = (1.5, 0.75, 0.1);
+    let pose = |relaxed: bool| {
+        let b = Model::builder(&mesh);
+        let b = if relaxed {
+            b.membrane(
+                "strip",
+                "all",
+                Membrane(Relaxed::new(NeoHookean::new(1.0).unwrap())),
+                h,
+            )
+        } else {
+            b.membrane("strip", "all", NeoHookean::new(1.0).unwrap(), h)
+        };
+        b.fix("all", &[Dof::Z])
+            .prescribe_with("all", Dof::Y, move |x| (width - 1.0) * x.y)
+            .fix("x0", &[Dof::X])
+            .prescribe("x1", Dof::X, 4.0 * (stretch - 1.0))
+            .build()
+            .unwrap()
+    };
+    let uniaxial = 2.0 * (stretch - stretch.powi(-2)) * h * 1.0;
+    for relaxed in [true, false] {
+        let problem = pose(relaxed);
+        let mut lin = LinearSolver::new();
+        let opts = NewtonOptions::for_precision::<f64>();
+        // from the homogeneous state (from u = 0 most of the relaxed strip would start slack)
+        let x = problem.positions(&vec![0.0; problem.n()], 0.0);
+        let guess: Vec<f64> = problem
+            .dofs()
+            .free
+            .iter()
+            .map(|&d| {
+                if d % 3 == 0 {
+                    (stretch - 1.0) * x[d]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let u = newton(&problem, &mut lin, guess, 1.0, &opts).unwrap().u;
+        let axial = problem.reaction("x1", &u, 1.0).unwrap()[0].abs();
+        let lateral = problem.reaction("y1", &u, 1.0).unwrap()[1];
+        if relaxed {
+            assert!(
+                (axial - uniaxial).abs() <= 1e-12 * uniaxial,
+                "{axial} against {uniaxial}"
+            );
+            assert!(lateral.abs() <= 1e-12 * uniaxial, "{lateral}");
+        } else {
+            assert!(
+                lateral.abs() > 1e-2 * uniaxial,
+                "the plain law is compressed: {lateral}"
+            );
+        }
+    }
+}
