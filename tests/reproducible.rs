@@ -16,7 +16,7 @@ const MEASURED: [&str; 6] = [
 ];
 
 /// Scenes cheap enough to run twice in a test (each well under a second in release).
-const CHEAP: [&str; 11] = [
+const CHEAP: [&str; 12] = [
     "sheet_stretch",
     "balloon",
     "shallow_cap",
@@ -28,6 +28,7 @@ const CHEAP: [&str; 11] = [
     "gas_balloon",
     "sealed_disk_modes",
     "twin_balloons",
+    "annulus_torsion",
 ];
 
 fn fresh_dir(tag: &str) -> PathBuf {

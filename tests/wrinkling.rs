@@ -263,3 +263,89 @@ fn a_strip_held_narrow_carries_only_its_uniaxial_force() {
         }
     }
 }
+
+/// The twisted annulus (b/a = 10, ν = 0.3, N₀/(Eh) = 1e-4; `scenes::annulus_torsion`) with the
+/// relaxed Hookean law against the tension-field closed form (`exact::annulus_torsion`) at
+/// τ = M/(2πa²N₀) = 2, 5, 10, 20, on 24 × 64 and 48 × 128 graded meshes: the hub rotation and the
+/// hub's radial stress converge toward the closed form (every error smaller on the finer mesh),
+/// on the finer mesh within 1.5 % (θ), 4 % (N_r(a)) and 2 % (R/a, from the wrinkled area); the
+/// plain law's rotation is the linear closed form's within 0.5 % and its hub stress stays N₀
+/// (within 3 %); plain Newton converges on the relaxed energy, with no slack point.
+#[test]
+fn the_twisted_annulus_converges_to_the_tension_field_solution() {
+    use dualfem::scenes::annulus_torsion::{run, Params, Row};
+    let coarse = run(&Params::standard()).unwrap();
+    let fine = run(&Params {
+        rings: 48,
+        segments: 128,
+        ..Params::standard()
+    })
+    .unwrap();
+    let at = |rows: &[Row], model: &str, tau: f64| {
+        rows.iter()
+            .find(|r| r.model == model && r.torque_ratio == tau)
+            .unwrap()
+            .clone()
+    };
+    let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+    for tau in [2.0, 5.0, 10.0, 20.0] {
+        let exact = at(&fine, "exact", tau);
+        let (c, f) = (at(&coarse, "relaxed", tau), at(&fine, "relaxed", tau));
+        let (ec, ef) = (
+            rel(c.hub_rotation_scaled, exact.hub_rotation_scaled),
+            rel(f.hub_rotation_scaled, exact.hub_rotation_scaled),
+        );
+        assert!(
+            ef < ec && ef <= 0.015,
+            "theta at tau = {tau}: {ec} then {ef}"
+        );
+        let (sc, sf) = (
+            rel(c.hub_radial_stress_ratio, exact.hub_radial_stress_ratio),
+            rel(f.hub_radial_stress_ratio, exact.hub_radial_stress_ratio),
+        );
+        assert!(
+            sf < sc && sf <= 0.04,
+            "N_r(a) at tau = {tau}: {sc} then {sf}"
+        );
+        let rr = rel(f.wrinkle_radius_ratio, exact.wrinkle_radius_ratio);
+        assert!(rr <= 0.02, "R/a at tau = {tau}: {rr}");
+        assert!(f.wrinkled_points > 0 && f.slack_points == 0);
+        let (plain, linear) = (at(&fine, "plain", tau), at(&fine, "exact_plain", tau));
+        let ep = rel(plain.hub_rotation_scaled, linear.hub_rotation_scaled);
+        assert!(ep <= 0.005, "plain theta at tau = {tau}: {ep}");
+        assert!((plain.hub_radial_stress_ratio - 1.0).abs() <= 0.03);
+    }
+}
+
+/// `Mesh::annulus`: (rings + 1) × segments nodes, 2 × rings × segments triangles, all turning
+/// counter-clockwise, the polygonal annulus's area, the edge sets on the two circles, and typed
+/// errors for a bad size or count.
+#[test]
+fn the_annulus_mesh_is_graded_closed_and_named() {
+    let (a, b, rings, segments) = (1.0, 10.0, 6, 24);
+    let mesh = Mesh::<f64>::annulus(a, b, rings, segments).unwrap();
+    assert_eq!(mesh.nodes.len(), (rings + 1) * segments);
+    assert_eq!(mesh.triangles.len(), 2 * rings * segments);
+    let mut area = 0.0;
+    for t in &mesh.triangles {
+        let [p, q, r] = t.map(|n| mesh.nodes[n]);
+        let z = (q - p).cross(&(r - p)).z * 0.5;
+        assert!(z > 0.0);
+        area += z;
+    }
+    let polygon = 0.5 * segments as f64 * (2.0 * std::f64::consts::PI / segments as f64).sin();
+    assert!((area - polygon * (b * b - a * a)).abs() <= 1e-12 * area);
+    for (set, radius) in [("inner", a), ("outer", b)] {
+        let nodes = mesh.node_set(set).unwrap();
+        assert_eq!(nodes.len(), segments);
+        for &n in nodes {
+            assert!((mesh.nodes[n].xy().norm() - radius).abs() <= 1e-12 * radius);
+        }
+    }
+    // geometric grading: the radii of consecutive rings in one ratio
+    let r = |k: usize| mesh.nodes[k * segments].x;
+    assert!((r(1) / r(0) - r(4) / r(3)).abs() <= 1e-12);
+    assert!(Mesh::<f64>::annulus(1.0, 1.0, 2, 8).is_err());
+    assert!(Mesh::<f64>::annulus(1.0, 2.0, 0, 8).is_err());
+    assert!(Mesh::<f64>::annulus(1.0, 2.0, 2, 2).is_err());
+}

@@ -92,9 +92,9 @@ pub fn check_rectangle(
 
 /// Largest ring (or per-ring) count of the polar meshes: far more than any scene needs, small
 /// enough that node counts cannot overflow.
-const MAX_RINGS: usize = 1 << 16;
+pub(crate) const MAX_RINGS: usize = 1 << 16;
 
-fn positive_size(name: &'static str, value: f64) -> Result<(), MeshError> {
+pub(crate) fn positive_size(name: &'static str, value: f64) -> Result<(), MeshError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
@@ -102,7 +102,12 @@ fn positive_size(name: &'static str, value: f64) -> Result<(), MeshError> {
     }
 }
 
-fn count(name: &'static str, value: usize, min: usize, max: usize) -> Result<(), MeshError> {
+pub(crate) fn count(
+    name: &'static str,
+    value: usize,
+    min: usize,
+    max: usize,
+) -> Result<(), MeshError> {
     if (min..=max).contains(&value) {
         Ok(())
     } else {

@@ -46,6 +46,56 @@ impl<F: Float> Mesh<F> {
         mesh.name_polar(a.as_f64(), angle.as_f64())
     }
 
+    /// A full annulus a ≤ r ≤ b of `rings` bands and `segments` nodes round each ring, the
+    /// ring radii in geometric progression r_k = a (b/a)^(k/rings), so that the elements are
+    /// finest at the hub and of one aspect ratio (about square for segments ≈ 2π rings /
+    /// ln(b/a)); each quadrilateral cut into two triangles along alternating diagonals. Sets:
+    /// `"all"` (cells), `"inner"` (edges and nodes at r = a), `"outer"` (at r = b).
+    ///
+    /// Errors ([`MeshError::Generator`]): `a` or `b − a` not positive and finite (`BadSize`);
+    /// no band or fewer than three segments (`Count`).
+    pub fn annulus(a: F, b: F, rings: usize, segments: usize) -> Result<Self, MeshError> {
+        use crate::membrane::mesh::{count, positive_size, MAX_RINGS};
+        positive_size("a", a.as_f64())?;
+        positive_size("b - a", (b - a).as_f64())?;
+        count("rings", rings, 1, MAX_RINGS)?;
+        count("segments", segments, 3, MAX_RINGS)?;
+        let ratio = (b / a).as_f64();
+        let mut nodes = Vec::with_capacity((rings + 1) * segments);
+        for k in 0..=rings {
+            let r = if k == rings {
+                b
+            } else {
+                a * F::of(ratio.powf(k as f64 / rings as f64))
+            };
+            for j in 0..segments {
+                let th = F::of(2.0 * std::f64::consts::PI * j as f64 / segments as f64);
+                nodes.push(Vector3::new(r * th.cos(), r * th.sin(), F::zero()));
+            }
+        }
+        let mut mesh = Mesh::new(nodes);
+        let at = |k: usize, j: usize| k * segments + j % segments;
+        for k in 0..rings {
+            for j in 0..segments {
+                let (p, q, r, s) = (at(k, j), at(k, j + 1), at(k + 1, j + 1), at(k + 1, j));
+                // counter-clockwise (normal +z), diagonals alternating with the band and segment
+                if (j + k) % 2 == 0 {
+                    mesh.triangles.extend([[p, s, r], [p, r, q]]);
+                } else {
+                    mesh.triangles.extend([[p, s, q], [q, s, r]]);
+                }
+            }
+        }
+        let all = (0..mesh.triangles.len()).collect();
+        mesh.add_cell_set("all", CellKind::Triangle, all)?;
+        let tol = mesh.tolerance();
+        let (a, b) = (a.as_f64(), b.as_f64());
+        let boundary = mesh.boundary_edges();
+        mesh.name_edges_among("inner", &boundary, |p| (p.x.hypot(p.y) - a).abs() <= tol)?;
+        mesh.name_edges_among("outer", &boundary, |p| (p.x.hypot(p.y) - b).abs() <= tol)?;
+        Ok(mesh)
+    }
+
     /// Oden & Kubitza's §6.5 network of 30° segments (`TriMesh::spokes`), with the sets of
     /// [`Self::sector`] for the opening `segments` × 30°.
     pub fn spokes(a: F, segments: usize, rings: usize) -> Result<Self, MeshError> {

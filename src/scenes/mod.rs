@@ -82,6 +82,9 @@ pub enum SceneError {
     /// A chamber of gas could not be sealed or evaluated.
     #[error(transparent)]
     Gas(#[from] crate::gas::ChamberError),
+    /// The tension-field solution of the twisted annulus could not be computed.
+    #[error(transparent)]
+    Torsion(#[from] crate::exact::annulus_torsion::TorsionError),
     /// A path of a sealed problem stopped after `steps` converged steps.
     #[error("sealed path stopped after {steps} converged steps: {source}")]
     GasStopped {
@@ -206,6 +209,7 @@ impl SceneError {
     }
 }
 pub mod aluminium;
+pub mod annulus_torsion;
 pub mod atlas;
 pub mod disk;
 pub mod gas_balloon;

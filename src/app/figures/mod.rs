@@ -14,6 +14,7 @@ pub mod panel;
 pub mod scale;
 pub mod shell;
 pub mod vtk_scenes;
+pub mod wrinkling;
 
 pub use creep::{creep_buckling, creep_life};
 pub use gas::{gas_balloon, sealed_disk_modes, twin_balloons};
@@ -22,6 +23,7 @@ pub use membrane_materials::{aluminium_membrane, voigt_creep};
 pub use modes::{balloon_modes, inflated_disk_modes, prestressed_disk_modes};
 pub use panel::stiffened_panel;
 pub use shell::{cap_limit_loads, pmma_cap, shallow_cap};
+pub use wrinkling::annulus_torsion;
 
 /// A failure while producing a figure.
 #[derive(Debug, thiserror::Error)]
@@ -48,7 +50,7 @@ pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
 
 /// Every scene of the two papers (and of the issues that grew from them), by name, in the
 /// order `--example paper` runs them.
-pub const SCENES: [(&str, SceneFn); 19] = [
+pub const SCENES: [(&str, SceneFn); 20] = [
     ("sheet_stretch", sheet_stretch),
     ("disk_inflation", disk_inflation),
     ("natural_rubber_disk", natural_rubber_disk),
@@ -68,6 +70,7 @@ pub const SCENES: [(&str, SceneFn); 19] = [
     ("gas_balloon", gas_balloon),
     ("sealed_disk_modes", sealed_disk_modes),
     ("twin_balloons", twin_balloons),
+    ("annulus_torsion", annulus_torsion),
 ];
 
 /// Run the named scenes (all of [`SCENES`] when `names` is empty) into `dir`; failures are
