@@ -4,9 +4,7 @@
 //! finite elements.
 use dualfem::material::membrane_law::{cauchy_green, membrane_response};
 use dualfem::material::relaxed::axial_derivative;
-use dualfem::material::{
-    Hookean, Isotropic, Membrane, MembraneEnergy, Mooney, NeoHookean, Relaxed, Tension,
-};
+use dualfem::material::{Hookean, Isotropic, MembraneEnergy, Mooney, NeoHookean, Relaxed, Tension};
 use dualfem::mesh::Mesh;
 use dualfem::model::{Dof, Model};
 use dualfem::solve::{newton, Equilibrium, LinearSolver, NewtonOptions};
@@ -214,7 +212,7 @@ fn a_strip_held_narrow_carries_only_its_uniaxial_force() {
             b.membrane(
                 "strip",
                 "all",
-                Membrane(Relaxed::new(NeoHookean::new(1.0).unwrap())),
+                Relaxed::new(NeoHookean::new(1.0).unwrap()),
                 h,
             )
         } else {
@@ -255,6 +253,29 @@ fn a_strip_held_narrow_carries_only_its_uniaxial_force() {
                 "{axial} against {uniaxial}"
             );
             assert!(lateral.abs() <= 1e-12 * uniaxial, "{lateral}");
+            // the output names each point's state: all wrinkled, rays along x, the wrinkle
+            // strain the natural width 1/√λ less the held 0.75
+            let x = problem.positions(&u, 1.0);
+            let law = Relaxed::new(NeoHookean::new(1.0).unwrap());
+            let fields =
+                dualfem::model::fields::membrane_fields_on(&mesh, "all", &law, h, &x, &[]).unwrap();
+            let field = |name: &str| {
+                fields
+                    .cell_fields
+                    .iter()
+                    .find(|f| f.name == name)
+                    .unwrap()
+                    .values
+                    .clone()
+            };
+            assert!(field("tension_state").iter().all(|&v| v == 1.0));
+            let wrinkle = 1.0 / stretch.sqrt() - width;
+            assert!(field("wrinkle_strain")
+                .iter()
+                .all(|v| (v - wrinkle).abs() <= 1e-12));
+            let d = field("wrinkle_direction");
+            // a unit vector in each element's own frame
+            assert!(d.chunks(2).all(|d| (d[0].hypot(d[1]) - 1.0).abs() <= 1e-12));
         } else {
             assert!(
                 lateral.abs() > 1e-2 * uniaxial,

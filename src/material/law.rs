@@ -50,6 +50,15 @@ pub trait ConstitutiveLaw<F: Float, const K: usize>: Sync + Send {
         let _ = state;
         Vec::new()
     }
+
+    /// Named values that a law derives from the strain `e` at a point (not kept as history),
+    /// for output beside [`Self::state_variables`]: the same names and lengths at every point.
+    /// None by default; the relaxed (wrinkling) membrane names its tension state here
+    /// ([`super::Relaxed`]).
+    fn strain_variables(&self, e: &SVector<F, K>, state: &Self::State) -> Vec<StateVariable> {
+        let _ = (e, state);
+        Vec::new()
+    }
 }
 
 /// One named internal variable of a law's state, for output: `values.len()` components.

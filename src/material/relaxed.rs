@@ -31,18 +31,21 @@
 //! taken, so equal principal stretches, c₁ = c₂, give no 0/0 in the square root of the
 //! discriminant); in the slack state a constant. In the wrinkled state c₁ = tr C/2 +
 //! √((C₁₁ − C₂₂)²/4 + C₁₂²) is taken over the dual numbers (c₁ > c̃₂ ≥ c₂ there, so the
-//! discriminant is positive), the natural width c̃₂ is found in real arithmetic (bracketed
-//! Newton to round-off) and then carried to the dual numbers by one Newton step in them,
-//! c̃₂ ← c̃₂ − W₂(c₁, c̃₂)/W₂₂: at an exact root this gives c̃₂ and its first derivatives exactly
-//! (the implicit-function theorem), which is all the Hessian of W(c₁, c̃₂(c₁)) needs, because
-//! its c̃₂″ term is multiplied by W₂ = 0.
+//! discriminant is positive), the natural width c̃₂ is found in real arithmetic (Newton from
+//! the incompressible c₁^(−1/2), kept inside the bracket [c₂, c₁], to round-off) and carried to
+//! the dual numbers to first order by the implicit-function theorem, c̃₂ + (c₁ − c₁⁰)(−W₂₁/W₂₂):
+//! exact first derivatives of c̃₂, which is all the Hessian of W(c₁, c̃₂(c₁)) needs, because its
+//! c̃₂″ term is multiplied by W₂ = 0. This chain rule is written by hand for speed; the energy W
+//! itself, its derivatives W₂₁, W₂₂ and c₁(C) are AD.
 //!
 //! Only isotropic energies are relaxed this way ([`Isotropic`]: an anisotropic fabric's
 //! wrinkled energy minimises over the direction too); laws with history are not wrapped.
+use super::law::{ConstitutiveLaw, Response, StateVariable};
+use super::membrane_law::{cauchy_green, membrane_response};
 use super::{Hbl, Hookean, MembraneEnergy, Mooney, NeoHookean};
 use crate::scalar::{Float, Scalar};
-use nalgebra::Matrix2;
-use num_dual::{first_derivative, second_derivative, Dual, Dual2};
+use nalgebra::{Matrix2, SVector};
+use num_dual::{first_derivative, second_derivative, Dual, Dual2, Dual2SVec};
 
 /// A membrane energy that depends on C only through its principal values, W(QᵀCQ) = W(C):
 /// what [`Relaxed`] may wrap. The crate's rubbers and the Hookean metal are; a user's own
@@ -121,15 +124,43 @@ fn lateral<F: Float, W: MembraneEnergy<F>>(w: &W, c1: F, c2: F) -> (F, F) {
     (d1, d2)
 }
 
+/// ∂W/∂c₂ at diag(c₁, c₂) (S₂/2), in real arithmetic: the taut test.
+fn lateral_derivative<F: Float, W: MembraneEnergy<F>>(w: &W, c1: F, c2: F) -> F {
+    let zero = Dual::from_re(F::zero());
+    first_derivative(
+        |c2| w.energy(&Matrix2::new(Dual::from_re(c1), zero, zero, c2)),
+        c2,
+    )
+    .1
+}
+
+/// ∂²W/∂c₂∂c₁ and ∂²W/∂c₂² at diag(c₁, c₂), in real arithmetic.
+fn mixed<F: Float, W: MembraneEnergy<F>>(w: &W, c1: F, c2: F) -> (F, F) {
+    let (_, _, h) = num_dual::hessian(
+        |v: SVector<Dual2SVec<F, 2>, 2>| {
+            let zero = Dual2SVec::from_re(F::zero());
+            w.energy(&Matrix2::new(v[0], zero, zero, v[1]))
+        },
+        &SVector::from([c1, c2]),
+    );
+    (h[(1, 0)], h[(1, 1)])
+}
+
 /// The principal values (c₁ ≥ c₂) of a symmetric 2 × 2 matrix and the major direction.
-fn principal<F: Float>(c: &Matrix2<F>) -> (F, F, [f64; 2]) {
+fn principal<F: Float>(c: &Matrix2<F>) -> (F, F) {
     let half_tr = (c[(0, 0)] + c[(1, 1)]) * F::HALF;
     let half_diff = (c[(0, 0)] - c[(1, 1)]) * F::HALF;
     let off = c[(0, 1)];
     let r = (half_diff * half_diff + off * off).sqrt();
-    // the major direction: angle φ with tan 2φ = 2C₁₂/(C₁₁ − C₂₂)
-    let phi = off.as_f64().atan2(half_diff.as_f64()) * 0.5;
-    (half_tr + r, half_tr - r, [phi.cos(), phi.sin()])
+    (half_tr + r, half_tr - r)
+}
+
+/// The major principal direction of a symmetric 2 × 2 matrix: angle φ with
+/// tan 2φ = 2C₁₂/(C₁₁ − C₂₂).
+fn major_direction<F: Float>(c: &Matrix2<F>) -> [f64; 2] {
+    let half_diff = (c[(0, 0)] - c[(1, 1)]).as_f64() * 0.5;
+    let phi = c[(0, 1)].as_f64().atan2(half_diff) * 0.5;
+    [phi.cos(), phi.sin()]
 }
 
 impl<W> Relaxed<W> {
@@ -139,18 +170,33 @@ impl<W> Relaxed<W> {
     where
         W: Isotropic<F>,
     {
-        let g = |c2: F| lateral(&self.law, c1, c2);
         // S₂ > 0 at c₂ = c₁ > 1 (equibiaxial stretch); halve down to a compressive c₂
-        let (mut lo, mut hi) = (c1 * F::HALF, c1);
+        let mut lo = c1 * F::HALF;
         let mut tries = 0;
-        while g(lo).0 > F::zero() && tries < 60 {
-            hi = lo;
+        while lateral(&self.law, c1, lo).0 > F::zero() && tries < 60 {
             lo *= F::HALF;
             tries += 1;
         }
-        let mut x = (lo + hi) * F::HALF;
+        self.root_between(c1, lo, c1)
+    }
+
+    /// The root of ∂W/∂c₂(c₁, ·) in [lo, hi] (compressive at lo, tensile at hi): Newton from
+    /// the incompressible sheet's c₁^(−1/2) (exact for neo-Hookean), kept inside the bracket.
+    fn root_between<F: Float>(&self, c1: F, mut lo: F, mut hi: F) -> F
+    where
+        W: Isotropic<F>,
+    {
+        let guess = F::one() / c1.sqrt();
+        let mut x = if guess > lo && guess < hi {
+            guess
+        } else {
+            (lo + hi) * F::HALF
+        };
         for _ in 0..100 {
-            let (f, df) = g(x);
+            let (f, df) = lateral(&self.law, c1, x);
+            if f == F::zero() {
+                break;
+            }
             if f > F::zero() {
                 hi = x;
             } else {
@@ -171,31 +217,38 @@ impl<W> Relaxed<W> {
         x
     }
 
+    /// The state of a point at C (real), with (c₁, c̃₂) where it is wrinkled; the direction
+    /// left zero (the energy does not need it).
+    fn classify<F: Float>(&self, c: &Matrix2<F>) -> (WrinkleState, Option<(F, F)>)
+    where
+        W: Isotropic<F>,
+    {
+        let (c1, c2) = principal(c);
+        let state = |tension, wrinkle_strain| WrinkleState {
+            tension,
+            direction: [0.0, 0.0],
+            wrinkle_strain,
+        };
+        if c1 <= F::one() {
+            return (state(Tension::Slack, 0.0), None);
+        }
+        if lateral_derivative(&self.law, c1, c2) > F::zero() {
+            return (state(Tension::Taut, 0.0), None);
+        }
+        // c₂ itself is compressive, c₁ tensile: the bracket
+        let natural = self.root_between(c1, c2, c1);
+        let strain = natural.as_f64().max(0.0).sqrt() - c2.as_f64().max(0.0).sqrt();
+        (state(Tension::Wrinkled, strain), Some((c1, natural)))
+    }
+
     /// The state of a point at C (real).
     pub fn state<F: Float>(&self, c: &Matrix2<F>) -> WrinkleState
     where
         W: Isotropic<F>,
     {
-        let (c1, c2, direction) = principal(c);
-        if c1 <= F::one() {
-            return WrinkleState {
-                tension: Tension::Slack,
-                direction,
-                wrinkle_strain: 0.0,
-            };
-        }
-        if lateral(&self.law, c1, c2).0 > F::zero() {
-            return WrinkleState {
-                tension: Tension::Taut,
-                direction,
-                wrinkle_strain: 0.0,
-            };
-        }
-        let natural = self.natural_width(c1);
         WrinkleState {
-            tension: Tension::Wrinkled,
-            direction,
-            wrinkle_strain: natural.as_f64().max(0.0).sqrt() - c2.as_f64().max(0.0).sqrt(),
+            direction: major_direction(c),
+            ..self.classify(c).0
         }
     }
 
@@ -205,31 +258,20 @@ impl<W> Relaxed<W> {
         W: Isotropic<F>,
     {
         let re = c.map(|v| v.re());
-        match self.state(&re).tension {
-            Tension::Taut => self.law.energy(c),
-            Tension::Slack => T::zero(),
-            Tension::Wrinkled => {
-                let (c1_re, _, _) = principal(&re);
-                let natural = self.natural_width(c1_re);
+        match self.classify(&re) {
+            (s, _) if s.tension == Tension::Taut => self.law.energy(c),
+            (_, None) => T::zero(),
+            (_, Some((c1_re, natural))) => {
                 // c₁ over the dual numbers (the discriminant is positive here)
                 let half_tr = (c[(0, 0)] + c[(1, 1)]) * F::HALF;
                 let half_diff = (c[(0, 0)] - c[(1, 1)]) * F::HALF;
                 let off = (c[(0, 1)] + c[(1, 0)]) * F::HALF;
                 let c1 = half_tr + (half_diff * half_diff + off * off).sqrt();
-                // one Newton step in the dual numbers from the real root: c̃₂ and its first
-                // derivatives exact (implicit-function theorem)
-                let w2 = {
-                    let zero = Dual::from_re(T::zero());
-                    let x = Matrix2::new(
-                        Dual::from_re(c1),
-                        zero,
-                        zero,
-                        Dual::new(T::from(natural), T::one()),
-                    );
-                    self.law.energy(&x).eps
-                };
-                let (_, w22) = lateral(&self.law, c1_re, natural);
-                let c2 = T::from(natural) - w2 / w22;
+                // c̃₂(c₁) to first order in the dual numbers by the implicit-function theorem,
+                // dc̃₂/dc₁ = −W₂₁/W₂₂ at the real root: exact first derivatives, all the
+                // Hessian of W(c₁, c̃₂(c₁)) needs (its d²c̃₂ term is multiplied by W₂ = 0)
+                let (w21, w22) = mixed(&self.law, c1_re, natural);
+                let c2 = T::from(natural) + (c1 - T::from(c1_re)) * (-w21 / w22);
                 let zero = T::zero();
                 self.law.energy(&Matrix2::new(c1, zero, zero, c2))
             }
@@ -256,4 +298,31 @@ pub fn axial_derivative<F: Float, W: MembraneEnergy<F>>(w: &W, c1: F, c2: F) -> 
         c1,
     )
     .1
+}
+
+/// The relaxed membrane as a law of the elements (`Model::builder(..).membrane(.., Relaxed::new(law),
+/// h)`), its output naming each point's state: `tension_state` (0 taut, 1 wrinkled, 2 slack),
+/// `wrinkle_direction` (the tension rays' direction in the element's local frame) and
+/// `wrinkle_strain` (√c̃₂ − √c₂).
+impl<F: Float, W: Isotropic<F> + Send> ConstitutiveLaw<F, 3> for Relaxed<W> {
+    type State = ();
+    fn initial_state(&self) {}
+    #[inline]
+    fn response(&self, e: &SVector<F, 3>, _state: &(), _dt: F) -> Response<F, 3> {
+        membrane_response(self, e)
+    }
+    fn advance(&self, _e: &SVector<F, 3>, _state: &(), _dt: F) {}
+    fn strain_variables(&self, e: &SVector<F, 3>, _state: &()) -> Vec<StateVariable> {
+        let s = self.state(&cauchy_green::<F, F>(e));
+        let code = match s.tension {
+            Tension::Taut => 0.0,
+            Tension::Wrinkled => 1.0,
+            Tension::Slack => 2.0,
+        };
+        vec![
+            StateVariable::new("tension_state", vec![code]),
+            StateVariable::new("wrinkle_direction", s.direction.to_vec()),
+            StateVariable::new("wrinkle_strain", vec![s.wrinkle_strain]),
+        ]
+    }
 }

@@ -292,7 +292,11 @@ pub fn membrane_fields<L: ConstitutiveLaw<f64, 3>>(
                 &cauchy,
                 &[s[(0, 0)], s[(1, 1)], s[(0, 1)]],
             ],
-            law.state_variables(state),
+            {
+                let mut v = law.state_variables(state);
+                v.extend(law.strain_variables(&strain, state));
+                v
+            },
         )
         .map_err(|_| FieldsError::StateVariables { element: i })?;
     }

@@ -14,7 +14,7 @@
 //! plain law: the area where its minor principal stress is compressive, the zone that would
 //! wrinkle).
 use crate::exact::annulus_torsion::{AnnulusTorsion, TensionField, TorsionError};
-use crate::material::{Hookean, Membrane, Relaxed, Tension};
+use crate::material::{Hookean, Relaxed, Tension};
 use crate::membrane::Tri3;
 use crate::mesh::Mesh;
 use crate::model::{Dof, Model, Problem};
@@ -105,7 +105,7 @@ fn problem(
     let law = Hookean::new(young, p.nu)?;
     let b = Model::builder(mesh);
     let b = if relaxed {
-        b.membrane("annulus", "all", Membrane(Relaxed::new(law)), h)
+        b.membrane("annulus", "all", Relaxed::new(law), h)
     } else {
         b.membrane("annulus", "all", law, h)
     };
