@@ -22,8 +22,9 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 q.pressure_exact.into(),
             ])?;
         }
+        let label = material_label(&p, c.material);
         s.push(series(
-            format!("{} FE ({} frusta)", c.material, p.elements),
+            format!("{label}: FE ({} frusta)", p.elements),
             c.points
                 .iter()
                 .map(|q| (q.stretch, q.pressure_fe))
@@ -34,11 +35,7 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             .map(|i| 1.0 + (p.max_stretch - 1.0) * i as f64 / 300.0)
             .map(|l| (l, balloon_exact(&p, c.material, l)))
             .collect();
-        s.push(series(
-            format!("{} closed form", c.material),
-            exact,
-            Style::Line,
-        ));
+        s.push(series(format!("{label}: closed form"), exact, Style::Line));
         let (lm, pm) = balloon_maximum(&p, c.material);
         if let Some(&(_, l, pr)) = c.limits.first() {
             out.push(Comparison::new(
@@ -57,14 +54,26 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     }
     write_csv(&dir.join("balloon.csv"), &t)?;
     let title = format!(
-        "Spherical balloon R = {} cm, H = {} cm, C1 = {}, C2 = {} kg/cm2",
-        p.radius, p.thickness, p.c1, p.c2
+        "Spherical balloon R = {} cm, H = {} cm (constants in kg/cm2)",
+        p.radius, p.thickness
     );
     write_png(
         &dir.join("balloon.png"),
         &chart(&title, "equatorial stretch r/R", "pressure (kg/cm2)", s),
     )?;
     Ok(out)
+}
+
+/// A curve's material with its own constants, for the legend.
+fn material_label(p: &balloon::Params, material: &str) -> String {
+    match material {
+        "mooney" => format!("Mooney C1 = {}, C2 = {}", p.c1, p.c2),
+        "hbl" => {
+            let (b, k) = balloon::HBL_CONSTANTS;
+            format!("HBL B = {b:?}, b = {k:?}")
+        }
+        _ => format!("neo-Hookean C = {}", p.c1),
+    }
 }
 
 /// The balloon's closed form for a curve's material (Mooney, neo-Hookean or HBL).
