@@ -87,6 +87,7 @@ pub struct Row {
 
 /// What one FE solve at a hub rotation gives.
 struct Solved {
+    problem: Problem<f64>,
     u: Vec<f64>,
     torque: f64,
     radial: f64,
@@ -171,6 +172,7 @@ fn solve(
         radial += (px * fx + py * fy) / px.hypot(py);
     }
     Ok(Solved {
+        problem,
         u: rep.u,
         torque: torque.abs(),
         radial: radial.abs() / (2.0 * std::f64::consts::PI),
@@ -237,8 +239,7 @@ pub fn run(p: &Params) -> Result<Vec<Row>, SceneError> {
                 theta += (target - s.torque) / slope;
             }
             let theta = previous.0;
-            let built = problem(p, &mesh, relaxed, theta)?;
-            let (wrinkled, slack, area) = states(p, &mesh, &built, &s.u)?;
+            let (wrinkled, slack, area) = states(p, &mesh, &s.problem, &s.u)?;
             rows.push(Row {
                 model,
                 torque_ratio: tau,
