@@ -109,6 +109,12 @@ impl Table {
             .collect()
     }
 
+    /// The points (column `x`, column `y`) of the rows whose text column `column` is `value`:
+    /// one group of the table, in row order.
+    pub fn group_points(&self, column: &str, value: &str, x: &str, y: &str) -> Vec<(f64, f64)> {
+        self.points(x, y, |r| self.text(r, column) == Some(value))
+    }
+
     /// Check row lengths and finiteness of all numbers.
     fn validate(&self) -> Result<(), ReportError> {
         for (r, row) in self.rows.iter().enumerate() {

@@ -6,11 +6,13 @@
 //! machine without any system fonts.
 
 pub mod csv;
+pub mod figure;
 pub mod plot;
 pub mod progress;
 pub mod vtk;
 
 pub use csv::{write_csv, Cell, Table};
+pub use figure::write_figure;
 pub use plot::{
     write_category_grid, write_png, write_png_grid, CategoryGrid, Chart, Series, Style,
 };
@@ -30,6 +32,9 @@ pub enum ReportError {
     /// A row does not have as many cells as the header.
     #[error("row has {got} cells, header has {expected}")]
     RowLength { expected: usize, got: usize },
+    /// A figure's legend names series that are not groups of the CSVs it is drawn from.
+    #[error("{figure}: legend series {labels:?} are not groups of the figure's CSV")]
+    NotInCsv { figure: String, labels: Vec<String> },
 }
 
 /// Create the parent directory of `path` (if any) so that a file can be written there.

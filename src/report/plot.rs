@@ -33,6 +33,13 @@ pub struct Series {
     pub label: String,
     pub points: Vec<(f64, f64)>,
     pub style: Style,
+    /// The group of the figure's CSV the series is drawn from — text values that its rows
+    /// carry together (a `model`, or a `model` and a `method`) — when the legend label is not
+    /// that value itself; empty: the label. See [`super::figure`].
+    pub group: Vec<String>,
+    /// A reading aid, not a result: a level or a bound (ω² = 0, a 0.1 % target) drawn as a
+    /// horizontal or vertical line, with a legend entry but no CSV group.
+    pub guide: bool,
 }
 
 /// One chart panel.
@@ -63,7 +70,36 @@ impl Series {
             label: label.into(),
             points,
             style,
+            group: Vec::new(),
+            guide: false,
         }
+    }
+
+    /// A reading aid: the horizontal line y = `level` over `x` (an ω² = 0, a target error).
+    pub fn level(label: impl Into<String>, level: f64, x: (f64, f64)) -> Self {
+        Series {
+            guide: true,
+            ..Series::new(label, vec![(x.0, level), (x.1, level)], Style::Dashed)
+        }
+    }
+
+    /// A reading aid: the vertical line x = `at` over `y` (a bound, a critical value).
+    pub fn bound(label: impl Into<String>, at: f64, y: (f64, f64)) -> Self {
+        Series {
+            guide: true,
+            ..Series::new(label, vec![(at, y.0), (at, y.1)], Style::Dashed)
+        }
+    }
+
+    /// The same series, naming the CSV group (a value of a text column) it is drawn from.
+    pub fn of_group(self, group: impl Into<String>) -> Self {
+        self.of_groups([group])
+    }
+
+    /// The same series, naming the text values that its CSV rows carry together.
+    pub fn of_groups<S: Into<String>>(mut self, values: impl IntoIterator<Item = S>) -> Self {
+        self.group = values.into_iter().map(Into::into).collect();
+        self
     }
 }
 

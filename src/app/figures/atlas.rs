@@ -3,7 +3,7 @@
 //! `scenes::atlas` and `scenes::work_precision`.
 use super::{Comparison, FigureError};
 use crate::report::{
-    write_category_grid, write_csv, write_png, CategoryGrid, Cell, Chart, Series, Style, Table,
+    write_category_grid, write_csv, write_figure, CategoryGrid, Cell, Chart, Series, Style, Table,
 };
 use crate::scenes::atlas::{cells, AtlasCell, Outcome};
 use crate::scenes::work_precision::{self, SceneStudy};
@@ -102,9 +102,11 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         "error",
         "wall_ms",
         "iterations",
+        "series",
     ];
     // one table of all scenes, and each scene's rows beside its chart
     let mut t = Table::new(&header);
+    let mut owns = Vec::new();
     for s in studies {
         let mut own = Table::new(&header);
         for r in &s.rows {
@@ -117,10 +119,12 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
                     r.error.into(),
                     r.wall_ms.into(),
                     r.iterations.into(),
+                    series_name(r).into(),
                 ])?;
             }
         }
         write_csv(&dir.join(format!("work_precision_{}.csv", s.scene)), &own)?;
+        owns.push(own);
     }
     write_csv(&dir.join("work_precision.csv"), &t)?;
     // per scene and target, the cheapest run that reaches it (or none)
@@ -150,44 +154,56 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         }
     }
     write_csv(&dir.join("work_precision_cheapest.csv"), &best)?;
-    for s in studies {
-        // one series per (model kind, method, precision); the models along it in the order run
-        // (refinement), or the step sizes of one method
-        let key =
-            |r: &work_precision::Row| (model_kind(&r.model), series_key(&r.method), r.precision);
-        let mut keys = Vec::new();
-        for r in &s.rows {
-            if !keys.contains(&key(r)) {
-                keys.push(key(r));
+    for (s, own) in studies.iter().zip(&owns) {
+        // one series per (model kind, method, precision), the `series` column: the models
+        // along it in the order run (refinement), or the step sizes of one method
+        let mut names: Vec<&str> = Vec::new();
+        for r in &own.rows {
+            if let Some(n) = own.text(r, "series") {
+                if !names.contains(&n) {
+                    names.push(n);
+                }
             }
         }
-        let series = keys
+        let series = names
             .iter()
-            .map(|k| {
-                let pts: Vec<(f64, f64)> = s
-                    .rows
-                    .iter()
-                    .filter(|r| key(r) == *k)
-                    .map(|r| (r.wall_ms, r.error.max(1e-16).log10()))
-                    .collect();
+            .map(|&n| {
+                let pts = own.group_points("series", n, "wall_ms", "error");
                 let style = if pts.len() > 1 {
                     Style::LineMarkers
                 } else {
                     Style::Markers
                 };
-                Series::new(format!("{} {} {}", k.0, k.1, k.2), pts, style)
+                Series::new(n, pts, style)
             })
             .collect();
         let mut chart = Chart::with_series(
             format!("work–precision, {}: {}", s.scene, s.quantity),
             "wall time of the whole run [ms]",
-            format!("log₁₀ relative error vs {} [-]", s.against),
+            format!("relative error vs {} [-]", s.against),
             series,
         );
         chart.log_x = true;
-        write_png(&dir.join(format!("work_precision_{}.png", s.scene)), &chart)?;
+        chart.log_y = true;
+        write_figure(
+            &dir.join(format!("work_precision_{}.png", s.scene)),
+            std::slice::from_ref(&chart),
+            1,
+            &[own],
+        )?;
     }
     Ok(())
+}
+
+/// The legend series of a work–precision row: its model kind, method (without the step size
+/// that varies along the series) and precision.
+fn series_name(r: &work_precision::Row) -> String {
+    format!(
+        "{} {} {}",
+        model_kind(&r.model),
+        series_key(&r.method),
+        r.precision
+    )
 }
 
 /// The kind of a model name (`axisym-25` → `axisym`, `5el` → `shell`, `sheet` → `sheet`).

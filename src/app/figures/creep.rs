@@ -2,7 +2,7 @@
 //! and the life expectancy against the load fraction.
 use super::{Comparison, FigureError};
 use crate::exact::viscoelastic::PronySeries;
-use crate::report::{write_csv, write_png, write_png_grid, Cell, Chart, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::creep::{self, CreepCurve, CreepRun, Outcome, E_INF, PAPER_PRESSURES, TERMS};
 use crate::scenes::SceneError;
 use crate::solve::Scheme;
@@ -227,10 +227,11 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     }
     write_csv(&dir.join("creep_buckling.csv"), &t)?;
     write_csv(&dir.join("creep_buckling_outcomes.csv"), &outcomes)?;
-    write_png_grid(
+    write_figure(
         &dir.join("creep_buckling.png"),
         &creep_charts(&t, &outcomes),
         3,
+        &[&t, &outcomes],
     )?;
     // Δt convergence of the snap time on a fixed geometric grid
     let mut conv = Table::new(&[
@@ -288,7 +289,12 @@ pub fn creep_buckling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         series,
     );
     ch.log_x = true;
-    write_png(&dir.join("creep_dt_convergence.png"), &ch)?;
+    write_figure(
+        &dir.join("creep_dt_convergence.png"),
+        std::slice::from_ref(&ch),
+        1,
+        &[&conv],
+    )?;
     Ok(out)
 }
 
@@ -370,6 +376,11 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     );
     ch.log_x = true;
     ch.y_range = Some((0.5, 1.0));
-    write_png(&dir.join("creep_life.png"), &ch)?;
+    write_figure(
+        &dir.join("creep_life.png"),
+        std::slice::from_ref(&ch),
+        1,
+        &[&t],
+    )?;
     Ok(out)
 }

@@ -4,7 +4,7 @@
 //! and where the two-ply axial strain changes sign. The PNG is drawn from the CSV's rows.
 use super::{chart, series, Comparison, FigureError};
 use crate::exact::fabric_tube::{axial_strain_crossing, linear_crossing, uniform_state, Layup};
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Style, Table};
 use crate::scenes::fabric_tube::{self, fe_crossing, netting_angle_deg, Measured, Params, Row};
 use std::path::Path;
 
@@ -180,7 +180,12 @@ pub fn fabric_tube(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     );
     // the small-strain estimate and the netting angle, for the comparison rows
     let (linear, netting) = (linear.to_degrees(), netting_angle_deg());
-    write_png_grid(&dir.join("fabric_tube.png"), &charts(&table, &title), 2)?;
+    write_figure(
+        &dir.join("fabric_tube.png"),
+        &charts(&table, &title),
+        2,
+        &[&table],
+    )?;
     let mut out = Vec::new();
     for r in sweep.single.iter().chain(&sweep.balanced) {
         let which = match r.ply {

@@ -1,7 +1,7 @@
 //! Pneumatic structures with their gas sealed (issue 20): the balloon pumped full against the
 //! balloon under a held pressure, and its breathing with the gas responding.
 use super::{chart, series, Comparison, FigureError};
-use crate::report::{write_csv, write_png_grid, Cell, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Style, Table};
 use crate::scenes::gas_balloon::{self, Params, State};
 use std::path::Path;
 
@@ -179,10 +179,11 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         omega_series,
     );
     omega_chart.log_x = true;
-    write_png_grid(
+    write_figure(
         &dir.join("gas_balloon.png"),
         &[stretch_chart, pressure_chart, omega_chart],
         3,
+        &[&t],
     )?;
     // comparison rows: the end of the amount-controlled path, and the snap
     let mut out = Vec::new();
@@ -263,7 +264,7 @@ pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         }
     }
     write_csv(&dir.join("sealed_disk_modes.csv"), &t)?;
-    write_png_grid(
+    write_figure(
         &dir.join("sealed_disk_modes.png"),
         &[chart(
             "Inflated disk (6.4) on its base, 400 frusta: lowest modes",
@@ -272,6 +273,7 @@ pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             s,
         )],
         1,
+        &[&t],
     )?;
     let top = runs.last().expect("pressures");
     Ok(top
@@ -494,10 +496,11 @@ pub fn twin_balloons(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         ],
     );
     pressure_chart.log_x = true;
-    write_png_grid(
+    write_figure(
         &dir.join("twin_balloons.png"),
         &[stretch_chart, pressure_chart],
         2,
+        &[&t],
     )?;
     Ok(vec![
         Comparison::new(

@@ -1,7 +1,7 @@
 //! Oden & Kubitza §6.3–6.5 and the balloon: the stretched sheet, the inflated disks and the
 //! balloon through its pressure maximum, each against its closed form or the paper's numbers.
 use super::{chart, series, Comparison, FigureError};
-use crate::report::{write_csv, write_png, write_png_grid, Cell, Chart, ReportError, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, ReportError, Style, Table};
 use crate::scenes::{balloon, disk, sheet, SceneError};
 use std::path::Path;
 
@@ -64,7 +64,7 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let mut c = chart(&title, "equatorial stretch r/R", "pressure (kg/cm2)", s);
     // room above the curves for the legend
     c.y_range = Some((0.0, 1.5 * p_top));
-    write_png(&dir.join("balloon.png"), &c)?;
+    write_figure(&dir.join("balloon.png"), std::slice::from_ref(&c), 1, &[&t])?;
     Ok(out)
 }
 
@@ -197,7 +197,12 @@ pub fn sheet_stretch(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let last = pts.last().expect("meshes").1;
     let mut c = sheet_chart(&t, &refs);
     c.log_x = true;
-    write_png(&dir.join("sheet_stretch.png"), &c)?;
+    write_figure(
+        &dir.join("sheet_stretch.png"),
+        std::slice::from_ref(&c),
+        1,
+        &[&t, &refs],
+    )?;
     Ok(vec![Comparison::new(
         "sheet_stretch",
         "edge force, finest mesh, kg",
@@ -384,7 +389,12 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     write_csv(&dir.join("disk_profile.csv"), &prof)?;
     write_csv(&dir.join("disk_cost.csv"), &cost)?;
     let cc = disk_cost_chart(&cost);
-    write_png(&dir.join("disk_cost.png"), &cc)?;
+    write_figure(
+        &dir.join("disk_cost.png"),
+        std::slice::from_ref(&cc),
+        1,
+        &[&cost],
+    )?;
     let c1 = chart(
         "Inflation of a clamped flat Mooney disk (a = 2.54 cm, H = 0.02 cm)",
         "pole extension ratio",
@@ -406,7 +416,7 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     c2.x_range = Some((0.0, 1.05 * r_top));
     c2.y_range = Some((0.0, 1.05 * z_top));
     c2.equal_aspect = true;
-    write_png_grid(&dir.join("disk_inflation.png"), &[c1, c2], 2)?;
+    write_figure(&dir.join("disk_inflation.png"), &[c1, c2], 2, &[&t, &prof])?;
     out.push(Comparison::new(
         "disk_inflation",
         "experiment: p at pole stretch 5.5, kg/cm2",
@@ -531,6 +541,11 @@ pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ),
         ],
     );
-    write_png_grid(&dir.join("natural_rubber_disk.png"), &[c, f13], 2)?;
+    write_figure(
+        &dir.join("natural_rubber_disk.png"),
+        &[c, f13],
+        2,
+        &[&t, &ext],
+    )?;
     Ok(out)
 }

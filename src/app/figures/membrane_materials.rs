@@ -2,7 +2,7 @@
 //! §6.2, Fig. 8) and the Voigt membranes (§4.2).
 use super::{Comparison, FigureError};
 use crate::exact::pressurised_membrane::{foppl_square_coefficient, hencky_circle};
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::aluminium::{self, first_yield, path, Load, Params};
 use crate::scenes::SceneError;
 use std::path::Path;
@@ -245,10 +245,11 @@ pub fn aluminium_membrane(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         Cell::from("centre"),
     ])?;
     write_csv(&dir.join("aluminium_first_yield.csv"), &ty)?;
-    write_png_grid(
+    write_figure(
         &dir.join("aluminium_membrane.png"),
         &aluminium_charts(&t, &ty, p_end),
         2,
+        &[&t, &ty],
     )?;
 
     let fine = yields.last().expect("meshes");
@@ -311,6 +312,19 @@ pub fn aluminium_reference_coefficients() -> Result<(f64, f64), FigureError> {
     ))
 }
 
+/// (time, strain) of one model of `voigt_creep.csv`.
+fn strain(t: &Table, model: &str) -> Vec<(f64, f64)> {
+    t.group_points("model", model, "time_s", "strain")
+}
+
+/// (time, strain / `scale`) of one model of `voigt_creep.csv`.
+fn normalised(t: &Table, model: &str, scale: f64) -> Vec<(f64, f64)> {
+    strain(t, model)
+        .into_iter()
+        .map(|(x, y)| (x, y / scale))
+        .collect()
+}
+
 /// §4.2: creep of Voigt membranes — the sheet under a small and a large dead stress against the
 /// Kelvin–Voigt closed form and the large-strain ODE, and a Mooney balloon creeping to its
 /// inflated equilibrium. CSV `voigt_creep.csv`: model,time_s,strain.
@@ -349,19 +363,18 @@ pub fn voigt_creep(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "time (s)",
         "E11 / (P/E)",
         vec![
-            Series {
-                label: "FE, 4 CST".into(),
-                points: fe.points.iter().map(|&(a, b)| (a, b / inf_small)).collect(),
-                style: Style::Markers,
-            },
-            Series {
-                label: "Kelvin-Voigt closed form 1 - exp(-t/tau)".into(),
-                points: grid
-                    .iter()
-                    .map(|&tt| (tt, sp.closed_form(small, tt) / inf_small))
-                    .collect(),
-                style: Style::Line,
-            },
+            Series::new(
+                "FE, 4 CST",
+                normalised(&t, "sheet-small", inf_small),
+                Style::Markers,
+            )
+            .of_group("sheet-small"),
+            Series::new(
+                "Kelvin-Voigt closed form 1 - exp(-t/tau)",
+                normalised(&t, "kelvin-voigt-closed-form", inf_small),
+                Style::Line,
+            )
+            .of_group("kelvin-voigt-closed-form"),
         ],
     ));
     // large strain: FE against the ODE
@@ -402,24 +415,19 @@ pub fn voigt_creep(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "time (s)",
         "E11",
         vec![
-            Series {
-                label: "FE".into(),
-                points: fe_l.points.clone(),
-                style: Style::Markers,
-            },
-            Series {
-                label: "large-strain ODE".into(),
-                points: times.iter().copied().zip(ode.iter().copied()).collect(),
-                style: Style::Line,
-            },
-            Series {
-                label: "small-strain closed form".into(),
-                points: grid
-                    .iter()
-                    .map(|&tt| (tt, sp.closed_form(large, tt)))
-                    .collect(),
-                style: Style::Dashed,
-            },
+            Series::new("FE", strain(&t, "sheet-large"), Style::Markers).of_group("sheet-large"),
+            Series::new(
+                "large-strain ODE",
+                strain(&t, "large-strain-ode"),
+                Style::Line,
+            )
+            .of_group("large-strain-ode"),
+            Series::new(
+                "small-strain closed form",
+                strain(&t, "small-strain-closed-form-large-load"),
+                Style::Dashed,
+            )
+            .of_group("small-strain-closed-form-large-load"),
         ],
     ));
     // the balloon creeping to its inflated equilibrium
@@ -446,19 +454,17 @@ pub fn voigt_creep(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "time (s)",
         "equatorial hoop E",
         vec![
-            Series {
-                label: "FE, 32 frusta".into(),
-                points: bc.points.clone(),
-                style: Style::LineMarkers,
-            },
-            Series {
-                label: "inflated equilibrium (closed form)".into(),
-                points: vec![(0.0, e_star), (200.0, e_star)],
-                style: Style::Dashed,
-            },
+            Series::new("FE, 32 frusta", strain(&t, "balloon"), Style::LineMarkers)
+                .of_group("balloon"),
+            Series::new(
+                "inflated equilibrium (closed form)",
+                strain(&t, "balloon-equilibrium"),
+                Style::Dashed,
+            )
+            .of_group("balloon-equilibrium"),
         ],
     ));
     write_csv(&dir.join("voigt_creep.csv"), &t)?;
-    crate::report::write_png_grid(&dir.join("voigt_creep.png"), &charts, 3)?;
+    write_figure(&dir.join("voigt_creep.png"), &charts, 3, &[&t])?;
     Ok(rows)
 }

@@ -160,11 +160,7 @@ impl Comparison {
 
 /// A labelled series (the figure files' shorthand).
 pub(crate) fn series(label: impl Into<String>, points: Vec<(f64, f64)>, style: Style) -> Series {
-    Series {
-        label: label.into(),
-        points,
-        style,
-    }
+    Series::new(label, points, style)
 }
 
 /// A chart with a title, axis labels and series (the figure files' shorthand).

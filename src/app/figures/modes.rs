@@ -4,7 +4,7 @@
 use super::{Comparison, FigureError};
 use crate::exact::balloon::balloon_pressure_maximum;
 use crate::exact::vibration::balloon_breathing_omega2;
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::balloon;
 use crate::scenes::modes::{
     balloon_modes as balloon_scene, inflated_disk_axisym, inflated_disk_sector, prestressed_disk,
@@ -140,7 +140,7 @@ pub fn prestressed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError
         conv,
     );
     c2.log_x = true;
-    write_png_grid(&dir.join("prestressed_disk_modes.png"), &[c1, c2], 2)?;
+    write_figure(&dir.join("prestressed_disk_modes.png"), &[c1, c2], 2, &[&t])?;
     let mut out = Vec::new();
     for r in [finest_axi, finest_tri] {
         for row in r.rows.iter().take(3) {
@@ -305,7 +305,12 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         s3,
     );
     c3.equal_aspect = true;
-    write_png_grid(&dir.join("inflated_disk_modes.png"), &[c1, c2, c3], 3)?;
+    write_figure(
+        &dir.join("inflated_disk_modes.png"),
+        &[c1, c2, c3],
+        3,
+        &[&t],
+    )?;
     let mut out = Vec::new();
     for pm in &fine.pressures {
         out.push(Comparison::new(
@@ -415,6 +420,6 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "omega^2 (rad/s)^2",
         s,
     );
-    write_png_grid(&dir.join("balloon_modes.png"), &[c], 1)?;
+    write_figure(&dir.join("balloon_modes.png"), &[c], 1, &[&t])?;
     Ok(out)
 }

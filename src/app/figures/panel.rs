@@ -3,7 +3,7 @@
 //! shear-lag theory. Writes `stiffened_panel.csv` (model, x_cm, stiffener_stress_kg_cm2; the
 //! `kuhn` rows beside `tri-<elements>`) and `stiffened_panel.png`.
 use super::{Comparison, FigureError};
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::panel::{self, PanelError, Params, MESHES};
 use crate::scenes::SceneError;
 use std::path::Path;
@@ -103,7 +103,7 @@ pub fn stiffened_panel(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "normal stress in centre stiffener (kg/cm²)",
         "Kuhn, shear-lag theory",
     );
-    write_png_grid(&dir.join("stiffened_panel.png"), &[a, b], 2)?;
+    write_figure(&dir.join("stiffened_panel.png"), &[a, b], 2, &[&t, &centre])?;
     let finest = runs.last().expect("meshes");
     let mut out = Vec::new();
     for x in [
@@ -333,10 +333,11 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         ],
     );
     view.equal_aspect = true;
-    write_png_grid(
+    write_figure(
         &dir.join("stiffened_panel_wrinkling.png"),
         &[ext, cen, shear, view],
         2,
+        &[&t, &top],
     )?;
     let tau_max = kuhn.shear_stress(p.length);
     let fine = 4 * 96 * 16;

@@ -8,7 +8,7 @@ use crate::material::Mooney;
 use crate::model::fields::membrane_fields_on;
 use crate::report::progress::Progress;
 use crate::report::vtk::write_vtu;
-use crate::report::{write_csv, write_png_grid, Cell, Chart, ReportError, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, ReportError, Series, Style, Table};
 use crate::scenes::scale::{
     self, compare_orderings, measure, OrderingPoint, Params, ScaleError, ScalePoint, FELUPE,
 };
@@ -212,7 +212,12 @@ pub fn write_scale(
 ) -> Result<(), ReportError> {
     let t = scale_table(points, orderings)?;
     write_csv(&dir.join(format!("{stem}.csv")), &t)?;
-    write_png_grid(&dir.join(format!("{stem}.png")), &scale_charts(&t), 3)
+    write_figure(
+        &dir.join(format!("{stem}.png")),
+        &scale_charts(&t),
+        3,
+        &[&t],
+    )
 }
 
 /// Write the deformed n × n membrane as `path`.

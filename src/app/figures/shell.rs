@@ -2,7 +2,7 @@
 //! instantaneous PMMA window (Fig. 4).
 use super::{chart, series as s, Comparison, FigureError};
 use crate::exact::shallow_cap::{cap_limit_load, cap_path, CapEdge, CapOptions};
-use crate::report::{write_csv, write_png, Cell, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Style, Table};
 use crate::scenes::cap::{self, lambdas, Method, Params, GAUSS};
 use crate::shell::Edge;
 use std::path::Path;
@@ -208,7 +208,12 @@ pub fn shallow_cap(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "q = p / p_cl",
         series,
     );
-    write_png(&dir.join("shallow_cap.png"), &c)?;
+    write_figure(
+        &dir.join("shallow_cap.png"),
+        std::slice::from_ref(&c),
+        1,
+        &[&t],
+    )?;
     Ok(out)
 }
 
@@ -309,7 +314,12 @@ pub fn cap_limit_loads(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "q_limit = p / p_cl",
         series,
     );
-    write_png(&dir.join("cap_limit_loads.png"), &c)?;
+    write_figure(
+        &dir.join("cap_limit_loads.png"),
+        std::slice::from_ref(&c),
+        1,
+        &[&t, &refs],
+    )?;
     Ok(out)
 }
 
@@ -377,6 +387,11 @@ pub fn pmma_cap(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     write_csv(&dir.join("pmma_cap.csv"), &t)?;
     write_csv(&dir.join("pmma_cap_limits.csv"), &lim)?;
     let c = pmma_chart(&t, &lim);
-    write_png(&dir.join("pmma_cap.png"), &c)?;
+    write_figure(
+        &dir.join("pmma_cap.png"),
+        std::slice::from_ref(&c),
+        1,
+        &[&t, &lim],
+    )?;
     Ok(out)
 }

@@ -3,7 +3,7 @@
 //! closed form, with their mesh convergence; (b) the PMMA window's lowest ω² against the
 //! pressure up to its upper limit point. Every plotted series is drawn from the CSV's rows.
 use super::{Comparison, FigureError};
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Series, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::cap::GAUSS;
 use crate::scenes::shell_modes::{
     sphere_modes, window_modes, SphereParams, SphereRun, WindowParams, WindowRun,
@@ -179,10 +179,11 @@ pub fn shell_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let t = table(&spheres, &window)?;
     write_csv(&dir.join("shell_modes.csv"), &t)?;
     let finest = spheres.last().expect("meshes");
-    write_png_grid(
+    write_figure(
         &dir.join("shell_modes.png"),
         &charts(&t, &finest.model, &window.model),
         3,
+        &[&t],
     )?;
     let mut out: Vec<Comparison> = finest
         .modes

@@ -4,7 +4,7 @@
 //! triangles and their wrinkle directions. Both PNG panels are drawn from the CSVs' rows.
 use super::tension_view::{top_view_table, wrinkle_rays};
 use super::{chart, series, Comparison, FigureError};
-use crate::report::{write_csv, write_png_grid, Cell, Chart, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Chart, Style, Table};
 use crate::scenes::square_airbag::{self, Params, Row, PUBLISHED};
 use std::path::Path;
 
@@ -135,10 +135,11 @@ pub fn square_airbag(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let top = top_view_table(&finest.mesh, &finest.x, &finest.census, "m")?;
     write_csv(&dir.join("square_airbag.csv"), &table)?;
     write_csv(&dir.join("square_airbag_points.csv"), &top)?;
-    write_png_grid(
+    write_figure(
         &dir.join("square_airbag.png"),
         &charts(&table, &top, finest.row.cells_per_side, p.side()),
         3,
+        &[&table, &top],
     )?;
     let reference = PUBLISHED
         .iter()

@@ -1,6 +1,6 @@
 //! Figures of the wrinkling scenes (issue 21).
 use super::{chart, series, Comparison, FigureError};
-use crate::report::{write_csv, write_png_grid, Cell, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Style, Table};
 use crate::scenes::annulus_torsion::{self, Params, Row};
 use std::path::Path;
 
@@ -88,7 +88,7 @@ pub fn annulus_torsion(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             "N0",
         ),
     ];
-    write_png_grid(&dir.join("annulus_torsion.png"), &charts, 3)?;
+    write_figure(&dir.join("annulus_torsion.png"), &charts, 3, &[&t])?;
     let at = |model: &str, tau: f64| {
         rows.iter()
             .find(|r| r.model == model && r.torque_ratio == tau)
