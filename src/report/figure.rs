@@ -1,7 +1,8 @@
 //! A figure is its CSV drawn (issue 18, item 1): [`write_figure`] refuses to draw a series with a
-//! legend entry that is not a group of the figure's tables — rows that carry the text values
-//! the series names (its [`Series::group`], or else its label) in their text columns
-//! (`model`, `branch`, `method`, `source`, …) — so a curve cannot be plotted without being
+//! legend entry that is not a group of the figure's tables — rows that carry the values the
+//! series names (its [`Series::group`], or else its label): text values of their columns
+//! (`model`, `branch`, `method`, `source`, …), or the name of a column they have a number in
+//! (`pressure_exact`: a wide table's series), or `column=value` (`pressure_psi=1130`) — so a curve cannot be plotted without being
 //! written, and every reference drawn is a row that names its source. Series without a label
 //! (annotations: a marked point, a frame line) carry no legend entry and are not checked.
 use super::{Cell, Chart, ReportError, Series, Table};
@@ -16,13 +17,31 @@ fn named_group(s: &Series) -> Vec<&str> {
     }
 }
 
-/// Whether some row of `tables` carries every value of `group` in its text cells.
+/// Whether a cell holds `value` (a number compared as a number).
+fn cell_is(cell: Option<&Cell>, value: &str) -> bool {
+    match cell {
+        Some(Cell::Text(s)) => s == value,
+        Some(Cell::Num(x)) => value.parse::<f64>().is_ok_and(|v| v == *x),
+        Some(Cell::Int(i)) => value.parse::<i64>().is_ok_and(|v| v == *i),
+        None => false,
+    }
+}
+
+/// Whether some row of `tables` carries every value of `group`: as a text cell; for a column
+/// name, as a number in that column (a wide table's series is one of its columns); for
+/// `column=value`, as that value in that column (`pressure_psi=1130`).
 fn is_group(group: &[&str], tables: &[&Table]) -> bool {
-    let has = |row: &[Cell], v: &str| row.iter().any(|c| matches!(c, Cell::Text(s) if s == v));
-    tables
-        .iter()
-        .flat_map(|t| &t.rows)
-        .any(|row| group.iter().all(|v| has(row, v)))
+    tables.iter().any(|t| {
+        let has = |row: &[Cell], v: &str| {
+            if let Some((column, value)) = v.split_once('=') {
+                return t.column(column).is_some_and(|i| cell_is(row.get(i), value));
+            }
+            row.iter().any(|c| matches!(c, Cell::Text(s) if s == v))
+                || t.column(v)
+                    .is_some_and(|i| matches!(row.get(i), Some(Cell::Num(_) | Cell::Int(_))))
+        };
+        t.rows.iter().any(|row| group.iter().all(|v| has(row, v)))
+    })
 }
 
 /// Whether a series is a reading aid: flagged as one, and a horizontal or vertical line.
@@ -94,6 +113,18 @@ mod tests {
             "{err}"
         );
         assert!(!png.exists());
+        // a column of numbers is a group (a wide table's series); with a text value, of its rows
+        let column = |g: &[&str]| {
+            let s = Series::new("c", vec![(0.0, 1.0)], Style::Line).of_groups(g.to_vec());
+            Chart::with_series("t", "x", "y", vec![s])
+        };
+        assert!(legend_series_not_in(&[column(&["y"]), column(&["fe", "y"])], &[&t]).is_empty());
+        assert!(!legend_series_not_in(&[column(&["model"])], &[&t]).is_empty());
+        // a column's value, numbers compared as numbers
+        assert!(
+            legend_series_not_in(&[column(&["fe", "y=1"]), column(&["x=0"])], &[&t]).is_empty()
+        );
+        assert!(!legend_series_not_in(&[column(&["fe", "y=2"])], &[&t]).is_empty());
         // values that no single row carries together are no group
         let apart = Chart::with_series(
             "t",

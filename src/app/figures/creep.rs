@@ -71,11 +71,14 @@ fn creep_charts(histories: &Table, outcomes: &Table) -> Vec<Chart> {
                             && histories.num(r, "pressure_psi") == Some(p)
                     });
                     t_max = pts.iter().fold(t_max, |m, q| m.max(q.0));
-                    series.push(Series::new(
-                        history_label(outcomes, row, p, frac, &pts),
-                        pts,
-                        Style::Line,
-                    ));
+                    series.push(
+                        Series::new(
+                            history_label(outcomes, row, p, frac, &pts),
+                            pts,
+                            Style::Line,
+                        )
+                        .of_groups([scheme.name().to_string(), format!("pressure_psi={p}")]),
+                    );
                 }
                 let axis = if log { "log" } else { "linear" };
                 let mut ch = Chart::with_series(
@@ -311,9 +314,6 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "snap_time_h",
         "kind",
     ]);
-    let mut newton_pts = Vec::new();
-    let mut gradual_pts = Vec::new();
-    let mut quasi_pts = Vec::new();
     let mut out = Vec::new();
     for k in 0..9 {
         let f = (55 + 5 * k) as f64 / 100.0;
@@ -327,10 +327,6 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 ts.into(),
                 outcome_kind(c.outcome).into(),
             ])?;
-            match c.outcome {
-                Outcome::Snap(_) => newton_pts.push((f, ts)),
-                _ => gradual_pts.push((f, ts)),
-            }
         }
         if let Some(tq) = prony.quasi_elastic_life(f).map_err(SceneError::from)? {
             t.push(vec![
@@ -340,7 +336,6 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 tq.into(),
                 "snap".into(),
             ])?;
-            quasi_pts.push((f, tq));
             if let Some(ts) = c.outcome.time() {
                 out.push(Comparison::new(
                     "creep_life",
@@ -353,19 +348,35 @@ pub fn creep_life(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     }
     write_csv(&dir.join("creep_life.csv"), &t)?;
     // time on the x axis (log), load fraction on y: the usual creep-rupture chart
-    let flip = |v: &[(f64, f64)]| v.iter().map(|&(f, ts)| (ts, f)).collect::<Vec<_>>();
+    let of = |method: &str, kind: &str| {
+        t.points("snap_time_h", "load_fraction", |r| {
+            t.text(r, "method") == Some(method) && t.text(r, "kind") == Some(kind)
+        })
+    };
     let mut series = vec![
-        Series::new("full Newton: snap", flip(&newton_pts), Style::LineMarkers),
-        Series::new("quasi-elastic: E → 1/J(t)", flip(&quasi_pts), Style::Dashed),
+        Series::new(
+            "full Newton: snap",
+            of("newton", "snap"),
+            Style::LineMarkers,
+        )
+        .of_groups(["newton", "snap"]),
+        Series::new(
+            "quasi-elastic: E → 1/J(t)",
+            of("quasi-elastic", "snap"),
+            Style::Dashed,
+        )
+        .of_groups(["quasi-elastic", "snap"]),
     ];
-    if !gradual_pts.is_empty() {
+    let gradual = of("newton", "gradual");
+    if !gradual.is_empty() {
         series.insert(
             1,
             Series::new(
                 "full Newton: gradual (largest dw/dt)",
-                flip(&gradual_pts),
+                gradual,
                 Style::Markers,
-            ),
+            )
+            .of_groups(["newton", "gradual"]),
         );
     }
     let mut ch = Chart::with_series(

@@ -23,19 +23,23 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ])?;
         }
         let label = material_label(&p, c.material);
-        s.push(series(
-            format!("{label}: FE ({} frusta)", p.elements),
-            c.points
-                .iter()
-                .map(|q| (q.stretch, q.pressure_fe))
-                .collect(),
-            Style::Markers,
-        ));
-        let exact: Vec<(f64, f64)> = (0..=300)
-            .map(|i| 1.0 + (p.max_stretch - 1.0) * i as f64 / 300.0)
-            .map(|l| (l, balloon_exact(&p, c.material, l)))
-            .collect();
-        s.push(series(format!("{label}: closed form"), exact, Style::Line));
+        // FE and closed form at the FE's stretches: both columns of the material's rows
+        s.push(
+            series(
+                format!("{label}: FE ({} frusta)", p.elements),
+                t.group_points("material", c.material, "stretch", "pressure_fe"),
+                Style::Markers,
+            )
+            .of_groups([c.material, "pressure_fe"]),
+        );
+        s.push(
+            series(
+                format!("{label}: closed form"),
+                t.group_points("material", c.material, "stretch", "pressure_exact"),
+                Style::Line,
+            )
+            .of_groups([c.material, "pressure_exact"]),
+        );
         let (lm, pm) = balloon_maximum(&p, c.material);
         if let Some(&(_, l, pr)) = c.limits.first() {
             out.push(Comparison::new(
@@ -139,7 +143,8 @@ fn sheet_chart(meshes: &Table, references: &Table) -> Chart {
         pts.first().map_or(1.0, |q| q.0),
         pts.last().map_or(1.0, |q| q.0),
     );
-    let mut s = vec![series("CST, quarter model", pts, Style::LineMarkers)];
+    let mut s =
+        vec![series("CST, quarter model", pts, Style::LineMarkers).of_group("edge_force_kg")];
     for row in &references.rows {
         if let (Some(model), Some(f)) = (
             references.text(row, "model"),
@@ -147,11 +152,14 @@ fn sheet_chart(meshes: &Table, references: &Table) -> Chart {
         ) {
             let value = format!("{f:.5}");
             let value = value.trim_end_matches('0').trim_end_matches('.');
-            s.push(series(
-                format!("{model}: {value} kg"),
-                vec![(x0, f), (x1, f)],
-                Style::Dashed,
-            ));
+            s.push(
+                series(
+                    format!("{model}: {value} kg"),
+                    vec![(x0, f), (x1, f)],
+                    Style::Dashed,
+                )
+                .of_group(model),
+            );
         }
     }
     chart(
@@ -233,46 +241,53 @@ fn disk_row(t: &mut Table, d: &disk::DiskPath) -> Result<(), ReportError> {
     Ok(())
 }
 
+/// The disk models' families in `disk_cost.csv` (`family` column): name, model prefix, legend.
+const DISK_FAMILIES: [(&str, &str, &str); 3] = [
+    (
+        "axisym",
+        "axisym-",
+        "axisymmetric frusta (12, 25, 100, 400)",
+    ),
+    (
+        "sector30",
+        "sector30-",
+        "triangles, 30° segment (8, 16, 32 rings)",
+    ),
+    ("sector90", "sector90-", "triangles, quarter (8 rings)"),
+];
+/// `disk_cost.csv`'s `sign` of a model whose pressure lies below the exact one.
+const BELOW_EXACT: &str = "FE below exact";
+
 /// Accuracy against cost of the disk models, from the rows of `disk_cost.csv`: |error| on a
 /// log axis per family of models, and the models whose error is negative (FE below the exact
 /// pressure) marked, so that a sign change — where |error| passes through zero and a coarser
 /// model can look better than it is — shows.
 fn disk_cost_chart(cost: &Table) -> Chart {
-    let families = [
-        ("axisym-", "axisymmetric frusta (12, 25, 100, 400)"),
-        ("sector30-", "triangles, 30° segment (8, 16, 32 rings)"),
-        ("sector90-", "triangles, quarter (8 rings)"),
-    ];
-    let in_family =
-        |r: &[Cell], prefix: &str| cost.text(r, "model").is_some_and(|m| m.starts_with(prefix));
     let abs = |pts: Vec<(f64, f64)>| pts.into_iter().map(|(x, e)| (x, e.abs())).collect();
-    let mut s: Vec<_> = families
+    let mut s: Vec<_> = DISK_FAMILIES
         .iter()
-        .map(|(prefix, label)| {
+        .map(|(family, _, label)| {
             series(
                 *label,
-                abs(cost.points("wall_ms", "error_percent", |r| in_family(r, prefix))),
+                abs(cost.group_points("family", family, "wall_ms", "error_percent")),
                 Style::LineMarkers,
             )
+            .of_group(*family)
         })
         .collect();
-    let negative = abs(cost.points("wall_ms", "error_percent", |r| {
-        cost.num(r, "error_percent").is_some_and(|e| e < 0.0)
-    }));
-    s.push(series(
-        "error < 0 (FE below exact)",
-        negative,
-        Style::Markers,
-    ));
+    s.push(
+        series(
+            "error < 0 (FE below exact)",
+            abs(cost.group_points("sign", BELOW_EXACT, "wall_ms", "error_percent")),
+            Style::Markers,
+        )
+        .of_group(BELOW_EXACT),
+    );
     let all = cost.points("wall_ms", "error_percent", |_| true);
     let (lo, hi) = all.iter().fold((f64::INFINITY, 0.0f64), |(lo, hi), q| {
         (lo.min(q.0), hi.max(q.0))
     });
-    s.push(series(
-        "0.1 % target",
-        vec![(lo, 0.1), (hi, 0.1)],
-        Style::Dashed,
-    ));
+    s.push(crate::report::Series::level("0.1 % target", 0.1, (lo, hi)));
     let mut c = chart(
         "Disk inflation: accuracy against cost (p at pole stretch 5.5 vs exact)",
         "wall time of the whole path (ms)",
@@ -285,6 +300,9 @@ fn disk_cost_chart(cost: &Table) -> Chart {
     c.y_range = Some((1e-6, 10.0));
     c
 }
+
+/// `disk_inflation.csv`'s row of the experiment the paper cites (§6.4).
+const EXPERIMENT: &str = "experiment Hart-Smith & Crisp";
 
 /// §6.4: pressure–pole-stretch paths of both models, and the profile at 0.097 kg/cm².
 pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
@@ -306,6 +324,8 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "unknowns",
         "wall_ms",
         "error_percent",
+        "family",
+        "sign",
     ]);
     let (mut s1, mut s2) = (Vec::new(), Vec::new());
     let mut out = Vec::new();
@@ -322,6 +342,17 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 Cell::from(r.unknowns),
                 ms.into(),
                 err.into(),
+                DISK_FAMILIES
+                    .iter()
+                    .find(|f| r.model.starts_with(f.1))
+                    .map_or("", |f| f.0)
+                    .into(),
+                if err < 0.0 {
+                    BELOW_EXACT
+                } else {
+                    "FE above exact"
+                }
+                .into(),
             ])?;
         }
         disk_row(&mut t, &r)?;
@@ -335,12 +366,12 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         };
         s1.push(series(
             &r.model,
-            r.points.iter().map(|q| (q.1, q.0)).collect(),
+            t.group_points("model", &r.model, "pole_stretch", "pressure_kg_cm2"),
             style,
         ));
         s2.push(series(
             &r.model,
-            r.profile.clone(),
+            prof.group_points("model", &r.model, "r_cm", "z_cm"),
             profile_style(r.profile.len()),
         ));
         if let Some(pc) = r.pressure_at_compare {
@@ -375,16 +406,29 @@ pub fn disk_inflation(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         prof.push(vec![Cell::from("exact"), x.into(), z.into()])?;
     }
     let exact_stretch = exact_profile.stretches.first().map_or(f64::NAN, |s| s.0);
-    s2.push(series(
-        format!("exact membrane solution (pole stretch {exact_stretch:.3})"),
-        exact_points,
-        Style::Dashed,
-    ));
-    s1.push(series(
-        "experiment (Hart-Smith & Crisp): 5.5 at 0.097",
-        vec![(5.5, 0.097)],
-        Style::Markers,
-    ));
+    s2.push(
+        series(
+            format!("exact membrane solution (pole stretch {exact_stretch:.3})"),
+            prof.group_points("model", "exact", "r_cm", "z_cm"),
+            Style::Dashed,
+        )
+        .of_group("exact"),
+    );
+    // the experiment's point, a row of its own (it gives no pole height)
+    t.push(vec![
+        Cell::from(EXPERIMENT),
+        0.097.into(),
+        5.5.into(),
+        "".into(),
+    ])?;
+    s1.push(
+        series(
+            "experiment (Hart-Smith & Crisp): 5.5 at 0.097",
+            t.group_points("model", EXPERIMENT, "pole_stretch", "pressure_kg_cm2"),
+            Style::Markers,
+        )
+        .of_group(EXPERIMENT),
+    );
     write_csv(&dir.join("disk_inflation.csv"), &t)?;
     write_csv(&dir.join("disk_profile.csv"), &prof)?;
     write_csv(&dir.join("disk_cost.csv"), &cost)?;
@@ -466,7 +510,11 @@ pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             h,
         ));
         let style = profile_style(r.profile.len());
-        s.push(series(&r.model, r.profile, style));
+        s.push(series(
+            &r.model,
+            t.group_points("model", &r.model, "r_cm", "z_cm"),
+            style,
+        ));
     }
     write_csv(&dir.join("natural_rubber_disk.csv"), &t)?;
     let mut c = chart(
@@ -533,12 +581,14 @@ pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 format!("{} loading = unloading", path.model),
                 of("path"),
                 Style::Line,
-            ),
+            )
+            .of_groups([path.model.as_str(), "path"]),
             series(
                 format!("stages of {STAGE_MM} mm of water"),
                 of("stage"),
                 Style::Markers,
-            ),
+            )
+            .of_groups([path.model.as_str(), "stage"]),
         ],
     );
     write_figure(

@@ -51,18 +51,17 @@ fn aluminium_charts(paths: &Table, yields: &Table, p_end: f64) -> Vec<Chart> {
     left.push(Series::new(elastic.clone(), curve(&elastic), Style::Dashed));
     left.push(Series::new(plastic.clone(), curve(&plastic), Style::Line));
     if let Some(d) = &dead {
-        left.push(Series::new(
-            format!("{d} pressure"),
-            curve(d),
-            Style::Dashed,
-        ));
+        left.push(Series::new(format!("{d} pressure"), curve(d), Style::Dashed).of_group(d));
     }
     for name in ["foppl", "hencky"] {
-        left.push(Series::new(
-            format!("{name} (elastic closed form)"),
-            curve(name),
-            Style::Line,
-        ));
+        left.push(
+            Series::new(
+                format!("{name} (elastic closed form)"),
+                curve(name),
+                Style::Line,
+            )
+            .of_group(name),
+        );
     }
     for row in &yields.rows {
         let (Some(model), Some(p), Some(w)) = (
@@ -81,11 +80,14 @@ fn aluminium_charts(paths: &Table, yields: &Table, p_end: f64) -> Vec<Chart> {
             Some(l) => format!(" at the {l}"),
             None => String::new(),
         };
-        left.push(Series::new(
-            format!("first yield, {model}: {p:.3} kg/cm²{at}"),
-            vec![(w, p)],
-            Style::Markers,
-        ));
+        left.push(
+            Series::new(
+                format!("first yield, {model}: {p:.3} kg/cm²{at}"),
+                vec![(w, p)],
+                Style::Markers,
+            )
+            .of_group(model),
+        );
     }
     let mut c = Chart::with_series(
         "Square aluminium membrane, Oden & Kubitza Fig. 8",
@@ -121,20 +123,26 @@ fn aluminium_charts(paths: &Table, yields: &Table, p_end: f64) -> Vec<Chart> {
             .iter()
             .filter(|m| m.starts_with(kind) && !m.ends_with("-dead") && *m != finest_path)
         {
-            right.push(Series::new(
-                format!("{m} − {finest_path}"),
-                minus(&curve(m), &reference),
-                style,
-            ));
+            right.push(
+                Series::new(
+                    format!("{m} − {finest_path}"),
+                    minus(&curve(m), &reference),
+                    style,
+                )
+                .of_group(m.as_str()),
+            );
         }
     }
     if let Some(d) = &dead {
         let mesh = d.trim_end_matches("-dead");
-        right.push(Series::new(
-            format!("{d} − {mesh} (follower)"),
-            minus(&curve(d), &curve(mesh)),
-            Style::Line,
-        ));
+        right.push(
+            Series::new(
+                format!("{d} − {mesh} (follower)"),
+                minus(&curve(d), &curve(mesh)),
+                Style::Line,
+            )
+            .of_group(d.as_str()),
+        );
     }
     let mut r = Chart::with_series(
         "Mesh convergence and dead against follower pressure",

@@ -34,13 +34,16 @@ fn pmma_chart(path: &Table, limits: &Table) -> crate::report::Chart {
         ("6el", "arc length", Style::Markers),
         ("24el", "arc length", Style::Line),
     ] {
-        series.push(s(
-            format!("{model} {method}"),
-            path.points("apex_w_in", "pressure_psi", |r| {
-                is(path, r, "model", model) && is(path, r, "method", method)
-            }),
-            style,
-        ));
+        series.push(
+            s(
+                format!("{model} {method}"),
+                path.points("apex_w_in", "pressure_psi", |r| {
+                    is(path, r, "model", model) && is(path, r, "method", method)
+                }),
+                style,
+            )
+            .of_groups([model, method]),
+        );
     }
     let reversal = path.points("apex_w_in", "pressure_psi", |r| {
         is(path, r, "method", "load reversal")
@@ -49,16 +52,22 @@ fn pmma_chart(path: &Table, limits: &Table) -> crate::report::Chart {
         .windows(2)
         .position(|w| w[1].1 < w[0].1)
         .map_or(reversal.len(), |k| k + 1);
-    series.push(s(
-        "6el load reversal, to its first reversal",
-        reversal[..first].to_vec(),
-        Style::Line,
-    ));
-    series.push(s(
-        "6el load reversal after it (states drift off equilibrium)",
-        reversal[first..].to_vec(),
-        Style::Markers,
-    ));
+    series.push(
+        s(
+            "6el load reversal, to its first reversal",
+            reversal[..first].to_vec(),
+            Style::Line,
+        )
+        .of_groups(["6el", "load reversal"]),
+    );
+    series.push(
+        s(
+            "6el load reversal after it (states drift off equilibrium)",
+            reversal[first..].to_vec(),
+            Style::Markers,
+        )
+        .of_groups(["6el", "load reversal"]),
+    );
     for model in ["6el", "24el"] {
         let pts = limits.points("apex_w_in", "pressure_psi", |r| {
             is(limits, r, "model", model) && is(limits, r, "method", "arc length")
@@ -68,11 +77,14 @@ fn pmma_chart(path: &Table, limits: &Table) -> crate::report::Chart {
             .map(|(w, p)| format!("{p:.1} at {w:.2}"))
             .collect::<Vec<_>>()
             .join(", ");
-        series.push(s(
-            format!("{model} limit points (psi at in): {label}"),
-            pts,
-            Style::Markers,
-        ));
+        series.push(
+            s(
+                format!("{model} limit points (psi at in): {label}"),
+                pts,
+                Style::Markers,
+            )
+            .of_groups([model, "arc length"]),
+        );
     }
     for row in limits
         .rows
@@ -83,11 +95,14 @@ fn pmma_chart(path: &Table, limits: &Table) -> crate::report::Chart {
         else {
             continue;
         };
-        series.push(s(
-            format!("{PMMA_PAPER}: {kind} {p:.0} psi"),
-            vec![(0.0, p), (w_max, p)],
-            Style::Dashed,
-        ));
+        series.push(
+            s(
+                format!("{PMMA_PAPER}: {kind} {p:.0} psi"),
+                vec![(0.0, p), (w_max, p)],
+                Style::Dashed,
+            )
+            .of_groups([PMMA_PAPER, kind]),
+        );
     }
     let mut c = chart(
         "PMMA window (R 31.57 in, h 2.5 in, α 36°, clamped), instantaneous",
@@ -100,6 +115,9 @@ fn pmma_chart(path: &Table, limits: &Table) -> crate::report::Chart {
     c.y_range = Some((0.0, 3100.0));
     c
 }
+
+/// `shallow_cap.csv`'s rows of the exact shallow-shell solution (`exact::shallow_cap`).
+const SHALLOW_EXACT: &str = "exact shallow-shell";
 
 /// Fig. 3: the shallow cap, clamped and hinged, 5 elements and a converged mesh, arc length and
 /// the paper's load reversal, against the exact shallow-shell solution.
@@ -152,11 +170,17 @@ pub fn shallow_cap(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             } else {
                 Style::Line
             };
-            series.push(s(
-                format!("{} {} {}", edge.name(), r.model, name),
-                r.points.clone(),
-                style,
-            ));
+            series.push(
+                s(
+                    format!("{} {} {}", edge.name(), r.model, name),
+                    t.points("apex_w_over_h", "q", |row| {
+                        let has = |col: &str, v: &str| t.text(row, col) == Some(v);
+                        has("model", &r.model) && has("edge", edge.name()) && has("method", name)
+                    }),
+                    style,
+                )
+                .of_groups([r.model.as_str(), edge.name(), name]),
+            );
             if n == 20 {
                 match r.limits.first() {
                     Some(&(_, w, q)) => {
@@ -194,11 +218,29 @@ pub fn shallow_cap(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             }
         }
         if let Some(e) = exact {
-            series.push(s(
-                format!("{} exact shallow-shell", edge.name()),
-                e,
-                Style::Dashed,
-            ));
+            // the closed form's rows: no pressure tangent, so no inertia
+            for &(w, q) in &e {
+                t.push(vec![
+                    Cell::from(SHALLOW_EXACT),
+                    edge.name().into(),
+                    "Chebyshev collocation".into(),
+                    w.into(),
+                    q.into(),
+                    (q * pcl).into(),
+                    Cell::from(""),
+                ])?;
+            }
+            series.push(
+                s(
+                    format!("{} exact shallow-shell", edge.name()),
+                    t.points("apex_w_over_h", "q", |row| {
+                        t.text(row, "model") == Some(SHALLOW_EXACT)
+                            && t.text(row, "edge") == Some(edge.name())
+                    }),
+                    Style::Dashed,
+                )
+                .of_groups([SHALLOW_EXACT, edge.name()]),
+            );
         }
     }
     write_csv(&dir.join("shallow_cap.csv"), &t)?;
@@ -292,12 +334,14 @@ pub fn cap_limit_loads(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             "dualfem, 12 cubic elements (R/h = 400)",
             t.points("lambda", "q_limit", |_| true),
             Style::LineMarkers,
-        ),
+        )
+        .of_group("q_limit"),
         s(
             "shallow-shell exact (Chebyshev collocation)",
             t.points("lambda", "q_limit_exact", |_| true),
             Style::Dashed,
-        ),
+        )
+        .of_group("q_limit_exact"),
     ];
     for (model, _, _) in LITERATURE_LIMIT_LOADS {
         series.push(s(
