@@ -33,8 +33,12 @@ fn cell_is(cell: Option<&Cell>, value: &str) -> bool {
 fn is_group(group: &[&str], tables: &[&Table]) -> bool {
     tables.iter().any(|t| {
         let has = |row: &[Cell], v: &str| {
-            if let Some((column, value)) = v.split_once('=') {
-                return t.column(column).is_some_and(|i| cell_is(row.get(i), value));
+            // `column=value` where `column` is one of the table's (a label may hold a '=')
+            if let Some((i, value)) = v
+                .split_once('=')
+                .and_then(|(c, value)| Some((t.column(c)?, value)))
+            {
+                return cell_is(row.get(i), value);
             }
             row.iter().any(|c| matches!(c, Cell::Text(s) if s == v))
                 || t.column(v)
@@ -125,6 +129,10 @@ mod tests {
             legend_series_not_in(&[column(&["fe", "y=1"]), column(&["x=0"])], &[&t]).is_empty()
         );
         assert!(!legend_series_not_in(&[column(&["fe", "y=2"])], &[&t]).is_empty());
+        let mut eq = t.clone();
+        eq.push(vec![Cell::from("p = 1"), 0.0.into(), 1.0.into()])
+            .unwrap();
+        assert!(legend_series_not_in(&[column(&["p = 1"])], &[&eq]).is_empty());
         // values that no single row carries together are no group
         let apart = Chart::with_series(
             "t",

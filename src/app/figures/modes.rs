@@ -88,58 +88,55 @@ pub fn prestressed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError
         "mode number (ascending; pairs m > 0 twice)",
         "omega (rad/s)",
         vec![
-            Series::new("exact j_mn/a sqrt(T/rho_a)", exact_pts, Style::Markers),
+            Series::new("exact j_mn/a sqrt(T/rho_a)", exact_pts, Style::Markers)
+                .of_groups([finest_tri.model.as_str(), "omega_exact_rad_s"]),
             Series::new(
                 format!("{} triangles", finest_tri.model),
                 tri_pts,
                 Style::LineMarkers,
-            ),
+            )
+            .of_groups([finest_tri.model.as_str(), "omega_rad_s"]),
             Series::new(
                 format!("{} (m = 0)", finest_axi.model),
                 axi_pts,
                 Style::Markers,
-            ),
+            )
+            .of_group(finest_axi.model.as_str()),
         ],
     );
     c1.y_range = None;
     // panel 2: convergence of the relative error with the unknowns
     let mut conv = Vec::new();
-    for (name, m, n) in [
-        ("m0n1", 0, 1),
-        ("m0n2", 0, 2),
-        ("m1n1", 1, 1),
-        ("m2n1", 2, 1),
-    ] {
+    for name in ["m0n1", "m0n2", "m1n1", "m2n1"] {
         for kind in ["axisym", "disk"] {
-            let pts: Vec<(f64, f64)> = runs
+            // |ω/ω_exact − 1| of the mode's rows of the kind's models, against their unknowns
+            let pts: Vec<(f64, f64)> = t
+                .rows
                 .iter()
-                .filter(|r| r.model.starts_with(kind))
+                .filter(|r| {
+                    t.text(r, "mode") == Some(name)
+                        && t.text(r, "model").is_some_and(|m| m.starts_with(kind))
+                })
                 .filter_map(|r| {
-                    let row = r.rows.iter().find(|q| q.m == m && q.n == n)?;
-                    Some((
-                        r.unknowns as f64,
-                        ((row.omega - row.omega_exact) / row.omega_exact)
-                            .abs()
-                            .log10(),
-                    ))
+                    let (w, we) = (t.num(r, "omega_rad_s")?, t.num(r, "omega_exact_rad_s")?);
+                    Some((t.num(r, "unknowns")?, ((w - we) / we).abs()))
                 })
                 .collect();
             if !pts.is_empty() {
-                conv.push(Series::new(
-                    format!("{kind} {name}"),
-                    pts,
-                    Style::LineMarkers,
-                ));
+                conv.push(
+                    Series::new(format!("{kind} {name}"), pts, Style::LineMarkers).of_group(name),
+                );
             }
         }
     }
     let mut c2 = Chart::with_series(
         "Mesh convergence",
         "free unknowns",
-        "log10 |omega/omega_exact - 1|",
+        "|omega/omega_exact - 1|",
         conv,
     );
     c2.log_x = true;
+    c2.log_y = true;
     write_figure(&dir.join("prestressed_disk_modes.png"), &[c1, c2], 2, &[&t])?;
     let mut out = Vec::new();
     for r in [finest_axi, finest_tri] {
@@ -209,28 +206,31 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         .find(|r| r.model.starts_with("axisym"))
         .expect("axisym run");
     let count = fine.pressures[0].omega.len();
+    let of_mode = |model: &str, mode: usize, y: &str| {
+        t.points("pressure_kg_cm2", y, |r| {
+            t.text(r, "model") == Some(model) && t.num(r, "mode") == Some(mode as f64)
+        })
+    };
     let mut s1 = Vec::new();
-    for mode in 0..count {
-        s1.push(Series::new(
-            format!("{} mode {}", fine.model, mode + 1),
-            fine.pressures
-                .iter()
-                .map(|pm| (pm.pressure, pm.omega[mode]))
-                .collect(),
-            Style::LineMarkers,
-        ));
+    for mode in 1..=count {
+        s1.push(
+            Series::new(
+                format!("{} mode {mode}", fine.model),
+                of_mode(&fine.model, mode, "omega_rad_s"),
+                Style::LineMarkers,
+            )
+            .of_groups([fine.model.clone(), format!("mode={mode}")]),
+        );
     }
     for r in runs.iter().filter(|r| r.model != fine.model) {
-        let pts: Vec<(f64, f64)> = r
-            .pressures
-            .iter()
-            .flat_map(|pm| pm.omega.iter().map(move |w| (pm.pressure, *w)))
-            .collect();
-        s1.push(Series::new(
-            format!("{} (all modes)", r.model),
-            pts,
-            Style::Markers,
-        ));
+        s1.push(
+            Series::new(
+                format!("{} (all modes)", r.model),
+                t.group_points("model", &r.model, "pressure_kg_cm2", "omega_rad_s"),
+                Style::Markers,
+            )
+            .of_group(r.model.as_str()),
+        );
     }
     let c1 = Chart::with_series(
         "Inflated disk (Sec. 6.4): lowest frequencies, gas pressure constant",
@@ -238,49 +238,67 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "omega (rad/s)",
         s1,
     );
-    // panel 2: the load stiffness's effect, relative
-    let mut s2 = Vec::new();
-    for mode in 0..count {
-        s2.push(Series::new(
-            format!("mode {}: without load stiffness", mode + 1),
-            fine.pressures
-                .iter()
-                .map(|pm| {
-                    (
-                        pm.pressure,
-                        100.0 * (pm.omega_no_load_stiffness[mode] / pm.omega[mode] - 1.0),
-                    )
-                })
-                .collect(),
-            Style::LineMarkers,
-        ));
-    }
-    s2.push(Series::new(
-        "symmetrised K (all modes)",
-        fine.pressures
+    // panel 2: the load stiffness's effect, relative: ω of another tangent / ω of the full one
+    let relative = |mode: Option<usize>, y: &str| -> Vec<(f64, f64)> {
+        t.rows
             .iter()
-            .flat_map(|pm| {
-                pm.omega
-                    .iter()
-                    .zip(&pm.omega_symmetrized)
-                    .map(move |(a, b)| (pm.pressure, 100.0 * (b / a - 1.0)))
+            .filter(|r| {
+                t.text(r, "model") == Some(fine.model.as_str())
+                    && mode.is_none_or(|m| t.num(r, "mode") == Some(m as f64))
             })
-            .collect(),
-        Style::Markers,
-    ));
+            .filter_map(|r| {
+                let (p, w, other) = (
+                    t.num(r, "pressure_kg_cm2")?,
+                    t.num(r, "omega_rad_s")?,
+                    t.num(r, y)?,
+                );
+                Some((p, 100.0 * (other / w - 1.0)))
+            })
+            .collect()
+    };
+    let mut s2 = Vec::new();
+    for mode in 1..=count {
+        s2.push(
+            Series::new(
+                format!("mode {mode}: without load stiffness"),
+                relative(Some(mode), "omega_no_load_stiffness_rad_s"),
+                Style::LineMarkers,
+            )
+            .of_groups([
+                fine.model.clone(),
+                format!("mode={mode}"),
+                "omega_no_load_stiffness_rad_s".into(),
+            ]),
+        );
+    }
+    s2.push(
+        Series::new(
+            "symmetrised K (all modes)",
+            relative(None, "omega_symmetrized_rad_s"),
+            Style::Markers,
+        )
+        .of_groups([fine.model.as_str(), "omega_symmetrized_rad_s"]),
+    );
     let c2 = Chart::with_series(
         format!("{}: change of omega against the full tangent", fine.model),
         "pressure (kg/cm2)",
         "omega / omega_full - 1 (%)",
         s2,
     );
-    // panel 3: mode shapes at the highest pressure
+    // panel 3: mode shapes at the highest pressure, as drawn (scaled), in a CSV of their own
     let top = fine.pressures.last().expect("pressures");
-    let mut s3 = vec![Series::new(
-        format!("deformed meridian, p = {}", top.pressure),
-        top.profile.clone(),
-        Style::Line,
-    )];
+    let mut shapes = Table::new(&["model", "pressure_kg_cm2", "curve", "r_cm", "z_cm"]);
+    let meridian = format!("deformed meridian, p = {}", top.pressure);
+    for &(r, z) in &top.profile {
+        shapes.push(vec![
+            Cell::from(fine.model.as_str()),
+            top.pressure.into(),
+            Cell::from(meridian.as_str()),
+            r.into(),
+            z.into(),
+        ])?;
+    }
+    let mut curves = vec![(meridian.clone(), Style::Line)];
     for (i, sh) in top.shapes.iter().enumerate() {
         let amax = sh
             .iter()
@@ -288,16 +306,26 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             .fold(0.0, f64::max)
             .max(1e-300);
         let scale = 0.4 / amax;
-        s3.push(Series::new(
-            format!("mode {} (scaled)", i + 1),
-            top.profile
-                .iter()
-                .zip(sh)
-                .map(|((r, z), (dr, dz))| (r + scale * dr, z + scale * dz))
-                .collect(),
-            Style::Dashed,
-        ));
+        let curve = format!("mode {} (scaled)", i + 1);
+        for ((r, z), (dr, dz)) in top.profile.iter().zip(sh) {
+            shapes.push(vec![
+                Cell::from(fine.model.as_str()),
+                top.pressure.into(),
+                Cell::from(curve.as_str()),
+                (r + scale * dr).into(),
+                (z + scale * dz).into(),
+            ])?;
+        }
+        curves.push((curve, Style::Dashed));
     }
+    write_csv(&dir.join("inflated_disk_mode_shapes.csv"), &shapes)?;
+    let s3 = curves
+        .into_iter()
+        .map(|(curve, style)| {
+            let pts = shapes.group_points("curve", &curve, "r_cm", "z_cm");
+            Series::new(curve, pts, style)
+        })
+        .collect();
     let mut c3 = Chart::with_series(
         format!("{} mode shapes at p = {} kg/cm2", fine.model, top.pressure),
         "r (cm)",
@@ -309,7 +337,7 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         &dir.join("inflated_disk_modes.png"),
         &[c1, c2, c3],
         3,
-        &[&t],
+        &[&t, &shapes],
     )?;
     let mut out = Vec::new();
     for pm in &fine.pressures {
