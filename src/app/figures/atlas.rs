@@ -177,6 +177,20 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
                 Series::new(n, pts, style)
             })
             .collect();
+        let mut series: Vec<Series> = series;
+        if let Some(floor) = model_error_floor(own) {
+            let (lo, hi) = own
+                .points("wall_ms", "error", |_| true)
+                .iter()
+                .fold((f64::INFINITY, 0.0f64), |(lo, hi), q| {
+                    (lo.min(q.0), hi.max(q.0))
+                });
+            series.push(Series::level(
+                format!("model-error floor {floor:.2e} (finest shell); below it, errors cancel"),
+                floor,
+                (lo, hi),
+            ));
+        }
         let mut chart = Chart::with_series(
             format!("work–precision, {}: {}", s.scene, s.quantity),
             "wall time of the whole run [ms]",
@@ -193,6 +207,33 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         )?;
     }
     Ok(())
+}
+
+/// Scenes measured against a different theory (the shallow-shell closed form), whose converged
+/// error is that theory's model error, not a discretisation error.
+const AGAINST_ANOTHER_THEORY: [&str; 2] = ["shallow_cap", "cap_limit_loads"];
+
+/// The model-error floor of a scene of [`AGAINST_ANOTHER_THEORY`]: the error of its finest
+/// f64 arc-length shell (most elements), from its rows.
+fn model_error_floor(own: &Table) -> Option<f64> {
+    let scene = own.rows.first().and_then(|r| own.text(r, "scene"))?;
+    if !AGAINST_ANOTHER_THEORY.contains(&scene) {
+        return None;
+    }
+    own.rows
+        .iter()
+        .filter(|r| own.text(r, "method") == Some("arc length"))
+        .filter(|r| own.text(r, "precision") == Some("f64"))
+        .filter_map(|r| {
+            let elements = own
+                .text(r, "model")?
+                .strip_suffix("el")?
+                .parse::<usize>()
+                .ok()?;
+            Some((elements, own.num(r, "error")?))
+        })
+        .max_by_key(|q| q.0)
+        .map(|q| q.1)
 }
 
 /// The legend series of a work–precision row: its model kind, method (without the step size
