@@ -26,8 +26,11 @@ pub fn balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         // FE and closed form at the FE's stretches: both columns of the material's rows
         s.push(
             series(
-                format!("{label}: FE ({} frusta)", p.elements),
-                t.group_points("material", c.material, "stretch", "pressure_fe"),
+                format!("{label}: FE ({} frusta), every 4th state", p.elements),
+                t.group_points("material", c.material, "stretch", "pressure_fe")
+                    .into_iter()
+                    .step_by(4)
+                    .collect(),
                 Style::Markers,
             )
             .of_groups([c.material, "pressure_fe"]),
