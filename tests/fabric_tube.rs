@@ -2,7 +2,7 @@
 //! state, per angle; the two-ply tube's twist; where its axial strain changes sign.
 //!
 //! Tolerances. The FE segment is in exactly the uniform state of the endless faceted tube (its
-//! rows agree to round-off), so what separates it from the closed form is the faceting only:
+//! end rings agree to round-off, and a three-row segment repeats the one-row state), so what separates it from the closed form is the faceting only:
 //! a polygon of N sides carries the hoop tension p·r·cos(π/N) (its apothem, not its radius)
 //! and a flat triangle sees the twist's shear reduced by about cos(π/N) — errors of
 //! ½(π/N)² of the strains. The stretches are held to 2(π/N)² times the largest strain at
@@ -174,4 +174,42 @@ fn two_ply_axial_strain_changes_sign_near_the_netting_angle() {
     let all = fe_crossings(&balanced);
     assert_eq!(all.len(), 2, "{all:?}");
     assert!(all[0].1 <= 5.0);
+}
+
+/// The one-row segment of the scene has no end effect to show in its own rows: three rows
+/// (measured on the middle one) give the same state, uniform end to end, to Newton's
+/// tolerance (1e-11 of the forces; measured differences up to 5e-12).
+#[test]
+fn a_longer_segment_repeats_the_one_row_state() {
+    let angles = vec![0.0, 35.0, 60.0, 90.0];
+    let solve = |rows: usize, ply: Ply| {
+        let p = Params {
+            rows,
+            angles_deg: angles.clone(),
+            ..Params::standard()
+        };
+        sweep_ply(&p, &mesh(&p).unwrap(), ply).unwrap()
+    };
+    assert_eq!(Params::standard().rows, 1);
+    for ply in [Ply::Single, Ply::Balanced] {
+        for (one, three) in solve(1, ply).iter().zip(&solve(3, ply)) {
+            let (a, b) = (&one.fe, &three.fe);
+            let d = [
+                a.hoop_stretch - b.hoop_stretch,
+                a.axial_stretch - b.axial_stretch,
+                a.fibre_stretch - b.fibre_stretch,
+                (a.twist_per_length - b.twist_per_length) * Params::standard().tube.radius,
+            ];
+            eprintln!(
+                "{ply:?} {}°: one row against three {d:?}, three rows nonuniform {:.1e}",
+                one.angle_deg, three.nonuniformity
+            );
+            assert!(
+                d.iter().all(|x| x.abs() < 1e-10),
+                "{ply:?} {}°: {d:?}",
+                one.angle_deg
+            );
+            assert!(three.nonuniformity < 1e-10, "{three:?}");
+        }
+    }
 }

@@ -25,9 +25,11 @@
 //!
 //! The end load of the current radius is not a dead load: the pressure is held at its full
 //! value at every load factor ([`crate::model::ModelBuilder::held`]) while the nodal forces are λ·pπR²/N,
-//! and λ is iterated (secant) until λ = (r/R)². The measurements come from the two middle rings
+//! and λ is an unknown beside u, with the equation λ = (r/R)² (Newton on both, bordered). Since
+//! nothing varies along the axis, one row of triangles is the whole model (a longer segment
+//! repeats it: [`Params::rows`]). The measurements come from the middle row's two rings
 //! (radius, height and the rotation of their nodes), the fibre stretch from the deformation of
-//! the triangles of the middle row. What separates the FE from the closed form is only the
+//! its triangles. What separates the FE from the closed form is only the
 //! faceting (chords for arcs): the hoop edges are exact (a polygon's chord ratio is r/R, and its
 //! hoop tension balances the pressure exactly), but a flat triangle sees the shear of the
 //! twist reduced by about cos(π/N), an O((π/N)²) error ([`Params::around`]).
@@ -36,7 +38,8 @@ use crate::material::Fabric;
 use crate::mesh::{CellKind, Mesh};
 use crate::model::{Dof, Model, Problem};
 use crate::scenes::SceneError;
-use crate::solve::{newton, LinearSolver, NewtonOptions};
+use crate::solve::newton::converged;
+use crate::solve::{Equilibrium, LinearSolver, NewtonOptions, SolveError};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -51,15 +54,18 @@ pub struct Params {
     pub angles_deg: Vec<f64>,
     /// Nodes per ring N. The faceting error of the shear is about (π/N)²/2: 1.2e-3 at N = 64.
     pub around: usize,
-    /// Rows of quadrilaterals along the segment (at least 3: the middle rings are interior).
+    /// Rows of quadrilaterals along the segment (at least 1). The state is uniform end to end
+    /// (module doc), so one row is all the scene needs: three give the same stretches and
+    /// twist to 5e-12 and take six times the CPU time (2.5 times the unknowns; the sparse LU,
+    /// which grows faster than that, is most of it).
     pub rows: usize,
     /// Reference axial length of a row, cm.
     pub row_length: f64,
 }
 
 impl Params {
-    /// Issue 18's tube and sweep (0° to 90° by 5°, and arctan √2 = 54.74°), N = 64, three
-    /// rows of 1 cm.
+    /// Issue 18's tube and sweep (0° to 90° by 5°, and arctan √2 = 54.74°), N = 64, one row
+    /// of 1 cm.
     pub fn standard() -> Self {
         let mut angles_deg: Vec<f64> = (0..=18).map(|i| 5.0 * i as f64).collect();
         angles_deg.push(netting_angle_deg());
@@ -69,7 +75,7 @@ impl Params {
             pressure: 0.05,
             angles_deg,
             around: 64,
-            rows: 3,
+            rows: 1,
             row_length: 1.0,
         }
     }
@@ -121,12 +127,11 @@ pub struct Row {
     pub pressure: f64,
     pub fe: Measured,
     pub closed_form: Measured,
-    /// Newton iterations (all end-load updates together).
+    /// Newton iterations on (u, λ) (the end load updated at every one).
     pub newton_iterations: usize,
-    /// End-load updates (solves at a fixed end load).
-    pub end_load_updates: usize,
-    /// max over ring pairs of |λ_z(row) − λ_z(middle)|: zero up to round-off if the segment is
-    /// uniform end to end.
+    /// The largest of |λ_z(row) − λ_z| over the rows and |r_i/R − λ_θ| over the rings (the
+    /// bottom ring's radius against the top ring's in a one-row segment): zero up to round-off
+    /// if the segment is uniform end to end.
     pub nonuniformity: f64,
 }
 
@@ -143,9 +148,9 @@ pub struct Sweep {
 /// per bottom node, for its own symmetry plane) and `"top"`.
 pub fn mesh(p: &Params) -> Result<Mesh<f64>, SceneError> {
     let (n, rows, r) = (p.around, p.rows, p.tube.radius);
-    if n < 3 || rows < 3 || !(p.row_length > 0.0) {
+    if n < 3 || rows < 1 || !(p.row_length > 0.0) {
         return Err(SceneError::Path(format!(
-            "a tube segment needs at least 3 nodes per ring and 3 rows of positive length (got {n}, {rows}, {})",
+            "a tube segment needs at least 3 nodes per ring and a row of positive length (got {n}, {rows}, {})",
             p.row_length
         )));
     }
@@ -278,21 +283,18 @@ fn fibre_stretch(
     Ok(sum / count as f64)
 }
 
-/// Where a solve starts: the displacement, the end-load factor λ and the slope dg/dλ of the
-/// end-load mismatch g(λ) = (r/R)² − λ, carried from the previous angle.
+/// Where a solve starts: the displacement and the end-load factor λ.
 #[derive(Debug, Clone)]
 struct Start {
     u: Vec<f64>,
     lambda: f64,
-    slope: f64,
 }
 
 /// The end-load mismatch |g| accepted: far below the faceting error (≈ 1e-3 of the strains).
 const END_LOAD_TOLERANCE: f64 = 1e-11;
 
-/// Solve one tube at one angle from `start` (the previous angle's solution; the reference at
-/// λ = 1 for the first): Newton at a fixed end load, the end load updated by secant on
-/// g(λ) = (r/R)² − λ until |g| ≤ [`END_LOAD_TOLERANCE`].
+/// Solve one tube at one angle from `start` (predicted from the previous angles' solutions;
+/// the reference at λ = 1 for the first): Newton on (u, λ) ([`bordered`]).
 fn solve_angle(
     p: &Params,
     mesh: &Mesh<f64>,
@@ -307,45 +309,16 @@ fn solve_angle(
         tolerance: 1e-11,
         max_iterations: 60,
     };
-    let Start {
-        mut u,
-        mut lambda,
-        mut slope,
-    } = start.unwrap_or(Start {
+    let start = start.unwrap_or(Start {
         u: vec![0.0; problem.dofs().free.len()],
         lambda: 1.0,
-        slope: -1.0,
     });
-    let middle = p.rows / 2;
     let radius = p.tube.radius;
-    let mut iterations = 0;
-    let mut previous: Option<(f64, f64)> = None;
-    let mut updates = 0;
-    loop {
-        let rep = newton(&problem, lin, u, lambda, &opts)?;
-        iterations += rep.iterations;
-        u = rep.u;
-        updates += 1;
-        let (r, _, _) = ring(&problem, &u, lambda, middle, p.around)?;
-        let g = (r / radius).powi(2) - lambda;
-        if let Some((l0, g0)) = previous {
-            if g != g0 {
-                slope = (g - g0) / (lambda - l0);
-            }
-        }
-        if g.abs() <= END_LOAD_TOLERANCE {
-            break;
-        }
-        if updates >= 30 {
-            return Err(SceneError::Path(format!(
-                "the end load did not settle at α = {angle_deg}°: (r/R)² − λ = {g:e}"
-            )));
-        }
-        previous = Some((lambda, g));
-        lambda -= g / slope;
-    }
-    // the two middle rings, and the axial stretch of every row against the middle one's
-    let (i1, i2) = (middle - 1, middle);
+    // the middle row (the first of the two middle ones for an even count)
+    let (i1, i2) = ((p.rows - 1) / 2, (p.rows - 1) / 2 + 1);
+    let (u, lambda, iterations) = bordered(&problem, lin, start, [i1, i2], radius, &opts)?;
+    // the middle row's rings, and the axial stretch of every row and the radius of every
+    // ring against the middle row's
     let (r1, z1, phi1) = ring(&problem, &u, lambda, i1, p.around)?;
     let (r2, z2, phi2) = ring(&problem, &u, lambda, i2, p.around)?;
     let dz = p.row_length;
@@ -357,9 +330,14 @@ fn solve_angle(
         nonuniformity = nonuniformity.max(((z - z_prev) / dz - axial).abs());
         z_prev = z;
     }
+    let hoop = 0.5 * (r1 + r2) / radius;
+    for i in 0..=p.rows {
+        let r = ring(&problem, &u, lambda, i, p.around)?.0;
+        nonuniformity = nonuniformity.max((r / radius - hoop).abs());
+    }
     let x = problem.positions(&u, lambda);
     let fe = Measured {
-        hoop_stretch: 0.5 * (r1 + r2) / radius,
+        hoop_stretch: hoop,
         axial_stretch: axial,
         twist_per_length: (phi2 - phi1) / dz,
         fibre_stretch: fibre_stretch(mesh, &x, p, alpha, i1)?,
@@ -376,24 +354,136 @@ fn solve_angle(
         fe,
         closed_form,
         newton_iterations: iterations,
-        end_load_updates: updates,
         nonuniformity,
     };
-    Ok((row, Start { u, lambda, slope }))
+    Ok((row, Start { u, lambda }))
 }
 
-/// One tube over all the angles, each solve starting from the previous angle's solution.
+/// The mean radius r of the nodes of `rings` at (u, λ), and its derivative r′·v along each
+/// change v of the unknowns in `dirs` (positions are affine in u: the change of position is
+/// the displacement of v at λ = 0).
+fn hoop_radius(
+    problem: &Problem<f64>,
+    u: &[f64],
+    lambda: f64,
+    rings: [usize; 2],
+    dirs: &[&[f64]],
+) -> Result<(f64, Vec<f64>), SceneError> {
+    let mut r = 0.0;
+    let mut d = vec![0.0; dirs.len()];
+    let mut count = 0.0;
+    for i in rings {
+        let set = format!("ring {i}");
+        let x = problem.position(&set, u, lambda)?;
+        for (k, v) in dirs.iter().enumerate() {
+            let dx = problem.displacement(&set, v, 0.0)?;
+            d[k] += x
+                .iter()
+                .zip(&dx)
+                .map(|(p, q)| (p[0] * q[0] + p[1] * q[1]) / p[0].hypot(p[1]))
+                .sum::<f64>();
+        }
+        r += x.iter().map(|p| p[0].hypot(p[1])).sum::<f64>();
+        count += x.len() as f64;
+    }
+    Ok((r / count, d.into_iter().map(|v| v / count).collect()))
+}
+
+/// Newton on (u, λ) for R(u, λ) = 0 and g = (r/R)² − λ = 0, r the mean radius of `rings`:
+/// per iteration one factorisation of K and two solves, K a = −R and K b = q (q = −∂R/∂λ),
+/// then Δλ from the linearised g, Δλ = −(g + g′·a)/(g′·b − 1), and Δu = a + Δλ b (the
+/// bordering of [`crate::solve::displacement_control`], with a constraint that is not linear
+/// in u). Converged when R meets Newton's test ([`NewtonOptions::tolerance`]) and
+/// |g| ≤ [`END_LOAD_TOLERANCE`]. No damping or backtracking: the tube is stiff in its reference
+/// state and the start is close.
+fn bordered(
+    problem: &Problem<f64>,
+    lin: &mut LinearSolver,
+    start: Start,
+    rings: [usize; 2],
+    radius: f64,
+    opts: &NewtonOptions,
+) -> Result<(Vec<f64>, f64, usize), SceneError> {
+    type Error = SolveError<crate::parts::PartsError>;
+    let Start { mut u, mut lambda } = start;
+    let mut last_update = f64::INFINITY;
+    let mut history = Vec::new();
+    let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for it in 0..=opts.max_iterations {
+        let ev = problem.evaluate(&u, lambda).map_err(Error::Model)?;
+        let rnorm = norm(&ev.residual);
+        history.push(rnorm);
+        let (r, _) = hoop_radius(problem, &u, lambda, rings, &[])?;
+        let g = (r / radius).powi(2) - lambda;
+        let balanced = converged(&ev, lambda, opts.tolerance, rnorm, last_update, norm(&u));
+        if balanced && g.abs() <= END_LOAD_TOLERANCE {
+            return Ok((u, lambda, it));
+        }
+        if !(rnorm.is_finite() && g.is_finite()) || it == opts.max_iterations {
+            break;
+        }
+        let (a, b) = {
+            let f = lin.factor_tangent(&ev).map_err(Error::Linear)?;
+            let minus_r: Vec<f64> = ev.residual.iter().map(|x| -x).collect();
+            let a = f.solve(&minus_r).map_err(Error::Linear)?;
+            let b = f.solve(&ev.load).map_err(Error::Linear)?;
+            (a, b)
+        };
+        // g′·v = (2r/R²) r′·v
+        let (_, d) = hoop_radius(problem, &u, lambda, rings, &[&a, &b])?;
+        let k = 2.0 * r / (radius * radius);
+        let dl = -(g + k * d[0]) / (k * d[1] - 1.0);
+        let du: Vec<f64> = a.iter().zip(&b).map(|(a, b)| a + dl * b).collect();
+        for (ui, d) in u.iter_mut().zip(&du) {
+            *ui += d;
+        }
+        last_update = norm(&du);
+        lambda += dl;
+    }
+    Err(Error::Diverged {
+        iteration: history.len() - 1,
+        lambda,
+        history,
+    }
+    .into())
+}
+
+/// One tube over all the angles, each solve starting from the previous angles' solutions.
 pub fn sweep_ply(p: &Params, mesh: &Mesh<f64>, ply: Ply) -> Result<Vec<Row>, SceneError> {
     let mut rows = Vec::with_capacity(p.angles_deg.len());
     // one solver for the sweep: every angle's tangent has the same pattern
     let mut lin = LinearSolver::new();
-    let mut state: Option<Start> = None;
+    let mut done: Vec<(f64, Start)> = Vec::new();
     for &a in &p.angles_deg {
-        let (row, next) = solve_angle(p, mesh, &mut lin, ply, a, state.take())?;
+        let start = predict(&done, a);
+        let (row, next) = solve_angle(p, mesh, &mut lin, ply, a, start)?;
         rows.push(row);
-        state = Some(next);
+        done.push((a, next));
     }
     Ok(rows)
+}
+
+/// The start at angle `a`: the line through the last two solutions (u and λ) extrapolated to
+/// `a` (the last solution after the first angle; none before it). Against the last solution
+/// alone it saves about one iteration in six.
+fn predict(done: &[(f64, Start)], a: f64) -> Option<Start> {
+    match done {
+        [] => None,
+        [(_, s)] => Some(s.clone()),
+        [.., (a0, s0), (a1, s1)] => {
+            let t = (a - a1) / (a1 - a0);
+            let line = |x0: f64, x1: f64| x1 + t * (x1 - x0);
+            Some(Start {
+                u: s0
+                    .u
+                    .iter()
+                    .zip(&s1.u)
+                    .map(|(&x0, &x1)| line(x0, x1))
+                    .collect(),
+                lambda: line(s0.lambda, s1.lambda),
+            })
+        }
+    }
 }
 
 /// Both tubes over the sweep, the two sweeps at the same time (independent solves: the
