@@ -90,12 +90,14 @@ fn charts(t: &Table, title_crossing: &str) -> Vec<Chart> {
                 format!("{what}, {fe}"),
                 t.points("angle_deg", y, model(fe)),
                 Style::Markers,
-            ),
+            )
+            .of_groups([fe, y]),
             series(
                 format!("{what}, {cf}"),
                 t.points("angle_deg", y, model(cf)),
                 Style::Line,
-            ),
+            )
+            .of_groups([cf, y]),
         ]
     };
     let stretches = |fe: &'static str, cf: &'static str, title: &str, extra: Vec<_>| {
