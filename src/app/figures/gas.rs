@@ -1,9 +1,30 @@
 //! Pneumatic structures with their gas sealed (issue 20): the balloon pumped full against the
 //! balloon under a held pressure, and its breathing with the gas responding.
 use super::{chart, series, Comparison, FigureError};
-use crate::report::{write_csv, write_figure, Cell, Style, Table};
+use crate::report::{write_csv, write_figure, Cell, Series, Style, Table};
 use crate::scenes::gas_balloon::{self, Params, State};
 use std::path::Path;
+
+/// Whether a row of `t` carries each `(column, value)` of `group` in that text column.
+pub(crate) fn in_group<'a>(
+    t: &'a Table,
+    group: &'a [(&str, &str)],
+) -> impl Fn(&[Cell]) -> bool + 'a {
+    move |r| group.iter().all(|&(c, v)| t.text(r, c) == Some(v))
+}
+
+/// The series of the rows of `t` in `group` (`(column, value)` pairs: text values one row
+/// carries together), `x` against `y`, naming that group: what a figure drawn from its CSV plots.
+pub(crate) fn drawn(
+    t: &Table,
+    label: impl Into<String>,
+    group: &[(&str, &str)],
+    (x, y): (&str, &str),
+    style: Style,
+) -> Series {
+    Series::new(label, t.points(x, y, in_group(t, group)), style)
+        .of_groups(group.iter().map(|g| g.1))
+}
 
 /// ω with the sign of ω²: −√(−ω²) marks a state unstable in that mode.
 fn signed_omega(omega2: f64) -> f64 {
@@ -38,12 +59,10 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         };
         Some((l, e.free_air_ratio(l)))
     };
-    let mut omega_fe: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 4];
-    let mut omega_exact: Vec<Vec<(f64, f64)>> = vec![Vec::new(); 4];
     for (control, states) in [("gas", &o.gas), ("pressure", &o.pressure)] {
         for s in states {
             let exact = exact_state(control, s);
-            for (k, &(gas, w2)) in s.omega2.iter().enumerate() {
+            for &(gas, w2) in &s.omega2 {
                 let w = signed_omega(w2);
                 t.push(vec![
                     Cell::from("fe"),
@@ -54,8 +73,6 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                     s.pressure.into(),
                     w.into(),
                 ])?;
-                let panel = if control == "pressure" { 3 } else { k };
-                omega_fe[panel].push((s.v_air_ratio, w));
                 if let Some((l, ratio)) = exact {
                     let we = signed_omega(e.breathing_omega2(l, kappa(gas)));
                     t.push(vec![
@@ -67,52 +84,80 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                         e.pressure(l).into(),
                         we.into(),
                     ])?;
-                    omega_exact[panel].push((ratio, we));
                 }
             }
         }
     }
-    write_csv(&dir.join("gas_balloon.csv"), &t)?;
-    // closed-form curves over the whole range of amounts
-    let ratios: Vec<f64> = (0..=200)
-        .map(|i| p.max_ratio.powf(i as f64 / 200.0))
-        .collect();
-    let stretches: Vec<(f64, f64)> = ratios
-        .iter()
-        .filter_map(|&r| Some((r, e.stretch_at(r)?)))
-        .collect();
+    // the closed form over the whole range of amounts (`exact-curve`: the amount on a
+    // logarithmic grid, each gas law's breathing frequency), and its pressure maximum, where
+    // the pressure-controlled path snaps (`exact-maximum`)
+    let gases = ["isothermal", "adiabatic", "none"];
+    for r in (0..=200).map(|i| p.max_ratio.powf(i as f64 / 200.0)) {
+        let Some(l) = e.stretch_at(r) else { continue };
+        for gas in gases {
+            t.push(vec![
+                Cell::from("exact-curve"),
+                "gas".into(),
+                gas.into(),
+                r.into(),
+                l.into(),
+                e.pressure(l).into(),
+                signed_omega(e.breathing_omega2(l, kappa(gas))).into(),
+            ])?;
+        }
+    }
     let b = &p.balloon;
     let (l_max, p_max) =
         crate::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
             .map_err(crate::scenes::SceneError::from)?;
-    let ratio_max = e.free_air_ratio(l_max);
-    let points = |states: &[State], f: &dyn Fn(&State) -> f64| -> Vec<(f64, f64)> {
-        states.iter().map(|s| (s.v_air_ratio, f(s))).collect()
-    };
+    t.push(vec![
+        Cell::from("exact-maximum"),
+        "pressure".into(),
+        "none".into(),
+        e.free_air_ratio(l_max).into(),
+        l_max.into(),
+        p_max.into(),
+        signed_omega(e.breathing_omega2(l_max, 0.0)).into(),
+    ])?;
+    write_csv(&dir.join("gas_balloon.csv"), &t)?;
     let fe = format!("FE, {} frusta", b.elements);
+    let t = &t;
+    let ratio = "v_air_ratio";
+    let amount = [("model", "fe"), ("control", "gas"), ("gas", "isothermal")];
+    let held = [("model", "fe"), ("control", "pressure")];
+    let curve = [("model", "exact-curve"), ("gas", "isothermal")];
+    let maximum = [("model", "exact-maximum")];
     let mut stretch_chart = chart(
         "Equatorial stretch against the gas pumped in",
         "free-air volume of the gas V_air/V0 (log)",
         "equatorial stretch r/R",
         vec![
-            series(
+            drawn(
+                t,
                 "closed form, sealed gas (isothermal)",
-                stretches.clone(),
+                &curve,
+                (ratio, "stretch"),
                 Style::Line,
             ),
-            series(
+            drawn(
+                t,
                 format!("{fe}, amount controlled"),
-                points(&o.gas, &|s| s.stretch),
+                &amount,
+                (ratio, "stretch"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 format!("{fe}, pressure controlled"),
-                points(&o.pressure, &|s| s.stretch),
+                &held,
+                (ratio, "stretch"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 "pressure maximum (closed form): the snap",
-                vec![(ratio_max, l_max)],
+                &maximum,
+                (ratio, "stretch"),
                 Style::Markers,
             ),
         ],
@@ -123,53 +168,63 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "free-air volume of the gas V_air/V0 (log)",
         "gauge pressure (kg/cm2)",
         vec![
-            series(
+            drawn(
+                t,
                 "closed form p(stretch)",
-                stretches.iter().map(|&(r, l)| (r, e.pressure(l))).collect(),
+                &curve,
+                (ratio, "pressure_kg_cm2"),
                 Style::Line,
             ),
-            series(
+            drawn(
+                t,
                 format!("{fe}, amount controlled"),
-                points(&o.gas, &|s| s.pressure),
+                &amount,
+                (ratio, "pressure_kg_cm2"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 format!("{fe}, pressure controlled"),
-                points(&o.pressure, &|s| s.pressure),
+                &held,
+                (ratio, "pressure_kg_cm2"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 "pressure maximum (closed form): the snap",
-                vec![(ratio_max, p_max)],
+                &maximum,
+                (ratio, "pressure_kg_cm2"),
                 Style::Markers,
             ),
         ],
     );
     pressure_chart.log_x = true;
-    let names = ["gas isothermal", "gas adiabatic (1.4)", "pressure held"];
+    let omega = (ratio, "omega_rad_s");
     let mut omega_series = Vec::new();
-    for (k, name) in names.iter().enumerate() {
-        let curve: Vec<(f64, f64)> = stretches
-            .iter()
-            .map(|&(r, l)| {
-                (
-                    r,
-                    signed_omega(
-                        e.breathing_omega2(l, kappa(["isothermal", "adiabatic", "none"][k])),
-                    ),
-                )
-            })
-            .collect();
-        omega_series.push(series(format!("closed form, {name}"), curve, Style::Line));
-        omega_series.push(series(
+    for (gas, name) in gases
+        .iter()
+        .zip(["gas isothermal", "gas adiabatic (1.4)", "pressure held"])
+    {
+        omega_series.push(drawn(
+            t,
+            format!("closed form, {name}"),
+            &[("model", "exact-curve"), ("gas", gas)],
+            omega,
+            Style::Line,
+        ));
+        omega_series.push(drawn(
+            t,
             format!("FE, {name}"),
-            omega_fe[k].clone(),
+            &[("model", "fe"), ("control", "gas"), ("gas", gas)],
+            omega,
             Style::Markers,
         ));
     }
-    omega_series.push(series(
+    omega_series.push(drawn(
+        t,
         "FE, pressure controlled, pressure held",
-        omega_fe[3].clone(),
+        &held,
+        omega,
         Style::Markers,
     ));
     let mut omega_chart = chart(
@@ -183,7 +238,7 @@ pub fn gas_balloon(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         &dir.join("gas_balloon.png"),
         &[stretch_chart, pressure_chart, omega_chart],
         3,
-        &[&t],
+        &[t],
     )?;
     // comparison rows: the end of the amount-controlled path, and the snap
     let mut out = Vec::new();
@@ -233,21 +288,6 @@ pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "omega_rad_s",
         "stiffening",
     ]);
-    let mut s = Vec::new();
-    // held (lines) and adiabatic (markers); the isothermal modes, in the CSV, lie within 0.3 %
-    // of the adiabatic ones
-    for mode in 0..ip.count {
-        for (k, label, style) in [
-            (0, "pressure held", Style::Line),
-            (2, "gas sealed, adiabatic", Style::Markers),
-        ] {
-            let pts: Vec<(f64, f64)> = runs
-                .iter()
-                .map(|r| (r.pressure, r.omega[k].1[mode]))
-                .collect();
-            s.push(series(format!("mode {}, {label}", mode + 1), pts, style));
-        }
-    }
     for r in &runs {
         let held = &r.omega[0].1;
         for (gas, omega) in &r.omega {
@@ -264,6 +304,24 @@ pub fn sealed_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         }
     }
     write_csv(&dir.join("sealed_disk_modes.csv"), &t)?;
+    // held (lines) and adiabatic (markers); the isothermal modes, in the CSV, lie within 0.3 %
+    // of the adiabatic ones
+    let mut s = Vec::new();
+    for mode in 1..=ip.count {
+        for (gas, label, style) in [
+            ("none", "pressure held", Style::Line),
+            ("adiabatic", "gas sealed, adiabatic", Style::Markers),
+        ] {
+            let group = [("model", "axisym-400"), ("gas", gas)];
+            let pts = t.points("pressure_kg_cm2", "omega_rad_s", |r| {
+                in_group(&t, &group)(r) && t.num(r, "mode") == Some(mode as f64)
+            });
+            s.push(
+                series(format!("mode {mode}, {label}"), pts, style)
+                    .of_groups(group.iter().map(|g| g.1)),
+            );
+        }
+    }
     write_figure(
         &dir.join("sealed_disk_modes.png"),
         &[chart(
@@ -372,97 +430,115 @@ pub fn twin_balloons(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         crate::exact::balloon::balloon_pressure_maximum(b.c1, b.c2, b.radius, b.thickness)
             .map_err(crate::scenes::SceneError::from)?;
     let ratio_max = e.free_air_ratio(l_max);
-    t.push(vec![
-        Cell::from("exact"),
-        "bifurcation".into(),
-        ratio_max.into(),
-        l_max.into(),
-        l_max.into(),
-        p_max.into(),
-        Cell::Int(0),
-    ])?;
-    write_csv(&dir.join("twin_balloons.csv"), &t)?;
-    // closed-form curves
-    let sym_curve: Vec<(f64, f64, f64)> = (0..=200)
-        .map(|i| p.max_ratio.powf(i as f64 / 200.0))
-        .filter_map(|r| {
-            let l = e.stretch_at(r)?;
-            Some((r, l, e.pressure(l)))
-        })
-        .collect();
+    let exact_bifurcation = TwinState {
+        v_air_ratio: ratio_max,
+        stretch_1: l_max,
+        stretch_2: l_max,
+        pressure: p_max,
+        negative_eigenvalues: Some(0),
+    };
+    row("exact", "bifurcation", &exact_bifurcation)?;
+    // the closed forms over the whole range (`exact-curve`): the symmetric path on a
+    // logarithmic grid of amounts, the asymmetric branch on a grid of the larger stretch from
+    // the bifurcation to the FE branch's last state
+    for r in (0..=200).map(|i| p.max_ratio.powf(i as f64 / 200.0)) {
+        if let Some(l) = e.stretch_at(r) {
+            let s = TwinState {
+                v_air_ratio: r,
+                stretch_1: l,
+                stretch_2: l,
+                pressure: e.pressure(l),
+                negative_eigenvalues: Some(e.twin_negative_eigenvalues(l, l)),
+            };
+            row("exact-curve", "symmetric", &s)?;
+        }
+    }
     let top = o
         .asymmetric
         .last()
         .map(|s| s.stretch_2)
         .unwrap_or(p.branch_stretch);
-    let asym_curve: Vec<(f64, f64, f64, f64)> = (1..=200)
-        .map(|i| l_max + (top - l_max) * i as f64 / 200.0)
-        .filter_map(|l2| {
-            let (l1, pr, r) = e.twin_asymmetric(l2)?;
-            Some((r, l1, l2, pr))
-        })
-        .collect();
-    let fe_points = |states: &[TwinState], f: &dyn Fn(&TwinState) -> f64| -> Vec<(f64, f64)> {
-        states.iter().map(|s| (s.v_air_ratio, f(s))).collect()
+    for l2 in (1..=200).map(|i| l_max + (top - l_max) * i as f64 / 200.0) {
+        if let Some((l1, pressure, r)) = e.twin_asymmetric(l2) {
+            let s = TwinState {
+                v_air_ratio: r,
+                stretch_1: l1,
+                stretch_2: l2,
+                pressure,
+                negative_eigenvalues: Some(e.twin_negative_eigenvalues(l1, l2)),
+            };
+            row("exact-curve", "asymmetric", &s)?;
+        }
+    }
+    write_csv(&dir.join("twin_balloons.csv"), &t)?;
+    let t = &t;
+    let ratio = "v_air_ratio";
+    let curve = |branch| [("model", "exact-curve"), ("branch", branch)];
+    let fe = |branch| [("model", "fe"), ("branch", branch)];
+    let symmetric = fe("symmetric");
+    // the FE symmetric path split by the inertia of its tangent
+    let inertia = |label: &str, unstable: bool| {
+        let pts = t.points(ratio, "stretch_1", |r| {
+            in_group(t, &symmetric)(r)
+                && t.num(r, "negative_eigenvalues")
+                    .is_some_and(|n| (n > 0.0) == unstable)
+        });
+        Series::new(label, pts, Style::Markers).of_groups(symmetric.iter().map(|g| g.1))
     };
-    let stable: Vec<TwinState> = o
-        .symmetric
-        .iter()
-        .filter(|s| s.negative_eigenvalues == Some(0))
-        .copied()
-        .collect();
-    let unstable: Vec<TwinState> = o
-        .symmetric
-        .iter()
-        .filter(|s| s.negative_eigenvalues.is_some_and(|n| n > 0))
-        .copied()
-        .collect();
     let mut stretch_chart = chart(
         "Twin balloons sharing one gas: equatorial stretches",
         "free-air volume of the gas V_air/(2 V0) (log)",
         "equatorial stretch r/R",
         vec![
-            series(
+            drawn(
+                t,
                 "closed form, symmetric",
-                sym_curve.iter().map(|&(r, l, _)| (r, l)).collect(),
+                &curve("symmetric"),
+                (ratio, "stretch_1"),
                 Style::Dashed,
             ),
-            series(
+            drawn(
+                t,
                 "closed form, asymmetric: larger",
-                asym_curve.iter().map(|&(r, _, l2, _)| (r, l2)).collect(),
+                &curve("asymmetric"),
+                (ratio, "stretch_2"),
                 Style::Line,
             ),
-            series(
+            drawn(
+                t,
                 "closed form, asymmetric: smaller",
-                asym_curve.iter().map(|&(r, l1, _, _)| (r, l1)).collect(),
+                &curve("asymmetric"),
+                (ratio, "stretch_1"),
                 Style::Line,
             ),
-            series(
-                "FE symmetric, stable",
-                fe_points(&stable, &|s| s.stretch_1),
-                Style::Markers,
-            ),
-            series(
-                "FE symmetric, 1 negative eigenvalue (unstable)",
-                fe_points(&unstable, &|s| s.stretch_1),
-                Style::Markers,
-            ),
-            series(
+            inertia("FE symmetric, stable", false),
+            inertia("FE symmetric, 1 negative eigenvalue (unstable)", true),
+            drawn(
+                t,
                 "FE asymmetric, balloon 2",
-                fe_points(&o.asymmetric, &|s| s.stretch_2),
+                &fe("asymmetric"),
+                (ratio, "stretch_2"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 "FE asymmetric, balloon 1",
-                fe_points(&o.asymmetric, &|s| s.stretch_1),
+                &fe("asymmetric"),
+                (ratio, "stretch_1"),
                 Style::Markers,
             ),
-            series(
-                "bifurcation: FE (located) and closed form",
-                vec![
-                    (o.bifurcation.v_air_ratio, o.bifurcation.stretch_1),
-                    (ratio_max, l_max),
-                ],
+            drawn(
+                t,
+                "bifurcation, FE (located)",
+                &fe("bifurcation"),
+                (ratio, "stretch_1"),
+                Style::Markers,
+            ),
+            drawn(
+                t,
+                "bifurcation, closed form (the pressure maximum)",
+                &[("model", "exact"), ("branch", "bifurcation")],
+                (ratio, "stretch_1"),
                 Style::Markers,
             ),
         ],
@@ -473,24 +549,32 @@ pub fn twin_balloons(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "free-air volume of the gas V_air/(2 V0) (log)",
         "gauge pressure (kg/cm2)",
         vec![
-            series(
+            drawn(
+                t,
                 "closed form, symmetric",
-                sym_curve.iter().map(|&(r, _, pr)| (r, pr)).collect(),
+                &curve("symmetric"),
+                (ratio, "pressure_kg_cm2"),
                 Style::Dashed,
             ),
-            series(
+            drawn(
+                t,
                 "closed form, asymmetric",
-                asym_curve.iter().map(|&(r, _, _, pr)| (r, pr)).collect(),
+                &curve("asymmetric"),
+                (ratio, "pressure_kg_cm2"),
                 Style::Line,
             ),
-            series(
+            drawn(
+                t,
                 "FE symmetric",
-                fe_points(&o.symmetric, &|s| s.pressure),
+                &symmetric,
+                (ratio, "pressure_kg_cm2"),
                 Style::Markers,
             ),
-            series(
+            drawn(
+                t,
                 "FE asymmetric",
-                fe_points(&o.asymmetric, &|s| s.pressure),
+                &fe("asymmetric"),
+                (ratio, "pressure_kg_cm2"),
                 Style::Markers,
             ),
         ],
@@ -500,7 +584,7 @@ pub fn twin_balloons(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         &dir.join("twin_balloons.png"),
         &[stretch_chart, pressure_chart],
         2,
-        &[&t],
+        &[t],
     )?;
     Ok(vec![
         Comparison::new(
