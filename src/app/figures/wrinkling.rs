@@ -1,7 +1,7 @@
 //! Figures of the wrinkling scenes (issue 21).
 use super::{chart, series, Comparison, FigureError};
 use crate::report::{write_csv, write_figure, Cell, Style, Table};
-use crate::scenes::annulus_torsion::{self, Params, Row};
+use crate::scenes::annulus_torsion::{self, Params};
 use std::path::Path;
 
 /// `annulus_torsion.{csv,png}`: the twisted annulus, relaxed and plain FE against the
@@ -34,34 +34,40 @@ pub fn annulus_torsion(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         ])?;
     }
     write_csv(&dir.join("annulus_torsion.csv"), &t)?;
-    let of = |model: &str, f: &dyn Fn(&Row) -> f64| -> Vec<(f64, f64)> {
-        rows.iter()
-            .filter(|r| r.model == model)
-            .map(|r| (r.torque_ratio, f(r)))
-            .collect()
+    // every series is one model's rows of the table
+    let of = |label: String, model: &str, y: &str, style| {
+        series(
+            label,
+            t.group_points("model", model, "torque_ratio", y),
+            style,
+        )
+        .of_group(model)
     };
-    let panel = |title: &str, y: &str, f: &dyn Fn(&Row) -> f64, wrinkled: &str, plain: &str| {
+    let panel = |title: &str, y: &str, column: &str, wrinkled: &str, plain: &str| {
         chart(
             title,
             "torque ratio M/(2 pi a^2 N0)",
             y,
             vec![
-                series(
+                of(
                     format!("tension field, closed form ({wrinkled})"),
-                    of("exact", f),
+                    "exact",
+                    column,
                     Style::Line,
                 ),
-                series(
+                of(
                     format!("linear elastic, closed form ({plain})"),
-                    of("exact_plain", f),
+                    "exact_plain",
+                    column,
                     Style::Dashed,
                 ),
-                series(
-                    "FE, relaxed Hookean (wrinkling)",
-                    of("relaxed", f),
+                of(
+                    "FE, relaxed Hookean (wrinkling)".into(),
+                    "relaxed",
+                    column,
                     Style::Markers,
                 ),
-                series("FE, plain Hookean", of("plain", f), Style::Markers),
+                of("FE, plain Hookean".into(), "plain", column, Style::Markers),
             ],
         )
     };
@@ -69,21 +75,21 @@ pub fn annulus_torsion(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         panel(
             "Hub rotation",
             "theta Eh/N0",
-            &|r| r.hub_rotation_scaled,
+            "hub_rotation_scaled",
             "wrinkled",
             "carries compression",
         ),
         panel(
             "Radius of the wrinkled zone",
             "R/a (plain: where the minor stress < 0)",
-            &|r| r.wrinkle_radius_ratio,
+            "wrinkle_radius_ratio",
             "R",
             "sqrt(tau)",
         ),
         panel(
             "Radial stress at the hub",
             "N_r(a)/N0",
-            &|r| r.hub_radial_stress_ratio,
+            "hub_radial_stress_ratio",
             "wrinkled",
             "N0",
         ),
