@@ -16,6 +16,9 @@ fn opt_n(v: Option<usize>) -> Cell {
     v.map_or_else(|| Cell::from(""), Cell::from)
 }
 
+/// The `kind` of the rows of `square_airbag_points.csv` that trace the undeformed quarter.
+const UNDEFORMED: &str = "undeformed outline";
+
 /// The rows of `square_airbag.csv`.
 pub fn airbag_table(rows: &[Row]) -> Result<Table, crate::report::ReportError> {
     let mut t = Table::new(&[
@@ -54,31 +57,31 @@ fn charts(rows: &Table, top: &Table, cells: usize, side: f64) -> Vec<Chart> {
     let kind = |k: &'static str| move |r: &[Cell]| top.text(r, "kind") == Some(k);
     let state = |s: &'static str| move |r: &[Cell]| top.text(r, "state") == Some(s);
     let rays = wrinkle_rays(top, "m", 0.6 * side / cells as f64);
-    let reference = vec![
-        (0.0, 0.0),
-        (0.0, side),
-        (side, side),
-        (side, 0.0),
-        (0.0, 0.0),
-    ];
     let mut view = chart(
         &format!("Relaxed quarter from above, {cells} x {cells} cells, 5 kPa"),
         "x [m] (bag centre at 0, 0)",
         "y [m]",
         vec![
-            series("reference quarter", reference, Style::Dashed),
+            series(
+                "reference quarter",
+                top.points("x_m", "y_m", kind(UNDEFORMED)),
+                Style::Dashed,
+            )
+            .of_group(UNDEFORMED),
             series(
                 "deformed outline",
                 top.points("x_m", "y_m", kind("outline")),
                 Style::Line,
-            ),
-            series("wrinkle direction (wrinkled triangle)", rays, Style::Line),
+            )
+            .of_group("outline"),
+            series("wrinkle direction (wrinkled triangle)", rays, Style::Line)
+                .of_groups(["triangle", "wrinkled"]),
         ],
     );
     let slack = top.points("x_m", "y_m", state("slack"));
     if !slack.is_empty() {
         view.series
-            .push(series("slack triangle", slack, Style::Markers));
+            .push(series("slack triangle", slack, Style::Markers).of_groups(["triangle", "slack"]));
     }
     view.equal_aspect = true;
     view.x_range = Some((-0.02, side + 0.02));
@@ -92,23 +95,23 @@ fn charts(rows: &Table, top: &Table, cells: usize, side: f64) -> Vec<Chart> {
                 "ours, relaxed (wrinkling), linear triangles",
                 rows.points("cells_per_side", column, model("relaxed")),
                 Style::LineMarkers,
-            ),
+            )
+            .of_group("relaxed"),
             series(
                 "ours, plain St Venant-Kirchhoff",
                 rows.points("cells_per_side", column, model("plain")),
                 Style::LineMarkers,
-            ),
+            )
+            .of_group("plain"),
         ];
         for &work in &published {
             let pts = rows.points("cells_per_side", column, |r| {
                 rows.text(r, "model") == Some(work)
             });
             if !pts.is_empty() {
-                s.push(series(
-                    format!("{work}, wrinkling, quads"),
-                    pts,
-                    Style::Markers,
-                ));
+                s.push(
+                    series(format!("{work}, wrinkling, quads"), pts, Style::Markers).of_group(work),
+                );
             }
         }
         let mut c = chart(title, "cells per side of the quarter", y, s);
@@ -132,7 +135,26 @@ pub fn square_airbag(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = Params::standard();
     let (rows, finest) = square_airbag::run(&p)?;
     let table = airbag_table(&rows)?;
-    let top = top_view_table(&finest.mesh, &finest.x, &finest.census, "m")?;
+    let mut top = top_view_table(&finest.mesh, &finest.x, &finest.census, "m")?;
+    // the undeformed quarter's boundary, drawn under the deformed one
+    let side = p.side();
+    for (x, y) in [
+        (0.0, 0.0),
+        (0.0, side),
+        (side, side),
+        (side, 0.0),
+        (0.0, 0.0),
+    ] {
+        top.push(vec![
+            UNDEFORMED.into(),
+            Cell::from(x),
+            y.into(),
+            0.0.into(),
+            "".into(),
+            "".into(),
+            "".into(),
+        ])?;
+    }
     write_csv(&dir.join("square_airbag.csv"), &table)?;
     write_csv(&dir.join("square_airbag_points.csv"), &top)?;
     write_figure(
