@@ -101,16 +101,23 @@ fn charts(t: &Table, finest: &str, window: &str) -> Vec<Chart> {
         ("lower", "lower (bending-membrane)"),
         ("upper", "upper (extensional)"),
     ] {
-        a.push(Series::new(
-            format!("{finest} FE, {label}"),
-            t.points("legendre_n", "omega_rad_s", is(finest, branch)),
-            Style::Markers,
-        ));
-        a.push(Series::new(
-            format!("thin-shell closed form, {branch}"),
-            t.points("legendre_n", "omega_reference_rad_s", is(finest, branch)),
-            Style::Line,
-        ));
+        // the closed form is the reference column of the same rows
+        a.push(
+            Series::new(
+                format!("{finest} FE, {label}"),
+                t.points("legendre_n", "omega_rad_s", is(finest, branch)),
+                Style::Markers,
+            )
+            .of_groups([finest, branch]),
+        );
+        a.push(
+            Series::new(
+                format!("thin-shell closed form, {branch}"),
+                t.points("legendre_n", "omega_reference_rad_s", is(finest, branch)),
+                Style::Line,
+            )
+            .of_groups([finest, branch]),
+        );
     }
     let mut c1 = Chart::with_series(
         "(a) Free sphere R 10 in, h 0.1 in: axisymmetric modes",
@@ -120,26 +127,47 @@ fn charts(t: &Table, finest: &str, window: &str) -> Vec<Chart> {
     );
     c1.log_y = true;
     c1.y_range = Some((1.0e4, 4.0e5));
-    // convergence: |omega/omega_ref - 1| against unknowns for a few modes
-    let mut conv = Vec::new();
-    for name in [
+    // convergence: |omega/omega_ref - 1| against unknowns for a few modes; the points where
+    // the FE frequency lies below the closed form are marked, so that a sign change (n4-lower
+    // and n6-upper cross between 10 and 14 elements) does not read as steady convergence
+    let names = [
         "n0-breathing",
         "n2-lower",
         "n4-lower",
         "n6-lower",
         "n6-upper",
-    ] {
-        let pts: Vec<(f64, f64)> = t
-            .rows
+    ];
+    let error = |r: &[crate::report::Cell]| {
+        let (w, w0) = (t.num(r, "omega_rad_s")?, t.num(r, "omega_reference_rad_s")?);
+        Some((t.num(r, "unknowns")?, w / w0 - 1.0))
+    };
+    let mode_rows = |name: &'static str| {
+        t.rows
             .iter()
-            .filter(|r| t.text(r, "case") == Some("sphere") && t.text(r, "mode") == Some(name))
-            .filter_map(|r| {
-                let (w, w0) = (t.num(r, "omega_rad_s")?, t.num(r, "omega_reference_rad_s")?);
-                Some((t.num(r, "unknowns")?, (w / w0 - 1.0).abs()))
-            })
-            .collect();
-        conv.push(Series::new(name, pts, Style::LineMarkers));
-    }
+            .filter(move |r| t.text(r, "case") == Some("sphere") && t.text(r, "mode") == Some(name))
+            .filter_map(|r| error(r))
+    };
+    let mut conv: Vec<Series> = names
+        .iter()
+        .map(|&name| {
+            let pts = mode_rows(name).map(|(n, e)| (n, e.abs())).collect();
+            Series::new(name, pts, Style::LineMarkers).of_groups(["sphere", name])
+        })
+        .collect();
+    let below: Vec<(f64, f64)> = names
+        .iter()
+        .flat_map(|&name| mode_rows(name))
+        .filter(|&(_, e)| e < 0.0)
+        .map(|(n, e)| (n, -e))
+        .collect();
+    conv.push(
+        Series::new(
+            "marked: omega_FE below the closed form (error < 0)",
+            below,
+            Style::Markers,
+        )
+        .of_group("sphere"),
+    );
     let mut c2 = Chart::with_series(
         "(a) Mesh convergence against the closed form",
         "free unknowns",
@@ -157,12 +185,14 @@ fn charts(t: &Table, finest: &str, window: &str) -> Vec<Chart> {
                 format!("{window} FE lowest omega^2"),
                 t.points("pressure_psi", "omega2_rad2_s2", in_window),
                 Style::LineMarkers,
-            ),
+            )
+            .of_group(window),
             Series::new(
                 "omega^2 = 0 at the arc-length limit point",
                 t.points("pressure_psi", "omega2_reference_rad2_s2", in_window),
                 Style::Markers,
-            ),
+            )
+            .of_groups([window, "limit point"]),
         ],
     );
     vec![c1, c2, c3]
