@@ -115,7 +115,18 @@ pub fn scale_table(
 /// all against dofs on log axes.
 pub fn scale_charts(t: &Table) -> Vec<Chart> {
     let method = |m: &'static str| move |r: &[Cell]| t.text(r, "method") == Some(m);
-    let ours = |y: &str| t.points("dofs", y, method("newton"));
+    // our Newton rows, and the peer's (its source named in the source column)
+    let ours = |label: &str, y: &str, style| {
+        Series::new(label, t.points("dofs", y, method("newton")), style).of_group("newton")
+    };
+    let peer = |y: &str| {
+        Series::new(
+            "FElupe + PARDISO (issue 9)",
+            t.points("dofs", y, method("peer")),
+            Style::Markers,
+        )
+        .of_group("peer")
+    };
     let log_log = |mut c: Chart| {
         (c.log_x, c.log_y) = (true, true);
         c
@@ -125,33 +136,25 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
         "free dofs",
         "time per iteration [s]",
         vec![
-            Series::new("iteration", ours("iteration_s"), Style::LineMarkers),
-            Series::new("evaluate (R, K)", ours("evaluate_s"), Style::LineMarkers),
-            Series::new("factor (L D Lt)", ours("factor_s"), Style::LineMarkers),
-            Series::new("solve", ours("solve_s"), Style::LineMarkers),
-            Series::new("element kernels alone", ours("kernels_s"), Style::Dashed),
-            Series::new(
-                "FElupe + PARDISO (issue 9)",
-                t.points("dofs", "iteration_s", method("peer")),
-                Style::Markers,
-            ),
+            ours("iteration", "iteration_s", Style::LineMarkers),
+            ours("evaluate (R, K)", "evaluate_s", Style::LineMarkers),
+            ours("factor (L D Lt)", "factor_s", Style::LineMarkers),
+            ours("solve", "solve_s", Style::LineMarkers),
+            ours("element kernels alone", "kernels_s", Style::Dashed),
+            peer("iteration_s"),
         ],
     ));
     let solution = log_log(Chart::with_series(
         "Time to solution from the unstressed start",
         "free dofs",
         "build + Newton [s]",
-        vec![Series::new(
-            "ours",
-            ours("time_to_solution_s"),
-            Style::LineMarkers,
-        )],
+        vec![ours("ours", "time_to_solution_s", Style::LineMarkers)],
     ));
     let mut iterations = Chart::with_series(
         "Newton iterations from the unstressed start",
         "free dofs",
         "iterations [-]",
-        vec![Series::new("ours", ours("iterations"), Style::LineMarkers)],
+        vec![ours("ours", "iterations", Style::LineMarkers)],
     );
     iterations.log_x = true;
     iterations.y_range = Some((0.0, 20.0));
@@ -160,12 +163,8 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
         "free dofs",
         "peak resident memory [MB]",
         vec![
-            Series::new("ours", ours("peak_memory_mb"), Style::LineMarkers),
-            Series::new(
-                "FElupe + PARDISO (issue 9)",
-                t.points("dofs", "peak_memory_mb", method("peer")),
-                Style::Markers,
-            ),
+            ours("ours", "peak_memory_mb", Style::LineMarkers),
+            peer("peak_memory_mb"),
         ],
     ));
     let ordering_series = |y: &str| -> Vec<Series> {
@@ -180,6 +179,7 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
                     }),
                     Style::LineMarkers,
                 )
+                .of_groups(["factor_only", name])
             })
             .collect()
     };
@@ -193,9 +193,9 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
         "Every solve checked: linear residual",
         "free dofs",
         "|K x + R| / |R| [-]",
-        vec![Series::new(
+        vec![ours(
             "timed solve (a solve is refused above a backward error of 1e-8)",
-            ours("linear_residual"),
+            "linear_residual",
             Style::LineMarkers,
         )],
     ));
