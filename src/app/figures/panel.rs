@@ -66,7 +66,8 @@ pub fn stiffened_panel(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 table.text(r, "model") == Some(model)
             })
         };
-        let mut series = vec![Series::new(kuhn_label, rows("kuhn"), Style::Dashed)];
+        let mut series =
+            vec![Series::new(kuhn_label, rows("kuhn"), Style::Dashed).of_group("kuhn")];
         for (k, model) in shown.iter().enumerate() {
             let style = if k + 1 == shown.len() {
                 Style::Line
@@ -74,11 +75,14 @@ pub fn stiffened_panel(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
                 Style::LineMarkers
             };
             let triangles = model.trim_start_matches("tri-");
-            series.push(Series::new(
-                format!("FE {triangles} triangles + bars"),
-                rows(model),
-                style,
-            ));
+            series.push(
+                Series::new(
+                    format!("FE {triangles} triangles + bars"),
+                    rows(model),
+                    style,
+                )
+                .of_group(*model),
+            );
         }
         let end = rows(END_LOAD);
         if !end.is_empty() {
@@ -142,7 +146,7 @@ const RESIDUALS: [f64; 2] = [1e-2, 1e-3];
 ///
 /// Writes `stiffened_panel_wrinkling.csv` (model, skin, residual, elements, stiffener, x_cm,
 /// stress_kg_cm2, wrinkled_points, slack_points; the `kuhn` rows: the shear-lag stresses, the
-/// sheet's τ and k), `stiffened_panel_wrinkling_points.csv` (the finest ε = 1e-3 half panel
+/// sheet's τ and k, and its shear buckling stress τ_cr), `stiffened_panel_wrinkling_points.csv` (the finest ε = 1e-3 half panel
 /// from above) and the PNG, drawn from the two CSVs.
 pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     use super::tension_view::{top_view_table, wrinkle_rays};
@@ -163,6 +167,10 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         "slack_points",
     ]);
     let empty = || Cell::from("");
+    let fe_model = |elements: usize, residual: Option<f64>| match residual {
+        None => format!("tri-{elements}-plain"),
+        Some(residual) => format!("tri-{elements}-wrinkling-eps{residual:e}"),
+    };
     for i in 0..=100 {
         let x = p.length * i as f64 / 100.0;
         let tau = kuhn.shear_stress(x);
@@ -198,11 +206,11 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         for skin in skins {
             let r = run_with::<f64>(&p, nx, ny, skin).map_err(scene)?;
             let (name, residual, model) = match skin {
-                Skin::Plain => ("plain", empty(), format!("tri-{}-plain", r.elements)),
+                Skin::Plain => ("plain", empty(), fe_model(r.elements, None)),
                 Skin::Wrinkling { residual } => (
                     "wrinkling",
                     Cell::from(residual),
-                    format!("tri-{}-wrinkling-eps{residual:e}", r.elements),
+                    fe_model(r.elements, Some(residual)),
                 ),
             };
             for (stiffener, pts) in [("exterior", &r.exterior), ("centre", &r.centre)] {
@@ -225,6 +233,21 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
             }
         }
     }
+    // the real sheet's shear buckling stress, the level its shear is read against
+    let buckling = "plate shear buckling, k_s = 5.35";
+    for x in [0.0, p.length] {
+        t.push(vec![
+            "kuhn".into(),
+            buckling.into(),
+            empty(),
+            empty(),
+            "shear buckling stress".into(),
+            x.into(),
+            tau_cr.into(),
+            empty(),
+            empty(),
+        ])?;
+    }
     let ((nx, ny), wrinkled) = last.expect("an ε = 1e-3 run");
     let mesh = crate::mesh::Mesh::<f64>::rectangle(p.length, p.half_width, nx, ny)
         .map_err(|e| scene(e.into()))?;
@@ -243,6 +266,15 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         }
     };
     let is_kuhn = |r: &[Cell]| t.text(r, "model") == Some("kuhn");
+    // one model's rows of one stiffener, naming both
+    let drawn = |label: String, model: &str, stiffener: &'static str, style| {
+        Series::new(
+            label,
+            rows(stiffener, &|r| t.text(r, "model") == Some(model)),
+            style,
+        )
+        .of_groups([model, stiffener])
+    };
     let stiffener_chart = |stiffener: &'static str, title: String| {
         let (coarse, fine) = (4 * 48 * 8, 4 * 96 * 16);
         let mut c = Chart::with_series(
@@ -250,29 +282,34 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
             "distance x from the fixed edge (cm)",
             format!("normal stress in {stiffener} stiffener (kg/cm²)"),
             vec![
-                Series::new(
-                    "Kuhn, shear-lag theory (sheet in shear)",
-                    rows(stiffener, &is_kuhn),
+                drawn(
+                    "Kuhn, shear-lag theory (sheet in shear)".into(),
+                    "kuhn",
+                    stiffener,
                     Style::Dashed,
                 ),
-                Series::new(
+                drawn(
                     format!("FE {fine}, plain sheet"),
-                    rows(stiffener, &fe(fine, None)),
+                    &fe_model(fine, None),
+                    stiffener,
                     Style::Line,
                 ),
-                Series::new(
+                drawn(
                     format!("FE {fine}, wrinkling sheet, eps = 1e-2"),
-                    rows(stiffener, &fe(fine, Some(1e-2))),
+                    &fe_model(fine, Some(1e-2)),
+                    stiffener,
                     Style::Line,
                 ),
-                Series::new(
+                drawn(
                     format!("FE {fine}, wrinkling sheet, eps = 1e-3"),
-                    rows(stiffener, &fe(fine, Some(1e-3))),
+                    &fe_model(fine, Some(1e-3)),
+                    stiffener,
                     Style::Line,
                 ),
-                Series::new(
+                drawn(
                     format!("FE {coarse}, wrinkling sheet, eps = 1e-3"),
-                    rows(stiffener, &fe(coarse, Some(1e-3))),
+                    &fe_model(coarse, Some(1e-3)),
+                    stiffener,
                     Style::Dashed,
                 ),
             ],
@@ -290,16 +327,18 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         "distance x from the fixed edge (cm)",
         "kg/cm² (k: x 1000)",
         vec![
-            Series::new(
-                "sheet shear stress tau (shear-lag theory)",
-                rows("sheet shear", &is_kuhn),
+            drawn(
+                "sheet shear stress tau (shear-lag theory)".into(),
+                "kuhn",
+                "sheet shear",
                 Style::Line,
             ),
             Series::new(
                 "shear buckling stress tau_cr (k_s = 5.35, t/b = 0.01)",
-                vec![(0.0, tau_cr), (p.length, tau_cr)],
+                rows("shear buckling stress", &is_kuhn),
                 Style::Dashed,
-            ),
+            )
+            .of_groups(["kuhn", buckling]),
             Series::new(
                 "1000 k, diagonal-tension factor tanh(log10(tau/tau_cr)/2)",
                 rows("diagonal tension factor", &is_kuhn)
@@ -307,7 +346,8 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
                     .map(|(x, k)| (x, 1e3 * k))
                     .collect(),
                 Style::Line,
-            ),
+            )
+            .of_groups(["kuhn", "diagonal tension factor"]),
         ],
     );
     shear.x_range = Some((0.0, p.length));
@@ -323,13 +363,15 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         "x (cm), fixed edge at 0, load at L",
         "y (cm), centre line at 0",
         vec![
-            Series::new("half panel (deformed)", outline, Style::Dashed),
-            Series::new("wrinkle direction (tension ray)", rays, Style::Line),
+            Series::new("half panel (deformed)", outline, Style::Dashed).of_group("outline"),
+            Series::new("wrinkle direction (tension ray)", rays, Style::Line)
+                .of_groups(["triangle", "wrinkled"]),
             Series::new(
                 "slack triangle",
                 top.points("x_cm", "y_cm", |r| top.text(r, "state") == Some("slack")),
                 Style::Markers,
-            ),
+            )
+            .of_groups(["triangle", "slack"]),
         ],
     );
     view.equal_aspect = true;
@@ -337,7 +379,7 @@ pub fn stiffened_panel_wrinkling(dir: &Path) -> Result<Vec<Comparison>, FigureEr
         &dir.join("stiffened_panel_wrinkling.png"),
         &[ext, cen, shear, view],
         2,
-        &[&t, &top],
+        &[t, &top],
     )?;
     let tau_max = kuhn.shear_stress(p.length);
     let fine = 4 * 96 * 16;
