@@ -42,7 +42,7 @@ pub fn legend_series_not_in(charts: &[Chart], tables: &[&Table]) -> Vec<String> 
         .collect()
 }
 
-/// Write `charts` as one PNG (`columns` panels per row, as [`write_png_grid`]) after checking
+/// Write `charts` as one PNG (`columns` panels per row, as [`write_png_grid`](super::write_png_grid)) after checking
 /// that every series in a legend is a group of `tables` (the CSVs the figure is drawn from);
 /// [`ReportError::NotInCsv`] names those that are not, and nothing is drawn.
 pub fn write_figure(
