@@ -421,7 +421,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
     }
 
     /// The CSC pattern of the tangent.
-    fn pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
+    pub fn pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
         match (&self.pattern, &self.metric) {
             (Some(p), _) => p.as_ref(),
             (None, Some(g)) => g.symbolic(),
@@ -709,13 +709,76 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Evolution<F>
 
 /// Where one evaluation accumulates (pointers into vectors owned by the caller).
 #[derive(Clone, Copy)]
-struct Sinks<F> {
+struct Sinks<'a, F> {
     r: Shared<F>,
     magnitude: Shared<f64>,
     internal: Shared<f64>,
     q_ext: Shared<F>,
     dr_dlambda_fixed: Shared<F>,
     vals: Shared<F>,
+    /// Per column, how much later its entries sit in `vals` than in the assembler's pattern
+    /// (none: `vals` is the assembler's own pattern).
+    shift: Option<&'a [usize]>,
+    /// The elements' unit-pressure loads, summed (a chamber's g = ∂V/∂u), if asked for.
+    unit_load: Option<Shared<F>>,
+}
+
+/// The tangent of [`Assembler::evaluate_bordered`]: the structure's block of a larger matrix
+/// (one bordered by the pressures of gas chambers, `crate::gas`), and a follower pressure over
+/// the part's own elements beside the model's (a sealed chamber's gauge pressure).
+pub struct Bordered<'a, F> {
+    /// The larger matrix's values, zero on entry; the structure's entries are added in.
+    pub vals: &'a mut [F],
+    /// Per free unknown j: where column j's structural entries start in `vals`, less where they
+    /// start in the assembler's own pattern (the border entries of earlier columns).
+    pub shift: &'a [usize],
+    /// The chamber's gauge pressure, acting on every element with its exact load stiffness.
+    pub pressure: F,
+}
+
+/// What [`Assembler::evaluate_bordered`] returns beside the tangent values it wrote.
+#[derive(Debug, Clone)]
+pub struct BorderedEvaluation<F> {
+    /// R at the free unknowns, the chamber's pressure load included.
+    pub residual: Vec<F>,
+    /// q = −∂R/∂λ (the chamber's pressure is held, not ramped).
+    pub load: Vec<F>,
+    /// Stored strain energy.
+    pub energy: F,
+    /// As [`Evaluation::roundoff`].
+    pub roundoff: f64,
+    /// As [`Evaluation::internal_magnitude`].
+    pub internal_magnitude: f64,
+    /// g = Σ_e Q_e at the free unknowns: the elements' loads at unit pressure, which for
+    /// elements that bound a volume ([`Element::bounds_volume`]) is ∂V/∂u.
+    pub unit_load: Vec<F>,
+}
+
+/// The sums of one pass over the elements.
+struct Sums<F> {
+    residual: Vec<F>,
+    magnitude: Vec<f64>,
+    internal: Vec<f64>,
+    q_ext: Vec<F>,
+    dr_dlambda_fixed: Vec<F>,
+    unit_load: Vec<F>,
+    energy: F,
+}
+
+impl<F: Float> Sums<F> {
+    /// q = −∂R/∂λ, the roundoff bound and the internal force's magnitude.
+    fn load_and_magnitudes(&self) -> (Vec<F>, f64, f64) {
+        let q = self
+            .q_ext
+            .iter()
+            .zip(&self.dr_dlambda_fixed)
+            .map(|(a, b)| *a - *b)
+            .collect();
+        let eps = crate::scalar::epsilon::<F>();
+        let roundoff = eps * self.magnitude.iter().map(|m| m * m).sum::<f64>().sqrt();
+        let internal = self.internal.iter().map(|m| m * m).sum::<f64>().sqrt();
+        (q, roundoff, internal)
+    }
 }
 
 impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E, M, N> {
@@ -809,7 +872,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         (_, f, k, q, l): &Block<F, N>,
         x: &[F],
         p: F,
-        s: Sinks<F>,
+        s: Sinks<'_, F>,
     ) {
         let conn = &self.model().connectivity[idx];
         let kt = k - l * p;
@@ -828,6 +891,9 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
                 .add(i, f[a].as_f64().abs() + (q[a] * p).as_f64().abs() + kx);
             s.internal.add(i, f[a].as_f64().abs());
             s.q_ext.add(i, q[a] * self.model().pressure);
+            if let Some(g) = s.unit_load {
+                g.add(i, q[a]);
+            }
             if constrained {
                 for b in 0..N {
                     if eq[b].is_none() {
@@ -839,9 +905,24 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             }
         }
         let pos = &self.scatter[idx * N * N..(idx + 1) * N * N];
-        for (p, v) in pos.iter().zip(kt.as_slice()) {
-            if *p != NONE {
-                s.vals.add(*p as usize, *v);
+        match s.shift {
+            None => {
+                for (p, v) in pos.iter().zip(kt.as_slice()) {
+                    if *p != NONE {
+                        s.vals.add(*p as usize, *v);
+                    }
+                }
+            }
+            // column-major: the entries of column b (equation j) move by shift[j]
+            Some(shift) => {
+                for (b, column) in kt.as_slice().chunks_exact(N).enumerate() {
+                    let Some(j) = eq[b] else { continue };
+                    for (p, v) in pos[b * N..(b + 1) * N].iter().zip(column) {
+                        if *p != NONE {
+                            s.vals.add(*p as usize + shift[j], *v);
+                        }
+                    }
+                }
             }
         }
     }
@@ -850,6 +931,64 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
     /// in f64, 1e-5 in f32: the test of [`Evaluation::is_symmetric`]), with the transpose map.
     fn values_symmetric(&self, vals: &[F]) -> bool {
         crate::solve::symmetry::symmetric_values(vals, &self.transpose, !self.colors.is_empty())
+    }
+
+    /// Every element's block at the end of a step, scattered: the tangent's values into `vals`
+    /// (the assembler's pattern, or a larger one by `shift`), the rest into the returned sums;
+    /// with `chamber` = Some(p) a follower pressure p beside the model's on every element, and
+    /// the elements' unit-pressure loads summed.
+    fn scatter(
+        &self,
+        (u, lambda, history, dt): (&[F], F, &[E::State], F),
+        vals: &mut [F],
+        shift: Option<&[usize]>,
+        chamber: Option<F>,
+    ) -> Result<Sums<F>, ElementError> {
+        self.check_unknowns(u)?;
+        self.check_history(history)?;
+        let model = self.model();
+        let full = self.full_displacement(u, lambda);
+        let x: Vec<F> = model
+            .x_ref
+            .iter()
+            .zip(&full)
+            .map(|(a, b)| *a + *b)
+            .collect();
+        let pressurised =
+            model.pressure != F::zero() || self.held_pressure != F::zero() || chamber.is_some();
+        let n = self.n();
+        let p = match chamber {
+            Some(pc) => self.pressure_at(lambda) + pc,
+            None => self.pressure_at(lambda),
+        };
+        let mut sums = Sums {
+            residual: vec![F::zero(); n],
+            magnitude: vec![0.0f64; n],
+            internal: vec![0.0f64; n],
+            q_ext: vec![F::zero(); n],
+            dr_dlambda_fixed: vec![F::zero(); n],
+            unit_load: vec![F::zero(); if chamber.is_some() { n } else { 0 }],
+            energy: F::zero(),
+        };
+        let sinks = Sinks {
+            r: Shared(sums.residual.as_mut_ptr()),
+            magnitude: Shared(sums.magnitude.as_mut_ptr()),
+            internal: Shared(sums.internal.as_mut_ptr()),
+            q_ext: Shared(sums.q_ext.as_mut_ptr()),
+            dr_dlambda_fixed: Shared(sums.dr_dlambda_fixed.as_mut_ptr()),
+            vals: Shared(vals.as_mut_ptr()),
+            shift,
+            unit_load: chamber.map(|_| Shared(sums.unit_load.as_mut_ptr())),
+        };
+        sums.energy = self.for_each_element(|idx| {
+            let block = self.element_block(idx, &x, &full, history, dt, pressurised)?;
+            // SAFETY: the vectors above have sizes n and nnz (or the shifted pattern's), and
+            // `for_each_element` runs elements sharing a free dof one after another (colours),
+            // never concurrently
+            unsafe { self.write_block(idx, &block, &x, p, sinks) };
+            Ok(block.0)
+        })?;
+        Ok(sums)
     }
 
     /// R, K and q at the end of a step of length `dt` from the committed `history` (the
@@ -861,40 +1000,8 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         history: &[E::State],
         dt: F,
     ) -> Result<Evaluation<F>, ElementError> {
-        self.check_unknowns(u)?;
-        self.check_history(history)?;
-        let model = self.model();
-        let full = self.full_displacement(u, lambda);
-        let x: Vec<F> = model
-            .x_ref
-            .iter()
-            .zip(&full)
-            .map(|(a, b)| *a + *b)
-            .collect();
-        let pressurised = model.pressure != F::zero() || self.held_pressure != F::zero();
-        let n = self.n();
-        let p = self.pressure_at(lambda);
-        let mut r = vec![F::zero(); n];
-        let mut magnitude = vec![0.0f64; n];
-        let mut internal = vec![0.0f64; n];
-        let mut q_ext = vec![F::zero(); n];
-        let mut dr_dlambda_fixed = vec![F::zero(); n];
         let mut vals = vec![F::zero(); self.nnz()];
-        let sinks = Sinks {
-            r: Shared(r.as_mut_ptr()),
-            magnitude: Shared(magnitude.as_mut_ptr()),
-            internal: Shared(internal.as_mut_ptr()),
-            q_ext: Shared(q_ext.as_mut_ptr()),
-            dr_dlambda_fixed: Shared(dr_dlambda_fixed.as_mut_ptr()),
-            vals: Shared(vals.as_mut_ptr()),
-        };
-        let energy = self.for_each_element(|idx| {
-            let block = self.element_block(idx, &x, &full, history, dt, pressurised)?;
-            // SAFETY: the vectors above have sizes n and nnz, and `for_each_element` runs
-            // elements sharing a free dof one after another (colours), never concurrently
-            unsafe { self.write_block(idx, &block, &x, p, sinks) };
-            Ok(block.0)
-        })?;
+        let sums = self.scatter((u, lambda, history, dt), &mut vals, None, None)?;
         let symmetric = self.values_symmetric(&vals);
         // the Evaluation owns its tangent: one copy of the index arrays per evaluation
         let pattern = self.pattern();
@@ -908,24 +1015,62 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
                 pattern.row_idx().to_vec(),
             )
         };
-        let k = SparseColMat::new(symbolic, vals);
-        // the load vector of the path: q = −∂R/∂λ
-        let q: Vec<F> = q_ext
-            .iter()
-            .zip(&dr_dlambda_fixed)
-            .map(|(a, b)| *a - *b)
-            .collect();
-        let eps = crate::scalar::epsilon::<F>();
-        let roundoff = eps * magnitude.iter().map(|m| m * m).sum::<f64>().sqrt();
+        let (load, roundoff, internal_magnitude) = sums.load_and_magnitudes();
         Ok(Evaluation {
-            residual: r,
-            tangent: k,
-            load: q,
-            energy,
+            residual: sums.residual,
+            tangent: SparseColMat::new(symbolic, vals),
+            load,
+            energy: sums.energy,
             roundoff,
-            internal_magnitude: internal.iter().map(|m| m * m).sum::<f64>().sqrt(),
+            internal_magnitude,
             symmetric: std::cell::OnceCell::from(symmetric),
             bordered: 0,
+        })
+    }
+
+    /// Whether a gas chamber over `cells` (the global dofs of each, in order) can be evaluated
+    /// in this assembler's element loop ([`Self::evaluate_bordered`]): its elements are these
+    /// cells one for one, each bounds a volume ([`Element::bounds_volume`]), no nodal frame is
+    /// rotated and the pressure stiffness is exact.
+    pub fn carries_chamber(&self, cells: &[&[usize]]) -> bool {
+        let model = self.model();
+        self.pressure_tangent == PressureTangent::Exact
+            && self.rotations.is_empty()
+            && model.connectivity.len() == cells.len()
+            && model
+                .connectivity
+                .iter()
+                .zip(cells)
+                .all(|(c, d)| c[..] == d[..])
+            && model.elements.iter().all(|e| e.bounds_volume())
+    }
+
+    /// R and q at the end of a step with a chamber's follower pressure on every element, the
+    /// tangent (its load stiffness included) written into the structure's block of a bordered
+    /// matrix ([`Bordered`]): one pass over the elements for the structure and its chamber, no
+    /// copy of the values. The chamber's g comes back as [`BorderedEvaluation::unit_load`].
+    pub fn evaluate_bordered(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &[E::State],
+        dt: F,
+        into: Bordered<'_, F>,
+    ) -> Result<BorderedEvaluation<F>, ElementError> {
+        let sums = self.scatter(
+            (u, lambda, history, dt),
+            into.vals,
+            Some(into.shift),
+            Some(into.pressure),
+        )?;
+        let (load, roundoff, internal_magnitude) = sums.load_and_magnitudes();
+        Ok(BorderedEvaluation {
+            residual: sums.residual,
+            load,
+            energy: sums.energy,
+            roundoff,
+            internal_magnitude,
+            unit_load: sums.unit_load,
         })
     }
 

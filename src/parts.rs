@@ -21,7 +21,7 @@
 //! Cost: each part's assembler makes its own full-length vectors (displacements, residual), and
 //! the sum adds O(n + nnz) per part; a single part is returned as it is (plus nodal loads).
 //! Scenes of one part use their `Assembler` directly and pay nothing.
-use crate::assemble::{Assembler, AssemblyError, ResidualEvaluation};
+use crate::assemble::{Assembler, AssemblyError, Bordered, BorderedEvaluation, ResidualEvaluation};
 use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::dynamics::ModalError;
 use crate::material::MaterialError;
@@ -29,7 +29,7 @@ use crate::membrane::mesh::TriMesh;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
 use crate::scalar::Float;
 use crate::solve::{Equilibrium, Evaluation, Evolution};
-use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat};
+use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use nalgebra::Vector3;
 use std::any::Any;
 use std::sync::Arc;
@@ -151,6 +151,28 @@ pub trait Part<F: Float>: Sync {
     fn colors(&self) -> usize {
         0
     }
+    /// Whether a gas chamber over `cells` can be evaluated in the part's element loop
+    /// ([`Assembler::carries_chamber`]); false by default.
+    fn carries_chamber(&self, cells: &[&[usize]]) -> bool {
+        let _ = cells;
+        false
+    }
+    /// The part's tangent pattern as its assembler keeps it, if it has one to lend.
+    fn own_pattern(&self) -> Option<SymbolicSparseColMatRef<'_, usize>> {
+        None
+    }
+    /// [`Assembler::evaluate_bordered`] of the part (`None` if it cannot carry a chamber).
+    fn evaluate_bordered(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+        into: Bordered<'_, F>,
+    ) -> Option<Result<BorderedEvaluation<F>, PartsError>> {
+        let _ = (u, lambda, history, dt, into);
+        None
+    }
     /// The part's discrete model (a `Model<F, E, M, N>`), for a caller who knows its element
     /// and law types and wants its elements, say (`downcast_ref`); `None` if the part has none.
     fn model(&self) -> Option<&dyn Any> {
@@ -267,6 +289,26 @@ where
     }
     fn colors(&self) -> usize {
         self.assembler.colors()
+    }
+    fn carries_chamber(&self, cells: &[&[usize]]) -> bool {
+        self.assembler.carries_chamber(cells)
+    }
+    fn own_pattern(&self) -> Option<SymbolicSparseColMatRef<'_, usize>> {
+        Some(self.assembler.pattern())
+    }
+    fn evaluate_bordered(
+        &self,
+        u: &[F],
+        lambda: F,
+        history: &PartHistory,
+        dt: F,
+        into: Bordered<'_, F>,
+    ) -> Option<Result<BorderedEvaluation<F>, PartsError>> {
+        Some(self.history(history).and_then(|h| {
+            self.assembler
+                .evaluate_bordered(u, lambda, h, dt, into)
+                .map_err(|source| self.element_error(source))
+        }))
     }
     fn mass(&self, density: F, u_full: &[F]) -> Option<Result<SparseColMat<usize, F>, ModalError>> {
         self.mass.as_ref().map(|m| {

@@ -77,6 +77,13 @@ pub trait Element<F: Float, M, const N: usize>: Sync + Send {
     }
     /// Pressure load for unit pressure and its load stiffness ∂Q/∂x (zero for a dead load).
     fn pressure_load(&self, x: &SVector<F, N>) -> (SVector<F, N>, SMatrix<F, N, N>);
+    /// Whether [`Element::pressure_load`] is the gradient ∂V_e/∂x of the element's term of an
+    /// enclosed volume (a flat triangle's, a frustum's: `crate::gas::volume`), so that a gas
+    /// chamber over these elements takes its load g = ∂V/∂x and stiffness −p ∂²V/∂x² from the
+    /// element loop itself. False by default.
+    fn bounds_volume(&self) -> bool {
+        false
+    }
     /// A constant positive semi-definite metric for damping singular starts: for membranes the
     /// Hessian of the "unit tension" material W = tr C / 2, the geometric stiffness of a unit
     /// isotropic tension (see `solve::newton`). `None` for elements that need none.

@@ -58,6 +58,9 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 9> for Tri3<F> {
     fn pressure_load(&self, x: &SVector<F, 9>) -> (SVector<F, 9>, SMatrix<F, 9, 9>) {
         triangle_load_and_stiffness(F::one(), x)
     }
+    fn bounds_volume(&self) -> bool {
+        true
+    }
     fn metric_hessian(&self, x: &SVector<F, 9>) -> Option<SMatrix<F, 9, 9>> {
         // W = tr C/2 = 1 + tr E is quadratic in u with a Hessian that depends neither on u nor on
         // the reference frame Q (∂²E/∂u² = ∂²(½HᵀH)/∂u²): taken at u = 0 about the current
@@ -114,6 +117,9 @@ impl<F: Float, M: ConstitutiveLaw<F, 3>> Element<F, M, 4> for Axisym2<F> {
     }
     fn pressure_load(&self, x: &SVector<F, 4>) -> (SVector<F, 4>, SMatrix<F, 4, 4>) {
         axisym_load_and_stiffness(F::one(), x)
+    }
+    fn bounds_volume(&self) -> bool {
+        true
     }
     fn metric_hessian(&self, x: &SVector<F, 4>) -> Option<SMatrix<F, 4, 4>> {
         // W = tr C/2 = 1 + tr E is quadratic in u: its Hessian is the same at every state

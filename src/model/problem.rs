@@ -137,6 +137,39 @@ impl<F: Float> Problem<F> {
         }
     }
 
+    /// Whether a gas chamber over `cells` (global dofs of each) can be evaluated in the
+    /// problem's element loop: a problem of one part whose elements are those cells
+    /// ([`Part::carries_chamber`]).
+    pub(crate) fn carries_chamber(&self, cells: &[&[usize]]) -> bool {
+        match &self.inner {
+            Inner::One(p) => p.carries_chamber(cells),
+            Inner::Many(_) => false,
+        }
+    }
+
+    /// The tangent's pattern of a problem of one part that lends it ([`Part::own_pattern`]).
+    pub(crate) fn own_pattern(&self) -> Option<faer::sparse::SymbolicSparseColMatRef<'_, usize>> {
+        match &self.inner {
+            Inner::One(p) => p.own_pattern(),
+            Inner::Many(_) => None,
+        }
+    }
+
+    /// R and q of the virgin history with a chamber's pressure on the one part's elements, the
+    /// tangent written into a bordered matrix ([`crate::assemble::Assembler::evaluate_bordered`]);
+    /// `None` where the problem cannot carry a chamber ([`Self::carries_chamber`]).
+    pub(crate) fn evaluate_bordered(
+        &self,
+        u: &[F],
+        lambda: F,
+        into: crate::assemble::Bordered<'_, F>,
+    ) -> Option<Result<crate::assemble::BorderedEvaluation<F>, PartsError>> {
+        match &self.inner {
+            Inner::One(p) => p.evaluate_bordered(u, lambda, &self.virgin[0], F::zero(), into),
+            Inner::Many(_) => None,
+        }
+    }
+
     /// The parts, in the order they were added.
     pub fn parts(&self) -> Vec<&dyn Part<F>> {
         match &self.inner {
