@@ -966,3 +966,67 @@ fn a_ramped_displacement_on_the_surface_enters_the_gas_load() {
         assert!(ev.load[n - 1].abs() > 1e-3 * scale, "{}", ev.load[n - 1]);
     }
 }
+
+/// A large chamber (600 frusta) over the cells of the structure's one part is evaluated in the
+/// part's element loop (its load and load stiffness written straight into the bordered
+/// tangent); over a structure of two parts a separate pass over its cells adds them (the pass
+/// the verification harness checks on the smaller balloons). Both give the same residual, load
+/// and tangent (to round-off) at a state off equilibrium.
+#[test]
+fn a_chamber_in_the_element_loop_is_the_chamber_pass() {
+    let p = balloon::Params {
+        elements: 600,
+        ..balloon::Params::standard()
+    };
+    let mut mesh = balloon::meridian::<f64>(&p).unwrap();
+    mesh.add_cell_set("cap", dualfem::mesh::CellKind::Segment, vec![0, 1, 2])
+        .unwrap();
+    mesh.add_cell_set("rest", dualfem::mesh::CellKind::Segment, (3..600).collect())
+        .unwrap();
+    let law = || Mooney::new(p.c1, p.c2).unwrap();
+    fn supports(b: dualfem::model::ModelBuilder<'_, f64>) -> dualfem::model::ModelBuilder<'_, f64> {
+        b.fix("axis", &[Dof::R]).fix("end", &[Dof::Z])
+    }
+    let one = supports(Model::builder(&mesh).membrane("skin", "all", law(), p.thickness))
+        .build()
+        .unwrap();
+    let two = supports(
+        Model::builder(&mesh)
+            .membrane("cap", "cap", law(), p.thickness)
+            .membrane("rest", "rest", law(), p.thickness),
+    )
+    .build()
+    .unwrap();
+    let gas = || Chamber::new("gas", "all", Isothermal::new(1.0332).unwrap(), 3000.0).unwrap();
+    let carried = Sealed::new(one, vec![gas()]).unwrap();
+    let passed = Sealed::new(two, vec![gas()]).unwrap();
+    let lambda = 0.6;
+    let u: Vec<f64> = carried
+        .rest_state(lambda)
+        .iter()
+        .enumerate()
+        .map(|(i, v)| v + 0.2 + 0.1 * wobble(i))
+        .collect();
+    let (a, b) = (
+        carried.evaluate(&u, lambda).unwrap(),
+        passed.evaluate(&u, lambda).unwrap(),
+    );
+    let close = |x: &[f64], y: &[f64]| {
+        let scale = max_abs(y.iter().copied());
+        let worst = max_abs(x.iter().zip(y).map(|(p, q)| p - q));
+        assert!(worst <= 1e-12 * scale, "{worst} of {scale}");
+    };
+    close(&a.residual, &b.residual);
+    close(&a.load, &b.load);
+    let dense = |k: &faer::sparse::SparseColMat<usize, f64>| {
+        let mut d = vec![0.0; k.nrows() * k.ncols()];
+        for j in 0..k.ncols() {
+            let k = k.as_ref();
+            for (&i, &v) in k.row_idx_of_col_raw(j).iter().zip(k.val_of_col(j)) {
+                d[j * k.nrows() + i] += v;
+            }
+        }
+        d
+    };
+    close(&dense(&a.tangent), &dense(&b.tangent));
+}

@@ -3,20 +3,29 @@
 //! it is, with one border entry per chamber whose surface holds that unknown appended below,
 //! and one border column per chamber appended on the right; the gas's load stiffness −p ∂²V/∂u²
 //! is added into the copied entries. Where each entry goes is worked out once per pattern of
-//! the structure's tangent (cached); an evaluation then copies the structure's values and, in
-//! one pass over the cells, computes each cell's load, load stiffness and volume term and adds
-//! them at known places — colour by colour, the blocks of a colour in parallel, for a large
-//! chamber (the colouring of the element assembly), in cell order for a small one: no triplets are sorted. A load-stiffness entry outside the structure's pattern (a chamber over cells that
-//! no part stiffens) sends the whole matrix through triplets instead.
+//! the structure's tangent (cached).
+//!
+//! A large chamber whose cells are the elements of the structure's one part is carried by the
+//! part's element loop (`Assembler::evaluate_bordered`): each element adds its stiffness and its
+//! exact load stiffness at the chamber's pressure straight into the bordered tangent's values
+//! (its columns shifted past the border entries), and its unit-pressure load into g — one pass
+//! over the cells, no copy; what is left here is V and ∂V/∂λ. Otherwise an evaluation copies
+//! the structure's values and, in one pass over the cells, computes each cell's load, load
+//! stiffness and volume term and adds them at known places — colour by colour, the blocks of a
+//! colour in parallel, for a large chamber (the colouring of the element assembly), in cell
+//! order for a small one: no triplets are sorted. A load-stiffness entry outside the
+//! structure's pattern (a chamber over cells that no part stiffens) sends the whole matrix
+//! through triplets instead.
 use super::chamber::{ChamberError, Sealed};
 use super::pattern::{Cells, Layout, BLOCK, NOWHERE};
 use super::volume::{frustum_volume, triangle_volume};
+use crate::assemble::Bordered;
 use crate::colouring::Shared;
 use crate::membrane::pressure::{axisym_load_and_stiffness, triangle_load_and_stiffness};
 use crate::scalar::Float;
 use crate::solve::symmetry::symmetric_values;
 use crate::solve::{Equilibrium, Evaluation};
-use faer::sparse::{SparseColMat, Triplet};
+use faer::sparse::{SparseColMat, SymbolicSparseColMatRef, Triplet};
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
 
@@ -36,25 +45,64 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
             });
         }
         let (us, pis) = u.split_at(n);
-        let ev = self.problem.evaluate(us, lambda)?;
         let x = self.problem.positions(us, lambda);
         let equation = &self.problem.dofs().equation;
-        let layout = self.layout.get((n, ev.tangent.row_idx().len()), || {
-            let cells: Vec<&Cells> = self.chambers.iter().map(|c| &c.cells).collect();
-            Layout::new(equation, &cells, ev.tangent.symbolic())
-        });
-        // the structure's values in place, the border zero
-        let k = ev.tangent.as_ref();
-        let (cp, kv) = (k.col_ptr(), k.val());
-        let mut vals = vec![F::zero(); layout.symbolic.row_idx().len()];
-        for j in 0..n {
-            let start = layout.col_ptr[j];
-            vals[start..start + layout.structural[j]].copy_from_slice(&kv[cp[j]..cp[j + 1]]);
-        }
+        let layout_of = |k: SymbolicSparseColMatRef<'_, usize>| {
+            self.layout.get((n, k.row_idx().len()), || {
+                let cells: Vec<&Cells> = self.chambers.iter().map(|c| &c.cells).collect();
+                Layout::new(equation, &cells, k, !self.carried)
+            })
+        };
+        // the structure's residual, load and tangent block, with the one chamber's load and
+        // load stiffness if its element loop carries them (g then comes with them)
+        let (structure, layout, mut vals, mut carried_g) = if self.carried {
+            let k = self
+                .problem
+                .own_pattern()
+                .expect("a structure that carries a chamber lends its pattern");
+            let layout = layout_of(k);
+            let mut vals = vec![F::zero(); layout.symbolic.row_idx().len()];
+            let into = Bordered {
+                vals: &mut vals,
+                shift: &layout.shift,
+                pressure: self.chambers[0].scale * pis[0],
+            };
+            let w = self
+                .problem
+                .evaluate_bordered(us, lambda, into)
+                .expect("a structure that carries a chamber evaluates it")?;
+            let structure = Structure {
+                residual: w.residual,
+                load: w.load,
+                energy: w.energy,
+                roundoff: w.roundoff,
+                internal_magnitude: w.internal_magnitude,
+            };
+            (structure, layout, vals, Some(w.unit_load))
+        } else {
+            let ev = self.problem.evaluate(us, lambda)?;
+            let layout = layout_of(ev.tangent.symbolic());
+            // the structure's values in place, the border zero
+            let k = ev.tangent.as_ref();
+            let (cp, kv) = (k.col_ptr(), k.val());
+            let mut vals = vec![F::zero(); layout.symbolic.row_idx().len()];
+            for j in 0..n {
+                let start = layout.col_ptr[j];
+                vals[start..start + layout.structural[j]].copy_from_slice(&kv[cp[j]..cp[j + 1]]);
+            }
+            let structure = Structure {
+                residual: ev.residual,
+                load: ev.load,
+                energy: ev.energy,
+                roundoff: ev.roundoff,
+                internal_magnitude: ev.internal_magnitude,
+            };
+            (structure, layout, vals, None)
+        };
         let mut extra = Vec::new();
-        let mut residual = ev.residual;
-        let mut load = ev.load;
-        let mut roundoff = ev.roundoff;
+        let mut residual = structure.residual;
+        let mut load = structure.load;
+        let mut roundoff = structure.roundoff;
         // the rate ẋ = ∂x/∂λ of each global dof that a prescribed displacement ramps with λ
         let fixed = &self.problem.dofs().fixed;
         let ramp: Option<Vec<F>> = fixed.iter().any(|&(_, v)| v != 0.0).then(|| {
@@ -75,41 +123,63 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
                     pressure: p_abs,
                 });
             }
-            // g = ∂V/∂u at the free unknowns, −p ∂²V/∂u² into the structure's block, V and
-            // ∂V/∂λ = gᵀẋ over the ramped dofs, in one pass over the cells
-            let mut g = vec![F::zero(); n];
-            let mut sink = Sink {
-                vals: &mut vals,
-                g: &mut g,
-                load: &mut load,
-                extra: &mut extra,
-            };
             let pass = Pass {
                 x: &x,
                 p,
-                places: &layout.cell_entries[c],
-                colors: &layout.colors[c],
+                places: layout.cell_entries.get(c).map_or(&[], Vec::as_slice),
+                colors: layout.colors.get(c).map_or(&[], Vec::as_slice),
                 equation,
                 ramp: ramp.as_deref(),
                 closure: chamber.closure(),
             };
-            let (volume, dv_dlambda) = match &chamber.cells {
-                Cells::Triangles(cells) => pass.run(
-                    cells,
-                    |xe| triangle_load_and_stiffness(F::one(), xe),
-                    triangle_volume::<F, F>,
-                    &mut sink,
-                ),
-                Cells::Frusta(cells) => pass.run(
-                    cells,
-                    |xe| axisym_load_and_stiffness(F::one(), xe),
-                    frustum_volume::<F, F>,
-                    &mut sink,
-                ),
+            let (g, (volume, dv_dlambda)) = match carried_g.take() {
+                // the element loop gave g, −p g in R and −p ∂²V/∂u² in the tangent: V and
+                // ∂V/∂λ = gᵀẋ remain
+                Some(g) => {
+                    let sums = match &chamber.cells {
+                        Cells::Triangles(cells) => pass.enclosed(
+                            cells,
+                            |xe| triangle_load_and_stiffness(F::one(), xe),
+                            triangle_volume::<F, F>,
+                        ),
+                        Cells::Frusta(cells) => pass.enclosed(
+                            cells,
+                            |xe| axisym_load_and_stiffness(F::one(), xe),
+                            frustum_volume::<F, F>,
+                        ),
+                    };
+                    (g, sums)
+                }
+                // g = ∂V/∂u at the free unknowns, −p ∂²V/∂u² into the structure's block, V
+                // and ∂V/∂λ = gᵀẋ over the ramped dofs, in one pass over the cells; −p g in R
+                None => {
+                    let mut g = vec![F::zero(); n];
+                    let mut sink = Sink {
+                        vals: &mut vals,
+                        g: &mut g,
+                        load: &mut load,
+                        extra: &mut extra,
+                    };
+                    let sums = match &chamber.cells {
+                        Cells::Triangles(cells) => pass.run(
+                            cells,
+                            |xe| triangle_load_and_stiffness(F::one(), xe),
+                            triangle_volume::<F, F>,
+                            &mut sink,
+                        ),
+                        Cells::Frusta(cells) => pass.run(
+                            cells,
+                            |xe| axisym_load_and_stiffness(F::one(), xe),
+                            frustum_volume::<F, F>,
+                            &mut sink,
+                        ),
+                    };
+                    for (r, &gi) in residual.iter_mut().zip(&g) {
+                        *r -= p * gi;
+                    }
+                    (g, sums)
+                }
             };
-            for (i, &gi) in g.iter().enumerate() {
-                residual[i] -= p * gi;
-            }
             // the border: −s g in row and column n + c, s² ∂V_gas/∂p on the diagonal
             let column = layout.col_ptr[n + c];
             for (q, (&j, &place)) in layout.surface[c]
@@ -153,9 +223,9 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
             residual,
             tangent,
             load,
-            energy: ev.energy,
+            energy: structure.energy,
             roundoff,
-            internal_magnitude: ev.internal_magnitude,
+            internal_magnitude: structure.internal_magnitude,
             symmetric,
             bordered: m,
         })
@@ -164,6 +234,15 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         self.metric.as_ref()
     }
+}
+
+/// The structure's share of a sealed evaluation (its tangent block is in the bordered values).
+struct Structure<F> {
+    residual: Vec<F>,
+    load: Vec<F>,
+    energy: F,
+    roundoff: f64,
+    internal_magnitude: f64,
 }
 
 /// Where a chamber pass writes: the bordered tangent's values, g = ∂V/∂u at the free unknowns,
@@ -281,6 +360,31 @@ impl<F: Float> Pass<'_, F> {
             }
         }
         sums
+    }
+
+    /// (V, ∂V/∂λ) alone, for a chamber whose load and load stiffness the structure's element
+    /// loop carries (the ramp's load p (∂q/∂x) ẋ with them): the closure's volume and every
+    /// cell's term, and qᵀẋ of the cells that hold a ramped dof, in cell order.
+    fn enclosed<const D: usize>(
+        &self,
+        cells: &[[usize; D]],
+        kernel: impl Fn(&SVector<F, D>) -> (SVector<F, D>, SMatrix<F, D, D>),
+        volume: impl Fn(&SVector<F, D>) -> F,
+    ) -> (F, F) {
+        let (mut v, mut dv_dlambda) = (self.closure, F::zero());
+        for dofs in cells {
+            let xe = SVector::<F, D>::from_fn(|i, _| self.x[dofs[i]]);
+            v += volume(&xe);
+            let Some(rate) = self.ramp else { continue };
+            let ramped = |&d: &usize| self.equation[d].is_none() && rate[d] != F::zero();
+            if dofs.iter().any(ramped) {
+                let (q, _) = kernel(&xe);
+                for (b, d) in dofs.iter().enumerate().filter(|(_, d)| ramped(d)) {
+                    dv_dlambda += q[b] * rate[*d];
+                }
+            }
+        }
+        (v, dv_dlambda)
     }
 
     /// Cell `k` (global dofs `dofs`) into `target`, its volume term and ∂V/∂λ share into `sums`.

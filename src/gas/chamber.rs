@@ -18,7 +18,7 @@
 //! The amount n (a free-air volume) is pumped in with the load factor, n(λ) = λ n₁, so a path in
 //! λ is a path in the amount (q_π = s ∂V_gas/∂n · n₁); a sealed chamber holds n₁ at every λ.
 use super::law::{GasError, GasLaw};
-use super::pattern::{Cells, LayoutCache};
+use super::pattern::{cell_dofs, Cells, LayoutCache, PARALLEL_CELLS};
 use super::volume::{frustum_volume, triangle_volume};
 use crate::model::problem::Surface;
 use crate::model::{Layout, Problem, ProblemError};
@@ -182,6 +182,11 @@ pub struct Sealed<F: Float> {
     pub(super) metric: Option<SparseColMat<usize, F>>,
     /// Where the bordered tangent's entries go, for the structure's pattern last seen.
     pub(super) layout: LayoutCache,
+    /// Whether the one chamber's load and load stiffness are the structure's element loop's
+    /// (a large chamber, a structure of one part whose elements are the chamber's cells): one
+    /// pass over the cells, written straight into the bordered tangent. Otherwise a pass over
+    /// the chamber's cells adds them to a copy of the structure's tangent.
+    pub(super) carried: bool,
 }
 
 /// Whether global dof `d` is held at zero displacement at every λ.
@@ -299,7 +304,14 @@ impl<F: Float> Sealed<F> {
             }
             SparseColMat::try_new_from_triplets(n + m, n + m, &t).expect("indices in range")
         });
+        let carried = match resolved.as_slice() {
+            [one] if one.cells.len() >= PARALLEL_CELLS => {
+                problem.carries_chamber(&cell_dofs(&one.cells).collect::<Vec<_>>())
+            }
+            _ => false,
+        };
         Ok(Self {
+            carried,
             problem,
             chambers: resolved,
             metric,

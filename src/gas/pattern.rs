@@ -15,8 +15,10 @@ pub(super) enum Cells {
 
 /// From this many stored entries the symmetry test of a bordered tangent runs in parallel.
 const PARALLEL_ENTRIES: usize = 100_000;
-/// From this many cells a chamber's cells are scattered colour by colour in parallel.
-const PARALLEL_CELLS: usize = 512;
+/// From this many cells a chamber's cells are scattered colour by colour in parallel, or
+/// carried by the structure's element loop where it can (`Sealed::carried`); a smaller chamber
+/// keeps its own pass in cell order, its arithmetic that of the scenes' CSVs bit for bit.
+pub(super) const PARALLEL_CELLS: usize = 512;
 /// Consecutive cells per block of the parallel scatter.
 pub(super) const BLOCK: usize = 64;
 
@@ -31,13 +33,17 @@ pub(super) struct Layout {
     /// Start of each column of the bordered matrix, and the structure's entries in it.
     pub(super) col_ptr: Vec<usize>,
     pub(super) structural: Vec<usize>,
+    /// Per structure column, its start in the bordered matrix less its start in the
+    /// structure's (the border entries of the columns before it).
+    pub(super) shift: Vec<usize>,
     /// Per chamber: its free unknowns on the surface, in order (the border rows and column).
     pub(super) surface: Vec<Vec<usize>>,
     /// Per chamber, per surface unknown: the border entry's place in its column.
     pub(super) border_row: Vec<Vec<usize>>,
     /// Per chamber, per cell, per (a, b) of the cell's dofs (row-major): the place of
     /// (equation a, equation b), [`NOWHERE`] if either is fixed or the pattern lacks it (or
-    /// the place does not fit 32 bits: a matrix of 4·10⁹ entries goes through triplets).
+    /// the place does not fit 32 bits: a matrix of 4·10⁹ entries goes through triplets);
+    /// empty when the structure's element loop carries the chamber.
     pub(super) cell_entries: Vec<Vec<u32>>,
     /// Whether some free entry of a cell is missing from the structure's pattern.
     pub(super) incomplete: bool,
@@ -69,6 +75,17 @@ impl LayoutCache {
     }
 }
 
+impl Cells {
+    /// Number of cells.
+    pub(super) fn len(&self) -> usize {
+        match self {
+            Cells::Triangles(c) => c.len(),
+            Cells::Frusta(c) => c.len(),
+        }
+    }
+}
+
+/// The global dofs of each cell.
 pub(super) fn cell_dofs(cells: &Cells) -> Box<dyn Iterator<Item = &[usize]> + '_> {
     match cells {
         Cells::Triangles(c) => Box::new(c.iter().map(|t| &t[..])),
@@ -90,11 +107,14 @@ fn coloured<const D: usize>(
 
 impl Layout {
     /// Where the entries go for a structure's tangent of pattern `k` (n unknowns, `equation`
-    /// of each global dof) bordered by one chamber per entry of `chambers`.
+    /// of each global dof) bordered by one chamber per entry of `chambers`; the places and
+    /// colouring of the chambers' cells only if a chamber pass is to `scatter` their stiffness
+    /// (not when the structure's element loop carries it).
     pub(super) fn new(
         equation: &[Option<usize>],
         chambers: &[&Cells],
         k: SymbolicSparseColMatRef<'_, usize>,
+        scatter: bool,
     ) -> Self {
         let n = k.ncols();
         let m = chambers.len();
@@ -138,9 +158,11 @@ impl Layout {
             surface.push(s);
         }
         col_ptr.push(rows.len());
+        let shift = (0..n).map(|j| col_ptr[j] - cp[j]).collect();
         let mut incomplete = false;
         let cell_entries = chambers
             .iter()
+            .filter(|_| scatter)
             .map(|c| {
                 let mut places = Vec::new();
                 for dofs in cell_dofs(c) {
@@ -171,7 +193,7 @@ impl Layout {
         let colors = chambers
             .iter()
             .map(|c| match c {
-                _ if incomplete => Vec::new(),
+                _ if incomplete || !scatter => Vec::new(),
                 Cells::Triangles(t) => coloured(t, equation, n),
                 Cells::Frusta(f) => coloured(f, equation, n),
             })
@@ -186,6 +208,7 @@ impl Layout {
             symbolic,
             col_ptr,
             structural,
+            shift,
             surface,
             border_row,
             cell_entries,
