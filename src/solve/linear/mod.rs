@@ -82,9 +82,10 @@ impl Ordering {
 /// How a tangent with border rows and columns ([`LinearSolver::factor_bordered`]) is factored.
 ///
 /// Measured on the issue-9 membrane sealed at 140 × 140 cells (57 963 unknowns, one border;
-/// `examples/sealed_scale`, three runs on 2 cores under load 1.7–1.9): the factorisation costs
-/// 1.02–1.16× the structure's factored whole and 1.15–1.19× by the Schur complement — the
-/// dense border row adds little fill, and the Schur route's extra solve costs about as much.
+/// `examples/sealed_scale`, three runs on 2 cores under load 5.7–5.9): the factorisation costs
+/// 0.88–1.07× the structure's factored whole (3.7 % more factor entries) and 0.99–1.41× by the
+/// Schur complement — the dense border row adds little fill, and the Schur route's extra solve
+/// costs about as much.
 /// Whole is the default; the Schur route keeps the structure's block and its factor apart (a
 /// factor that could be reused while only the border changes).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
