@@ -1,7 +1,7 @@
 //! Transient response — Oden & Kubitza Eq. (31) integrated in time: M ü + R(u, λ) = 0 with the
 //! trapezoidal (Newmark average-acceleration, β = ¼, γ = ½) rule, Newton on each step with the
 //! effective tangent K + (4/Δt²) M. Unconditionally stable and without numerical damping in the
-//! linear range; its period elongates by ≈ (ωΔt)²/12.
+//! linear range; its period elongates by ≈ (ωΔt)²/12 ([`period_elongation`] gives it exactly).
 use super::ModalError;
 use crate::scalar::Float;
 use crate::solve::Equilibrium;
@@ -9,10 +9,33 @@ use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::SparseColMat;
 
-fn lu_of(a: &SparseColMat<usize, f64>) -> Result<Lu<usize, f64>, ModalError> {
-    let bad = ModalError::SingularShift { shift: f64::NAN };
-    let sym = SymbolicLu::try_new(a.symbolic()).map_err(|_| bad.clone())?;
-    Lu::try_new_with_symbolic(sym, a.as_ref()).map_err(|_| bad)
+/// The period elongation T_h/T − 1 of the trapezoidal rule on an undamped linear oscillator of
+/// frequency ω stepped with Δt, from `omega_dt` = ωΔt. The rule's amplification matrix has the
+/// eigenvalues e^{±iΩΔt} with tan(ΩΔt/2) = ωΔt/2 (modulus 1: no numerical damping), so the
+/// discrete period is T_h = 2π/Ω and T_h/T = ω/Ω = (ωΔt/2)/atan(ωΔt/2) exactly; its expansion
+/// is 1 + (ωΔt)²/12 − (ωΔt)⁴/180 + ….
+pub fn period_elongation(omega_dt: f64) -> f64 {
+    let h = 0.5 * omega_dt;
+    if h == 0.0 {
+        0.0
+    } else {
+        h / h.atan() - 1.0
+    }
+}
+
+fn bad() -> ModalError {
+    ModalError::SingularShift { shift: f64::NAN }
+}
+
+fn symbolic_of(a: &SparseColMat<usize, f64>) -> Result<SymbolicLu<usize>, ModalError> {
+    SymbolicLu::try_new(a.symbolic()).map_err(|_| bad())
+}
+
+fn lu_with(
+    sym: &SymbolicLu<usize>,
+    a: &SparseColMat<usize, f64>,
+) -> Result<Lu<usize, f64>, ModalError> {
+    Lu::try_new_with_symbolic(sym.clone(), a.as_ref()).map_err(|_| bad())
 }
 
 fn solve(lu: &Lu<usize, f64>, b: &mut [f64]) {
@@ -50,6 +73,12 @@ pub fn newmark<F: Float, S: Equilibrium<F>>(
     };
     let mut u: Vec<f64> = u0.iter().map(|v| v.as_f64()).collect();
     let ev = eval(&u)?;
+    let (ks, ms) = (ev.tangent.symbolic(), m64.symbolic());
+    if ks.col_ptr() != ms.col_ptr() || ks.row_idx() != ms.row_idx() {
+        return Err(ModalError::Transient(
+            "the mass matrix does not share the tangent's pattern".into(),
+        ));
+    }
     let r0: Vec<f64> = ev.residual.iter().map(|v| v.as_f64()).collect();
     let scale = r0
         .iter()
@@ -58,7 +87,10 @@ pub fn newmark<F: Float, S: Equilibrium<F>>(
         .sqrt()
         .max(ev.internal_magnitude);
     // a₀ = −M⁻¹ R(u₀), at rest
-    let mlu = lu_of(&m64)?;
+    // one symbolic factorisation for M and every effective tangent K + (4/Δt²)M: they share
+    // K's pattern
+    let sym = symbolic_of(&m64)?;
+    let mlu = lu_with(&sym, &m64)?;
     let mut a: Vec<f64> = r0.iter().map(|v| -v).collect();
     solve(&mlu, &mut a);
     let mut v = vec![0.0; n];
@@ -90,7 +122,7 @@ pub fn newmark<F: Float, S: Equilibrium<F>>(
                 .map(|(k, mm)| k.as_f64() + c * mm)
                 .collect();
             let j = SparseColMat::new(ev.tangent.symbolic().to_owned().expect("alloc"), jv);
-            let lu = lu_of(&j)?;
+            let lu = lu_with(&sym, &j)?;
             g.iter_mut().for_each(|x| *x = -*x);
             solve(&lu, &mut g);
             u.iter_mut().zip(&g).for_each(|(x, d)| *x += d);
@@ -107,4 +139,24 @@ pub fn newmark<F: Float, S: Equilibrium<F>>(
         out.push(u.clone());
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::period_elongation;
+
+    #[test]
+    fn period_elongation_is_the_trapezoidal_rule_s_and_tends_to_its_leading_order() {
+        // ωΔt = 2 (h = 1): T_h/T = 1/atan(1) = 4/π
+        assert!((period_elongation(2.0) - (4.0 / std::f64::consts::PI - 1.0)).abs() < 1e-15);
+        // the next term is 11(ωΔt)⁶/15120 < 10⁻³(ωΔt)⁶
+        for x in [1e-2f64, 0.1, 0.5, 1.0] {
+            let lead = x * x / 12.0 - x.powi(4) / 180.0;
+            assert!(
+                (period_elongation(x) - lead).abs() < 1e-3 * x.powi(6) + 1e-15,
+                "{x}"
+            );
+        }
+        assert_eq!(period_elongation(0.0), 0.0);
+    }
 }
