@@ -549,3 +549,39 @@ fn suddenly_pressurised_disk_oscillates_at_the_lowest_frequency() {
     assert!(e > 0.0 && e < 5e-3, "period error {e}");
     assert!(s.pole.iter().all(|(_, z)| z.is_finite()));
 }
+
+#[test]
+fn disk_transient_period_is_2pi_over_omega1_elongated_as_the_trapezoidal_rule_says() {
+    use dualfem::dynamics::transient::period_elongation;
+    use dualfem::scenes::disk_transient::{run, Params};
+    let p = Params::standard();
+    let r = run(&p).unwrap();
+    assert_eq!(r.runs.len(), p.steps_per_period.len());
+    for s in &r.runs {
+        let x = r.omega1 * s.dt;
+        assert!((x - 2.0 * std::f64::consts::PI / s.steps_per_period as f64).abs() < 1e-12);
+        let e = s.period_fe / s.period_linear - 1.0;
+        let exact = period_elongation(x);
+        // a 1 % step over eight periods: the measured period is the rule's elongation of 2π/ω₁
+        // to 0.2 % (Δt = T₁/10), 0.18 %, 0.36 % and 0.87 % (T₁/80) of that elongation — the
+        // rest, 1–6·10⁻⁵ of T₁, is what the amplitude and the other modes add; 2 % allowed
+        assert!(
+            (e - exact).abs() < 0.02 * exact,
+            "N = {}: {e} against {exact}",
+            s.steps_per_period
+        );
+        // the history starts at rest at the p₀ state
+        assert_eq!(s.pole[0], (0.0, r.pole_start));
+        assert_eq!(s.pole.len(), s.steps_per_period * p.periods + 1);
+        assert!(s.pole.iter().all(|(_, z)| z.is_finite()));
+    }
+    // at Δt = T₁/10 the exact discrete form (3.2075 %) and its leading term (ωΔt)²/12 (3.2899 %)
+    // differ by 8·10⁻⁴; the measurement (3.2137 %) sides with the exact form by a factor > 10
+    let s = &r.runs[0];
+    assert_eq!(s.steps_per_period, 10);
+    let x = r.omega1 * s.dt;
+    let e = s.period_fe / s.period_linear - 1.0;
+    assert!((e - period_elongation(x)).abs() * 10.0 < (e - x * x / 12.0).abs());
+    // a rising pressure lifts the pole: the static state at p₁ lies above the start
+    assert!(r.pole_static > r.pole_start);
+}

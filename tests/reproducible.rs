@@ -16,7 +16,7 @@ const MEASURED: [&str; 6] = [
 ];
 
 /// Scenes cheap enough to run twice in a test (each well under a second in release).
-const CHEAP: [&str; 14] = [
+const CHEAP: [&str; 15] = [
     "sheet_stretch",
     "balloon",
     "shallow_cap",
@@ -25,6 +25,7 @@ const CHEAP: [&str; 14] = [
     "stiffened_panel",
     "voigt_creep",
     "balloon_modes",
+    "disk_transient",
     "gas_balloon",
     "sealed_disk_modes",
     "twin_balloons",

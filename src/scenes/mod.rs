@@ -212,6 +212,7 @@ pub mod aluminium;
 pub mod annulus_torsion;
 pub mod atlas;
 pub mod disk;
+pub mod disk_transient;
 pub mod fabric_tube;
 pub mod gas_balloon;
 pub mod modes;

@@ -8,7 +8,9 @@
 //!   pressures (held constant during the vibration: K includes the follower load stiffness), the
 //!   lowest modes with the full K, without the load stiffness and with K symmetrised;
 //! - [`balloon_breathing`]: the breathing mode of the spherical balloon under constant pressure
-//!   along the inflation path, through the pressure maximum where ω² = 0.
+//!   along the inflation path, through the pressure maximum where ω² = 0;
+//! - [`sudden_pressure_disk`], [`sudden_pressure_disk_runs`]: the inflated disk's response to a
+//!   pressure step in time (Eq. 31, Newmark average acceleration), its period against 2π/ω₁.
 use crate::assemble::PressureTangent;
 use crate::dynamics::{m_product, modes, EigenOptions, ModeKind};
 use crate::exact::vibration::{balloon_breathing_omega2, prestressed_disk_frequency};
@@ -696,15 +698,33 @@ pub fn balloon_modes<F: Float>(
     ])
 }
 
-/// A suddenly pressurised disk (Eq. 31 in time, Newmark average acceleration).
+/// A suddenly pressurised disk (Eq. 31 in time, Newmark average acceleration), one time step.
 #[derive(Debug, Clone)]
 pub struct SuddenPressure {
-    /// Period of the mode-1 coordinate q₁(t) = Φ₁ᵀM(u(t) − u₁) (u₁ the static state at p₁), s.
+    /// Newmark steps per linear period T₁ = 2π/ω₁.
+    pub steps_per_period: usize,
+    /// The time step T₁/`steps_per_period`, s.
+    pub dt: f64,
+    /// Period of the mode-1 coordinate q₁(t) = Φ₁ᵀM(u(t) − u₁) (u₁ the static state at p₁): the
+    /// mean spacing of its upward zero crossings (linearly interpolated between steps), s.
     pub period_fe: f64,
     /// 2π/ω₁ of the lowest mode about the state at p₁, s.
     pub period_linear: f64,
     /// (t s, pole height cm) along the history.
     pub pole: Vec<(f64, f64)>,
+}
+
+/// The suddenly pressurised disk at several time steps, from the same states and mode.
+#[derive(Debug, Clone)]
+pub struct SuddenPressureRuns {
+    /// ω₁ of the lowest mode about the state at p₁, rad/s.
+    pub omega1: f64,
+    /// Pole height of the static state at p₀ (where the history starts, at rest), cm.
+    pub pole_start: f64,
+    /// Pole height of the static state at p₁ (about which it oscillates), cm.
+    pub pole_static: f64,
+    /// One history per requested steps per period, in the order asked.
+    pub runs: Vec<SuddenPressure>,
 }
 
 /// The axisymmetric §6.4 disk (`n` frusta) at rest in equilibrium at p₀, the pressure raised at
@@ -717,6 +737,21 @@ pub fn sudden_pressure_disk<F: Float>(
     steps_per_period: usize,
     periods: usize,
 ) -> Result<SuddenPressure, SceneError> {
+    let mut r = sudden_pressure_disk_runs::<F>(ip, n, p0, p1, &[steps_per_period], periods)?;
+    Ok(r.runs.remove(0))
+}
+
+/// [`sudden_pressure_disk`] at each of `steps_per_period` (side by side): the static states at
+/// p₀ and p₁ and the lowest mode about p₁ are found once.
+pub fn sudden_pressure_disk_runs<F: Float>(
+    ip: &InflatedParams,
+    n: usize,
+    p0: f64,
+    p1: f64,
+    steps_per_period: &[usize],
+    periods: usize,
+) -> Result<SuddenPressureRuns, SceneError> {
+    use rayon::prelude::*;
     let p = &ip.disk;
     let p_ref = disk::reference_pressure(p);
     let asm = inflated_axisym_problem::<F>(p, n, PressureTangent::Exact, p_ref)?;
@@ -727,43 +762,58 @@ pub fn sudden_pressure_disk<F: Float>(
     let w1 = spec.modes[0].omega();
     let period_linear = 2.0 * std::f64::consts::PI / w1;
     let mm = asm.mass(rho, &s1.u, s1.lambda)?;
-    let dt = period_linear / steps_per_period as f64;
-    let hist = crate::dynamics::transient::newmark(
-        &asm,
-        &mm,
-        &s0.u,
-        s1.lambda,
-        dt,
-        steps_per_period * periods,
-        1e-10,
-    )?;
     let pole_z = asm.equation(0, Dof::Z).expect("pole height free");
     let u1: Vec<f64> = s1.u.iter().map(|v| v.as_f64()).collect();
-    let q: Vec<f64> = hist
-        .iter()
-        .map(|u| {
-            let d: Vec<f64> = u.iter().zip(&u1).map(|(a, b)| a - b).collect();
-            m_product(&mm, &spec.modes[0].shape, &d)
-        })
-        .collect();
-    // upward zero crossings of q₁, linearly interpolated
-    let crossings: Vec<f64> = q
-        .windows(2)
-        .enumerate()
-        .filter(|(_, w)| w[0] < 0.0 && w[1] >= 0.0)
-        .map(|(i, w)| (i as f64 + w[0] / (w[0] - w[1])) * dt)
-        .collect();
-    if crossings.len() < 2 {
-        return Err(SceneError::Path("fewer than two periods resolved".into()));
-    }
-    let period_fe = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
-    Ok(SuddenPressure {
-        period_fe,
-        period_linear,
-        pole: hist
+    let run = |&spp: &usize| -> Result<SuddenPressure, SceneError> {
+        let dt = period_linear / spp as f64;
+        let hist = crate::dynamics::transient::newmark(
+            &asm,
+            &mm,
+            &s0.u,
+            s1.lambda,
+            dt,
+            spp * periods,
+            1e-10,
+        )?;
+        let q: Vec<f64> = hist
             .iter()
+            .map(|u| {
+                let d: Vec<f64> = u.iter().zip(&u1).map(|(a, b)| a - b).collect();
+                m_product(&mm, &spec.modes[0].shape, &d)
+            })
+            .collect();
+        // upward zero crossings of q₁, linearly interpolated
+        let crossings: Vec<f64> = q
+            .windows(2)
             .enumerate()
-            .map(|(i, u)| (i as f64 * dt, u[pole_z]))
-            .collect(),
+            .filter(|(_, w)| w[0] < 0.0 && w[1] >= 0.0)
+            .map(|(i, w)| (i as f64 + w[0] / (w[0] - w[1])) * dt)
+            .collect();
+        if crossings.len() < 2 {
+            return Err(SceneError::Path("fewer than two periods resolved".into()));
+        }
+        let period_fe =
+            (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+        Ok(SuddenPressure {
+            steps_per_period: spp,
+            dt,
+            period_fe,
+            period_linear,
+            pole: hist
+                .iter()
+                .enumerate()
+                .map(|(i, u)| (i as f64 * dt, u[pole_z]))
+                .collect(),
+        })
+    };
+    let runs = steps_per_period
+        .par_iter()
+        .map(run)
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(SuddenPressureRuns {
+        omega1: w1,
+        pole_start: s0.u[pole_z].as_f64(),
+        pole_static: s1.u[pole_z].as_f64(),
+        runs,
     })
 }

@@ -6,6 +6,7 @@ use crate::scenes::SceneError;
 
 pub mod atlas;
 pub mod creep;
+pub mod disk_transient;
 pub mod fabric_tube;
 pub mod gas;
 pub mod membrane;
@@ -21,6 +22,7 @@ pub mod vtk_scenes;
 pub mod wrinkling;
 
 pub use creep::{creep_buckling, creep_life};
+pub use disk_transient::disk_transient;
 pub use fabric_tube::fabric_tube;
 pub use gas::{gas_balloon, sealed_disk_modes, twin_balloons};
 pub use membrane::{balloon, disk_inflation, natural_rubber_disk, sheet_stretch};
@@ -57,7 +59,7 @@ pub type SceneFn = fn(&std::path::Path) -> Result<Vec<Comparison>, FigureError>;
 
 /// Every scene of the two papers (and of the issues that grew from them), by name, in the
 /// order `--example paper` runs them.
-pub const SCENES: [(&str, SceneFn); 24] = [
+pub const SCENES: [(&str, SceneFn); 25] = [
     ("sheet_stretch", sheet_stretch),
     ("disk_inflation", disk_inflation),
     ("natural_rubber_disk", natural_rubber_disk),
@@ -76,6 +78,7 @@ pub const SCENES: [(&str, SceneFn); 24] = [
     ("prestressed_disk_modes", prestressed_disk_modes),
     ("inflated_disk_modes", inflated_disk_modes),
     ("balloon_modes", balloon_modes),
+    ("disk_transient", disk_transient),
     ("gas_balloon", gas_balloon),
     ("sealed_disk_modes", sealed_disk_modes),
     ("twin_balloons", twin_balloons),
