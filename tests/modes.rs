@@ -585,3 +585,53 @@ fn disk_transient_period_is_2pi_over_omega1_elongated_as_the_trapezoidal_rule_sa
     // a rising pressure lifts the pole: the static state at p₁ lies above the start
     assert!(r.pole_static > r.pole_start);
 }
+
+#[test]
+fn same_stretch_difference_is_exact_on_quadratics_and_skips_points_outside() {
+    use dualfem::scenes::modes::same_stretch_difference;
+    let f = |x: f64| 3.0 - 2.0 * x + 0.5 * x * x;
+    let reference: Vec<(f64, f64)> = [1.0, 1.1, 1.3, 1.6, 2.0].map(|x| (x, f(x))).to_vec();
+    let other: Vec<(f64, f64)> = [0.9, 1.05, 1.45, 1.99, 2.1]
+        .map(|x| (x, f(x) + 1e-3))
+        .to_vec();
+    let d = same_stretch_difference(&reference, &other);
+    assert_eq!(d.len(), 3);
+    for (x, v) in d {
+        assert!((v - 1e-3).abs() < 1e-13, "{x}: {v}");
+    }
+}
+
+#[test]
+fn balloon_breathing_in_f32_matches_f64_at_the_same_stretch_within_f32_rounding() {
+    use dualfem::scenes::balloon;
+    use dualfem::scenes::modes::{balloon_modes, same_stretch_difference, BreathingPoint};
+    let p = balloon::Params::standard();
+    let error = |pts: &[BreathingPoint]| -> Vec<(f64, f64)> {
+        pts.iter()
+            .map(|q| (q.stretch, q.omega2_fe - q.omega2_exact))
+            .collect()
+    };
+    let a = balloon_modes::<f64>(&p, 1e-6).unwrap();
+    let b = balloon_modes::<f32>(&p, 1e-6).unwrap();
+    let eps = f32::EPSILON as f64;
+    for ((name, pa), (_, pb)) in a.iter().zip(&b) {
+        let scale = pa.iter().map(|q| q.omega2_exact.abs()).fold(0.0, f64::max);
+        let d = same_stretch_difference(&error(pa), &error(pb));
+        // every f32 point but the last (past the f64 path's end) is compared
+        assert!(
+            d.len() + 1 >= pb.len(),
+            "{name}: {} of {}",
+            d.len(),
+            pb.len()
+        );
+        let worst = d.iter().map(|(_, v)| v.abs()).fold(0.0, f64::max) / scale;
+        // The breathing ω² = ΦᵀKΦ/ΦᵀMΦ is a small difference of large stiffness terms: along
+        // the path Φᵀ|K|Φ / |ΦᵀKΦ| ≥ 300 (10⁴ near the pressure extrema), and rounding each
+        // entry of K to ε_f32 moves ω² by up to ε_f32·Φᵀ|K|Φ/ΦᵀMΦ, measured ≤ 3.8·10⁻⁵ of
+        // max ω² along both paths. Measured: 1.1·10⁻⁵ (Mooney, at stretch 3.8) and 6.1·10⁻⁶
+        // (neo-Hookean, at 1.73).
+        assert!(worst < 4e-5, "{name}: {worst:e}");
+        // and f32 is f32: it differs from f64 by more than its own rounding of ω²
+        assert!(worst > eps, "{name}: {worst:e}");
+    }
+}

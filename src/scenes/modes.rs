@@ -698,6 +698,36 @@ pub fn balloon_modes<F: Float>(
     ])
 }
 
+/// Two breathing curves at the same stretch: for each point (stretch, e) of `other` inside the
+/// stretch range of `reference`, e minus `reference`'s e interpolated quadratically through its
+/// three nearest points (both ascending in stretch). With e = ω²_FE − ω²_exact(stretch) the
+/// difference is that of the FE ω² at the same stretch, and what is interpolated is the smooth
+/// discretisation error (≈ 10² (rad/s)²), not ω² itself (10⁵ per unit of stretch): the two
+/// paths of an adaptive arc length do not stop at the same stretches.
+pub fn same_stretch_difference(reference: &[(f64, f64)], other: &[(f64, f64)]) -> Vec<(f64, f64)> {
+    if reference.len() < 3 {
+        return Vec::new();
+    }
+    let (lo, hi) = (reference[0].0, reference[reference.len() - 1].0);
+    other
+        .iter()
+        .filter(|(x, _)| (lo..=hi).contains(x))
+        .map(|&(x, e)| {
+            let i = reference
+                .iter()
+                .position(|q| q.0 >= x)
+                .unwrap_or(reference.len() - 1)
+                .clamp(1, reference.len() - 2);
+            let [a, b, c] = [reference[i - 1], reference[i], reference[i + 1]];
+            let l = |p: (f64, f64), q: (f64, f64), r: (f64, f64)| {
+                (x - q.0) * (x - r.0) / ((p.0 - q.0) * (p.0 - r.0))
+            };
+            let e_ref = a.1 * l(a, b, c) + b.1 * l(b, a, c) + c.1 * l(c, a, b);
+            (x, e - e_ref)
+        })
+        .collect()
+}
+
 /// A suddenly pressurised disk (Eq. 31 in time, Newmark average acceleration), one time step.
 #[derive(Debug, Clone)]
 pub struct SuddenPressure {

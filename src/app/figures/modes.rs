@@ -324,7 +324,12 @@ pub const BALLOON_DENSITY: f64 = 1.0e-6;
 /// `balloon_modes`: the breathing ω² along the inflation path against the closed form.
 pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = balloon::Params::standard();
-    let curves = balloon_scene::<f64>(&p, BALLOON_DENSITY)?;
+    // the same scene in f32 beside it (its rows follow the f64 ones in the CSV)
+    let (curves, curves32) = rayon::join(
+        || balloon_scene::<f64>(&p, BALLOON_DENSITY),
+        || balloon_scene::<f32>(&p, BALLOON_DENSITY),
+    );
+    let (curves, curves32) = (curves?, curves32?);
     let mut t = Table::new(&[
         "material",
         "stretch",
@@ -398,6 +403,19 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ));
         }
     }
+    for (name, pts) in &curves32 {
+        let name = f32_name(name);
+        for q in pts {
+            t.push(vec![
+                Cell::from(name.as_str()),
+                q.stretch.into(),
+                q.pressure.into(),
+                q.omega2_fe.into(),
+                q.omega2_exact.into(),
+                q.overlap.into(),
+            ])?;
+        }
+    }
     write_csv(&dir.join("balloon_modes.csv"), &t)?;
     let mut zero = Series::new(
         "omega2 = 0",
@@ -415,6 +433,118 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "omega^2 (rad/s)^2",
         s,
     );
-    write_png_grid(&dir.join("balloon_modes.png"), &[c], 1)?;
+    let names: Vec<&str> = curves.iter().map(|(n, _)| *n).collect();
+    let (c2, c3) = precision_charts(&t, &names);
+    for (name, _) in &curves {
+        out.extend(precision_comparison(&t, name));
+    }
+    write_png_grid(&dir.join("balloon_modes.png"), &[c, c2, c3], 3)?;
     Ok(out)
+}
+
+/// The `material` of a balloon's f32 rows.
+pub fn f32_name(material: &str) -> String {
+    format!("{material}-f32")
+}
+
+/// (stretch, ω²_FE − ω²_exact) of the rows of `material`.
+fn fe_error(t: &Table, material: &str) -> Vec<(f64, f64)> {
+    t.rows
+        .iter()
+        .filter(|r| t.text(r, "material") == Some(material))
+        .filter_map(|r| {
+            let (fe, exact) = (t.num(r, "omega2_fe")?, t.num(r, "omega2_exact")?);
+            Some((t.num(r, "stretch")?, fe - exact))
+        })
+        .collect()
+}
+
+/// The scale of a balloon's ω², max |ω²_exact| over its f64 rows.
+fn omega2_scale(t: &Table, material: &str) -> f64 {
+    t.rows
+        .iter()
+        .filter(|r| t.text(r, "material") == Some(material))
+        .filter_map(|r| t.num(r, "omega2_exact"))
+        .fold(0.0, |a, b| a.max(b.abs()))
+}
+
+/// (stretch, (ω²_f32 − ω²_f64)/max|ω²|) at the f32 rows' stretches.
+fn precision_difference(t: &Table, material: &str) -> Vec<(f64, f64)> {
+    let scale = omega2_scale(t, material);
+    crate::scenes::modes::same_stretch_difference(
+        &fe_error(t, material),
+        &fe_error(t, &f32_name(material)),
+    )
+    .into_iter()
+    .map(|(x, d)| (x, d / scale))
+    .collect()
+}
+
+/// The f32 panels, from the table's rows: the FE error against the closed form in both
+/// precisions, and their difference at the same stretch.
+fn precision_charts(t: &Table, materials: &[&str]) -> (Chart, Chart) {
+    let mut err = Vec::new();
+    let mut diff = Vec::new();
+    for &m in materials {
+        let m32 = f32_name(m);
+        err.push(Series::new(m, fe_error(t, m), Style::Line));
+        err.push(Series::new(m32.clone(), fe_error(t, &m32), Style::Dashed));
+        diff.push(Series::new(m32, precision_difference(t, m), Style::Line));
+    }
+    let c2 = Chart::with_series(
+        "FE error against the closed form, f64 (solid) and f32 (dashed)",
+        "equatorial stretch r/R",
+        "omega2_fe - omega2_exact (rad/s)^2",
+        err,
+    );
+    let c3 = Chart::with_series(
+        "f32 against f64 at the same stretch (f32 eps = 1.19e-7)",
+        "equatorial stretch r/R",
+        "(omega2_f32 - omega2_f64) / max |omega2_exact|",
+        diff,
+    );
+    (c2, c3)
+}
+
+/// The comparison rows of a balloon's f32 run against its f64 run, from the table's rows: the
+/// largest difference of ω² at the same stretch over the scale of ω², and the largest relative
+/// difference of ω where |ω²| is above a tenth of that scale.
+fn precision_comparison(t: &Table, material: &'static str) -> Vec<Comparison> {
+    let scale = omega2_scale(t, material);
+    let d = precision_difference(t, material);
+    let worst = d.iter().map(|(_, v)| v.abs()).fold(0.0, f64::max);
+    let f32_rows = fe_error(t, &f32_name(material));
+    let omega2: Vec<(f64, f64)> = t.points("stretch", "omega2_fe", |r| {
+        t.text(r, "material") == Some(f32_name(material).as_str())
+    });
+    let worst_omega = d
+        .iter()
+        .filter_map(|&(x, v)| {
+            let w2 = omega2.iter().find(|q| q.0 == x)?.1;
+            // ω = √ω²: δω/ω = δω²/(2ω²)
+            (w2.abs() > 0.1 * scale).then(|| (v * scale / (2.0 * w2)).abs())
+        })
+        .fold(0.0, f64::max);
+    vec![
+        Comparison::new(
+            "balloon_modes",
+            format!(
+                "{}: max |w2 - w2_f64|/max w2 at {} of {} pts",
+                f32_name(material),
+                d.len(),
+                f32_rows.len()
+            ),
+            None,
+            worst,
+        ),
+        Comparison::new(
+            "balloon_modes",
+            format!(
+                "{}: max |w/w_f64 - 1| where w2 > max w2/10",
+                f32_name(material)
+            ),
+            None,
+            worst_omega,
+        ),
+    ]
 }
