@@ -549,3 +549,89 @@ fn suddenly_pressurised_disk_oscillates_at_the_lowest_frequency() {
     assert!(e > 0.0 && e < 5e-3, "period error {e}");
     assert!(s.pole.iter().all(|(_, z)| z.is_finite()));
 }
+
+#[test]
+fn disk_transient_period_is_2pi_over_omega1_elongated_as_the_trapezoidal_rule_says() {
+    use dualfem::dynamics::transient::period_elongation;
+    use dualfem::scenes::disk_transient::{run, Params};
+    let p = Params::standard();
+    let r = run(&p).unwrap();
+    assert_eq!(r.runs.len(), p.steps_per_period.len());
+    for s in &r.runs {
+        let x = r.omega1 * s.dt;
+        assert!((x - 2.0 * std::f64::consts::PI / s.steps_per_period as f64).abs() < 1e-12);
+        let e = s.period_fe / s.period_linear - 1.0;
+        let exact = period_elongation(x);
+        // a 1 % step over eight periods: the measured period is the rule's elongation of 2π/ω₁
+        // to 0.2 % (Δt = T₁/10), 0.18 %, 0.36 % and 0.87 % (T₁/80) of that elongation — the
+        // rest, 1–6·10⁻⁵ of T₁, is what the amplitude and the other modes add; 2 % allowed
+        assert!(
+            (e - exact).abs() < 0.02 * exact,
+            "N = {}: {e} against {exact}",
+            s.steps_per_period
+        );
+        // the history starts at rest at the p₀ state
+        assert_eq!(s.pole[0], (0.0, r.pole_start));
+        assert_eq!(s.pole.len(), s.steps_per_period * p.periods + 1);
+        assert!(s.pole.iter().all(|(_, z)| z.is_finite()));
+    }
+    // at Δt = T₁/10 the exact discrete form (3.2075 %) and its leading term (ωΔt)²/12 (3.2899 %)
+    // differ by 8·10⁻⁴; the measurement (3.2137 %) sides with the exact form by a factor > 10
+    let s = &r.runs[0];
+    assert_eq!(s.steps_per_period, 10);
+    let x = r.omega1 * s.dt;
+    let e = s.period_fe / s.period_linear - 1.0;
+    assert!((e - period_elongation(x)).abs() * 10.0 < (e - x * x / 12.0).abs());
+    // a rising pressure lifts the pole: the static state at p₁ lies above the start
+    assert!(r.pole_static > r.pole_start);
+}
+
+#[test]
+fn same_stretch_difference_is_exact_on_quadratics_and_skips_points_outside() {
+    use dualfem::scenes::modes::same_stretch_difference;
+    let f = |x: f64| 3.0 - 2.0 * x + 0.5 * x * x;
+    let reference: Vec<(f64, f64)> = [1.0, 1.1, 1.3, 1.6, 2.0].map(|x| (x, f(x))).to_vec();
+    let other: Vec<(f64, f64)> = [0.9, 1.05, 1.45, 1.99, 2.1]
+        .map(|x| (x, f(x) + 1e-3))
+        .to_vec();
+    let d = same_stretch_difference(&reference, &other);
+    assert_eq!(d.len(), 3);
+    for (x, v) in d {
+        assert!((v - 1e-3).abs() < 1e-13, "{x}: {v}");
+    }
+}
+
+#[test]
+fn balloon_breathing_in_f32_matches_f64_at_the_same_stretch_within_f32_rounding() {
+    use dualfem::scenes::balloon;
+    use dualfem::scenes::modes::{balloon_modes, same_stretch_difference, BreathingPoint};
+    let p = balloon::Params::standard();
+    let error = |pts: &[BreathingPoint]| -> Vec<(f64, f64)> {
+        pts.iter()
+            .map(|q| (q.stretch, q.omega2_fe - q.omega2_exact))
+            .collect()
+    };
+    let a = balloon_modes::<f64>(&p, 1e-6).unwrap();
+    let b = balloon_modes::<f32>(&p, 1e-6).unwrap();
+    let eps = f32::EPSILON as f64;
+    for ((name, pa), (_, pb)) in a.iter().zip(&b) {
+        let scale = pa.iter().map(|q| q.omega2_exact.abs()).fold(0.0, f64::max);
+        let d = same_stretch_difference(&error(pa), &error(pb));
+        // every f32 point but the last (past the f64 path's end) is compared
+        assert!(
+            d.len() + 1 >= pb.len(),
+            "{name}: {} of {}",
+            d.len(),
+            pb.len()
+        );
+        let worst = d.iter().map(|(_, v)| v.abs()).fold(0.0, f64::max) / scale;
+        // The breathing ω² = ΦᵀKΦ/ΦᵀMΦ is a small difference of large stiffness terms: along
+        // the path Φᵀ|K|Φ / |ΦᵀKΦ| ≥ 300 (10⁴ near the pressure extrema), and rounding each
+        // entry of K to ε_f32 moves ω² by up to ε_f32·Φᵀ|K|Φ/ΦᵀMΦ, measured ≤ 3.8·10⁻⁵ of
+        // max ω² along both paths. Measured: 1.1·10⁻⁵ (Mooney, at stretch 3.8) and 6.1·10⁻⁶
+        // (neo-Hookean, at 1.73).
+        assert!(worst < 4e-5, "{name}: {worst:e}");
+        // and f32 is f32: it differs from f64 by more than its own rounding of ω²
+        assert!(worst > eps, "{name}: {worst:e}");
+    }
+}

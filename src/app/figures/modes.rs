@@ -3,7 +3,6 @@
 //! its pressure maximum.
 use super::{Comparison, FigureError};
 use crate::exact::balloon::balloon_pressure_maximum;
-use crate::exact::vibration::balloon_breathing_omega2;
 use crate::report::{write_csv, write_figure, Cell, Chart, Series, Style, Table};
 use crate::scenes::balloon;
 use crate::scenes::modes::{
@@ -357,7 +356,12 @@ pub const BALLOON_DENSITY: f64 = 1.0e-6;
 /// `balloon_modes`: the breathing ω² along the inflation path against the closed form.
 pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = balloon::Params::standard();
-    let curves = balloon_scene::<f64>(&p, BALLOON_DENSITY)?;
+    // the same scene in f32 beside it (its rows follow the f64 ones in the CSV)
+    let (curves, curves32) = rayon::join(
+        || balloon_scene::<f64>(&p, BALLOON_DENSITY),
+        || balloon_scene::<f32>(&p, BALLOON_DENSITY),
+    );
+    let (curves, curves32) = (curves?, curves32?);
     let mut t = Table::new(&[
         "material",
         "stretch",
@@ -368,6 +372,7 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     ]);
     let mut s = Vec::new();
     let mut out = Vec::new();
+    let mut maxima = Vec::new();
     for (name, pts) in &curves {
         for q in pts {
             t.push(vec![
@@ -380,32 +385,30 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ])?;
         }
         let c2 = if *name == "mooney" { p.c2 } else { 0.0 };
-        s.push(Series::new(
-            format!("{name} FE ({} frusta)", p.elements),
-            pts.iter().map(|q| (q.stretch, q.omega2_fe)).collect(),
-            Style::Markers,
-        ));
-        s.push(Series::new(
-            format!("{name} closed form"),
-            (0..=300)
-                .map(|i| 1.0 + (p.max_stretch - 1.0) * i as f64 / 300.0)
-                .map(|l| {
-                    (
-                        l,
-                        balloon_breathing_omega2(p.c1, c2, p.radius, BALLOON_DENSITY, l),
-                    )
-                })
-                .collect(),
-            Style::Line,
-        ));
-        let (lm, _) = balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness)
+        // FE and closed form at the FE's stretches: both columns of the material's rows
+        s.push(
+            Series::new(
+                format!("{name} FE ({} frusta), every 4th state", p.elements),
+                t.group_points("material", name, "stretch", "omega2_fe")
+                    .into_iter()
+                    .step_by(4)
+                    .collect(),
+                Style::Markers,
+            )
+            .of_groups([*name, "omega2_fe"]),
+        );
+        s.push(
+            Series::new(
+                format!("{name} closed form"),
+                t.group_points("material", name, "stretch", "omega2_exact"),
+                Style::Line,
+            )
+            .of_groups([*name, "omega2_exact"]),
+        );
+        let (lm, pm) = balloon_pressure_maximum(p.c1, c2, p.radius, p.thickness)
             .map_err(crate::scenes::SceneError::from)?;
         if lm.is_finite() {
-            s.push(Series::new(
-                format!("{name} pressure maximum (exact)"),
-                vec![(lm, 0.0)],
-                Style::Markers,
-            ));
+            maxima.push((name.to_string(), lm, pm));
             // the FE stretch where ω² changes sign
             if let Some(w) = pts
                 .windows(2)
@@ -431,14 +434,35 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ));
         }
     }
+    for (name, pts) in &curves32 {
+        let name = f32_name(name);
+        for q in pts {
+            t.push(vec![
+                Cell::from(name.as_str()),
+                q.stretch.into(),
+                q.pressure.into(),
+                q.omega2_fe.into(),
+                q.omega2_exact.into(),
+                q.overlap.into(),
+            ])?;
+        }
+    }
+    // the closed form's pressure maxima (where ω² = 0 with the pressure held), rows of their own
+    for (name, lm, pm) in &maxima {
+        let row = format!("{name} pressure maximum (exact)");
+        t.push(vec![
+            Cell::from(row.as_str()),
+            (*lm).into(),
+            (*pm).into(),
+            "".into(),
+            0.0.into(),
+            "".into(),
+        ])?;
+        let at = t.group_points("material", &row, "stretch", "omega2_exact");
+        s.push(Series::new(row, at, Style::Markers));
+    }
     write_csv(&dir.join("balloon_modes.csv"), &t)?;
-    let mut zero = Series::new(
-        "omega2 = 0",
-        vec![(1.0, 0.0), (p.max_stretch, 0.0)],
-        Style::Dashed,
-    );
-    zero.label = "omega2 = 0".into();
-    s.push(zero);
+    s.push(Series::level("omega2 = 0", 0.0, (1.0, p.max_stretch)));
     let c = Chart::with_series(
         format!(
             "Balloon breathing mode, p constant (R = {} cm, H = {} cm, rho = {:e})",
@@ -448,6 +472,118 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         "omega^2 (rad/s)^2",
         s,
     );
-    write_figure(&dir.join("balloon_modes.png"), &[c], 1, &[&t])?;
+    let names: Vec<&str> = curves.iter().map(|(n, _)| *n).collect();
+    let (c2, c3) = precision_charts(&t, &names);
+    for (name, _) in &curves {
+        out.extend(precision_comparison(&t, name));
+    }
+    write_figure(&dir.join("balloon_modes.png"), &[c, c2, c3], 3, &[&t])?;
     Ok(out)
+}
+
+/// The `material` of a balloon's f32 rows.
+pub fn f32_name(material: &str) -> String {
+    format!("{material}-f32")
+}
+
+/// (stretch, ω²_FE − ω²_exact) of the rows of `material`.
+fn fe_error(t: &Table, material: &str) -> Vec<(f64, f64)> {
+    t.rows
+        .iter()
+        .filter(|r| t.text(r, "material") == Some(material))
+        .filter_map(|r| {
+            let (fe, exact) = (t.num(r, "omega2_fe")?, t.num(r, "omega2_exact")?);
+            Some((t.num(r, "stretch")?, fe - exact))
+        })
+        .collect()
+}
+
+/// The scale of a balloon's ω², max |ω²_exact| over its f64 rows.
+fn omega2_scale(t: &Table, material: &str) -> f64 {
+    t.rows
+        .iter()
+        .filter(|r| t.text(r, "material") == Some(material))
+        .filter_map(|r| t.num(r, "omega2_exact"))
+        .fold(0.0, |a, b| a.max(b.abs()))
+}
+
+/// (stretch, (ω²_f32 − ω²_f64)/max|ω²|) at the f32 rows' stretches.
+fn precision_difference(t: &Table, material: &str) -> Vec<(f64, f64)> {
+    let scale = omega2_scale(t, material);
+    crate::scenes::modes::same_stretch_difference(
+        &fe_error(t, material),
+        &fe_error(t, &f32_name(material)),
+    )
+    .into_iter()
+    .map(|(x, d)| (x, d / scale))
+    .collect()
+}
+
+/// The f32 panels, from the table's rows: the FE error against the closed form in both
+/// precisions, and their difference at the same stretch.
+fn precision_charts(t: &Table, materials: &[&str]) -> (Chart, Chart) {
+    let mut err = Vec::new();
+    let mut diff = Vec::new();
+    for &m in materials {
+        let m32 = f32_name(m);
+        err.push(Series::new(m, fe_error(t, m), Style::Line));
+        err.push(Series::new(m32.clone(), fe_error(t, &m32), Style::Dashed));
+        diff.push(Series::new(m32, precision_difference(t, m), Style::Line));
+    }
+    let c2 = Chart::with_series(
+        "FE error against the closed form, f64 (solid) and f32 (dashed)",
+        "equatorial stretch r/R",
+        "omega2_fe - omega2_exact (rad/s)^2",
+        err,
+    );
+    let c3 = Chart::with_series(
+        "f32 against f64 at the same stretch (f32 eps = 1.19e-7)",
+        "equatorial stretch r/R",
+        "(omega2_f32 - omega2_f64) / max |omega2_exact|",
+        diff,
+    );
+    (c2, c3)
+}
+
+/// The comparison rows of a balloon's f32 run against its f64 run, from the table's rows: the
+/// largest difference of ω² at the same stretch over the scale of ω², and the largest relative
+/// difference of ω where |ω²| is above a tenth of that scale.
+fn precision_comparison(t: &Table, material: &'static str) -> Vec<Comparison> {
+    let scale = omega2_scale(t, material);
+    let d = precision_difference(t, material);
+    let worst = d.iter().map(|(_, v)| v.abs()).fold(0.0, f64::max);
+    let f32_rows = fe_error(t, &f32_name(material));
+    let omega2: Vec<(f64, f64)> = t.points("stretch", "omega2_fe", |r| {
+        t.text(r, "material") == Some(f32_name(material).as_str())
+    });
+    let worst_omega = d
+        .iter()
+        .filter_map(|&(x, v)| {
+            let w2 = omega2.iter().find(|q| q.0 == x)?.1;
+            // ω = √ω²: δω/ω = δω²/(2ω²)
+            (w2.abs() > 0.1 * scale).then(|| (v * scale / (2.0 * w2)).abs())
+        })
+        .fold(0.0, f64::max);
+    vec![
+        Comparison::new(
+            "balloon_modes",
+            format!(
+                "{}: max |w2 - w2_f64|/max w2 at {} of {} pts",
+                f32_name(material),
+                d.len(),
+                f32_rows.len()
+            ),
+            None,
+            worst,
+        ),
+        Comparison::new(
+            "balloon_modes",
+            format!(
+                "{}: max |w/w_f64 - 1| where w2 > max w2/10",
+                f32_name(material)
+            ),
+            None,
+            worst_omega,
+        ),
+    ]
 }
