@@ -353,6 +353,25 @@ pub fn inflated_disk_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
 /// Density of the balloon rubber, kg·s²/cm⁴.
 pub const BALLOON_DENSITY: f64 = 1.0e-6;
 
+/// The rows of `balloon_modes.csv` of one material's breathing points.
+fn push_breathing(
+    t: &mut Table,
+    material: &str,
+    pts: &[crate::scenes::modes::BreathingPoint],
+) -> Result<(), FigureError> {
+    for q in pts {
+        t.push(vec![
+            Cell::from(material),
+            q.stretch.into(),
+            q.pressure.into(),
+            q.omega2_fe.into(),
+            q.omega2_exact.into(),
+            q.overlap.into(),
+        ])?;
+    }
+    Ok(())
+}
+
 /// `balloon_modes`: the breathing ω² along the inflation path against the closed form.
 pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = balloon::Params::standard();
@@ -374,16 +393,7 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let mut out = Vec::new();
     let mut maxima = Vec::new();
     for (name, pts) in &curves {
-        for q in pts {
-            t.push(vec![
-                Cell::from(*name),
-                q.stretch.into(),
-                q.pressure.into(),
-                q.omega2_fe.into(),
-                q.omega2_exact.into(),
-                q.overlap.into(),
-            ])?;
-        }
+        push_breathing(&mut t, name, pts)?;
         let c2 = if *name == "mooney" { p.c2 } else { 0.0 };
         // FE and closed form at the FE's stretches: both columns of the material's rows
         s.push(
@@ -435,17 +445,7 @@ pub fn balloon_modes(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
         }
     }
     for (name, pts) in &curves32 {
-        let name = f32_name(name);
-        for q in pts {
-            t.push(vec![
-                Cell::from(name.as_str()),
-                q.stretch.into(),
-                q.pressure.into(),
-                q.omega2_fe.into(),
-                q.omega2_exact.into(),
-                q.overlap.into(),
-            ])?;
-        }
+        push_breathing(&mut t, &f32_name(name), pts)?;
     }
     // the closed form's pressure maxima (where ω² = 0 with the pressure held), rows of their own
     for (name, lm, pm) in &maxima {
