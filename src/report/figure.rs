@@ -1,10 +1,13 @@
 //! A figure is its CSV drawn (issue 18, item 1): [`write_figure`] refuses to draw a series with a
 //! legend entry that is not a group of the figure's tables — rows that carry the values the
 //! series names (its [`Series::group`], or else its label): text values of their columns
-//! (`model`, `branch`, `method`, `source`, …), or the name of a column they have a number in
-//! (`pressure_exact`: a wide table's series), or `column=value` (`pressure_psi=1130`) — so a curve cannot be plotted without being
-//! written, and every reference drawn is a row that names its source. Series without a label
-//! (annotations: a marked point, a frame line) carry no legend entry and are not checked.
+//! (`model`, `branch`, `method`, `source`, …), the name of a column they have a number in
+//! (`pressure_exact`: a wide table's series), or `column=value` (`pressure_psi=1130`) — so a
+//! curve cannot be plotted without being written, and every reference drawn is a row that names
+//! its source. Series without a label (annotations: a marked point, a frame line) carry no
+//! legend entry and are not checked; a reading aid with a legend entry ([`Series::level`],
+//! [`Series::bound`]: ω² = 0, a target error) needs no group but must be a horizontal or
+//! vertical line, so no result can pass for one.
 use super::{Cell, Chart, ReportError, Series, Table};
 use std::path::Path;
 
@@ -65,9 +68,10 @@ pub fn legend_series_not_in(charts: &[Chart], tables: &[&Table]) -> Vec<String> 
         .collect()
 }
 
-/// Write `charts` as one PNG (`columns` panels per row, as [`write_png_grid`](super::write_png_grid)) after checking
-/// that every series in a legend is a group of `tables` (the CSVs the figure is drawn from);
-/// [`ReportError::NotInCsv`] names those that are not, and nothing is drawn.
+/// Write `charts` as one PNG (`columns` panels per row, as
+/// [`write_png_grid`](super::write_png_grid)) after checking that every series in a legend is a
+/// group of `tables` (the CSVs the figure is drawn from); [`ReportError::NotInCsv`] names those
+/// that are not, and nothing is drawn.
 pub fn write_figure(
     png: &Path,
     charts: &[Chart],
