@@ -211,10 +211,9 @@ pub fn aluminium_membrane(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             t.push(vec![Cell::from(name), pr.into(), w.into()])?;
         }
     }
-    // dead pressure beside follower on the 16 × 16 mesh
+    // dead pressure beside follower on the 16 × 16 mesh (whose follower path is the sequence's)
     let n_dead = 16;
     let (dead, _) = path(&p, n_dead, p.plastic::<f64>()?, p_end, Load::Dead)?;
-    let (foll, _) = path(&p, n_dead, p.plastic::<f64>()?, p_end, Load::Follower)?;
     let dead_model = format!("plastic-{}-dead", dead.elements);
     for &(pr, w) in &dead.points {
         t.push(vec![Cell::from(dead_model.as_str()), pr.into(), w.into()])?;
@@ -262,7 +261,11 @@ pub fn aluminium_membrane(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
 
     let fine = yields.last().expect("meshes");
     let w_dead = dead.points.last().expect("points").1;
-    let w_foll = foll.points.last().expect("points").1;
+    let w_foll = plastic_end
+        .iter()
+        .find(|(elements, _)| *elements == dead.elements)
+        .expect("the dead-pressure mesh is one of the sequence")
+        .1;
     let (ne, we) = *elastic_end.last().expect("meshes");
     let (np, wp) = *plastic_end.last().expect("meshes");
     Ok(vec![

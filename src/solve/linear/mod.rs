@@ -37,7 +37,8 @@ use metis::metis_order;
 /// Systems with at least this many equations are factored and solved in parallel.
 const PARALLEL_MIN: usize = 20_000;
 
-/// Below this many equations [`Storage::Auto`] factors column by column.
+/// Below this many equations [`Storage::Auto`] factors column by column, from it on in
+/// supernodes.
 const SUPERNODAL_MIN: usize = 1000;
 
 /// From this many equations [`Ordering::Auto`] orders by METIS instead of AMD.
@@ -187,8 +188,8 @@ pub struct SolveCheck {
 /// Storage of the L D Lᵀ factor: faer's choice from the flop count, or forced.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Storage {
-    /// Supernodal where the factor is dense enough to pay for blocks (faer's flop-count test),
-    /// simplicial below a thousand equations.
+    /// Simplicial below a thousand equations, supernodal from there on (faer's own flop-count
+    /// test keeps the membranes simplicial to ~6 000 equations, 1.6–2.8× slower there).
     #[default]
     Auto,
     /// Column by column.
@@ -456,7 +457,11 @@ fn analyse_ldlt<'s, F: Float>(
                 Storage::Auto if k.nrows() < SUPERNODAL_MIN => {
                     SupernodalThreshold::FORCE_SIMPLICIAL
                 }
-                Storage::Auto => SupernodalThreshold::AUTO,
+                // from a thousand equations up faer's flop-count test still picks the
+                // simplicial factor for the membranes (up to ~6 000 equations), which the
+                // supernodal one beats 1.6–2.8× there (3008 equations, aluminium 32 × 32
+                // quarter sheet: 1.8 against 4.5 ms)
+                Storage::Auto => SupernodalThreshold::FORCE_SUPERNODAL,
                 Storage::Simplicial => SupernodalThreshold::FORCE_SIMPLICIAL,
                 Storage::Supernodal => SupernodalThreshold::FORCE_SUPERNODAL,
             },
