@@ -68,6 +68,12 @@ use std::f64::consts::PI;
 pub const DEFAULT_STEPS: usize = 4000;
 /// Series start ρ₀/a.
 const RHO0: f64 = 1e-5;
+
+/// RK4 steps of [`inflated_disk_at_pressure`]'s scan for the first crossing (p to ~1e-7).
+const SCAN_STEPS: usize = 500;
+/// A scan point whose coarse |p − pressure| is below this fraction of the pressure is taken on
+/// [`DEFAULT_STEPS`] (1000× the coarse error).
+const SCAN_MARGIN: f64 = 1e-4;
 /// End of the logarithmic stepping zone, fraction of a.
 const RHO_LOG: f64 = 0.05;
 
@@ -294,19 +300,42 @@ pub fn inflated_disk_at_pressure(
             value: stretch_max,
         });
     }
-    let g = |l: f64| inflated_disk(c1, c2, radius, thickness, l).map(|s| s.pressure - pressure);
+    let g_with = |l: f64, steps: usize| {
+        inflated_disk_with_steps(c1, c2, radius, thickness, l, steps).map(|s| s.pressure - pressure)
+    };
+    let g = |l: f64| g_with(l, DEFAULT_STEPS);
     let n = 40;
     let lam = |i: usize| 1.0 + (stretch_max - 1.0) * i as f64 / n as f64;
+    // The scan on SCAN_STEPS RK4 steps (p to ~1e-7 relative, 8× cheaper), with every point
+    // whose coarse |p − pressure| is within SCAN_MARGIN·pressure taken on DEFAULT_STEPS: a sign
+    // the coarse p could get wrong is never read from it, so the first sign change is the one
+    // the full-accuracy scan finds, and its ends are evaluated on DEFAULT_STEPS, as that scan's
+    // were: the refinement below starts from the same bracket and gives the same solution.
+    let sign_at = |l: f64| -> Result<f64, ExactError> {
+        let coarse = g_with(l, SCAN_STEPS)?;
+        if coarse.abs() > SCAN_MARGIN * pressure {
+            Ok(coarse)
+        } else {
+            g(l)
+        }
+    };
     // p(1⁺) = 0 < pressure: start below it
     let mut lo = (1.0, -pressure);
     let mut bracket = None;
     for i in 1..=n {
-        let next = (lam(i), g(lam(i))?);
-        if next.1 >= 0.0 {
-            bracket = Some((lo, next));
-            break;
+        if sign_at(lam(i))? >= 0.0 {
+            let hi = (lam(i), g(lam(i))?);
+            // (a coarse sign beyond the margin that the accurate p contradicts would be a
+            // broken margin: the scan then goes on from the accurate value)
+            if hi.1 >= 0.0 {
+                if i > 1 && lo.0 != lam(i - 1) {
+                    lo = (lam(i - 1), g(lam(i - 1))?);
+                }
+                bracket = Some((lo, hi));
+                break;
+            }
+            lo = hi;
         }
-        lo = next;
     }
     let Some((mut a, mut b)) = bracket else {
         return Err(ExactError::NotReached {
