@@ -44,3 +44,45 @@ fn every_legend_series_of_every_figure_is_a_group_of_its_csv() {
     let _ = std::fs::remove_dir_all(&root);
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The atlas's figures (written by `--example atlas`, a minute of runs) drawn again from their
+/// committed CSVs alone: the stability atlas from `stability_atlas.csv` (its legend the
+/// outcomes the rows hold) and each work–precision chart from `work_precision_<scene>.csv`
+/// through the figure rule of `report::write_figure`.
+#[test]
+fn the_atlas_figures_are_drawn_from_their_committed_csvs() {
+    use dualfem::app::figures::atlas::{draw_atlas, draw_work_precision};
+    use dualfem::report::Table;
+    let figures = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures");
+    let out = std::env::temp_dir().join(format!("dualfem-atlas-figures-{}", std::process::id()));
+    std::fs::create_dir_all(&out).unwrap();
+    let atlas = Table::read_csv(&figures.join("stability_atlas.csv")).unwrap();
+    assert!(atlas.rows.len() > 20, "{} atlas rows", atlas.rows.len());
+    draw_atlas(&out, &atlas).unwrap();
+    let mut drawn = 0;
+    for stem in files(&figures, "csv") {
+        let Some(scene) = stem.strip_prefix("work_precision_") else {
+            continue;
+        };
+        if scene == "cheapest" {
+            continue;
+        }
+        let own = Table::read_csv(&figures.join(format!("{stem}.csv"))).unwrap();
+        draw_work_precision(&out, &own).unwrap_or_else(|e| panic!("{stem}: {e}"));
+        assert!(out.join(format!("{stem}.png")).exists(), "{stem}.png");
+        drawn += 1;
+    }
+    // one chart per scene of the study, each with its own PNG committed beside its CSV
+    assert_eq!(
+        drawn,
+        files(&figures, "png")
+            .iter()
+            .filter(|p| p.starts_with("work_precision_"))
+            .count()
+    );
+    assert!(
+        drawn >= 15,
+        "{drawn} work–precision charts (15 scenes in the study)"
+    );
+    std::fs::remove_dir_all(&out).ok();
+}

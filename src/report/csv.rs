@@ -1,4 +1,5 @@
-//! Minimal CSV writer for result tables.
+//! Minimal CSV writer (and reader, for redrawing a figure from its committed CSV) for result
+//! tables.
 
 use super::{ensure_parent, ReportError};
 use std::io::Write;
@@ -154,6 +155,77 @@ impl Table {
     }
 }
 
+impl Table {
+    /// The table of a CSV text as [`Table::to_csv_string`] writes it: the first line the
+    /// header, quoted fields with doubled quotes, an integer field an [`Cell::Int`], another
+    /// number a [`Cell::Num`], anything else (the empty field too) a [`Cell::Text`]. Writing the
+    /// result gives the same text back. A row with as many fields as the header is required.
+    pub fn from_csv_str(text: &str) -> Result<Self, ReportError> {
+        let mut records = parse_records(text).into_iter();
+        let header = records.next().unwrap_or_default();
+        let mut t = Table {
+            header,
+            rows: Vec::new(),
+        };
+        for fields in records {
+            let row = fields.into_iter().map(|f| parse_cell(f)).collect();
+            t.push(row)?;
+        }
+        Ok(t)
+    }
+
+    /// [`Table::from_csv_str`] of the file at `path`.
+    pub fn read_csv(path: &Path) -> Result<Self, ReportError> {
+        Self::from_csv_str(&std::fs::read_to_string(path)?)
+    }
+}
+
+/// The records of a CSV text, each a list of unquoted fields (a quoted field may hold commas,
+/// line breaks and doubled quotes); a last line without its line break is a record too.
+fn parse_records(text: &str) -> Vec<Vec<String>> {
+    let mut records = Vec::new();
+    let (mut record, mut field) = (Vec::new(), String::new());
+    let mut chars = text.chars().peekable();
+    let mut quoted = false;
+    while let Some(c) = chars.next() {
+        match (quoted, c) {
+            (true, '"') if chars.peek() == Some(&'"') => {
+                chars.next();
+                field.push('"');
+            }
+            (true, '"') => quoted = false,
+            (true, c) => field.push(c),
+            (false, '"') if field.is_empty() => quoted = true,
+            (false, ',') => record.push(std::mem::take(&mut field)),
+            (false, '\n') => {
+                record.push(std::mem::take(&mut field));
+                records.push(std::mem::take(&mut record));
+            }
+            (false, c) => field.push(c),
+        }
+    }
+    if !field.is_empty() || !record.is_empty() {
+        record.push(field);
+        records.push(record);
+    }
+    records
+}
+
+/// The cell a CSV field stands for: an integer or another number where the writer would
+/// write that number as this very field (so `-0` is the number −0, and `1.0`, never written
+/// for a number, is text), else text.
+fn parse_cell(field: String) -> Cell {
+    if let Ok(i) = field.parse::<i64>() {
+        if i.to_string() == field {
+            return Cell::Int(i);
+        }
+    }
+    match field.parse::<f64>() {
+        Ok(x) if x.is_finite() && format_num(x) == field => Cell::Num(x),
+        _ => Cell::Text(field),
+    }
+}
+
 /// Quote a text field if it contains a comma or a quote (or a line break,
 /// which would otherwise split the record); quotes are doubled.
 fn quote(s: &str) -> String {
@@ -201,6 +273,33 @@ mod tests {
 
     fn tmp(name: &str) -> std::path::PathBuf {
         std::env::temp_dir().join("dualfem_report_tests").join(name)
+    }
+
+    /// Every committed CSV of `figures/` reads back into the table that writes the same text.
+    #[test]
+    fn committed_csvs_read_back_to_the_same_text() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("figures");
+        let mut read = 0;
+        for entry in std::fs::read_dir(&dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().and_then(|e| e.to_str()) != Some("csv") {
+                continue;
+            }
+            let text = std::fs::read_to_string(&path).unwrap();
+            let t = Table::read_csv(&path).unwrap();
+            let back = t.to_csv_string().unwrap();
+            let first = back.lines().zip(text.lines()).find(|(a, b)| a != b);
+            assert!(back == text, "{}: {first:?}", path.display());
+            read += 1;
+        }
+        assert!(read > 30, "{read} CSVs");
+        let t = Table::from_csv_str("a,b,c\n\"x, \"\"y\"\"\",1,2.5\n,-3,1e-7").unwrap();
+        assert_eq!(t.rows[0][0], Cell::Text("x, \"y\"".into()));
+        assert_eq!(t.rows[0][1], Cell::Int(1));
+        assert_eq!(
+            t.rows[1],
+            vec![Cell::Text("".into()), Cell::Int(-3), Cell::Num(1e-7)]
+        );
     }
 
     #[test]

@@ -46,35 +46,68 @@ pub fn write_atlas(dir: &Path, cells: &[AtlasCell]) -> Result<(), FigureError> {
         ])?;
     }
     write_csv(&dir.join("stability_atlas.csv"), &t)?;
-    let mut rows: Vec<&'static str> = Vec::new();
-    for c in cells {
-        if !rows.contains(&c.scene) {
-            rows.push(c.scene);
+    draw_atlas(dir, &t)
+}
+
+/// `stability_atlas.png` from the rows of `stability_atlas.csv` alone (a row per run: its
+/// scene, method, outcome, iterations and error), the legend the outcomes those rows hold.
+pub fn draw_atlas(dir: &Path, t: &Table) -> Result<(), FigureError> {
+    let text = |r: &[Cell], c: &str| t.text(r, c).unwrap_or("").to_string();
+    let mut rows: Vec<String> = Vec::new();
+    for r in &t.rows {
+        let scene = text(r, "scene");
+        if !rows.contains(&scene) {
+            rows.push(scene);
         }
+    }
+    fn of_scene<'t>(t: &'t Table, scene: &'t str) -> impl Iterator<Item = &'t Vec<Cell>> {
+        t.rows
+            .iter()
+            .filter(move |r| t.text(r, "scene") == Some(scene))
     }
     let slots = rows
         .iter()
-        .map(|r| cells.iter().filter(|c| c.scene == *r).count())
+        .map(|r| of_scene(t, r).count())
         .max()
         .unwrap_or(0);
-    let all = Outcome::all();
+    // the outcomes the rows hold, in the atlas's order; a name the atlas does not know is an
+    // error, not a grey cell
+    let held: Vec<String> = t.rows.iter().map(|r| text(r, "outcome")).collect();
+    if let Some(unknown) = held
+        .iter()
+        .find(|h| !Outcome::all().iter().any(|o| o.name() == h.as_str()))
+    {
+        return Err(crate::report::ReportError::Plot(format!(
+            "stability_atlas.csv: unknown outcome {unknown:?}"
+        ))
+        .into());
+    }
+    let shown: Vec<Outcome> = Outcome::all()
+        .into_iter()
+        .filter(|o| held.iter().any(|h| h == o.name()))
+        .collect();
     let mut grid_cells = Vec::new();
-    for (i, r) in rows.iter().enumerate() {
-        for (j, c) in cells.iter().filter(|c| c.scene == *r).enumerate() {
-            let k = all.iter().position(|o| *o == c.outcome).unwrap_or(0);
-            let detail = match c.error {
-                Some(e) => format!("{} · {} it · err {:.1e}", c.outcome.name(), c.iterations, e),
-                None => format!("{} · {} it", c.outcome.name(), c.iterations),
+    for (i, scene) in rows.iter().enumerate() {
+        for (j, r) in of_scene(t, scene).enumerate() {
+            let outcome = text(r, "outcome");
+            let k = shown
+                .iter()
+                .position(|o| o.name() == outcome)
+                .expect("checked above");
+            let iterations = t.num(r, "iterations").unwrap_or(f64::NAN);
+            let detail = match t.num(r, "error") {
+                Some(e) => format!("{outcome} · {iterations} it · err {e:.1e}"),
+                None => format!("{outcome} · {iterations} it"),
             };
-            grid_cells.push((i, j, k, format!("{}\n{detail}", c.method)));
+            grid_cells.push((i, j, k, format!("{}\n{detail}", text(r, "method"))));
         }
     }
     let grid = CategoryGrid {
         title: "Stability atlas: every cell a run, coloured by the outcome the code detected"
             .into(),
-        rows: rows.iter().map(|r| r.to_string()).collect(),
+        rows,
         columns: (1..=slots).map(|j| format!("method {j}")).collect(),
-        categories: all
+        categories: shown
             .iter()
             .map(|o| (o.name().to_string(), colour(*o)))
             .collect(),
@@ -103,6 +136,8 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         "wall_ms",
         "iterations",
         "series",
+        "quantity",
+        "against",
     ];
     // one table of all scenes, and each scene's rows beside its chart
     let mut t = Table::new(&header);
@@ -120,6 +155,8 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
                     r.wall_ms.into(),
                     r.iterations.into(),
                     series_name(r).into(),
+                    s.quantity.into(),
+                    s.against.into(),
                 ])?;
             }
         }
@@ -154,59 +191,94 @@ pub fn write_work_precision(dir: &Path, studies: &[SceneStudy]) -> Result<(), Fi
         }
     }
     write_csv(&dir.join("work_precision_cheapest.csv"), &best)?;
-    for (s, own) in studies.iter().zip(&owns) {
-        // one series per (model kind, method, precision), the `series` column: the models
-        // along it in the order run (refinement), or the step sizes of one method
-        let mut names: Vec<&str> = Vec::new();
-        for r in &own.rows {
-            if let Some(n) = own.text(r, "series") {
-                if !names.contains(&n) {
-                    names.push(n);
-                }
-            }
-        }
-        let series = names
-            .iter()
-            .map(|&n| {
-                let pts = own.group_points("series", n, "wall_ms", "error");
-                let style = if pts.len() > 1 {
-                    Style::LineMarkers
-                } else {
-                    Style::Markers
-                };
-                Series::new(n, pts, style)
-            })
-            .collect();
-        let mut series: Vec<Series> = series;
-        if let Some(floor) = model_error_floor(own) {
-            let (lo, hi) = own
-                .points("wall_ms", "error", |_| true)
-                .iter()
-                .fold((f64::INFINITY, 0.0f64), |(lo, hi), q| {
-                    (lo.min(q.0), hi.max(q.0))
-                });
-            series.push(Series::level(
-                format!("model-error floor {floor:.2e} (finest shell); below it, errors cancel"),
-                floor,
-                (lo, hi),
-            ));
-        }
-        let mut chart = Chart::with_series(
-            format!("work–precision, {}: {}", s.scene, s.quantity),
-            "wall time of the whole run [ms]",
-            format!("relative error vs {} [-]", s.against),
-            series,
-        );
-        chart.log_x = true;
-        chart.log_y = true;
-        write_figure(
-            &dir.join(format!("work_precision_{}.png", s.scene)),
-            std::slice::from_ref(&chart),
-            1,
-            &[own],
-        )?;
+    for own in &owns {
+        draw_work_precision(dir, own)?;
     }
     Ok(())
+}
+
+/// `work_precision_<scene>.png` from the rows of `work_precision_<scene>.csv` alone: one series
+/// per value of its `series` column (a model kind, method and precision: the models along it
+/// in the order run, or the step sizes of one method), the title from its `scene`, `quantity`
+/// and `against` columns.
+pub fn draw_work_precision(dir: &Path, own: &Table) -> Result<(), FigureError> {
+    let first = |c: &str| {
+        own.rows
+            .first()
+            .and_then(|r| own.text(r, c))
+            .unwrap_or("")
+            .to_string()
+    };
+    let (scene, quantity, against) = (first("scene"), first("quantity"), first("against"));
+    let mut names: Vec<&str> = Vec::new();
+    for r in &own.rows {
+        if let Some(n) = own.text(r, "series") {
+            if !names.contains(&n) {
+                names.push(n);
+            }
+        }
+    }
+    let mut series: Vec<Series> = names
+        .iter()
+        .map(|&n| {
+            let pts = own.group_points("series", n, "wall_ms", "error");
+            let style = if pts.len() > 1 {
+                Style::LineMarkers
+            } else {
+                Style::Markers
+            };
+            Series::new(n, pts, style)
+        })
+        .collect();
+    if let Some(floor) = model_error_floor(own) {
+        let (lo, hi) = own
+            .points("wall_ms", "error", |_| true)
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), q| {
+                (lo.min(q.0), hi.max(q.0))
+            });
+        series.push(Series::level(
+            format!("model-error floor {floor:.2e} (finest shell); below it, errors cancel"),
+            floor,
+            (lo, hi),
+        ));
+    }
+    let mut chart = Chart::with_series(
+        format!("work–precision, {scene}: {quantity}"),
+        "wall time of the whole run [ms]",
+        format!("relative error vs {against} [-]"),
+        series,
+    );
+    chart.log_x = true;
+    chart.log_y = true;
+    chart.y_range = headroom_for_legend(own, chart.series.len());
+    write_figure(
+        &dir.join(format!("work_precision_{scene}.png")),
+        std::slice::from_ref(&chart),
+        1,
+        &[own],
+    )?;
+    Ok(())
+}
+
+/// A log error range whose top leaves the legend of `entries` lines (about 22 px each on a
+/// plot about 480 px high, in a corner) above every point of `own`, so no legend covers data.
+fn headroom_for_legend(own: &Table, entries: usize) -> Option<(f64, f64)> {
+    let errors: Vec<f64> = own
+        .points("wall_ms", "error", |_| true)
+        .iter()
+        .map(|q| q.1)
+        .filter(|e| *e > 0.0)
+        .collect();
+    let lo = errors.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = errors.iter().copied().fold(0.0f64, f64::max);
+    if !(lo.is_finite() && hi > 0.0) {
+        return None;
+    }
+    let legend = ((entries as f64 * 22.0 + 20.0) / 480.0).min(0.6);
+    let data = (hi / lo).log10().max(1.0);
+    let total = data / (1.0 - legend - 0.05);
+    Some((lo / 1.5, hi * 10f64.powf(total - data)))
 }
 
 /// Scenes measured against a different theory (the shallow-shell closed form), whose converged
