@@ -12,7 +12,7 @@
 //!   second-order pass of [`energy_hessian`] (see README, "What is AD in each tangent").
 use crate::scalar::Float;
 use nalgebra::{Const, SMatrix, SVector, U1};
-use num_dual::{Derivative, Dual2SVec, DualSVec, HyperDualVec};
+use num_dual::{Derivative, Dual2, Dual2SVec, DualSVec, HyperDualVec};
 
 /// A hyper-dual number with K ε₁ and N ε₂ directions.
 pub type HyperDualSVec<F, const K: usize, const N: usize> = HyperDualVec<F, Const<K>, Const<N>>;
@@ -48,6 +48,12 @@ pub fn residual_jacobian<F: Float, const M: usize, const N: usize>(
     u: &SVector<F, N>,
 ) -> (SVector<F, M>, SMatrix<F, M, N>) {
     num_dual::jacobian(residual, u)
+}
+
+/// W, W′ and W″ of a material function of one variable (one `Dual2<F>`: three components, where
+/// [`material_hessian`] with K = 1 carries a 1-vector and a 1 × 1 matrix).
+pub fn scalar_second_derivative<F: Float>(w: impl Fn(Dual2<F>) -> Dual2<F>, v: F) -> (F, F, F) {
+    num_dual::second_derivative(w, v)
 }
 
 /// W, ∂W/∂v and ∂²W/∂v² of a material function of `K` strain components.

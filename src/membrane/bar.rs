@@ -8,7 +8,7 @@
 //! Three routes give the same force and tangent:
 //! - [`Bar2::force_and_stiffness_ad`]: Π_e written once over `Dual2SVec<F, 6>` — the all-AD
 //!   reference;
-//! - [`Bar2::force_and_stiffness`]: AD of W(C) in its one variable (`Dual2SVec<F, 1>`), chained
+//! - [`Bar2::force_and_stiffness`]: AD of W(C) in its one variable (`Dual2<F>`), chained
 //!   with the exact kinematics ∂C/∂x = (2/L₀²)(−d, d), ∂²C/∂x² = (2/L₀²)[[I, −I], [−I, I]]:
 //!   f = A L₀ W′ ∂C/∂x, K = A L₀ (W″ ∂C/∂x ⊗ ∂C/∂x + W′ ∂²C/∂x²) — the production route; the chain
 //!   rule is exact and generic in W, only W′, W″ come from AD;
@@ -20,7 +20,6 @@ use crate::discrete::{positive_or, Element};
 use crate::material::AxialEnergy;
 use crate::scalar::{Float, Scalar};
 use nalgebra::{SMatrix, SVector, Vector3};
-use num_dual::Dual2SVec;
 
 /// Why a bar cannot be built.
 #[derive(Debug, Clone, Copy, PartialEq, thiserror::Error)]
@@ -89,32 +88,34 @@ impl<F: Float> Bar2<F> {
     }
 
     /// Internal force and tangent by material-level AD of W(C) chained with the exact kinematics
-    /// (the production route; see the module doc).
+    /// (the production route; see the module doc). W′ and W″ come from one second-order dual
+    /// number of the one variable C (`Dual2<F>`); the chain rule is written on the 3 × 3 block
+    /// B = A L₀ (W″ (4/L₀⁴) d dᵀ + W′ (2/L₀²) I) of K = [[B, −B], [−B, B]], as the structure of
+    /// ∂C/∂x gives it.
     pub fn force_and_stiffness<M: AxialEnergy<F>>(
         &self,
         m: &M,
         x: &SVector<F, 6>,
     ) -> (F, SVector<F, 6>, SMatrix<F, 6, 6>) {
-        let c = SVector::<F, 1>::new(self.stretch_squared(x));
-        let (w, dw, d2w) =
-            ad::material_hessian(|c: SVector<Dual2SVec<F, 1>, 1>| m.energy(c[0]), &c);
+        let (w, dw, d2w) = ad::scalar_second_derivative(|c| m.energy(c), self.stretch_squared(x));
         let scale = self.area * self.length;
         let l2 = self.length * self.length;
         let d = Vector3::new(x[3] - x[0], x[4] - x[1], x[5] - x[2]);
-        // b = ∂C/∂x = (2/L₀²)(−d, d)
-        let mut b = SVector::<F, 6>::zeros();
+        // f = A L₀ W′ ∂C/∂x with ∂C/∂x = (2/L₀²)(−d, d): t is the force per unit of d
+        let t = dw * scale * F::TWO / l2;
+        let km = d2w * scale * F::TWO * F::TWO / (l2 * l2);
+        let mut force = SVector::<F, 6>::zeros();
+        let mut k = SMatrix::<F, 6, 6>::zeros();
         for i in 0..3 {
-            b[i] = -d[i] * F::TWO / l2;
-            b[3 + i] = d[i] * F::TWO / l2;
-        }
-        let force = b * (dw[0] * scale);
-        let mut k = b * b.transpose() * (d2w[(0, 0)] * scale);
-        let geo = dw[0] * scale * F::TWO / l2;
-        for i in 0..3 {
-            k[(i, i)] += geo;
-            k[(3 + i, 3 + i)] += geo;
-            k[(i, 3 + i)] -= geo;
-            k[(3 + i, i)] -= geo;
+            force[i] = -d[i] * t;
+            force[3 + i] = d[i] * t;
+            for j in 0..3 {
+                let v = km * d[i] * d[j] + if i == j { t } else { F::zero() };
+                k[(i, j)] = v;
+                k[(3 + i, 3 + j)] = v;
+                k[(i, 3 + j)] = -v;
+                k[(3 + i, j)] = -v;
+            }
         }
         (w * scale, force, k)
     }
