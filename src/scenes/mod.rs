@@ -217,6 +217,7 @@ pub mod fabric_tube;
 pub mod gas_balloon;
 pub mod modes;
 pub mod panel;
+pub mod rubber_loop;
 pub mod scale;
 pub mod sealed_disk;
 pub mod sheet;

@@ -2,7 +2,7 @@
 //! balloon through its pressure maximum, each against its closed form or the paper's numbers.
 use super::{chart, series, Comparison, FigureError};
 use crate::report::{write_csv, write_figure, Cell, Chart, ReportError, Style, Table};
-use crate::scenes::{balloon, disk, sheet, SceneError};
+use crate::scenes::{balloon, disk, rubber_loop, sheet, SceneError};
 use std::path::Path;
 
 /// Balloon: FE against the closed form, Mooney and neo-Hookean, through the pressure maximum.
@@ -480,13 +480,15 @@ const FIG13_STRETCH: f64 = 5.0;
 /// 74 mm (and Fig. 14's state is at 61 mm): the stages must be about 10 mm.
 const STAGE_MM: f64 = 10.0;
 /// 1 mm of water = 0.1 g/cm² = 1e-4 kg/cm².
-const KG_CM2_PER_MM_WATER: f64 = 1e-4;
+const KG_CM2_PER_MM_WATER: f64 = rubber_loop::KG_CM2_PER_MM_WATER;
 
 /// §6.5: natural rubber disk at 61 mm of water, with the paper's 96-element network and a fine
-/// mesh (Fig. 14); beside it Fig. 13's counterpart, the polar extension ratio against pressure up
-/// to a pole stretch of 5, with loading stages of 10 mm of water marked. The experiment's
-/// hysteresis and residual extension (≈ 1.25, recovered within 24 h) are viscoelastic and not
-/// modelled: the curve is the Mooney disk's elastic path, loading and unloading alike.
+/// mesh (Fig. 14); beside it Fig. 13's counterpart, the polar extension ratio against pressure:
+/// the Mooney disk's elastic path up to a pole stretch of 5 (loading stages of 10 mm of water
+/// marked) and the loading–hold–unloading loop of a Voigt membrane with the Mooney energy as its
+/// elastic part (Eqs. 62–64; [`rubber_loop`]), its retardation time and top pressure fitted to
+/// the experiment's λ = 5 after the 45 min hold and residual 1.25 at the removal of the pressure;
+/// and the pole stretch against time through the 24 h recovery (`natural_rubber_disk_loop.csv`).
 pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let p = disk::Params::natural_rubber();
     let mut t = Table::new(&["model", "r_cm", "z_cm"]);
@@ -575,30 +577,159 @@ pub fn natural_rubber_disk(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
             ext.text(r, "kind") == Some(kind)
         })
     };
-    let f13 = chart(
-        "Fig. 13 counterpart: elastic Mooney path, no hysteresis modelled",
-        "pressure (mm of water)",
-        "polar extension ratio",
-        vec![
+    // the loop of the Voigt–Mooney disk, fitted to λ = 5 after the hold and 1.25 at the removal
+    let lp = rubber_loop::Params::natural_rubber();
+    let fitted = rubber_loop::fit::<f64>(&lp)?;
+    let sched = lp.schedule;
+    let fe = format!("voigt-mooney-axisym-{}", lp.elements);
+    let pole = "voigt-mooney-pole-stress-free";
+    let mut lt = Table::new(&[
+        "model",
+        "time_h",
+        "pressure_mm_water",
+        "pole_stretch",
+        "phase",
+    ]);
+    for q in &fitted.run.points {
+        lt.push(vec![
+            Cell::from(fe.as_str()),
+            (q.t / 3600.0).into(),
+            (q.pressure / KG_CM2_PER_MM_WATER).into(),
+            q.pole_stretch.into(),
+            q.phase.name().into(),
+        ])?;
+    }
+    for &(t, l) in &fitted.recovery {
+        lt.push(vec![
+            Cell::from(pole),
+            ((sched.unloaded() + t) / 3600.0).into(),
+            0.0.into(),
+            l.into(),
+            rubber_loop::Phase::Recovery.name().into(),
+        ])?;
+    }
+    write_csv(&dir.join("natural_rubber_disk_loop.csv"), &lt)?;
+    let phase = |model: &str, ph: rubber_loop::Phase, x: &str| {
+        lt.points(x, "pole_stretch", |r| {
+            lt.text(r, "model") == Some(model) && lt.text(r, "phase") == Some(ph.name())
+        })
+    };
+    let (top_mm, tau) = (fitted.top_pressure / KG_CM2_PER_MM_WATER, fitted.tau);
+    let mut loop_series = vec![
+        series(
+            format!("{} elastic path", path.model),
+            of("path"),
+            Style::Line,
+        )
+        .of_groups([path.model.as_str(), "path"]),
+        series(
+            format!("elastic, stages of {STAGE_MM} mm"),
+            of("stage"),
+            Style::Markers,
+        )
+        .of_groups([path.model.as_str(), "stage"]),
+    ];
+    for ph in [
+        rubber_loop::Phase::Loading,
+        rubber_loop::Phase::Hold,
+        rubber_loop::Phase::Unloading,
+    ] {
+        loop_series.push(
             series(
-                format!("{} loading = unloading", path.model),
-                of("path"),
+                format!("Voigt {}", ph.name()),
+                phase(&fe, ph, "pressure_mm_water"),
                 Style::Line,
             )
-            .of_groups([path.model.as_str(), "path"]),
-            series(
-                format!("stages of {STAGE_MM} mm of water"),
-                of("stage"),
-                Style::Markers,
-            )
-            .of_groups([path.model.as_str(), "stage"]),
-        ],
+            .of_groups([fe.as_str(), ph.name()]),
+        );
+    }
+    loop_series.push(
+        series(
+            format!("residual {:.3} at removal", fitted.residual),
+            vec![(0.0, fitted.residual)],
+            Style::Markers,
+        )
+        .of_groups([fe.as_str(), rubber_loop::Phase::Unloading.name()]),
     );
+    let f13 = chart(
+        &format!(
+            "Fig. 13 counterpart: Voigt-Mooney loop, tau = {tau:.1} s, top {top_mm:.1} mm water"
+        ),
+        "pressure (mm of water)",
+        "polar extension ratio",
+        loop_series,
+    );
+    let mut history = Vec::new();
+    for ph in [
+        rubber_loop::Phase::Loading,
+        rubber_loop::Phase::Hold,
+        rubber_loop::Phase::Unloading,
+    ] {
+        history.push(
+            series(
+                format!("FE {}", ph.name()),
+                // a log time axis: the flat disk at t = 0 is left out
+                phase(&fe, ph, "time_h")
+                    .into_iter()
+                    .filter(|q| q.0 > 0.0)
+                    .collect(),
+                Style::Line,
+            )
+            .of_groups([fe.as_str(), ph.name()]),
+        );
+    }
+    let recovery = phase(pole, rubber_loop::Phase::Recovery, "time_h");
+    history.push(
+        series("stress-free pole, recovery", recovery, Style::Line).of_groups([pole, "recovery"]),
+    );
+    let mut hc = chart(
+        &format!(
+            "{} stages of {:.0} min up and down, {:.0} min hold; {:.6} after 24 h",
+            sched.stages,
+            sched.stage / 60.0,
+            sched.hold / 60.0,
+            fitted.recovered
+        ),
+        "time (h)",
+        "polar extension ratio",
+        history,
+    );
+    hc.log_x = true;
     write_figure(
         &dir.join("natural_rubber_disk.png"),
-        &[c, f13],
-        2,
-        &[&t, &ext],
+        &[c, f13, hc],
+        3,
+        &[&t, &ext, &lt],
     )?;
+    out.push(Comparison::new(
+        "natural_rubber_disk",
+        "Voigt loop: pole stretch after the 45 min hold (fitted)",
+        Some(lp.top_stretch),
+        fitted.held,
+    ));
+    out.push(Comparison::new(
+        "natural_rubber_disk",
+        "Voigt loop: residual pole stretch at removal (fitted)",
+        Some(lp.residual_stretch),
+        fitted.residual,
+    ));
+    out.push(Comparison::new(
+        "natural_rubber_disk",
+        "Voigt loop: pole stretch 24 h after removal",
+        Some(1.0),
+        fitted.recovered,
+    ));
+    out.push(Comparison::new(
+        "natural_rubber_disk",
+        "Voigt loop: fitted top pressure, mm water",
+        None,
+        top_mm,
+    ));
+    out.push(Comparison::new(
+        "natural_rubber_disk",
+        "Voigt loop: fitted retardation time eta/E0, s",
+        None,
+        tau,
+    ));
     Ok(out)
 }
