@@ -672,6 +672,10 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Equilibrium<F>
         self.evaluate_step(u, lambda, &self.virgin, F::zero())
     }
 
+    fn residual_only(&self, u: &[F], lambda: F) -> Result<Vec<F>, ElementError> {
+        self.residual(u, lambda).map(|r| r.residual)
+    }
+
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         self.metric.as_ref()
     }

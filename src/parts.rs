@@ -675,6 +675,21 @@ impl<F: Float> Equilibrium<F> for Parts<'_, F> {
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, PartsError> {
         self.sum(u, lambda, &self.virgin, F::zero())
     }
+    /// The parts' residual passes (no tangent assembled), summed, less the nodal loads.
+    fn residual_only(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
+        let mut residual = vec![F::zero(); self.dofs.free.len()];
+        for p in &self.parts {
+            for (r, x) in residual.iter_mut().zip(p.residual(u, lambda)?.residual) {
+                *r += x;
+            }
+        }
+        for (r, (&f, &h)) in residual.iter_mut().zip(self.loads.iter().zip(&self.held)) {
+            if f != F::zero() || h != F::zero() {
+                *r -= f * lambda + h;
+            }
+        }
+        Ok(residual)
+    }
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         self.metric.as_ref()
     }

@@ -531,6 +531,12 @@ impl<F: Float> Equilibrium<F> for Problem<F> {
             Inner::Many(p) => p.evaluate(u, lambda),
         }
     }
+    fn residual_only(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
+        match &self.inner {
+            Inner::One(p) => p.residual(u, lambda).map(|r| r.residual),
+            Inner::Many(p) => p.residual_only(u, lambda),
+        }
+    }
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {
         match &self.inner {
             Inner::One(p) => p.metric(),

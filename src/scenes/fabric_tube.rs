@@ -308,6 +308,7 @@ fn solve_angle(
     let opts = NewtonOptions {
         tolerance: 1e-11,
         max_iterations: 60,
+        method: crate::solve::Method::Full,
     };
     let start = start.unwrap_or(Start {
         u: vec![0.0; problem.dofs().free.len()],

@@ -20,6 +20,9 @@ impl<F: Float, S: Equilibrium<F>> Equilibrium<F> for Undamped<'_, S> {
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, S::Error> {
         self.0.evaluate(u, lambda)
     }
+    fn residual_only(&self, u: &[F], lambda: F) -> Result<Vec<F>, S::Error> {
+        self.0.residual_only(u, lambda)
+    }
 }
 
 /// The problem with its tangent replaced by central differences of the residual,

@@ -11,7 +11,7 @@ pub mod time;
 pub use control::{combination_control_from, displacement_control, FdJacobian, Undamped};
 pub use error::SolveError;
 pub use linear::{Inertia, LinearSolver};
-pub use newton::{newton, NewtonOptions, NewtonReport};
+pub use newton::{newton, Method, NewtonOptions, NewtonReport};
 pub use path::{
     arc_length, arc_length_from, load_control, load_control_from, load_reversal, locate_where,
     ArcLengthOptions, CriticalKind, CriticalPoint, Path, PathError, Step,
@@ -73,6 +73,12 @@ pub trait Equilibrium<F: Float> {
     fn n(&self) -> usize;
     /// Evaluate residual, tangent and load at (u, λ).
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, Self::Error>;
+    /// The residual R(u, λ) alone, for the iterations of [`newton()`] that reuse an older
+    /// factor ([`newton::Method::ReuseFactor`]): a problem that can skip the tangent's
+    /// assembly overrides it; by default a full evaluation's residual.
+    fn residual_only(&self, u: &[F], lambda: F) -> Result<Vec<F>, Self::Error> {
+        self.evaluate(u, lambda).map(|e| e.residual)
+    }
     /// A constant positive semi-definite metric for damping singular starts (the membrane's
     /// unit-tension geometric stiffness); `None` if the problem has none.
     fn metric(&self) -> Option<&SparseColMat<usize, F>> {

@@ -11,7 +11,7 @@
 //!   shape, whatever its size — and μ is cut tenfold after every accepted step and dropped to zero,
 //!   so the converged state is the undamped equilibrium and the last iterations are plain Newton
 //!   (quadratic convergence). This is a Levenberg–Marquardt trust region whose metric is G.
-use super::linear::{Inertia, LinearSolver};
+use super::linear::{Factored, Inertia, LinearError, LinearSolver};
 use super::{dot, norm, Equilibrium, Evaluation, SolveError};
 use crate::scalar::Float;
 use faer::sparse::SparseColMat;
@@ -23,15 +23,73 @@ pub struct NewtonOptions {
     pub tolerance: f64,
     /// Iteration limit.
     pub max_iterations: usize,
+    /// Whether every iteration factors a fresh tangent ([`Method::Full`], the default) or an
+    /// older factor is kept while it contracts ([`Method::ReuseFactor`]).
+    pub method: Method,
 }
 
 impl NewtonOptions {
-    /// Defaults for precision F: 1e-9 in f64, 2e-5 in f32.
+    /// Defaults for precision F: 1e-9 in f64, 2e-5 in f32; full Newton.
     pub fn for_precision<F: Float>() -> Self {
         let tolerance = crate::scalar::tolerance::<F>(2e-5, 1e-9);
         Self {
             tolerance,
             max_iterations: 60,
+            method: Method::Full,
+        }
+    }
+}
+
+/// How Newton spends its factorisations (issue 19, item 4).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub enum Method {
+    /// Every iteration evaluates the tangent and factors it (quadratic convergence; one
+    /// factorisation per iteration, more where a damped retry is needed).
+    #[default]
+    Full,
+    /// Modified Newton: a factorisation is kept for the iterations after it while it still
+    /// contracts. An iteration by the kept factor solves K_j Δu = −R(u_k) with the factor of
+    /// the (damped) tangent K_j of an earlier state, takes the full step and evaluates the
+    /// residual alone at u_k + Δu ([`Equilibrium::residual_only`]: no tangent assembled); the
+    /// step is kept if it lowers |R| (the sufficient decrease of the line search at α = 1), and
+    /// the factor is kept for the next iteration if it contracted, |R_{k+1}| ≤ `contraction`
+    /// · |R_k|. Otherwise — or where the solve by the kept factor fails its check — the next
+    /// iteration is a full Newton iteration at the current state, with every safeguard of
+    /// [`Method::Full`] (tangent evaluated and factored, backtracking, damping in the
+    /// membrane metric), whose factor is then kept in turn. Convergence is judged by the same
+    /// test on a full evaluation, so the tolerance is the same as full Newton's (a residual
+    /// that meets the test on the floors of the last full evaluation is confirmed on a fresh
+    /// one, which the report carries). [`NewtonReport::factorizations`] counts the
+    /// factorisations.
+    ReuseFactor {
+        /// The largest |R_{k+1}|/|R_k| at which the kept factor is kept (in (0, 1)): smaller
+        /// refactors sooner, larger reuses longer at slower linear convergence.
+        contraction: f64,
+    },
+}
+
+impl Method {
+    /// The contraction threshold of [`Method::reuse`], 0.1: on the issue-9 membrane from the
+    /// unstressed start (`examples/newton_reuse`, 2 cores under load 4.4–5.8) 0.1, 0.25 and 0.5
+    /// saved the same one or two factorisations of 9–16 at 14 k–233 k unknowns (the damped
+    /// start's steps contract by 0.8–0.9 and keep no factor); 0.1 took the fewest iterations
+    /// (13 at 58 k against 13 and 17, 18 at 233 k against 21 and 21) and the least time, though
+    /// within the noise of full Newton's. A smaller threshold refactors sooner, a larger one
+    /// iterates longer at a slower linear rate.
+    pub const REUSE_CONTRACTION: f64 = 0.1;
+
+    /// [`Method::ReuseFactor`] at [`Method::REUSE_CONTRACTION`].
+    pub const fn reuse() -> Self {
+        Method::ReuseFactor {
+            contraction: Self::REUSE_CONTRACTION,
+        }
+    }
+
+    /// Lower-case name, as in the CSVs (`newton`, `reuse-factor`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Full => "newton",
+            Method::ReuseFactor { .. } => "reuse-factor",
         }
     }
 }
@@ -48,8 +106,12 @@ pub struct NewtonReport<F: Float> {
     pub evaluation: Evaluation<F>,
     /// The relative linear residual |K Δu + R|∞/|R|∞ of every linear solve, in order (damped
     /// retries included): each solve is checked ([`super::linear::Factored::solve_in_place`]),
-    /// this is what the check found.
+    /// this is what the check found (K the factored matrix: for [`Method::ReuseFactor`] the
+    /// kept one).
     pub linear_residuals: Vec<f64>,
+    /// Numeric factorisations made (damped retries included): one per iteration or more for
+    /// [`Method::Full`], fewer than the iterations where [`Method::ReuseFactor`] kept a factor.
+    pub factorizations: usize,
 }
 
 pub(crate) fn add_scaled<F: Float>(
@@ -88,6 +150,35 @@ pub(crate) fn force_scale<F: Float>(ev: &Evaluation<F>, lambda: F) -> f64 {
     }
 }
 
+/// What the convergence test reads of an evaluation: the force scale and the two floors.
+#[derive(Debug, Clone, Copy)]
+struct Floors {
+    force_scale: f64,
+    roundoff: f64,
+    internal_magnitude: f64,
+}
+
+impl Floors {
+    fn of<F: Float>(ev: &Evaluation<F>, lambda: F) -> Self {
+        Self {
+            force_scale: force_scale(ev, lambda),
+            roundoff: ev.roundoff,
+            internal_magnitude: ev.internal_magnitude,
+        }
+    }
+
+    /// [`converged`] on these floors.
+    fn converged(&self, tolerance: f64, rnorm: f64, last_update: f64, unorm: f64) -> bool {
+        let tol = tolerance * self.force_scale;
+        // the floor may relax the test, by at most 10³, relative to |λq| or — where the path
+        // passes near λ = 0 in a stressed state — to the internal forces' magnitude
+        let cap = 1e3 * tol.max(tolerance * self.internal_magnitude);
+        rnorm <= tol
+            || (rnorm <= 10.0 * self.roundoff && rnorm <= cap && last_update <= 1e-3 * unorm)
+            || (rnorm <= 1e3 * tol && last_update <= tolerance * 1e-2 * unorm)
+    }
+}
+
 /// Converged: |R| below the relative tolerance times the force scale; or, once the iteration has
 /// settled (last update ≤ 10⁻³|u|), below ten times the residual's round-off floor, if that is
 /// within 10³ times the tolerance on max(|λq|, internal-force magnitude) (f32 meets the floor
@@ -100,13 +191,7 @@ pub(crate) fn converged<F: Float>(
     last_update: f64,
     unorm: f64,
 ) -> bool {
-    let tol = tolerance * force_scale(ev, lambda);
-    // the floor may relax the test, by at most 10³, relative to |λq| or — where the path passes
-    // near λ = 0 in a stressed state — to the internal forces' magnitude
-    let cap = 1e3 * tol.max(tolerance * ev.internal_magnitude);
-    rnorm <= tol
-        || (rnorm <= 10.0 * ev.roundoff && rnorm <= cap && last_update <= 1e-3 * unorm)
-        || (rnorm <= 1e3 * tol && last_update <= tolerance * 1e-2 * unorm)
+    Floors::of(ev, lambda).converged(tolerance, rnorm, last_update, unorm)
 }
 
 /// The tolerance reported in errors.
@@ -115,8 +200,141 @@ pub(crate) fn threshold<F: Float>(ev: &Evaluation<F>, lambda: F, tolerance: f64)
     (10.0 * ev.roundoff).clamp(tol, 1e3 * tol)
 }
 
-/// Solve R(u, λ) = 0 for u at fixed λ, starting from `u0`.
+/// The matrix of a damped attempt, K + μ s G (s = max diag K / max diag G, fixed on first
+/// use); None for μ = 0 (K itself).
+fn damped_matrix<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    ev: &Evaluation<F>,
+    mu: f64,
+    metric_scale: &mut Option<f64>,
+) -> Result<Option<SparseColMat<usize, F>>, SolveError<S::Error>> {
+    if mu > 0.0 {
+        let g = sys
+            .metric()
+            .ok_or(SolveError::Linear(super::linear::LinearError::Singular {
+                n: sys.n(),
+            }))?;
+        let s = *metric_scale
+            .get_or_insert_with(|| diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE));
+        Ok(Some(add_scaled(&ev.tangent, g, F::of(mu * s))))
+    } else {
+        Ok(None)
+    }
+}
+
+/// Factor the attempt's matrix `k` (K or K + μG, which has the symmetry of K: G is symmetric).
+fn factor_attempt<'a, F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &'a mut LinearSolver,
+    k: &'a SparseColMat<usize, F>,
+    ev: &Evaluation<F>,
+) -> Result<Factored<'a, F>, LinearError> {
+    let sym = ev.is_symmetric();
+    // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
+    // (near-)singular matrix, where the problem has a metric to damp with
+    if sym && sys.metric().is_some() {
+        lin.factor_symmetric_bordered(k.as_ref(), ev.bordered)
+    } else {
+        lin.factor_bordered(k.as_ref(), sym, ev.bordered)
+    }
+}
+
+/// Δu = −K⁻¹R by a factor, with its check's relative linear residual.
+fn solve_step<F: Float>(f: &Factored<'_, F>, residual: &[F]) -> Result<(Vec<F>, f64), LinearError> {
+    let minus_r: Vec<F> = residual.iter().map(|x| -*x).collect();
+    let du = f.solve(&minus_r)?;
+    Ok((du, f.last_check().map_or(f64::NAN, |c| c.residual)))
+}
+
+/// An accepted step of a line search: the new state, what was evaluated there (an
+/// [`Evaluation`], or the residual alone), |R| there and the step length taken.
+struct Accepted<F: Float, T> {
+    u: Vec<F>,
+    at: T,
+    rnorm: f64,
+    alpha: f64,
+}
+
+/// The line search from `u` along `du`: accept a step that lowers |R|, or — since |R| cannot fall
+/// at first order along directions where K is singular — one along which the energy decreases,
+/// judged by the projected residual φ'(α) = R(u + αΔu)·Δu (trapezoidal estimate of ΔΠ < 0);
+/// halved (or cut at the secant root of φ') up to six times. `evaluate` gives what is kept of a
+/// trial state (None where it fails), `residual` its R.
+fn line_search<F: Float, T>(
+    u: &[F],
+    du: &[F],
+    r0: &[F],
+    rnorm: f64,
+    mut evaluate: impl FnMut(&[F]) -> Option<T>,
+    residual: impl Fn(&T) -> &[F],
+) -> Option<Accepted<F, T>> {
+    let g0 = dot(r0, du).as_f64();
+    let mut alpha = 1.0f64;
+    for _ in 0..6 {
+        let trial: Vec<F> = u
+            .iter()
+            .zip(du)
+            .map(|(a, b)| *a + *b * F::of(alpha))
+            .collect();
+        let mut next_alpha = alpha * 0.5;
+        if let Some(at) = evaluate(&trial) {
+            let rt = norm(residual(&at)).as_f64();
+            let ga = dot(residual(&at), du).as_f64();
+            let energy_down = g0 < 0.0 && ga < -g0 * 0.9;
+            if rt.is_finite() && (rt < rnorm * (1.0 - 1e-4 * alpha) || energy_down) {
+                return Some(Accepted {
+                    u: trial,
+                    at,
+                    rnorm: rt,
+                    alpha,
+                });
+            }
+            if g0 < 0.0 && ga.is_finite() && ga > 0.0 {
+                // secant root of φ' on [0, α], kept inside [0.1α, 0.5α]
+                next_alpha = (alpha * g0 / (g0 - ga)).clamp(0.1 * alpha, 0.5 * alpha);
+            }
+        }
+        alpha = next_alpha;
+    }
+    None
+}
+
+/// μ after an accepted step: cut tenfold, dropped to zero below 10⁻⁹.
+fn relaxed(mu: f64) -> f64 {
+    if mu > 0.0 && mu < 1e-9 {
+        0.0
+    } else {
+        mu / 10.0
+    }
+}
+
+/// μ after a failed attempt: 10⁻³ from zero, else ten times more.
+fn stiffened(mu: f64) -> f64 {
+    if mu == 0.0 {
+        1e-3
+    } else {
+        mu * 10.0
+    }
+}
+
+/// Solve R(u, λ) = 0 for u at fixed λ, starting from `u0`, by the method of `opts`.
 pub fn newton<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    u0: Vec<F>,
+    lambda: F,
+    opts: &NewtonOptions,
+) -> Result<NewtonReport<F>, SolveError<S::Error>> {
+    match opts.method {
+        Method::Full => newton_full(sys, lin, u0, lambda, opts),
+        Method::ReuseFactor { contraction } => {
+            newton_reuse(sys, lin, u0, lambda, opts, contraction)
+        }
+    }
+}
+
+/// [`Method::Full`].
+fn newton_full<F: Float, S: Equilibrium<F>>(
     sys: &S,
     lin: &mut LinearSolver,
     u0: Vec<F>,
@@ -130,6 +348,7 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
     let mut rnorm = norm(&ev.residual).as_f64();
     let mut history = vec![rnorm];
     let mut linear_residuals = Vec::new();
+    let mut factorizations = 0;
     let mut mu = 0.0f64;
     let mut metric_scale = None;
     let mut last_update = f64::INFINITY;
@@ -156,6 +375,7 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
                 history,
                 evaluation: ev,
                 linear_residuals,
+                factorizations,
             });
         }
         if iteration == opts.max_iterations {
@@ -166,33 +386,13 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
         for _attempt in 0..12 {
             // the damped copy K + μG and the factor live only for the solve (memory)
             let solved = {
-                let damped;
-                let k = if mu > 0.0 {
-                    let g = sys.metric().ok_or(SolveError::Linear(
-                        super::linear::LinearError::Singular { n: sys.n() },
-                    ))?;
-                    let s = *metric_scale.get_or_insert_with(|| {
-                        diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE)
-                    });
-                    damped = add_scaled(&ev.tangent, g, F::of(mu * s));
-                    &damped
-                } else {
-                    &ev.tangent
-                };
-                // K + μG has the symmetry of K (G is symmetric)
-                let sym = ev.is_symmetric();
-                // a symmetric K that breaks down goes to the damped K + μG, not to an LU of a
-                // (near-)singular matrix, where the problem has a metric to damp with
-                let factored = if sym && sys.metric().is_some() {
-                    lin.factor_symmetric_bordered(k.as_ref(), ev.bordered)
-                } else {
-                    lin.factor_bordered(k.as_ref(), sym, ev.bordered)
-                };
-                factored.and_then(|f| {
-                    let minus_r: Vec<F> = ev.residual.iter().map(|x| -*x).collect();
-                    let du = f.solve(&minus_r)?;
-                    Ok((du, f.last_check().map_or(f64::NAN, |c| c.residual)))
-                })
+                let damped = damped_matrix(sys, &ev, mu, &mut metric_scale)?;
+                let k = damped.as_ref().unwrap_or(&ev.tangent);
+                let factored = factor_attempt(sys, lin, k, &ev);
+                if factored.is_ok() {
+                    factorizations += 1;
+                }
+                factored.and_then(|f| solve_step(&f, &ev.residual))
             };
             let du = match solved {
                 Ok((du, residual)) => {
@@ -200,60 +400,36 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
                     du
                 }
                 // damping cannot cure a NaN in K
-                Err(e @ super::linear::LinearError::NonFinite { .. }) => {
-                    return Err(SolveError::Linear(e))
-                }
+                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
                 Err(e) => {
                     if sys.metric().is_none() || mu > 1e6 {
                         return Err(SolveError::Linear(e));
                     }
-                    mu = if mu == 0.0 { 1e-3 } else { mu * 10.0 };
+                    mu = stiffened(mu);
                     continue;
                 }
             };
-            // line search: accept a step that lowers |R|, or — since |R| cannot fall at first order
-            // along directions where K is singular — one along which the energy decreases, judged
-            // by the projected residual φ'(α) = R(u + αΔu)·Δu (trapezoidal estimate of ΔΠ < 0).
-            let g0 = dot(&ev.residual, &du).as_f64();
-            let mut alpha = 1.0f64;
-            for _ in 0..6 {
-                let trial: Vec<F> = u
-                    .iter()
-                    .zip(&du)
-                    .map(|(a, b)| *a + *b * F::of(alpha))
-                    .collect();
-                let mut next_alpha = alpha * 0.5;
-                if let Ok(ev_t) = sys.evaluate(&trial, lambda) {
-                    let rt = norm(&ev_t.residual).as_f64();
-                    let ga = dot(&ev_t.residual, &du).as_f64();
-                    let energy_down = g0 < 0.0 && ga < -g0 * 0.9;
-                    if rt.is_finite() && (rt < rnorm * (1.0 - 1e-4 * alpha) || energy_down) {
-                        last_update = norm(&du).as_f64() * alpha;
-                        u = trial;
-                        ev = ev_t;
-                        rnorm = rt;
-                        accepted = true;
-                        break;
-                    }
-                    if g0 < 0.0 && ga.is_finite() && ga > 0.0 {
-                        // secant root of φ' on [0, α], kept inside [0.1α, 0.5α]
-                        next_alpha = (alpha * g0 / (g0 - ga)).clamp(0.1 * alpha, 0.5 * alpha);
-                    }
-                }
-                alpha = next_alpha;
-            }
-            if accepted {
-                mu = if mu > 0.0 && mu < 1e-9 {
-                    0.0
-                } else {
-                    mu / 10.0
-                };
+            let step = line_search(
+                &u,
+                &du,
+                &ev.residual,
+                rnorm,
+                |trial| sys.evaluate(trial, lambda).ok(),
+                |e| &e.residual,
+            );
+            if let Some(step) = step {
+                last_update = norm(&du).as_f64() * step.alpha;
+                u = step.u;
+                ev = step.at;
+                rnorm = step.rnorm;
+                accepted = true;
+                mu = relaxed(mu);
                 break;
             }
             if sys.metric().is_none() {
                 break;
             }
-            mu = if mu == 0.0 { 1e-3 } else { mu * 10.0 };
+            mu = stiffened(mu);
         }
         history.push(rnorm);
         if !accepted {
@@ -264,6 +440,194 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
                 tolerance: threshold(&ev, lambda, opts.tolerance),
                 history,
             });
+        }
+    }
+    let tol = threshold(&ev, lambda, opts.tolerance);
+    Err(SolveError::NotConverged {
+        iterations: opts.max_iterations,
+        lambda: lambda.as_f64(),
+        residual_norm: rnorm,
+        tolerance: tol,
+        history,
+    })
+}
+
+/// [`Method::ReuseFactor`]: each pass of the outer loop starts from a full evaluation at `u`,
+/// tests convergence, makes one full Newton iteration (its attempts as [`newton_full`]'s) and
+/// then iterates by that iteration's factor while it contracts.
+fn newton_reuse<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    u0: Vec<F>,
+    lambda: F,
+    opts: &NewtonOptions,
+    contraction: f64,
+) -> Result<NewtonReport<F>, SolveError<S::Error>> {
+    let mut u = u0;
+    let mut ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+    super::error::check_finite(&ev, lambda)?;
+    let mut rnorm = norm(&ev.residual).as_f64();
+    let mut history = vec![rnorm];
+    let mut linear_residuals = Vec::new();
+    let mut factorizations = 0;
+    let mut mu = 0.0f64;
+    let mut metric_scale = None;
+    let mut last_update = f64::INFINITY;
+    let mut iteration = 0;
+    loop {
+        if !rnorm.is_finite() {
+            return Err(SolveError::Diverged {
+                iteration,
+                lambda: lambda.as_f64(),
+                history,
+            });
+        }
+        if converged(
+            &ev,
+            lambda,
+            opts.tolerance,
+            rnorm,
+            last_update,
+            norm(&u).as_f64(),
+        ) {
+            return Ok(NewtonReport {
+                u,
+                iterations: iteration,
+                history,
+                evaluation: ev,
+                linear_residuals,
+                factorizations,
+            });
+        }
+        if iteration == opts.max_iterations {
+            break;
+        }
+        // the full evaluation the pass's factor is made of (kept while the factor is)
+        let base = ev;
+        // the full evaluation at the state where the pass ends, None if no attempt succeeded
+        let mut next = None;
+        for _attempt in 0..12 {
+            let damped = damped_matrix(sys, &base, mu, &mut metric_scale)?;
+            let k = damped.as_ref().unwrap_or(&base.tangent);
+            let solved = factor_attempt(sys, lin, k, &base).and_then(|f| {
+                factorizations += 1;
+                let (du, residual) = solve_step(&f, &base.residual)?;
+                Ok((f, du, residual))
+            });
+            let (f, du) = match solved {
+                Ok((f, du, residual)) => {
+                    linear_residuals.push(residual);
+                    (f, du)
+                }
+                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
+                Err(e) => {
+                    if sys.metric().is_none() || mu > 1e6 {
+                        return Err(SolveError::Linear(e));
+                    }
+                    mu = stiffened(mu);
+                    continue;
+                }
+            };
+            // trial states by the residual alone: the tangent is evaluated where it is factored
+            let step = line_search(
+                &u,
+                &du,
+                &base.residual,
+                rnorm,
+                |trial| sys.residual_only(trial, lambda).ok(),
+                |r| r,
+            );
+            let Some(step) = step else {
+                if sys.metric().is_none() {
+                    break;
+                }
+                mu = stiffened(mu);
+                continue;
+            };
+            last_update = norm(&du).as_f64() * step.alpha;
+            let before = rnorm;
+            u = step.u;
+            rnorm = step.rnorm;
+            mu = relaxed(mu);
+            iteration += 1;
+            history.push(rnorm);
+            // iterations by the kept factor f; until the next full evaluation, convergence is
+            // judged on the floors of the last one
+            let mut floors = Floors::of(&base, lambda);
+            let mut full: Option<Evaluation<F>> = None;
+            let mut residual_only = step.at;
+            // the factor is kept only if its own step contracted (the damped steps of the start,
+            // short trust-region steps, mostly do not: a kept factor would repeat them)
+            let mut keep = step.rnorm <= contraction * before;
+            while keep && iteration < opts.max_iterations {
+                let unorm = norm(&u).as_f64();
+                match &full {
+                    Some(e) => {
+                        if converged(e, lambda, opts.tolerance, rnorm, last_update, unorm) {
+                            break;
+                        }
+                    }
+                    None => {
+                        if floors.converged(opts.tolerance, rnorm, last_update, unorm) {
+                            // met on the last full evaluation's floors: judged on a fresh one
+                            let e = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+                            rnorm = norm(&e.residual).as_f64();
+                            *history.last_mut().expect("an entry per state") = rnorm;
+                            floors = Floors::of(&e, lambda);
+                            full = Some(e);
+                            continue;
+                        }
+                    }
+                }
+                let r = match &full {
+                    Some(e) => &e.residual,
+                    None => &residual_only,
+                };
+                let Ok((du, check)) = solve_step(&f, r) else {
+                    break;
+                };
+                linear_residuals.push(check);
+                let trial: Vec<F> = u.iter().zip(&du).map(|(a, b)| *a + *b).collect();
+                let Ok(rt_vec) = sys.residual_only(&trial, lambda) else {
+                    break;
+                };
+                let rt = norm(&rt_vec).as_f64();
+                // the line search's sufficient decrease at α = 1
+                if !(rt.is_finite() && rt < rnorm * (1.0 - 1e-4)) {
+                    break;
+                }
+                keep = rt <= contraction * rnorm;
+                last_update = norm(&du).as_f64();
+                u = trial;
+                rnorm = rt;
+                residual_only = rt_vec;
+                full = None;
+                iteration += 1;
+                history.push(rnorm);
+            }
+            next = Some(match full {
+                Some(e) => e,
+                None => {
+                    let e = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+                    rnorm = norm(&e.residual).as_f64();
+                    *history.last_mut().expect("an entry per state") = rnorm;
+                    e
+                }
+            });
+            break;
+        }
+        match next {
+            Some(e) => ev = e,
+            None => {
+                history.push(rnorm);
+                return Err(SolveError::NotConverged {
+                    iterations: iteration + 1,
+                    lambda: lambda.as_f64(),
+                    residual_norm: rnorm,
+                    tolerance: threshold(&base, lambda, opts.tolerance),
+                    history,
+                });
+            }
         }
     }
     let tol = threshold(&ev, lambda, opts.tolerance);
