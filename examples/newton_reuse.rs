@@ -6,7 +6,7 @@
 //! the load average seen before and after each size. Prints only, writes nothing.
 //!
 //! `cargo run --release --example newton_reuse [-- --cells 70,140,280] [--repeats 3]
-//! [--contraction 0.1,0.25,0.5] [--verbose]` (`--verbose`: the |R| history of every run)
+//! [--contraction 0.1,0.25,0.5] [--krylov 8] [--verbose]` (`--verbose`: the |R| history of every run)
 use dualfem::scenes::scale::{build, Params};
 use dualfem::solve::linear::LinearSolver;
 use dualfem::solve::{newton, Equilibrium, Method, NewtonOptions};
@@ -44,6 +44,7 @@ fn main() {
     let mut cells = vec![70usize, 140, 280];
     let mut repeats = 3usize;
     let mut contractions = vec![Method::REUSE_CONTRACTION, 0.25, 0.5];
+    let mut krylov = vec![8usize];
     let mut verbose = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
@@ -56,6 +57,7 @@ fn main() {
             "--cells" => cells = list(&value),
             "--repeats" => repeats = value.parse().unwrap_or(repeats),
             "--contraction" => contractions = list(&value),
+            "--krylov" => krylov = list(&value),
             other => {
                 eprintln!("unknown argument {other}");
                 std::process::exit(2);
@@ -68,6 +70,7 @@ fn main() {
             .iter()
             .map(|&c| Method::ReuseFactor { contraction: c }),
     );
+    methods.extend(krylov.iter().map(|&m| Method::Krylov { max_krylov: m }));
     let p = Params::issue9();
     println!(
         "{:>9} {:>22} {:>6} {:>8} {:>10} {:>10} {:>10} {:>11}  load (before / after)",
@@ -125,6 +128,7 @@ fn main() {
             let name = match method {
                 Method::Full => "full".to_string(),
                 Method::ReuseFactor { contraction } => format!("reuse ρ={contraction}"),
+                Method::Krylov { max_krylov } => format!("krylov m={max_krylov}"),
             };
             let (lo, hi) = (
                 t.iter().copied().fold(f64::INFINITY, f64::min),

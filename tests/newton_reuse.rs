@@ -3,7 +3,8 @@
 //! tolerance, with fewer factorisations, on the issue-9 membrane (symmetric tangent, L D Lᵀ) and
 //! on a membrane pressurised over a central patch only (the follower load's stiffness is
 //! non-symmetric at the patch's free boundary: LU); a threshold no step meets refactors every
-//! iteration and still converges.
+//! iteration and still converges; Newton–Krylov preconditioned by an earlier factor takes full
+//! Newton's steps.
 use dualfem::material::Mooney;
 use dualfem::mesh::{CellKind, Mesh};
 use dualfem::model::{Dof, Model, Problem};
@@ -127,6 +128,11 @@ fn reuse_converges_on_a_non_symmetric_tangent() {
     assert!(!full.evaluation.is_symmetric());
     let reuse = solve(&problem, Method::reuse());
     same_solution(&full, &reuse);
+    // GMRES on the non-symmetric tangent, preconditioned by an earlier LU
+    let krylov = solve(&problem, Method::Krylov { max_krylov: 20 });
+    assert_eq!(krylov.iterations, full.iterations);
+    assert!(difference(&krylov.u, &full.u) <= 1e-12);
+    assert!(krylov.factorizations < full.factorizations);
 }
 
 /// A contraction threshold that no step meets: no factor is ever kept, so every iteration
@@ -143,4 +149,23 @@ fn a_factor_that_stops_contracting_is_replaced() {
     // than one factorisation, fewer than the iterations
     let reuse = solve(&problem, Method::reuse());
     assert!(reuse.factorizations > 1 && reuse.factorizations < reuse.iterations);
+}
+
+/// Newton–Krylov: the steps are full Newton's to GMRES's 1e-10, so the iterations are the same
+/// and the states agree to 1e-12 of max|u|; GMRES preconditioned by an earlier factor replaces
+/// some factorisations (20 GMRES iterations allowed).
+#[test]
+fn newton_krylov_takes_full_newtons_steps_with_fewer_factorisations() {
+    let (_, problem) = scale::build::<f64>(&Params::issue9(), 30).unwrap();
+    let full = solve(&problem, Method::Full);
+    let krylov = solve(&problem, Method::Krylov { max_krylov: 20 });
+    assert_eq!(krylov.iterations, full.iterations);
+    assert!(relative_residual(&krylov) <= 1e-9);
+    let d = difference(&krylov.u, &full.u);
+    assert!(d <= 1e-12, "states differ by {d:e} of max|u|");
+    assert!(krylov.factorizations < full.factorizations);
+    // no GMRES iterations allowed: every iteration factors, as full Newton
+    let none = solve(&problem, Method::Krylov { max_krylov: 0 });
+    assert_eq!(none.factorizations, full.factorizations);
+    assert_eq!(none.iterations, full.iterations);
 }

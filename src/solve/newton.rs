@@ -11,6 +11,10 @@
 //!   shape, whatever its size — and μ is cut tenfold after every accepted step and dropped to zero,
 //!   so the converged state is the undamped equilibrium and the last iterations are plain Newton
 //!   (quadratic convergence). This is a Levenberg–Marquardt trust region whose metric is G.
+//!
+//! Every iteration factors its matrix by default ([`Method::Full`]); [`Method::ReuseFactor`]
+//! (modified Newton) and [`Method::Krylov`] (GMRES preconditioned by an earlier factor) make
+//! fewer factorisations, [`NewtonReport::factorizations`] says how many.
 use super::linear::{Factored, Inertia, LinearError, LinearSolver};
 use super::{dot, norm, Equilibrium, Evaluation, SolveError};
 use crate::scalar::Float;
@@ -41,6 +45,18 @@ impl NewtonOptions {
 }
 
 /// How Newton spends its factorisations (issue 19, item 4).
+///
+/// [`Method::Full`] is the default everywhere: neither variant reached the tolerance sooner on
+/// the issue-9 membrane from its unstressed start (`examples/newton_reuse`: full Newton, the
+/// two variants alternately in one process, medians of three, 2 cores under load 4.5–5.5).
+/// Most of its iterations are the damped start's (μ cut tenfold per step from 10⁻³, so the
+/// first 7–9 steps are damped), which contract by 0.6–0.9 and change the tangent too much for
+/// an older factor: [`Method::ReuseFactor`] at 0.1 saves 1–2 of 9–16 factorisations for 1–3
+/// more iterations (time to solution 0.97–1.11× full Newton's at 14 k–233 k; at 1 M, one run
+/// each, 8 factorisations instead of 9 and 48.6 s instead of 50.5 s, within the noise);
+/// [`Method::Krylov`] with 20 GMRES iterations saves 4–11 of them, but its GMRES iterations
+/// (one checked solve by the kept factor each, and failed GMRES runs before a refactorisation)
+/// cost more than the factorisations they replace: 1.8–3.0× slower.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub enum Method {
     /// Every iteration evaluates the tangent and factors it (quadratic convergence; one
@@ -59,23 +75,35 @@ pub enum Method {
     /// membrane metric), whose factor is then kept in turn. Convergence is judged by the same
     /// test on a full evaluation, so the tolerance is the same as full Newton's (a residual
     /// that meets the test on the floors of the last full evaluation is confirmed on a fresh
-    /// one, which the report carries). [`NewtonReport::factorizations`] counts the
-    /// factorisations.
+    /// one, which the report carries). A fresh factor is kept only if its own step contracted
+    /// by `contraction` (the damped start's short trust-region steps, which contract by
+    /// 0.8–0.9, keep none: a kept factor would only repeat them). [`NewtonReport::factorizations`]
+    /// counts the factorisations.
     ReuseFactor {
         /// The largest |R_{k+1}|/|R_k| at which the kept factor is kept (in (0, 1)): smaller
         /// refactors sooner, larger reuses longer at slower linear convergence.
         contraction: f64,
+    },
+    /// Newton–Krylov: every iteration evaluates the tangent and its (damped) matrix A as full
+    /// Newton does, but solves A Δu = −R by GMRES preconditioned on the right by the factor of
+    /// an earlier iteration's matrix (each of its solves checked as any other), to a relative
+    /// residual |AΔu + R|₂ ≤ 10⁻¹⁰|R|₂ (10⁻⁵ in f32): the steps are full Newton's to that
+    /// accuracy, line search and damping included, so the iterations are too. Where GMRES does
+    /// not get there in `max_krylov` iterations (or a solve fails its check), A is factored and
+    /// solved directly, and its factor is kept for the next iterations.
+    Krylov {
+        /// GMRES iterations allowed before refactoring (each costs one solve by the kept
+        /// factor and one product with A).
+        max_krylov: usize,
     },
 }
 
 impl Method {
     /// The contraction threshold of [`Method::reuse`], 0.1: on the issue-9 membrane from the
     /// unstressed start (`examples/newton_reuse`, 2 cores under load 4.4–5.8) 0.1, 0.25 and 0.5
-    /// saved the same one or two factorisations of 9–16 at 14 k–233 k unknowns (the damped
-    /// start's steps contract by 0.8–0.9 and keep no factor); 0.1 took the fewest iterations
-    /// (13 at 58 k against 13 and 17, 18 at 233 k against 21 and 21) and the least time, though
-    /// within the noise of full Newton's. A smaller threshold refactors sooner, a larger one
-    /// iterates longer at a slower linear rate.
+    /// saved the same one or two factorisations of 9–16 at 14 k–233 k unknowns; 0.1 took the
+    /// fewest iterations (13 at 58 k against 13 and 17; 18 at 233 k against 21 and 21). A
+    /// smaller threshold refactors sooner, a larger one iterates longer at a slower linear rate.
     pub const REUSE_CONTRACTION: f64 = 0.1;
 
     /// [`Method::ReuseFactor`] at [`Method::REUSE_CONTRACTION`].
@@ -85,11 +113,12 @@ impl Method {
         }
     }
 
-    /// Lower-case name, as in the CSVs (`newton`, `reuse-factor`).
+    /// Lower-case name (`newton`, `reuse-factor`, `newton-krylov`).
     pub fn name(self) -> &'static str {
         match self {
             Method::Full => "newton",
             Method::ReuseFactor { .. } => "reuse-factor",
+            Method::Krylov { .. } => "newton-krylov",
         }
     }
 }
@@ -330,6 +359,7 @@ pub fn newton<F: Float, S: Equilibrium<F>>(
         Method::ReuseFactor { contraction } => {
             newton_reuse(sys, lin, u0, lambda, opts, contraction)
         }
+        Method::Krylov { max_krylov } => newton_krylov(sys, lin, u0, lambda, opts, max_krylov),
     }
 }
 
@@ -614,6 +644,266 @@ fn newton_reuse<F: Float, S: Equilibrium<F>>(
                     e
                 }
             });
+            break;
+        }
+        match next {
+            Some(e) => ev = e,
+            None => {
+                history.push(rnorm);
+                return Err(SolveError::NotConverged {
+                    iterations: iteration + 1,
+                    lambda: lambda.as_f64(),
+                    residual_norm: rnorm,
+                    tolerance: threshold(&base, lambda, opts.tolerance),
+                    history,
+                });
+            }
+        }
+    }
+    let tol = threshold(&ev, lambda, opts.tolerance);
+    Err(SolveError::NotConverged {
+        iterations: opts.max_iterations,
+        lambda: lambda.as_f64(),
+        residual_norm: rnorm,
+        tolerance: tol,
+        history,
+    })
+}
+
+/// Right-preconditioned GMRES from x = 0 for A x = b, M⁻¹ by the factor `f`, at most `m`
+/// iterations: x with |b − A x|₂ ≤ `eta`|b|₂ (checked on the true residual) and its relative
+/// residual |b − A x|∞/|b|∞, or None if it did not get there. Errors: a solve by `f` that fails
+/// its check.
+fn gmres<F: Float>(
+    a: &SparseColMat<usize, F>,
+    f: &Factored<'_, F>,
+    b: &[F],
+    eta: f64,
+    m: usize,
+) -> Result<Option<(Vec<F>, f64)>, LinearError> {
+    let n = b.len();
+    let a = a.as_ref();
+    let product = |x: &[f64]| -> Vec<f64> {
+        let mut y = vec![0.0f64; n];
+        for (j, xj) in x.iter().enumerate() {
+            for p in a.col_ptr()[j]..a.col_ptr()[j + 1] {
+                y[a.row_idx()[p]] += a.val()[p].as_f64() * xj;
+            }
+        }
+        y
+    };
+    let dot64 = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(p, q)| p * q).sum::<f64>();
+    let b64: Vec<f64> = b.iter().map(|x| x.as_f64()).collect();
+    let beta = dot64(&b64, &b64).sqrt();
+    if beta == 0.0 || m == 0 {
+        return Ok(None);
+    }
+    let mut v: Vec<Vec<f64>> = vec![b64.iter().map(|x| x / beta).collect()];
+    // the preconditioned directions z_j = M⁻¹ v_j (x = Z y: no solve after the last iteration)
+    let mut z: Vec<Vec<f64>> = Vec::new();
+    // Hessenberg columns, Givens rotations (c, s), the rotated right-hand side
+    let mut h: Vec<Vec<f64>> = Vec::new();
+    let mut rot: Vec<(f64, f64)> = Vec::new();
+    let mut g = vec![beta];
+    for j in 0..m {
+        let mut zj: Vec<F> = v[j].iter().map(|x| F::of(*x)).collect();
+        f.solve_in_place(&mut zj)?;
+        let zj: Vec<f64> = zj.iter().map(|x| x.as_f64()).collect();
+        let mut w = product(&zj);
+        z.push(zj);
+        let mut col = Vec::with_capacity(j + 2);
+        for vi in &v {
+            let hij = dot64(&w, vi);
+            w.iter_mut().zip(vi).for_each(|(wk, vk)| *wk -= hij * vk);
+            col.push(hij);
+        }
+        let hn = dot64(&w, &w).sqrt();
+        col.push(hn);
+        for (i, &(c, s)) in rot.iter().enumerate() {
+            let (x, y) = (col[i], col[i + 1]);
+            col[i] = c * x + s * y;
+            col[i + 1] = -s * x + c * y;
+        }
+        let r = col[j].hypot(col[j + 1]);
+        let (c, s) = if r > 0.0 {
+            (col[j] / r, col[j + 1] / r)
+        } else {
+            (1.0, 0.0)
+        };
+        col[j] = r;
+        col[j + 1] = 0.0;
+        rot.push((c, s));
+        g.push(-s * g[j]);
+        g[j] *= c;
+        h.push(col);
+        let estimate = g[j + 1].abs();
+        if estimate <= eta * beta || hn == 0.0 || j + 1 == m {
+            // y from the triangle, x = Z y
+            let k = j + 1;
+            let mut y = vec![0.0f64; k];
+            for i in (0..k).rev() {
+                let mut t = g[i];
+                for l in i + 1..k {
+                    t -= h[l][i] * y[l];
+                }
+                y[i] = t / h[i][i];
+            }
+            let mut x = vec![0.0f64; n];
+            for (zl, yl) in z.iter().zip(&y) {
+                x.iter_mut().zip(zl).for_each(|(xk, zk)| *xk += yl * zk);
+            }
+            // judged on the true residual, in F's rounding of x
+            let x: Vec<F> = x.into_iter().map(F::of).collect();
+            let x64: Vec<f64> = x.iter().map(|v| v.as_f64()).collect();
+            let ax = product(&x64);
+            let r: Vec<f64> = b64.iter().zip(&ax).map(|(p, q)| p - q).collect();
+            if !r.iter().all(|v| v.is_finite()) || dot64(&r, &r).sqrt() > eta * beta {
+                return Ok(None);
+            }
+            let rmax = r.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            let bmax = b64.iter().fold(0.0f64, |s, v| s.max(v.abs()));
+            return Ok(Some((x, rmax / bmax)));
+        }
+        v.push(w.into_iter().map(|x| x / hn).collect());
+    }
+    Ok(None)
+}
+
+/// [`Method::Krylov`]: each pass of the outer loop starts from a full evaluation at `u`, tests
+/// convergence and makes one full Newton iteration (its attempts as [`newton_full`]'s), then
+/// iterates by GMRES preconditioned with that iteration's factor while GMRES converges in
+/// `max_krylov` iterations.
+fn newton_krylov<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    u0: Vec<F>,
+    lambda: F,
+    opts: &NewtonOptions,
+    max_krylov: usize,
+) -> Result<NewtonReport<F>, SolveError<S::Error>> {
+    let eta = crate::scalar::tolerance::<F>(1e-5, 1e-10);
+    let mut u = u0;
+    let mut ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+    super::error::check_finite(&ev, lambda)?;
+    let mut rnorm = norm(&ev.residual).as_f64();
+    let mut history = vec![rnorm];
+    let mut linear_residuals = Vec::new();
+    let mut factorizations = 0;
+    let mut mu = 0.0f64;
+    let mut metric_scale = None;
+    let mut last_update = f64::INFINITY;
+    let mut iteration = 0;
+    let search = |u: &[F], du: &[F], ev: &Evaluation<F>, rnorm: f64| {
+        line_search(
+            u,
+            du,
+            &ev.residual,
+            rnorm,
+            |trial| sys.evaluate(trial, lambda).ok(),
+            |e| &e.residual,
+        )
+    };
+    loop {
+        if !rnorm.is_finite() {
+            return Err(SolveError::Diverged {
+                iteration,
+                lambda: lambda.as_f64(),
+                history,
+            });
+        }
+        if converged(
+            &ev,
+            lambda,
+            opts.tolerance,
+            rnorm,
+            last_update,
+            norm(&u).as_f64(),
+        ) {
+            return Ok(NewtonReport {
+                u,
+                iterations: iteration,
+                history,
+                evaluation: ev,
+                linear_residuals,
+                factorizations,
+            });
+        }
+        if iteration == opts.max_iterations {
+            break;
+        }
+        let base = ev;
+        let mut next = None;
+        for _attempt in 0..12 {
+            let damped = damped_matrix(sys, &base, mu, &mut metric_scale)?;
+            let k = damped.as_ref().unwrap_or(&base.tangent);
+            let solved = factor_attempt(sys, lin, k, &base).and_then(|f| {
+                factorizations += 1;
+                let (du, residual) = solve_step(&f, &base.residual)?;
+                Ok((f, du, residual))
+            });
+            let (f, du) = match solved {
+                Ok((f, du, residual)) => {
+                    linear_residuals.push(residual);
+                    (f, du)
+                }
+                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
+                Err(e) => {
+                    if sys.metric().is_none() || mu > 1e6 {
+                        return Err(SolveError::Linear(e));
+                    }
+                    mu = stiffened(mu);
+                    continue;
+                }
+            };
+            let Some(step) = search(&u, &du, &base, rnorm) else {
+                if sys.metric().is_none() {
+                    break;
+                }
+                mu = stiffened(mu);
+                continue;
+            };
+            last_update = norm(&du).as_f64() * step.alpha;
+            u = step.u;
+            rnorm = step.rnorm;
+            mu = relaxed(mu);
+            iteration += 1;
+            history.push(rnorm);
+            // iterations by GMRES on the current (damped) tangent, preconditioned by f
+            let mut cur = step.at;
+            while iteration < opts.max_iterations
+                && !converged(
+                    &cur,
+                    lambda,
+                    opts.tolerance,
+                    rnorm,
+                    last_update,
+                    norm(&u).as_f64(),
+                )
+            {
+                let damped = damped_matrix(sys, &cur, mu, &mut metric_scale)?;
+                let a = damped.as_ref().unwrap_or(&cur.tangent);
+                let minus_r: Vec<F> = cur.residual.iter().map(|x| -*x).collect();
+                let Ok(Some((du, check))) = gmres(a, &f, &minus_r, eta, max_krylov) else {
+                    break;
+                };
+                linear_residuals.push(check);
+                let Some(step) = search(&u, &du, &cur, rnorm) else {
+                    // as full Newton after a failed line search: more damping, and a fresh
+                    // factor at this state
+                    if sys.metric().is_some() {
+                        mu = stiffened(mu);
+                    }
+                    break;
+                };
+                last_update = norm(&du).as_f64() * step.alpha;
+                u = step.u;
+                rnorm = step.rnorm;
+                mu = relaxed(mu);
+                iteration += 1;
+                history.push(rnorm);
+                cur = step.at;
+            }
+            next = Some(cur);
             break;
         }
         match next {
