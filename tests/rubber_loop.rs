@@ -100,3 +100,30 @@ fn the_finite_element_recovery_follows_the_stress_free_pole() {
         assert!((fe - l).abs() <= 5e-3, "t = {t} s: FE {fe}, law {l}");
     }
 }
+
+#[test]
+fn a_recovery_newton_cannot_follow_is_a_typed_error_not_an_endless_search() {
+    // at the fitted constants the FE membrane at zero pressure has almost no stiffness and
+    // Newton fails in the first recovery step: the integrator reports it, with the loop's
+    // converged steps, instead of searching for a far branch of a snap at no load (which it
+    // did without end before)
+    let p = Params::natural_rubber();
+    let off = p.schedule.unloaded();
+    match run::<f64>(&p, 35.13, 82.84 * KG_CM2_PER_MM_WATER, off + 600.0) {
+        Err(e) => {
+            let e = e.to_string();
+            assert!(
+                e.contains("converged steps") && e.contains("load factor 0"),
+                "{e}"
+            );
+        }
+        // (a Newton that follows the recovery would be as good an answer)
+        Ok(r) => {
+            let last = r.points.last().map_or(0.0, |q| q.t);
+            assert!(
+                (last - (off + 600.0)).abs() < 1e-6,
+                "stopped at t = {last} s"
+            );
+        }
+    }
+}

@@ -476,6 +476,16 @@ impl<F: Float, S: Evolution<F>> Run<'_, '_, F, S> {
                         }
                         // a NaN that no step cut cured is the input's, not a snap
                         Err(e) if super::error::is_non_finite(&e) => return Err(e),
+                        // no equilibrium at no load, or again at the time of the last snap
+                        // (its far branch does not go on either), is no snap: the solve failed
+                        // (the arc-length search for a far branch is scaled by the load and
+                        // would search on without end)
+                        Err(e)
+                            if self.last().lambda == 0.0
+                                || self.out.snaps.last().is_some_and(|s| s.t == t0) =>
+                        {
+                            return Err(e)
+                        }
                         Err(e) => {
                             // no equilibrium on the near branch just after t0: a snap
                             let before = self.out.points.len() - 1;
