@@ -168,7 +168,7 @@ impl Table {
             rows: Vec::new(),
         };
         for fields in records {
-            let row = fields.into_iter().map(|f| parse_cell(f)).collect();
+            let row = fields.into_iter().map(parse_cell).collect();
             t.push(row)?;
         }
         Ok(t)
