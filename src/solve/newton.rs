@@ -493,116 +493,38 @@ fn newton_reuse<F: Float, S: Equilibrium<F>>(
     opts: &NewtonOptions,
     contraction: f64,
 ) -> Result<NewtonReport<F>, SolveError<S::Error>> {
-    let mut u = u0;
-    let mut ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
-    super::error::check_finite(&ev, lambda)?;
-    let mut rnorm = norm(&ev.residual).as_f64();
-    let mut history = vec![rnorm];
-    let mut linear_residuals = Vec::new();
-    let mut factorizations = 0;
-    let mut mu = 0.0f64;
-    let mut metric_scale = None;
-    let mut last_update = f64::INFINITY;
-    let mut iteration = 0;
-    loop {
-        if !rnorm.is_finite() {
-            return Err(SolveError::Diverged {
-                iteration,
-                lambda: lambda.as_f64(),
-                history,
-            });
-        }
-        if converged(
-            &ev,
-            lambda,
-            opts.tolerance,
-            rnorm,
-            last_update,
-            norm(&u).as_f64(),
-        ) {
-            return Ok(NewtonReport {
-                u,
-                iterations: iteration,
-                history,
-                evaluation: ev,
-                linear_residuals,
-                factorizations,
-            });
-        }
-        if iteration == opts.max_iterations {
-            break;
-        }
-        // the full evaluation the pass's factor is made of (kept while the factor is)
-        let base = ev;
-        // the full evaluation at the state where the pass ends, None if no attempt succeeded
-        let mut next = None;
-        for _attempt in 0..12 {
-            let damped = damped_matrix(sys, &base, mu, &mut metric_scale)?;
-            let k = damped.as_ref().unwrap_or(&base.tangent);
-            let solved = factor_attempt(sys, lin, k, &base).and_then(|f| {
-                factorizations += 1;
-                let (du, residual) = solve_step(&f, &base.residual)?;
-                Ok((f, du, residual))
-            });
-            let (f, du) = match solved {
-                Ok((f, du, residual)) => {
-                    linear_residuals.push(residual);
-                    (f, du)
-                }
-                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
-                Err(e) => {
-                    if sys.metric().is_none() || mu > 1e6 {
-                        return Err(SolveError::Linear(e));
-                    }
-                    mu = stiffened(mu);
-                    continue;
-                }
-            };
-            // trial states by the residual alone: the tangent is evaluated where it is factored
-            let step = line_search(
-                &u,
-                &du,
-                &base.residual,
-                rnorm,
-                |trial| sys.residual_only(trial, lambda).ok(),
-                |r| r,
-            );
-            let Some(step) = step else {
-                if sys.metric().is_none() {
-                    break;
-                }
-                mu = stiffened(mu);
-                continue;
-            };
-            last_update = norm(&du).as_f64() * step.alpha;
-            let before = rnorm;
-            u = step.u;
-            rnorm = step.rnorm;
-            mu = relaxed(mu);
-            iteration += 1;
-            history.push(rnorm);
+    newton_with_kept_factor(
+        sys,
+        lin,
+        u0,
+        lambda,
+        opts,
+        // trial states by the residual alone: the tangent is evaluated where it is factored
+        |trial| sys.residual_only(trial, lambda).ok(),
+        |r: &Vec<F>| r,
+        |f, base, residual_only, before, st| {
             // iterations by the kept factor f; until the next full evaluation, convergence is
             // judged on the floors of the last one
-            let mut floors = Floors::of(&base, lambda);
+            let mut floors = Floors::of(base, lambda);
             let mut full: Option<Evaluation<F>> = None;
-            let mut residual_only = step.at;
-            // the factor is kept only if its own step contracted (the damped steps of the start,
-            // short trust-region steps, mostly do not: a kept factor would repeat them)
-            let mut keep = step.rnorm <= contraction * before;
-            while keep && iteration < opts.max_iterations {
-                let unorm = norm(&u).as_f64();
+            let mut residual_only = residual_only;
+            // the factor is kept only if its own step contracted (the damped steps of the
+            // start, short trust-region steps, mostly do not: a kept factor would repeat them)
+            let mut keep = st.rnorm <= contraction * before;
+            while keep && st.iteration < opts.max_iterations {
+                let unorm = norm(&st.u).as_f64();
                 match &full {
                     Some(e) => {
-                        if converged(e, lambda, opts.tolerance, rnorm, last_update, unorm) {
+                        if converged(e, lambda, opts.tolerance, st.rnorm, st.last_update, unorm) {
                             break;
                         }
                     }
                     None => {
-                        if floors.converged(opts.tolerance, rnorm, last_update, unorm) {
+                        if floors.converged(opts.tolerance, st.rnorm, st.last_update, unorm) {
                             // met on the last full evaluation's floors: judged on a fresh one
-                            let e = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
-                            rnorm = norm(&e.residual).as_f64();
-                            *history.last_mut().expect("an entry per state") = rnorm;
+                            let e = sys.evaluate(&st.u, lambda).map_err(SolveError::Model)?;
+                            st.rnorm = norm(&e.residual).as_f64();
+                            *st.history.last_mut().expect("an entry per state") = st.rnorm;
                             floors = Floors::of(&e, lambda);
                             full = Some(e);
                             continue;
@@ -613,49 +535,186 @@ fn newton_reuse<F: Float, S: Equilibrium<F>>(
                     Some(e) => &e.residual,
                     None => &residual_only,
                 };
-                let Ok((du, check)) = solve_step(&f, r) else {
+                let Ok((du, check)) = solve_step(f, r) else {
                     break;
                 };
-                linear_residuals.push(check);
-                let trial: Vec<F> = u.iter().zip(&du).map(|(a, b)| *a + *b).collect();
+                st.linear_residuals.push(check);
+                let trial: Vec<F> = st.u.iter().zip(&du).map(|(a, b)| *a + *b).collect();
                 let Ok(rt_vec) = sys.residual_only(&trial, lambda) else {
                     break;
                 };
                 let rt = norm(&rt_vec).as_f64();
                 // the line search's sufficient decrease at α = 1
-                if !(rt.is_finite() && rt < rnorm * (1.0 - 1e-4)) {
+                if !(rt.is_finite() && rt < st.rnorm * (1.0 - 1e-4)) {
                     break;
                 }
-                keep = rt <= contraction * rnorm;
-                last_update = norm(&du).as_f64();
-                u = trial;
-                rnorm = rt;
+                keep = rt <= contraction * st.rnorm;
+                st.last_update = norm(&du).as_f64();
+                st.u = trial;
+                st.rnorm = rt;
                 residual_only = rt_vec;
                 full = None;
-                iteration += 1;
-                history.push(rnorm);
+                st.iteration += 1;
+                st.history.push(st.rnorm);
             }
-            next = Some(match full {
+            Ok(match full {
                 Some(e) => e,
                 None => {
-                    let e = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
-                    rnorm = norm(&e.residual).as_f64();
-                    *history.last_mut().expect("an entry per state") = rnorm;
+                    let e = sys.evaluate(&st.u, lambda).map_err(SolveError::Model)?;
+                    st.rnorm = norm(&e.residual).as_f64();
+                    *st.history.last_mut().expect("an entry per state") = st.rnorm;
                     e
                 }
+            })
+        },
+    )
+}
+
+/// The residual of an evaluation (a line search's `residual` for full trial evaluations).
+fn residual_of<F: Float>(e: &Evaluation<F>) -> &[F] {
+    &e.residual
+}
+
+/// What a factor-keeping variant carries from iteration to iteration.
+struct Kept<F: Float> {
+    u: Vec<F>,
+    rnorm: f64,
+    history: Vec<f64>,
+    linear_residuals: Vec<f64>,
+    factorizations: usize,
+    mu: f64,
+    metric_scale: Option<f64>,
+    last_update: f64,
+    iteration: usize,
+}
+
+impl<F: Float> Kept<F> {
+    /// An accepted step of length `update` to `u`, where |R| is `rnorm`: μ relaxed, one more
+    /// iteration in the history.
+    fn accept(&mut self, u: Vec<F>, rnorm: f64, update: f64) {
+        self.last_update = update;
+        self.u = u;
+        self.rnorm = rnorm;
+        self.mu = relaxed(self.mu);
+        self.iteration += 1;
+        self.history.push(rnorm);
+    }
+}
+
+/// The outer loop of [`Method::ReuseFactor`] and [`Method::Krylov`]: each pass starts from a
+/// full evaluation at `u`, tests convergence and makes one full Newton iteration (its damped
+/// attempts as [`newton_full`]'s, its line search evaluating a trial state by `trial`, whose
+/// residual `residual` gives); then `follow` iterates with that iteration's factor from the
+/// accepted trial state (|R| was `before` the step) and returns the full evaluation where it
+/// stops, which starts the next pass.
+#[allow(clippy::too_many_arguments)]
+fn newton_with_kept_factor<F: Float, S: Equilibrium<F>, T>(
+    sys: &S,
+    lin: &mut LinearSolver,
+    u0: Vec<F>,
+    lambda: F,
+    opts: &NewtonOptions,
+    trial: impl Fn(&[F]) -> Option<T>,
+    residual: impl Fn(&T) -> &[F] + Copy,
+    mut follow: impl FnMut(
+        &Factored<'_, F>,
+        &Evaluation<F>,
+        T,
+        f64,
+        &mut Kept<F>,
+    ) -> Result<Evaluation<F>, SolveError<S::Error>>,
+) -> Result<NewtonReport<F>, SolveError<S::Error>> {
+    let mut ev = sys.evaluate(&u0, lambda).map_err(SolveError::Model)?;
+    super::error::check_finite(&ev, lambda)?;
+    let rnorm = norm(&ev.residual).as_f64();
+    let mut st = Kept {
+        u: u0,
+        rnorm,
+        history: vec![rnorm],
+        linear_residuals: Vec::new(),
+        factorizations: 0,
+        mu: 0.0,
+        metric_scale: None,
+        last_update: f64::INFINITY,
+        iteration: 0,
+    };
+    loop {
+        if !st.rnorm.is_finite() {
+            return Err(SolveError::Diverged {
+                iteration: st.iteration,
+                lambda: lambda.as_f64(),
+                history: st.history,
             });
+        }
+        if converged(
+            &ev,
+            lambda,
+            opts.tolerance,
+            st.rnorm,
+            st.last_update,
+            norm(&st.u).as_f64(),
+        ) {
+            return Ok(NewtonReport {
+                u: st.u,
+                iterations: st.iteration,
+                history: st.history,
+                evaluation: ev,
+                linear_residuals: st.linear_residuals,
+                factorizations: st.factorizations,
+            });
+        }
+        if st.iteration == opts.max_iterations {
+            break;
+        }
+        // the full evaluation the pass's factor is made of (kept while the factor is)
+        let base = ev;
+        // the full evaluation at the state where the pass ends, None if no attempt succeeded
+        let mut next = None;
+        for _attempt in 0..12 {
+            let damped = damped_matrix(sys, &base, st.mu, &mut st.metric_scale)?;
+            let k = damped.as_ref().unwrap_or(&base.tangent);
+            let solved = factor_attempt(sys, lin, k, &base).and_then(|f| {
+                st.factorizations += 1;
+                let (du, check) = solve_step(&f, &base.residual)?;
+                Ok((f, du, check))
+            });
+            let (f, du) = match solved {
+                Ok((f, du, check)) => {
+                    st.linear_residuals.push(check);
+                    (f, du)
+                }
+                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
+                Err(e) => {
+                    if sys.metric().is_none() || st.mu > 1e6 {
+                        return Err(SolveError::Linear(e));
+                    }
+                    st.mu = stiffened(st.mu);
+                    continue;
+                }
+            };
+            let step = line_search(&st.u, &du, &base.residual, st.rnorm, &trial, residual);
+            let Some(step) = step else {
+                if sys.metric().is_none() {
+                    break;
+                }
+                st.mu = stiffened(st.mu);
+                continue;
+            };
+            let before = st.rnorm;
+            st.accept(step.u, step.rnorm, norm(&du).as_f64() * step.alpha);
+            next = Some(follow(&f, &base, step.at, before, &mut st)?);
             break;
         }
         match next {
             Some(e) => ev = e,
             None => {
-                history.push(rnorm);
+                st.history.push(st.rnorm);
                 return Err(SolveError::NotConverged {
-                    iterations: iteration + 1,
+                    iterations: st.iteration + 1,
                     lambda: lambda.as_f64(),
-                    residual_norm: rnorm,
+                    residual_norm: st.rnorm,
                     tolerance: threshold(&base, lambda, opts.tolerance),
-                    history,
+                    history: st.history,
                 });
             }
         }
@@ -664,9 +723,9 @@ fn newton_reuse<F: Float, S: Equilibrium<F>>(
     Err(SolveError::NotConverged {
         iterations: opts.max_iterations,
         lambda: lambda.as_f64(),
-        residual_norm: rnorm,
+        residual_norm: st.rnorm,
         tolerance: tol,
-        history,
+        history: st.history,
     })
 }
 
@@ -782,152 +841,51 @@ fn newton_krylov<F: Float, S: Equilibrium<F>>(
     max_krylov: usize,
 ) -> Result<NewtonReport<F>, SolveError<S::Error>> {
     let eta = crate::scalar::tolerance::<F>(1e-5, 1e-10);
-    let mut u = u0;
-    let mut ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
-    super::error::check_finite(&ev, lambda)?;
-    let mut rnorm = norm(&ev.residual).as_f64();
-    let mut history = vec![rnorm];
-    let mut linear_residuals = Vec::new();
-    let mut factorizations = 0;
-    let mut mu = 0.0f64;
-    let mut metric_scale = None;
-    let mut last_update = f64::INFINITY;
-    let mut iteration = 0;
-    let search = |u: &[F], du: &[F], ev: &Evaluation<F>, rnorm: f64| {
-        line_search(
-            u,
-            du,
-            &ev.residual,
-            rnorm,
-            |trial| sys.evaluate(trial, lambda).ok(),
-            |e| &e.residual,
-        )
-    };
-    loop {
-        if !rnorm.is_finite() {
-            return Err(SolveError::Diverged {
-                iteration,
-                lambda: lambda.as_f64(),
-                history,
-            });
-        }
-        if converged(
-            &ev,
-            lambda,
-            opts.tolerance,
-            rnorm,
-            last_update,
-            norm(&u).as_f64(),
-        ) {
-            return Ok(NewtonReport {
-                u,
-                iterations: iteration,
-                history,
-                evaluation: ev,
-                linear_residuals,
-                factorizations,
-            });
-        }
-        if iteration == opts.max_iterations {
-            break;
-        }
-        let base = ev;
-        let mut next = None;
-        for _attempt in 0..12 {
-            let damped = damped_matrix(sys, &base, mu, &mut metric_scale)?;
-            let k = damped.as_ref().unwrap_or(&base.tangent);
-            let solved = factor_attempt(sys, lin, k, &base).and_then(|f| {
-                factorizations += 1;
-                let (du, residual) = solve_step(&f, &base.residual)?;
-                Ok((f, du, residual))
-            });
-            let (f, du) = match solved {
-                Ok((f, du, residual)) => {
-                    linear_residuals.push(residual);
-                    (f, du)
-                }
-                Err(e @ LinearError::NonFinite { .. }) => return Err(SolveError::Linear(e)),
-                Err(e) => {
-                    if sys.metric().is_none() || mu > 1e6 {
-                        return Err(SolveError::Linear(e));
-                    }
-                    mu = stiffened(mu);
-                    continue;
-                }
-            };
-            let Some(step) = search(&u, &du, &base, rnorm) else {
-                if sys.metric().is_none() {
-                    break;
-                }
-                mu = stiffened(mu);
-                continue;
-            };
-            last_update = norm(&du).as_f64() * step.alpha;
-            u = step.u;
-            rnorm = step.rnorm;
-            mu = relaxed(mu);
-            iteration += 1;
-            history.push(rnorm);
+    let evaluate = |trial: &[F]| sys.evaluate(trial, lambda).ok();
+    let residual = residual_of::<F>;
+    newton_with_kept_factor(
+        sys,
+        lin,
+        u0,
+        lambda,
+        opts,
+        evaluate,
+        residual,
+        |f, _base, at, _before, st| {
             // iterations by GMRES on the current (damped) tangent, preconditioned by f
-            let mut cur = step.at;
-            while iteration < opts.max_iterations
+            let mut cur = at;
+            while st.iteration < opts.max_iterations
                 && !converged(
                     &cur,
                     lambda,
                     opts.tolerance,
-                    rnorm,
-                    last_update,
-                    norm(&u).as_f64(),
+                    st.rnorm,
+                    st.last_update,
+                    norm(&st.u).as_f64(),
                 )
             {
-                let damped = damped_matrix(sys, &cur, mu, &mut metric_scale)?;
+                let damped = damped_matrix(sys, &cur, st.mu, &mut st.metric_scale)?;
                 let a = damped.as_ref().unwrap_or(&cur.tangent);
                 let minus_r: Vec<F> = cur.residual.iter().map(|x| -*x).collect();
-                let Ok(Some((du, check))) = gmres(a, &f, &minus_r, eta, max_krylov) else {
+                let Ok(Some((du, check))) = gmres(a, f, &minus_r, eta, max_krylov) else {
                     break;
                 };
-                linear_residuals.push(check);
-                let Some(step) = search(&u, &du, &cur, rnorm) else {
+                st.linear_residuals.push(check);
+                let step = line_search(&st.u, &du, &cur.residual, st.rnorm, evaluate, residual);
+                let Some(step) = step else {
                     // as full Newton after a failed line search: more damping, and a fresh
                     // factor at this state
                     if sys.metric().is_some() {
-                        mu = stiffened(mu);
+                        st.mu = stiffened(st.mu);
                     }
                     break;
                 };
-                last_update = norm(&du).as_f64() * step.alpha;
-                u = step.u;
-                rnorm = step.rnorm;
-                mu = relaxed(mu);
-                iteration += 1;
-                history.push(rnorm);
+                st.accept(step.u, step.rnorm, norm(&du).as_f64() * step.alpha);
                 cur = step.at;
             }
-            next = Some(cur);
-            break;
-        }
-        match next {
-            Some(e) => ev = e,
-            None => {
-                history.push(rnorm);
-                return Err(SolveError::NotConverged {
-                    iterations: iteration + 1,
-                    lambda: lambda.as_f64(),
-                    residual_norm: rnorm,
-                    tolerance: threshold(&base, lambda, opts.tolerance),
-                    history,
-                });
-            }
-        }
-    }
-    let tol = threshold(&ev, lambda, opts.tolerance);
-    Err(SolveError::NotConverged {
-        iterations: opts.max_iterations,
-        lambda: lambda.as_f64(),
-        residual_norm: rnorm,
-        tolerance: tol,
-        history,
-    })
+            Ok(cur)
+        },
+    )
 }
 
 /// Inertia of the tangent at an evaluation (None if it is not symmetric or L D Lᵀ breaks down).
