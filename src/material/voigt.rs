@@ -76,8 +76,13 @@ impl<F: Float, E: ConstitutiveLaw<F, 3, State = ()>> Voigt<F, E> {
         if dt == F::zero() {
             return SVector::zeros();
         }
-        let rate: SVector<T, 3> = SVector::from_fn(|k, _| (e[k] - T::from(state.strain[k])) / dt);
-        self.b.map(T::from) * rate
+        // B's entries and 1/Δt stay plain numbers: each product scales a dual number by an F
+        // (where B lifted to T would multiply duals whose derivative parts are zero)
+        let inv_dt = F::one() / dt;
+        let rate: SVector<T, 3> = SVector::from_fn(|k, _| (e[k] - state.strain[k]) * inv_dt);
+        SVector::from_fn(|i, _| {
+            rate[0] * self.b[(i, 0)] + rate[1] * self.b[(i, 1)] + rate[2] * self.b[(i, 2)]
+        })
     }
 }
 
