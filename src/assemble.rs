@@ -20,10 +20,11 @@ use crate::colouring::{adjacency, colour_blocks, Shared};
 pub use crate::discrete::AssemblyError;
 use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
-use crate::solve::{Equilibrium, Evaluation, Evolution};
-use faer::sparse::{SparseColMat, SymbolicSparseColMat};
+use crate::solve::{Equilibrium, Evaluation, Evolution, Tangent};
+use faer::sparse::SymbolicSparseColMat;
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
+use std::sync::Arc;
 
 /// Below this many elements the loop runs sequentially.
 const PARALLEL_THRESHOLD: usize = 512;
@@ -102,9 +103,9 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     model: Held<'m, Model<F, E, M, N>>,
     /// Equation numbering.
     pub dofs: DofMap,
-    /// CSC pattern of the free–free tangent (sorted rows in every column), unless the metric
-    /// holds it (one copy of the index arrays per model: see [`Self::pattern`]).
-    pattern: Option<SymbolicSparseColMat<usize>>,
+    /// CSC pattern of the free–free tangent (sorted rows in every column): one copy of the
+    /// index arrays per model, shared with the metric and every evaluation's tangent.
+    pattern: crate::solve::Pattern,
     /// Per element, N × N positions in the CSC value array, column-major in the element's local
     /// indices (entry (a, b) at `b * N + a`), [`NONE`] where a or b is constrained.
     scatter: Vec<u32>,
@@ -117,7 +118,7 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     prescribed: Vec<F>,
     /// Unit-tension metric G (see `solve::newton`), assembled once on the reference state, if
     /// the elements define one.
-    metric: Option<SparseColMat<usize, F>>,
+    metric: Option<Tangent<F>>,
     /// Rotated nodal frames: global dof pairs (a, b) whose unknowns are ũ_a = c u_a + s u_b,
     /// ũ_b = −s u_a + c u_b (so a constraint on ũ_b is a skew symmetry plane).
     rotations: Vec<(usize, usize, F, F)>,
@@ -347,7 +348,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             model: held,
             dofs,
             metric: None,
-            pattern: Some(symbolic),
+            pattern: Arc::new(symbolic),
             scatter,
             transpose,
             colors,
@@ -378,8 +379,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
                 None => return Ok(this),
             }
         }
-        let pattern = this.pattern.take().expect("set above");
-        this.metric = Some(SparseColMat::new(pattern, vals));
+        this.metric = Some(Tangent::new(this.pattern.clone(), vals));
         Ok(this)
     }
 
@@ -422,11 +422,12 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
 
     /// The CSC pattern of the tangent.
     pub fn pattern(&self) -> faer::sparse::SymbolicSparseColMatRef<'_, usize> {
-        match (&self.pattern, &self.metric) {
-            (Some(p), _) => p.as_ref(),
-            (None, Some(g)) => g.symbolic(),
-            (None, None) => unreachable!("the pattern is kept unless the metric holds it"),
-        }
+        self.pattern.as_ref().as_ref()
+    }
+
+    /// The shared CSC pattern of the tangent (what every evaluation's [`Tangent`] holds).
+    pub fn shared_pattern(&self) -> &crate::solve::Pattern {
+        &self.pattern
     }
 
     /// Number of stored non-zeros of the tangent.
@@ -676,7 +677,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Equilibrium<F>
         self.residual(u, lambda).map(|r| r.residual)
     }
 
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&Tangent<F>> {
         self.metric.as_ref()
     }
 }
@@ -1007,22 +1008,11 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         let mut vals = vec![F::zero(); self.nnz()];
         let sums = self.scatter((u, lambda, history, dt), &mut vals, None, None)?;
         let symmetric = self.values_symmetric(&vals);
-        // the Evaluation owns its tangent: one copy of the index arrays per evaluation
-        let pattern = self.pattern();
-        // SAFETY of the invariants: a copy of a checked pattern
-        let symbolic = unsafe {
-            SymbolicSparseColMat::new_unchecked(
-                pattern.nrows(),
-                pattern.ncols(),
-                pattern.col_ptr().to_vec(),
-                None,
-                pattern.row_idx().to_vec(),
-            )
-        };
         let (load, roundoff, internal_magnitude) = sums.load_and_magnitudes();
         Ok(Evaluation {
             residual: sums.residual,
-            tangent: SparseColMat::new(symbolic, vals),
+            // the values on the model's pattern, shared (no copy of the index arrays)
+            tangent: Tangent::new(self.pattern.clone(), vals),
             load,
             energy: sums.energy,
             roundoff,

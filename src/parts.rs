@@ -28,8 +28,8 @@ use crate::material::MaterialError;
 use crate::membrane::mesh::TriMesh;
 use crate::membrane::{Bar2, Bar2Error, Tri3Error};
 use crate::scalar::Float;
-use crate::solve::{Equilibrium, Evaluation, Evolution};
-use faer::sparse::{Pair, SparseColMat, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use crate::solve::{Equilibrium, Evaluation, Evolution, Pattern, Tangent};
+use faer::sparse::{SparseColMat, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use nalgebra::Vector3;
 use std::any::Any;
 use std::sync::Arc;
@@ -114,8 +114,9 @@ pub trait Part<F: Float>: Sync {
     fn n_elements(&self) -> usize;
     /// The part's equation numbering.
     fn dofs(&self) -> &DofMap;
-    /// The free–free tangent pattern, as the part's assembler analyses it (from connectivity).
-    fn pattern(&self) -> SymbolicSparseColMat<usize>;
+    /// The free–free tangent pattern, as the part's assembler analyses it (from connectivity),
+    /// shared with the part's evaluations.
+    fn pattern(&self) -> Pattern;
     /// The part's virgin history.
     fn initial_history(&self) -> PartHistory;
     /// R, K, q of the part at the end of a step.
@@ -135,7 +136,7 @@ pub trait Part<F: Float>: Sync {
         dt: F,
     ) -> Result<PartHistory, PartsError>;
     /// The part's unit-tension metric, if its elements define one.
-    fn metric(&self) -> Option<&SparseColMat<usize, F>>;
+    fn metric(&self) -> Option<&Tangent<F>>;
     /// Internal minus pressure forces at every dof (virgin history).
     fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError>;
     /// The residual and energy alone at (u, λ), virgin history, without the tangent (the
@@ -228,22 +229,8 @@ where
     fn dofs(&self) -> &DofMap {
         &self.assembler.dofs
     }
-    fn pattern(&self) -> SymbolicSparseColMat<usize> {
-        let eq = &self.assembler.dofs.equation;
-        let mut pairs = Vec::new();
-        for conn in &self.assembler.model().connectivity {
-            for &a in conn {
-                for &b in conn {
-                    if let (Some(i), Some(j)) = (eq[a], eq[b]) {
-                        pairs.push(Pair { row: i, col: j });
-                    }
-                }
-            }
-        }
-        let n = self.assembler.dofs.free.len();
-        SymbolicSparseColMat::try_new_from_indices(n, n, &pairs)
-            .expect("indices in range")
-            .0
+    fn pattern(&self) -> Pattern {
+        self.assembler.shared_pattern().clone()
     }
     fn initial_history(&self) -> PartHistory {
         Arc::new(self.assembler.initial_history())
@@ -274,7 +261,7 @@ where
             .map_err(|source| self.element_error(source))?;
         Ok(Arc::new(next))
     }
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&Tangent<F>> {
         Equilibrium::metric(&self.assembler)
     }
     fn nodal_forces(&self, u: &[F], lambda: F) -> Result<Vec<F>, PartsError> {
@@ -470,38 +457,8 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
         let loads = on_free_dofs(&self.nodal_loads)?;
         let held = on_free_dofs(&self.held_loads)?;
         // union pattern and each part's value positions in it, once
-        let patterns: Vec<SymbolicSparseColMat<usize>> =
-            self.parts.iter().map(|p| p.pattern()).collect();
-        let mut col_ptr = vec![0usize; n + 1];
-        let mut row_idx = Vec::new();
-        for j in 0..n {
-            let mut rows: Vec<usize> = patterns
-                .iter()
-                .flat_map(|s| {
-                    s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]]
-                        .iter()
-                        .copied()
-                })
-                .collect();
-            rows.sort_unstable();
-            rows.dedup();
-            row_idx.extend(rows);
-            col_ptr[j + 1] = row_idx.len();
-        }
-        let positions: Vec<Vec<usize>> = patterns
-            .iter()
-            .map(|s| {
-                let mut pos = Vec::with_capacity(s.row_idx().len());
-                for j in 0..n {
-                    let col = &row_idx[col_ptr[j]..col_ptr[j + 1]];
-                    for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
-                        pos.push(col_ptr[j] + col.binary_search(&i).expect("in the union"));
-                    }
-                }
-                pos
-            })
-            .collect();
-        let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+        let patterns: Vec<Pattern> = self.parts.iter().map(|p| p.pattern()).collect();
+        let (symbolic, positions) = union_pattern(n, &patterns);
         let virgin = self.parts.iter().map(|p| p.initial_history()).collect();
         let mut this = Parts {
             virgin,
@@ -513,25 +470,77 @@ impl<'m, F: Float> PartsBuilder<'m, F> {
             patterns,
             positions,
             metric: None,
+            metric_of_part: None,
         };
-        // the metric: the sum of the parts' metrics, on the union pattern
-        let mut any = false;
-        let mut vals = vec![F::zero(); this.symbolic.row_idx().len()];
-        for (k, p) in this.parts.iter().enumerate() {
-            if let Some(g) = p.metric() {
-                if this.same_pattern(k, g) {
-                    any = true;
-                    for (v, &q) in g.val().iter().zip(&this.positions[k]) {
-                        vals[q] += *v;
-                    }
-                }
+        // the metric: the sum of the parts' metrics, on the union pattern; one part's own where
+        // it alone has one on the union pattern (borrowed, not copied)
+        let with_metric: Vec<usize> = (0..this.parts.len())
+            .filter(|&k| {
+                this.parts[k]
+                    .metric()
+                    .is_some_and(|g| this.same_pattern(k, g))
+            })
+            .collect();
+        if let [k] = with_metric[..] {
+            if this.positions[k].is_none() {
+                this.metric_of_part = Some(k);
+                return Ok(this);
             }
         }
-        if any {
-            this.metric = Some(SparseColMat::new(this.symbolic.clone(), vals));
+        if !with_metric.is_empty() {
+            let mut vals = vec![F::zero(); this.symbolic.row_idx().len()];
+            for &k in &with_metric {
+                let g = this.parts[k].metric().expect("filtered above");
+                this.add_at(k, g.val(), &mut vals);
+            }
+            this.metric = Some(Tangent::new(this.symbolic.clone(), vals));
         }
         Ok(this)
     }
+}
+
+/// The union of the parts' patterns and each part's value positions in it. Where every part has
+/// the same pattern (one part, or parts on one mesh) that pattern is the union, shared, and no
+/// positions are made (None: position = index).
+fn union_pattern(n: usize, patterns: &[Pattern]) -> (Pattern, Vec<Option<Vec<usize>>>) {
+    let first = &patterns[0];
+    let same = |s: &Pattern| {
+        Arc::ptr_eq(s, first) || (s.col_ptr() == first.col_ptr() && s.row_idx() == first.row_idx())
+    };
+    if patterns.iter().all(same) {
+        return (first.clone(), vec![None; patterns.len()]);
+    }
+    let mut col_ptr = vec![0usize; n + 1];
+    let mut row_idx = Vec::new();
+    for j in 0..n {
+        let mut rows: Vec<usize> = patterns
+            .iter()
+            .flat_map(|s| {
+                s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]]
+                    .iter()
+                    .copied()
+            })
+            .collect();
+        rows.sort_unstable();
+        rows.dedup();
+        row_idx.extend(rows);
+        col_ptr[j + 1] = row_idx.len();
+    }
+    let positions = patterns
+        .iter()
+        .map(|s| {
+            let mut pos = Vec::with_capacity(s.row_idx().len());
+            for j in 0..n {
+                let col = &row_idx[col_ptr[j]..col_ptr[j + 1]];
+                for &i in &s.row_idx()[s.col_ptr()[j]..s.col_ptr()[j + 1]] {
+                    pos.push(col_ptr[j] + col.binary_search(&i).expect("in the union"));
+                }
+            }
+            Some(pos)
+        })
+        .collect();
+    let symbolic = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, row_idx);
+    (Arc::new(symbolic), positions)
 }
 
 /// A model of several parts: the [`Equilibrium`] and [`Evolution`] the solvers see.
@@ -543,11 +552,16 @@ pub struct Parts<'m, F: Float> {
     loads: Vec<F>,
     /// Nodal loads held at every load factor, on the free dofs.
     held: Vec<F>,
-    symbolic: SymbolicSparseColMat<usize>,
-    patterns: Vec<SymbolicSparseColMat<usize>>,
-    /// Position in the union values of each value of each part's tangent.
-    positions: Vec<Vec<usize>>,
-    metric: Option<SparseColMat<usize, F>>,
+    /// The union pattern (a part's own, shared, where it is the union).
+    symbolic: Pattern,
+    patterns: Vec<Pattern>,
+    /// Position in the union values of each value of each part's tangent (None: the part's
+    /// pattern is the union, position = index).
+    positions: Vec<Option<Vec<usize>>>,
+    /// The summed metric, unless one part's own serves ([`Self::metric_of_part`]).
+    metric: Option<Tangent<F>>,
+    /// The one part whose metric is the model's (on the union pattern), borrowed.
+    metric_of_part: Option<usize>,
     /// The virgin history of every part (for [`Equilibrium::evaluate`]).
     virgin: Vec<PartHistory>,
 }
@@ -573,11 +587,24 @@ impl<'m, F: Float> Parts<'m, F> {
         self.symbolic.row_idx().len()
     }
 
-    fn same_pattern(&self, k: usize, m: &SparseColMat<usize, F>) -> bool {
-        let s = &self.patterns[k];
-        m.symbolic().col_ptr() == s.col_ptr()
-            && m.symbolic().col_nnz().is_none()
-            && m.symbolic().row_idx() == s.row_idx()
+    fn same_pattern(&self, k: usize, m: &Tangent<F>) -> bool {
+        m.same_pattern(self.patterns[k].as_ref().as_ref())
+    }
+
+    /// Add part `k`'s tangent values into the union values `vals`.
+    fn add_at(&self, k: usize, values: &[F], vals: &mut [F]) {
+        match &self.positions[k] {
+            Some(pos) => {
+                for (v, &p) in values.iter().zip(pos) {
+                    vals[p] += *v;
+                }
+            }
+            None => {
+                for (v, x) in vals.iter_mut().zip(values) {
+                    *v += *x;
+                }
+            }
+        }
     }
 
     /// Internal minus pressure forces of all parts minus λ times the nodal loads and the held
@@ -637,16 +664,14 @@ impl<'m, F: Float> Parts<'m, F> {
         let mut load = vec![F::zero(); n];
         let mut vals = vec![F::zero(); self.nnz()];
         let (mut energy, mut roundoff, mut internal) = (F::zero(), 0.0, 0.0);
-        for (ev, pos) in evals.iter().zip(&self.positions) {
+        for (k, ev) in evals.iter().enumerate() {
             for (r, x) in residual.iter_mut().zip(&ev.residual) {
                 *r += *x;
             }
             for (q, x) in load.iter_mut().zip(&ev.load) {
                 *q += *x;
             }
-            for (v, &p) in ev.tangent.val().iter().zip(pos) {
-                vals[p] += *v;
-            }
+            self.add_at(k, ev.tangent.val(), &mut vals);
             energy += ev.energy;
             // the floors are norms of sums of magnitudes: the sum of the norms bounds them
             roundoff += ev.roundoff;
@@ -654,7 +679,7 @@ impl<'m, F: Float> Parts<'m, F> {
         }
         let mut ev = Evaluation {
             residual,
-            tangent: SparseColMat::new(self.symbolic.clone(), vals),
+            tangent: Tangent::new(self.symbolic.clone(), vals),
             load,
             energy,
             roundoff,
@@ -690,8 +715,11 @@ impl<F: Float> Equilibrium<F> for Parts<'_, F> {
         }
         Ok(residual)
     }
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
-        self.metric.as_ref()
+    fn metric(&self) -> Option<&Tangent<F>> {
+        match self.metric_of_part {
+            Some(k) => self.parts[k].metric(),
+            None => self.metric.as_ref(),
+        }
     }
 }
 

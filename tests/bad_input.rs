@@ -658,7 +658,7 @@ impl<S: Equilibrium<f64>> Equilibrium<f64> for NanAbove<'_, S> {
         }
         Ok(ev)
     }
-    fn metric(&self) -> Option<&faer::sparse::SparseColMat<usize, f64>> {
+    fn metric(&self) -> Option<&dualfem::solve::Tangent<f64>> {
         self.inner.metric()
     }
 }

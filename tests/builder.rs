@@ -683,7 +683,7 @@ fn shell_parts_are_checked_and_their_sections_follow_the_geometry() {
         );
     }
     // the two problems store their tangents on their own patterns: compare them dense
-    let dense = |k: &faer::sparse::SparseColMat<usize, f64>| {
+    let dense = |k: &dualfem::solve::Tangent<f64>| {
         let n = k.nrows();
         let mut d = vec![0.0; n * n];
         let k = k.as_ref();

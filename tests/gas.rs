@@ -1018,7 +1018,7 @@ fn a_chamber_in_the_element_loop_is_the_chamber_pass() {
     };
     close(&a.residual, &b.residual);
     close(&a.load, &b.load);
-    let dense = |k: &faer::sparse::SparseColMat<usize, f64>| {
+    let dense = |k: &dualfem::solve::Tangent<f64>| {
         let mut d = vec![0.0; k.nrows() * k.ncols()];
         for j in 0..k.ncols() {
             let k = k.as_ref();

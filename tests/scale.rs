@@ -12,8 +12,7 @@ use dualfem::model::{Element, Model, Problem, XYZ};
 use dualfem::report::vtk::{read_vtu, write_vtu, Field, TriangleMesh, VtkError};
 use dualfem::scenes::scale::{self, free_dofs, Params, ScaleError};
 use dualfem::solve::linear::{LinearError, LinearSolver, Ordering, Storage};
-use dualfem::solve::{newton, Equilibrium, NewtonOptions};
-use faer::sparse::SparseColMat;
+use dualfem::solve::{newton, AsSparse, Equilibrium, NewtonOptions};
 use nalgebra::{DMatrix, SVector};
 
 fn membrane(cells: usize) -> (Mesh<f64>, Problem<f64>) {
@@ -77,8 +76,8 @@ fn dense_reference(
     (r, k)
 }
 
-fn to_dense(k: &SparseColMat<usize, f64>) -> DMatrix<f64> {
-    let k = k.as_ref();
+fn to_dense(k: &impl AsSparse<f64>) -> DMatrix<f64> {
+    let k = k.sparse();
     let mut d = DMatrix::zeros(k.nrows(), k.ncols());
     for j in 0..k.ncols() {
         for p in k.col_ptr()[j]..k.col_ptr()[j + 1] {

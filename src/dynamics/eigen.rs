@@ -35,8 +35,8 @@ use super::ModalError;
 use crate::assemble::Assembler;
 use crate::discrete::Element;
 use crate::scalar::Float;
-use crate::solve::{asymmetry, Equilibrium};
-use faer::sparse::SparseColMat;
+use crate::solve::{asymmetry, AsSparse, Equilibrium};
+use faer::sparse::{SparseColMat, SparseColMatRef};
 use faer::{Mat, Side};
 
 /// Which solver produced a spectrum.
@@ -146,7 +146,7 @@ impl EigenOptions {
 }
 
 /// The stiffness and mass in f64 with a common pattern check.
-fn to_f64<F: Float>(a: &SparseColMat<usize, F>) -> SparseColMat<usize, f64> {
+fn to_f64<F: Float>(a: SparseColMatRef<'_, usize, F>) -> SparseColMat<usize, f64> {
     let vals: Vec<f64> = a.val().iter().map(|v| v.as_f64()).collect();
     SparseColMat::new(a.symbolic().to_owned().expect("alloc"), vals)
 }
@@ -170,11 +170,12 @@ struct Stiffness {
 /// The checked inputs of a modal solve in f64: K (symmetrised if asked) with its acting rank-one
 /// terms, M, and the asymmetry of K as given.
 fn prepare<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     terms: &[RankOne],
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<(Stiffness, SparseColMat<usize, f64>, f64), ModalError> {
+    let k = k.sparse();
     let n = k.nrows();
     check_count(opts.count, n)?;
     let terms = check_terms(terms, n)?;
@@ -185,7 +186,7 @@ fn prepare<F: Float>(
     } else {
         k64
     };
-    Ok((Stiffness { sparse, terms }, to_f64(m), asym))
+    Ok((Stiffness { sparse, terms }, to_f64(m.as_ref()), asym))
 }
 
 impl Stiffness {
@@ -394,7 +395,7 @@ fn select(mut modes: Vec<Mode>, count: usize) -> Vec<Mode> {
 
 /// All-or-lowest modes by a dense eigen-decomposition (see the module doc).
 pub fn dense_modes<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
@@ -403,12 +404,12 @@ pub fn dense_modes<F: Float>(
 
 /// [`dense_modes`] of K + Σ c g gᵀ (the rank-one terms added to the dense K).
 pub fn dense_modes_with<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     terms: &[RankOne],
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
-    let n = k.nrows();
+    let n = k.sparse().nrows();
     let (kk, m64, asym) = prepare(k, terms, m, opts)?;
     let terms = &kk.terms;
     let scale = diag_ratio(&kk, &m64);
@@ -506,7 +507,7 @@ pub fn dense_modes_with<F: Float>(
 
 /// The `count` modes nearest the shift by shift-invert Arnoldi (see the module doc).
 pub fn shift_invert_modes<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
@@ -546,12 +547,12 @@ fn shifted(
 /// (K − σM + G C Gᵀ)⁻¹ M by the Woodbury identity, A⁻¹b − Z (C⁻¹ + GᵀZ)⁻¹ Gᵀ A⁻¹b with
 /// A = K − σM factored once and Z = A⁻¹G solved once (C⁻¹ + GᵀZ is as small as the terms).
 pub fn shift_invert_modes_with<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     terms: &[RankOne],
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
-    let n = k.nrows();
+    let n = k.sparse().nrows();
     let (kk, m64, asym) = prepare(k, terms, m, opts)?;
     let terms = &kk.terms;
     let symmetric = opts.symmetrize || asym <= 1e-12;
@@ -780,7 +781,7 @@ pub fn shift_invert_modes_with<F: Float>(
 
 /// Dense up to `opts.dense_limit` unknowns, shift-invert Arnoldi above.
 pub fn modes<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
@@ -790,12 +791,12 @@ pub fn modes<F: Float>(
 /// [`modes`] of K + Σ c g gᵀ: dense up to `opts.dense_limit` unknowns ([`dense_modes_with`]),
 /// shift-invert Arnoldi with the Woodbury solve above ([`shift_invert_modes_with`]).
 pub fn modes_with<F: Float>(
-    k: &SparseColMat<usize, F>,
+    k: &(impl AsSparse<F> + ?Sized),
     terms: &[RankOne],
     m: &SparseColMat<usize, F>,
     opts: &EigenOptions,
 ) -> Result<Spectrum, ModalError> {
-    if k.nrows() <= opts.dense_limit {
+    if k.sparse().nrows() <= opts.dense_limit {
         dense_modes_with(k, terms, m, opts)
     } else {
         shift_invert_modes_with(k, terms, m, opts)

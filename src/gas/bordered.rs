@@ -208,7 +208,7 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
         let tangent = if extra.is_empty() {
             // the test of Evaluation::is_symmetric by the layout's transpose map, in one pass
             let _ = symmetric.set(symmetric_values(&vals, &layout.transpose, layout.parallel));
-            SparseColMat::new(layout.symbolic.clone(), vals)
+            crate::solve::Tangent::new(layout.symbolic.clone(), vals)
         } else {
             debug_assert!(layout.incomplete);
             let sym = layout.symbolic.as_ref();
@@ -217,7 +217,9 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
                     extra.push(Triplet::new(sym.row_idx()[p], j, vals[p]));
                 }
             }
-            SparseColMat::try_new_from_triplets(size, size, &extra).expect("indices in range")
+            SparseColMat::try_new_from_triplets(size, size, &extra)
+                .expect("indices in range")
+                .into()
         };
         Ok(Evaluation {
             residual,
@@ -231,7 +233,7 @@ impl<F: Float> Equilibrium<F> for Sealed<F> {
         })
     }
 
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&crate::solve::Tangent<F>> {
         self.metric.as_ref()
     }
 }

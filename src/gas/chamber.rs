@@ -179,7 +179,7 @@ pub(super) struct Resolved<F: Float> {
 pub struct Sealed<F: Float> {
     pub(super) problem: Problem<F>,
     pub(super) chambers: Vec<Resolved<F>>,
-    pub(super) metric: Option<SparseColMat<usize, F>>,
+    pub(super) metric: Option<crate::solve::Tangent<F>>,
     /// Where the bordered tangent's entries go, for the structure's pattern last seen.
     pub(super) layout: LayoutCache,
     /// Whether the one chamber's load and load stiffness are the structure's element loop's
@@ -302,7 +302,9 @@ impl<F: Float> Sealed<F> {
                     t.push(Triplet::new(i, j, v));
                 }
             }
-            SparseColMat::try_new_from_triplets(n + m, n + m, &t).expect("indices in range")
+            SparseColMat::try_new_from_triplets(n + m, n + m, &t)
+                .expect("indices in range")
+                .into()
         });
         let carried = match resolved.as_slice() {
             [one] if one.cells.len() >= PARALLEL_CELLS => {

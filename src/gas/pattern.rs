@@ -29,7 +29,7 @@ pub(super) const NOWHERE: u32 = u32::MAX;
 pub(super) struct Layout {
     /// (unknowns, stored entries) of the structure's tangent it was made for.
     pub(super) key: (usize, usize),
-    pub(super) symbolic: SymbolicSparseColMat<usize>,
+    pub(super) symbolic: crate::solve::Pattern,
     /// Start of each column of the bordered matrix, and the structure's entries in it.
     pub(super) col_ptr: Vec<usize>,
     pub(super) structural: Vec<usize>,
@@ -205,7 +205,7 @@ impl Layout {
             key: (n, ri.len()),
             transpose: transpose_map(symbolic.as_ref(), parallel),
             parallel,
-            symbolic,
+            symbolic: std::sync::Arc::new(symbolic),
             col_ptr,
             structural,
             shift,

@@ -42,7 +42,7 @@ impl<F: Float> Sealed<F> {
     /// The structural block of a bordered tangent and its gas terms (see [`Self::vibration`]).
     fn split(
         &self,
-        tangent: &SparseColMat<usize, F>,
+        tangent: &crate::solve::Tangent<F>,
         u: &[F],
         lambda: F,
         response: Response,

@@ -537,7 +537,7 @@ impl<F: Float> Equilibrium<F> for Problem<F> {
             Inner::Many(p) => p.residual_only(u, lambda),
         }
     }
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&crate::solve::Tangent<F>> {
         match &self.inner {
             Inner::One(p) => p.metric(),
             Inner::Many(p) => Equilibrium::metric(p.as_ref()),

@@ -20,8 +20,8 @@ use crate::mesh::Mesh;
 use crate::model::{Dof, ModelBuilder, Problem};
 use crate::scalar::Float;
 use crate::scenes::{balloon, disk, SceneError};
+use crate::solve::Tangent;
 use crate::solve::{arc_length, locate_where, ArcLengthOptions, Equilibrium, NewtonOptions, Step};
-use faer::sparse::SparseColMat;
 
 /// The prestressed disk (kg, cm, s).
 #[derive(Debug, Clone)]
@@ -405,7 +405,7 @@ fn stiffness_variants<F: Float>(
     none: &Problem<F>,
     u: &[F],
     lambda: F,
-) -> Result<(SparseColMat<usize, F>, SparseColMat<usize, F>, f64), SceneError> {
+) -> Result<(Tangent<F>, Tangent<F>, f64), SceneError> {
     let k = exact.evaluate(u, lambda)?.tangent;
     let k_no = none.evaluate(u, lambda)?.tangent;
     let mut load = k.clone();

@@ -4,9 +4,8 @@
 use super::linear::LinearSolver;
 use super::newton::{converged, inertia, threshold, NewtonOptions};
 use super::path::{Path, PathError, Step};
-use super::{norm, Equilibrium, Evaluation, SolveError};
+use super::{norm, Equilibrium, Evaluation, SolveError, Tangent};
 use crate::scalar::Float;
-use faer::sparse::{SparseColMat, SymbolicSparseColMat};
 
 /// The problem without its damping metric: [`super::newton()`] then runs plain Newton (a singular
 /// tangent is an error instead of a damped step).
@@ -48,7 +47,7 @@ impl<F: Float, S: Equilibrium<F>> Equilibrium<F> for FdJacobian<'_, S> {
             f64::EPSILON
         };
         let k = ev.tangent.as_ref();
-        let (cp, ri) = (k.col_ptr().to_vec(), k.row_idx().to_vec());
+        let (cp, ri) = (k.col_ptr(), k.row_idx());
         let mut vals = vec![F::zero(); ri.len()];
         let mut trial = u.to_vec();
         for j in 0..u.len() {
@@ -64,17 +63,13 @@ impl<F: Float, S: Equilibrium<F>> Equilibrium<F> for FdJacobian<'_, S> {
                 vals[p] = (plus[ri[p]] - minus[ri[p]]) / two_h;
             }
         }
-        let nrows = k.nrows();
-        let ncols = k.ncols();
-        // SAFETY of the invariants: a copy of the assembled (checked) pattern
-        let symbolic = unsafe { SymbolicSparseColMat::new_unchecked(nrows, ncols, cp, None, ri) };
         Ok(Evaluation {
-            tangent: SparseColMat::new(symbolic, vals),
+            tangent: Tangent::new(ev.tangent.pattern().clone(), vals),
             symmetric: std::cell::OnceCell::new(),
             ..ev
         })
     }
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&Tangent<F>> {
         self.inner.metric()
     }
 }

@@ -6,6 +6,7 @@ pub mod linear;
 pub mod newton;
 pub mod path;
 pub(crate) mod symmetry;
+pub mod tangent;
 pub mod time;
 
 pub use control::{combination_control_from, displacement_control, FdJacobian, Undamped};
@@ -16,20 +17,21 @@ pub use path::{
     arc_length, arc_length_from, load_control, load_control_from, load_reversal, locate_where,
     ArcLengthOptions, CriticalKind, CriticalPoint, Path, PathError, Step,
 };
+pub use tangent::{AsSparse, Pattern, Tangent};
 pub use time::{
     integrate, Evolution, IntegrateError, LoadHistory, Scheme, Snap, StepProblem, TimeError,
     TimeHistory, TimeInputError, TimeOptions, TimePoint,
 };
 
 use crate::scalar::Float;
-use faer::sparse::SparseColMat;
 
 /// R(u, λ), its tangent and the path load at one state.
 pub struct Evaluation<F: Float> {
     /// Out-of-balance force R = f_int(u) − λ f_ext(u) at the free dofs.
     pub residual: Vec<F>,
-    /// Tangent K = ∂R/∂u (free–free), non-symmetric where the physics is.
-    pub tangent: SparseColMat<usize, F>,
+    /// Tangent K = ∂R/∂u (free–free), non-symmetric where the physics is, on the pattern the
+    /// problem shares with all its evaluations.
+    pub tangent: Tangent<F>,
     /// q = −∂R/∂λ: the load pattern (follower pressure, prescribed-displacement forces).
     pub load: Vec<F>,
     /// Stored strain energy.
@@ -81,7 +83,7 @@ pub trait Equilibrium<F: Float> {
     }
     /// A constant positive semi-definite metric for damping singular starts (the membrane's
     /// unit-tension geometric stiffness); `None` if the problem has none.
-    fn metric(&self) -> Option<&SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&Tangent<F>> {
         None
     }
 }
@@ -95,8 +97,8 @@ pub(crate) fn dot<F: Float>(a: &[F], b: &[F]) -> F {
 }
 
 /// Relative asymmetry max|K − Kᵀ| / max|K| of a square sparse matrix with symmetric pattern.
-pub fn asymmetry<F: Float>(k: &SparseColMat<usize, F>) -> f64 {
-    let k = k.as_ref();
+pub fn asymmetry<F: Float>(k: &(impl AsSparse<F> + ?Sized)) -> f64 {
+    let k = k.sparse();
     let (cp, ri, vals) = (k.col_ptr(), k.row_idx(), k.val());
     let mut kmax = 0.0f64;
     let mut dmax = 0.0f64;
@@ -121,7 +123,7 @@ pub fn asymmetry<F: Float>(k: &SparseColMat<usize, F>) -> f64 {
 }
 
 /// Whether a tangent is symmetric to round-off in precision F.
-pub(crate) fn is_symmetric<F: Float>(k: &SparseColMat<usize, F>) -> bool {
+pub(crate) fn is_symmetric<F: Float>(k: &(impl AsSparse<F> + ?Sized)) -> bool {
     let tol = crate::scalar::tolerance::<F>(1e-5, 1e-10);
     asymmetry(k) <= tol
 }

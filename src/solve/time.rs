@@ -76,7 +76,7 @@ impl<F: Float, S: Evolution<F>> Equilibrium<F> for StepProblem<'_, F, S> {
     fn evaluate(&self, u: &[F], lambda: F) -> Result<Evaluation<F>, S::Error> {
         self.system.evaluate_step(u, lambda, self.history, self.dt)
     }
-    fn metric(&self) -> Option<&faer::sparse::SparseColMat<usize, F>> {
+    fn metric(&self) -> Option<&super::Tangent<F>> {
         self.system.metric()
     }
 }

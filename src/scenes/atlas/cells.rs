@@ -561,7 +561,7 @@ struct Spectrum {
     lowest_over_highest: f64,
 }
 
-fn unloaded_spectrum(k: &faer::sparse::SparseColMat<usize, f64>) -> Spectrum {
+fn unloaded_spectrum(k: &crate::solve::Tangent<f64>) -> Spectrum {
     let d = k.to_dense();
     let n = d.nrows();
     let m = nalgebra::DMatrix::<f64>::from_fn(n, n, |i, j| 0.5 * (d[(i, j)] + d[(j, i)]));

@@ -2,13 +2,13 @@
 //! [`super::Method::Krylov`], Newton–Krylov with an earlier factor as the preconditioner) on one
 //! outer loop; full Newton, their shared steps and the measurements are in [`super`].
 use super::super::linear::{Factored, LinearError, LinearSolver};
+use super::super::Tangent;
 use super::super::{norm, Equilibrium, Evaluation, SolveError};
 use super::{
     converged, damped_matrix, factor_attempt, line_search, relaxed, solve_step, stiffened,
     threshold, Floors, NewtonOptions, NewtonReport,
 };
 use crate::scalar::Float;
-use faer::sparse::SparseColMat;
 
 /// [`Method::ReuseFactor`]: each pass of the outer loop starts from a full evaluation at `u`,
 /// tests convergence, makes one full Newton iteration (its attempts as [`super::newton_full`]'s) and
@@ -262,7 +262,7 @@ fn newton_with_kept_factor<F: Float, S: Equilibrium<F>, T>(
 /// residual |b − A x|∞/|b|∞, or None if it did not get there. Errors: a solve by `f` that fails
 /// its check.
 fn gmres<F: Float>(
-    a: &SparseColMat<usize, F>,
+    a: &Tangent<F>,
     f: &Factored<'_, F>,
     b: &[F],
     eta: f64,

@@ -20,7 +20,7 @@ use super::{dot, norm, Equilibrium, Evaluation, SolveError};
 use crate::scalar::Float;
 
 mod kept_factor;
-use faer::sparse::SparseColMat;
+use super::Tangent;
 
 /// Newton controls.
 #[derive(Debug, Clone, Copy)]
@@ -145,20 +145,36 @@ pub struct NewtonReport<F: Float> {
     pub factorizations: usize,
 }
 
-pub(crate) fn add_scaled<F: Float>(
-    k: &SparseColMat<usize, F>,
-    g: &SparseColMat<usize, F>,
-    mu: F,
-) -> SparseColMat<usize, F> {
-    // same pattern by construction (both assembled over the same element connectivity)
+/// K + μG on K's pattern; None if G has an entry outside it.
+pub(crate) fn add_scaled<F: Float>(k: &Tangent<F>, g: &Tangent<F>, mu: F) -> Option<Tangent<F>> {
+    // the copy is of the values alone: the pattern is shared
     let mut out = k.clone();
-    for (a, b) in out.val_mut().iter_mut().zip(g.val()) {
-        *a += *b * mu;
+    if k.same_pattern(g.symbolic()) {
+        // both assembled over the same element connectivity
+        for (a, b) in out.val_mut().iter_mut().zip(g.val()) {
+            *a += *b * mu;
+        }
+        return Some(out);
     }
-    out
+    // G's pattern within K's (a structure's metric under a bordered tangent, `crate::gas`):
+    // each of G's entries added where its row sits in K's column
+    let (ks, gs) = (k.symbolic(), g.as_ref());
+    if ks.ncols() != gs.ncols() {
+        return None;
+    }
+    let vals = out.val_mut();
+    for j in 0..gs.ncols() {
+        let start = ks.col_ptr()[j];
+        let rows = &ks.row_idx()[start..ks.col_ptr()[j + 1]];
+        for (i, v) in gs.row_idx_of_col_raw(j).iter().zip(gs.val_of_col(j)) {
+            let at = rows.binary_search(i).ok()?;
+            vals[start + at] += *v * mu;
+        }
+    }
+    Some(out)
 }
 
-fn diag_max<F: Float>(k: &SparseColMat<usize, F>) -> f64 {
+fn diag_max<F: Float>(k: &Tangent<F>) -> f64 {
     let k = k.as_ref();
     let mut m = 0.0f64;
     for j in 0..k.ncols() {
@@ -238,7 +254,7 @@ pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
     ev: &Evaluation<F>,
     mu: f64,
     metric_scale: &mut Option<f64>,
-) -> Result<Option<SparseColMat<usize, F>>, SolveError<S::Error>> {
+) -> Result<Option<Tangent<F>>, SolveError<S::Error>> {
     if mu > 0.0 {
         let g = sys
             .metric()
@@ -247,7 +263,13 @@ pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
             }))?;
         let s = *metric_scale
             .get_or_insert_with(|| diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE));
-        Ok(Some(add_scaled(&ev.tangent, g, F::of(mu * s))))
+        add_scaled(&ev.tangent, g, F::of(mu * s))
+            .map(Some)
+            .ok_or_else(|| {
+                SolveError::Linear(super::linear::LinearError::Faer(
+                    "the damping metric has entries outside the tangent's pattern".into(),
+                ))
+            })
     } else {
         Ok(None)
     }
@@ -257,7 +279,7 @@ pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
 pub(super) fn factor_attempt<'a, F: Float, S: Equilibrium<F>>(
     sys: &S,
     lin: &'a mut LinearSolver,
-    k: &'a SparseColMat<usize, F>,
+    k: &'a Tangent<F>,
     ev: &Evaluation<F>,
 ) -> Result<Factored<'a, F>, LinearError> {
     let sym = ev.is_symmetric();
@@ -502,4 +524,52 @@ pub fn inertia<F: Float>(lin: &mut LinearSolver, ev: &Evaluation<F>) -> Option<I
             negative: ev.negative_eigenvalues(i.negative),
             ..i
         })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    fn matrix(n: usize, entries: &[(usize, usize, f64)]) -> Tangent<f64> {
+        let t: Vec<_> = entries
+            .iter()
+            .map(|&(i, j, v)| Triplet::new(i, j, v))
+            .collect();
+        SparseColMat::try_new_from_triplets(n, n, &t)
+            .unwrap()
+            .into()
+    }
+
+    #[test]
+    fn a_metric_within_a_bordered_pattern_is_added_where_its_rows_are() {
+        // K bordered by a third row and column (a gas chamber), G on the structure's block alone
+        let k = matrix(
+            3,
+            &[
+                (0, 0, 4.0),
+                (1, 0, 1.0),
+                (2, 0, -1.0),
+                (0, 1, 1.0),
+                (1, 1, 3.0),
+                (2, 1, -2.0),
+                (0, 2, -1.0),
+                (1, 2, -2.0),
+                (2, 2, 0.5),
+            ],
+        );
+        let g = matrix(3, &[(0, 0, 1.0), (1, 0, -1.0), (0, 1, -1.0), (1, 1, 1.0)]);
+        let damped = add_scaled(&k, &g, 2.0).expect("G within K");
+        let mut want = k.to_dense();
+        want += g.to_dense() * faer::Scale(2.0);
+        assert_eq!(damped.to_dense(), want);
+        assert!(std::sync::Arc::ptr_eq(damped.pattern(), k.pattern()));
+        // on the same pattern: the values added in order
+        let same = Tangent::new(k.pattern().clone(), vec![1.0; 9]);
+        let d2 = add_scaled(&k, &same, 1.0).unwrap();
+        assert!(d2.val().iter().zip(k.val()).all(|(a, b)| *a == b + 1.0));
+        // an entry of G outside K's pattern: refused
+        let sparse_k = matrix(3, &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0)]);
+        assert!(add_scaled(&sparse_k, &g, 1.0).is_none());
+    }
 }

@@ -1,0 +1,164 @@
+//! The tangent of an evaluation: the values of a sparse matrix over a CSC pattern shared by
+//! reference count with the assembler that analysed it.
+//!
+//! A faer [`SparseColMat`] owns its index arrays, so an evaluation that handed out one would
+//! copy the pattern each time (at 1 M dofs 21 M row indices, 170 MB, and a memmove of as much
+//! per evaluation). A [`Tangent`] holds the values and an [`Arc`] of the pattern: the
+//! assembler, its unit-tension metric, every evaluation and every damped copy K + μG share one
+//! set of indices. Solvers read it through faer's view ([`Tangent::as_ref`]); the methods a
+//! caller used on the faer matrix (`val`, `symbolic`, `to_dense`, `nrows`) keep their names.
+use crate::scalar::Float;
+use faer::sparse::{SparseColMat, SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use faer::Mat;
+use std::sync::Arc;
+
+/// A CSC pattern shared between an assembler, its metric and its evaluations.
+pub type Pattern = Arc<SymbolicSparseColMat<usize>>;
+
+/// Values of a sparse matrix on a shared CSC pattern (see the module doc).
+#[derive(Debug, Clone)]
+pub struct Tangent<F> {
+    pattern: Pattern,
+    values: Vec<F>,
+}
+
+impl<F: Float> Tangent<F> {
+    /// The matrix with `values` on `pattern` (one value per stored entry, in CSC order).
+    ///
+    /// # Panics
+    /// If the number of values is not the pattern's number of entries.
+    pub fn new(pattern: Pattern, values: Vec<F>) -> Self {
+        assert_eq!(
+            values.len(),
+            pattern.row_idx().len(),
+            "one value per entry of the pattern"
+        );
+        Self { pattern, values }
+    }
+
+    /// faer's view of the matrix (what the sparse solvers take).
+    pub fn as_ref(&self) -> SparseColMatRef<'_, usize, F> {
+        SparseColMatRef::new(self.pattern.as_ref().as_ref(), &self.values)
+    }
+
+    /// The pattern's view.
+    pub fn symbolic(&self) -> SymbolicSparseColMatRef<'_, usize> {
+        self.pattern.as_ref().as_ref()
+    }
+
+    /// The shared pattern itself.
+    pub fn pattern(&self) -> &Pattern {
+        &self.pattern
+    }
+
+    /// Whether `other` is stored on the same pattern: the same shared arrays (one pointer
+    /// comparison), or equal ones.
+    pub fn same_pattern(&self, other: SymbolicSparseColMatRef<'_, usize>) -> bool {
+        let mine = self.symbolic();
+        std::ptr::eq(mine.row_idx(), other.row_idx())
+            && std::ptr::eq(mine.col_ptr(), other.col_ptr())
+            || (mine.nrows() == other.nrows()
+                && other.col_nnz().is_none()
+                && mine.col_ptr() == other.col_ptr()
+                && mine.row_idx() == other.row_idx())
+    }
+
+    /// The stored values, in CSC order.
+    pub fn val(&self) -> &[F] {
+        &self.values
+    }
+
+    /// The stored values, writable (the pattern stays).
+    pub fn val_mut(&mut self) -> &mut [F] {
+        &mut self.values
+    }
+
+    /// The values, giving up the pattern's share.
+    pub fn into_values(self) -> Vec<F> {
+        self.values
+    }
+
+    /// Number of rows.
+    pub fn nrows(&self) -> usize {
+        self.pattern.nrows()
+    }
+
+    /// Number of columns.
+    pub fn ncols(&self) -> usize {
+        self.pattern.ncols()
+    }
+
+    /// The dense matrix (small systems and tests).
+    pub fn to_dense(&self) -> Mat<F> {
+        self.as_ref().to_dense()
+    }
+
+    /// A faer matrix that owns a copy of the pattern.
+    pub fn to_sparse(&self) -> SparseColMat<usize, F> {
+        SparseColMat::new(self.pattern.as_ref().clone(), self.values.clone())
+    }
+}
+
+impl<F: Float> From<SparseColMat<usize, F>> for Tangent<F> {
+    /// The matrix's pattern moved behind a share (no copy).
+    fn from(m: SparseColMat<usize, F>) -> Self {
+        let (symbolic, values) = m.into_parts();
+        Self::new(Arc::new(symbolic), values)
+    }
+}
+
+/// A square CSC matrix read through faer's view: faer's own matrices, their views and
+/// [`Tangent`]s, so that the functions reading a tangent take any of them.
+pub trait AsSparse<F> {
+    /// faer's view of the matrix.
+    fn sparse(&self) -> SparseColMatRef<'_, usize, F>;
+}
+
+impl<F: Float> AsSparse<F> for Tangent<F> {
+    fn sparse(&self) -> SparseColMatRef<'_, usize, F> {
+        self.as_ref()
+    }
+}
+
+impl<F: Float> AsSparse<F> for SparseColMat<usize, F> {
+    fn sparse(&self) -> SparseColMatRef<'_, usize, F> {
+        self.as_ref()
+    }
+}
+
+impl<F: Float> AsSparse<F> for SparseColMatRef<'_, usize, F> {
+    fn sparse(&self) -> SparseColMatRef<'_, usize, F> {
+        *self
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::Triplet;
+
+    #[test]
+    fn evaluations_on_one_pattern_share_its_arrays() {
+        let m = SparseColMat::<usize, f64>::try_new_from_triplets(
+            2,
+            2,
+            &[
+                Triplet::new(0, 0, 2.0),
+                Triplet::new(1, 0, -1.0),
+                Triplet::new(0, 1, -1.0),
+                Triplet::new(1, 1, 2.0),
+            ],
+        )
+        .unwrap();
+        let dense = m.to_dense();
+        let a = Tangent::from(m);
+        let mut b = Tangent::new(a.pattern().clone(), vec![0.0; 4]);
+        b.val_mut().copy_from_slice(a.val());
+        assert!(Arc::ptr_eq(a.pattern(), b.pattern()));
+        assert!(a.same_pattern(b.symbolic()));
+        assert_eq!(b.to_dense(), dense);
+        assert_eq!(a.to_sparse().to_dense(), dense);
+        let other = SymbolicSparseColMat::new_checked(2, 2, vec![0, 1, 2], None, vec![0, 1]);
+        assert!(!a.same_pattern(other.as_ref()));
+    }
+}
