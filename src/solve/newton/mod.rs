@@ -145,33 +145,47 @@ pub struct NewtonReport<F: Float> {
     pub factorizations: usize,
 }
 
-/// K + μG on K's pattern; None if G has an entry outside it.
+/// K + μG on K's pattern (the values copied, the pattern shared); None if G has an entry
+/// outside it.
 pub(crate) fn add_scaled<F: Float>(k: &Tangent<F>, g: &Tangent<F>, mu: F) -> Option<Tangent<F>> {
-    // the copy is of the values alone: the pattern is shared
     let mut out = k.clone();
+    add_scaled_into(&mut out, g, mu).then_some(out)
+}
+
+/// K ← K + μG in place; false (K untouched) if G has an entry outside K's pattern.
+pub(crate) fn add_scaled_into<F: Float>(k: &mut Tangent<F>, g: &Tangent<F>, mu: F) -> bool {
     if k.same_pattern(g.symbolic()) {
         // both assembled over the same element connectivity
-        for (a, b) in out.val_mut().iter_mut().zip(g.val()) {
+        for (a, b) in k.val_mut().iter_mut().zip(g.val()) {
             *a += *b * mu;
         }
-        return Some(out);
+        return true;
     }
     // G's pattern within K's (a structure's metric under a bordered tangent, `crate::gas`):
     // each of G's entries added where its row sits in K's column
-    let (ks, gs) = (k.symbolic(), g.as_ref());
-    if ks.ncols() != gs.ncols() {
-        return None;
-    }
-    let vals = out.val_mut();
-    for j in 0..gs.ncols() {
-        let start = ks.col_ptr()[j];
-        let rows = &ks.row_idx()[start..ks.col_ptr()[j + 1]];
-        for (i, v) in gs.row_idx_of_col_raw(j).iter().zip(gs.val_of_col(j)) {
-            let at = rows.binary_search(i).ok()?;
-            vals[start + at] += *v * mu;
+    let gs = g.as_ref();
+    let places: Option<Vec<usize>> = {
+        let ks = k.symbolic();
+        if ks.ncols() != gs.ncols() {
+            return false;
         }
+        (0..gs.ncols())
+            .flat_map(|j| gs.row_idx_of_col_raw(j).iter().map(move |&i| (i, j)))
+            .map(|(i, j)| {
+                let start = ks.col_ptr()[j];
+                let rows = &ks.row_idx()[start..ks.col_ptr()[j + 1]];
+                rows.binary_search(&i).ok().map(|at| start + at)
+            })
+            .collect()
+    };
+    let Some(places) = places else {
+        return false;
+    };
+    let vals = k.val_mut();
+    for (&p, v) in places.iter().zip(gs.val()) {
+        vals[p] += *v * mu;
     }
-    Some(out)
+    true
 }
 
 fn diag_max<F: Float>(k: &Tangent<F>) -> f64 {
@@ -272,6 +286,36 @@ pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
             })
     } else {
         Ok(None)
+    }
+}
+
+/// The matrix of a damped attempt written over the evaluation's K: K + μ s G (s as in
+/// [`damped_matrix`]); false for μ = 0 (K untouched). Saves the copy of K's values that
+/// [`damped_matrix`] makes (170 MB at 1 M dofs, alive beside the factor); the caller restores K
+/// by evaluating again. The symmetry flag is fixed on K first (G is symmetric).
+pub(super) fn damp_in_place<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    ev: &mut Evaluation<F>,
+    mu: f64,
+    metric_scale: &mut Option<f64>,
+) -> Result<bool, SolveError<S::Error>> {
+    if mu <= 0.0 {
+        return Ok(false);
+    }
+    let g = sys
+        .metric()
+        .ok_or(SolveError::Linear(super::linear::LinearError::Singular {
+            n: sys.n(),
+        }))?;
+    let s = *metric_scale
+        .get_or_insert_with(|| diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE));
+    ev.is_symmetric();
+    if add_scaled_into(&mut ev.tangent, g, F::of(mu * s)) {
+        Ok(true)
+    } else {
+        Err(SolveError::Linear(super::linear::LinearError::Faer(
+            "the damping metric has entries outside the tangent's pattern".into(),
+        )))
     }
 }
 
@@ -442,12 +486,18 @@ fn newton_full<F: Float, S: Equilibrium<F>>(
         }
         // a step: Newton, or damped when K is singular
         let mut accepted = false;
+        // whether ev's tangent holds K + μG (damped in place) rather than K
+        let mut damped = false;
         for _attempt in 0..12 {
-            // the damped copy K + μG and the factor live only for the solve (memory)
+            if damped {
+                // K again after a failed damped attempt: evaluations are deterministic (a fixed
+                // summation order), so this is K bit for bit
+                ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
+            }
+            // K + μG over K's values, the factor only for the solve (memory)
             let solved = {
-                let damped = damped_matrix(sys, &ev, mu, &mut metric_scale)?;
-                let k = damped.as_ref().unwrap_or(&ev.tangent);
-                let factored = factor_attempt(sys, lin, k, &ev);
+                damped = damp_in_place(sys, &mut ev, mu, &mut metric_scale)?;
+                let factored = factor_attempt(sys, lin, &ev.tangent, &ev);
                 if factored.is_ok() {
                     factorizations += 1;
                 }
