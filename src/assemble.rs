@@ -20,7 +20,7 @@ use crate::colouring::{adjacency, colour_blocks, Shared};
 pub use crate::discrete::AssemblyError;
 use crate::discrete::{DofMap, Element, ElementError, Model};
 use crate::scalar::Float;
-use crate::solve::{Equilibrium, Evaluation, Evolution, Tangent};
+use crate::solve::{Equilibrium, Evaluation, Evolution, Recycler, Tangent};
 use faer::sparse::SymbolicSparseColMat;
 use nalgebra::{SMatrix, SVector};
 use rayon::prelude::*;
@@ -106,6 +106,8 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     /// CSC pattern of the free–free tangent (sorted rows in every column): one copy of the
     /// index arrays per model, shared with the metric and every evaluation's tangent.
     pattern: crate::solve::Pattern,
+    /// A spare vector of tangent values, given back by dropped evaluations.
+    recycler: Arc<Recycler<F>>,
     /// Per element, N × N positions in the CSC value array, column-major in the element's local
     /// indices (entry (a, b) at `b * N + a`), [`NONE`] where a or b is constrained.
     scatter: Vec<u32>,
@@ -349,6 +351,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             dofs,
             metric: None,
             pattern: Arc::new(symbolic),
+            recycler: Arc::default(),
             scatter,
             transpose,
             colors,
@@ -1005,14 +1008,14 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
         history: &[E::State],
         dt: F,
     ) -> Result<Evaluation<F>, ElementError> {
-        let mut vals = vec![F::zero(); self.nnz()];
+        let mut vals = self.recycler.zeros(self.nnz());
         let sums = self.scatter((u, lambda, history, dt), &mut vals, None, None)?;
         let symmetric = self.values_symmetric(&vals);
         let (load, roundoff, internal_magnitude) = sums.load_and_magnitudes();
         Ok(Evaluation {
             residual: sums.residual,
             // the values on the model's pattern, shared (no copy of the index arrays)
-            tangent: Tangent::new(self.pattern.clone(), vals),
+            tangent: Tangent::recycled(self.pattern.clone(), vals, self.recycler.clone()),
             load,
             energy: sums.energy,
             roundoff,

@@ -17,7 +17,7 @@ pub use path::{
     arc_length, arc_length_from, load_control, load_control_from, load_reversal, locate_where,
     ArcLengthOptions, CriticalKind, CriticalPoint, Path, PathError, Step,
 };
-pub use tangent::{AsSparse, Pattern, Tangent};
+pub use tangent::{AsSparse, Pattern, Recycler, Tangent};
 pub use time::{
     integrate, Evolution, IntegrateError, LoadHistory, Scheme, Snap, StepProblem, TimeError,
     TimeHistory, TimeInputError, TimeOptions, TimePoint,

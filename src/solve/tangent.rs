@@ -20,6 +20,59 @@ pub type Pattern = Arc<SymbolicSparseColMat<usize>>;
 pub struct Tangent<F> {
     pattern: Pattern,
     values: Vec<F>,
+    /// Where the values go when the tangent is dropped, if they came from a [`Recycler`].
+    recycler: Option<Arc<Recycler<F>>>,
+}
+
+/// One spare vector of tangent values, kept by an assembler between evaluations: a fresh vector
+/// of this size (170 MB at 1 M dofs) is mapped from the OS, faulted in page by page as the
+/// scatter first writes it, and unmapped again when the evaluation is dropped, which on a
+/// two-core virtual machine took as long as the rest of the evaluation. A kept vector is only
+/// cleared. It costs one more vector of values alive at the peak of a solve.
+#[derive(Debug)]
+pub struct Recycler<F> {
+    spare: std::sync::Mutex<Vec<F>>,
+}
+
+impl<F> Default for Recycler<F> {
+    fn default() -> Self {
+        Self {
+            spare: std::sync::Mutex::new(Vec::new()),
+        }
+    }
+}
+
+impl<F: Float> Recycler<F> {
+    /// `len` zeros, in the spare vector if there is one.
+    pub fn zeros(&self, len: usize) -> Vec<F> {
+        let mut v = self
+            .spare
+            .lock()
+            .map(|mut s| std::mem::take(&mut *s))
+            .unwrap_or_default();
+        v.clear();
+        v.resize(len, F::zero());
+        v
+    }
+}
+
+impl<F> Recycler<F> {
+    /// Keep `values` as the spare (the larger of it and the one kept).
+    fn keep(&self, values: Vec<F>) {
+        if let Ok(mut s) = self.spare.lock() {
+            if values.capacity() > s.capacity() {
+                *s = values;
+            }
+        }
+    }
+}
+
+impl<F> Drop for Tangent<F> {
+    fn drop(&mut self) {
+        if let Some(r) = &self.recycler {
+            r.keep(std::mem::take(&mut self.values));
+        }
+    }
 }
 
 impl<F: Float> Tangent<F> {
@@ -33,7 +86,18 @@ impl<F: Float> Tangent<F> {
             pattern.row_idx().len(),
             "one value per entry of the pattern"
         );
-        Self { pattern, values }
+        Self {
+            pattern,
+            values,
+            recycler: None,
+        }
+    }
+
+    /// [`Self::new`] with values that go back to `recycler` when the tangent is dropped.
+    pub fn recycled(pattern: Pattern, values: Vec<F>, recycler: Arc<Recycler<F>>) -> Self {
+        let mut t = Self::new(pattern, values);
+        t.recycler = Some(recycler);
+        t
     }
 
     /// faer's view of the matrix (what the sparse solvers take).
@@ -73,9 +137,21 @@ impl<F: Float> Tangent<F> {
         &mut self.values
     }
 
+    /// Give the values back to the recycler they came from (or free them), leaving no values:
+    /// for a solver done with a tangent whose evaluation it keeps (Newton's line search reads
+    /// only the residual), so that the next evaluation reuses them. The tangent must not be
+    /// read after this.
+    pub(crate) fn release_values(&mut self) {
+        let values = std::mem::take(&mut self.values);
+        if let Some(r) = &self.recycler {
+            r.keep(values);
+        }
+    }
+
     /// The values, giving up the pattern's share.
-    pub fn into_values(self) -> Vec<F> {
-        self.values
+    pub fn into_values(mut self) -> Vec<F> {
+        self.recycler = None;
+        std::mem::take(&mut self.values)
     }
 
     /// Number of rows.

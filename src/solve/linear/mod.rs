@@ -19,6 +19,7 @@
 //! ([`LinearSolver::factor_bordered`]).
 mod metis;
 mod schur;
+mod spare;
 
 use crate::scalar::Float;
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -33,6 +34,7 @@ use faer::sparse::linalg::SupernodalThreshold;
 use faer::sparse::SparseColMatRef;
 use faer::{Conj, MatMut, Par, Side};
 use metis::metis_order;
+use spare::Spare;
 
 /// Systems with at least this many equations are factored and solved in parallel.
 const PARALLEL_MIN: usize = 20_000;
@@ -209,6 +211,8 @@ pub struct LinearSolver {
     lu: Option<(Key, SymbolicLu<usize>)>,
     /// The structure's block of a bordered pattern, with its own symbolic L D Lᵀ.
     block: Option<schur::Block>,
+    /// The last factor's values and faer's workspace, kept for the next factorisation.
+    spare: Spare,
 }
 
 /// (equations, stored entries) of a pattern: what tells a solver that the pattern changed.
@@ -411,8 +415,8 @@ impl LinearSolver {
         &mut self,
         k: SparseColMatRef<'_, usize, F>,
     ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
-        let sym = self.symbolic_ldlt(k)?;
-        numeric_ldlt(sym, k)
+        let sym = analyse_ldlt(&mut self.ldlt, self.ordering, self.storage, k)?;
+        numeric_ldlt(sym, k, &self.spare)
     }
 }
 
@@ -475,11 +479,13 @@ fn analyse_ldlt<'s, F: Float>(
 }
 
 /// The numeric L D Lᵀ of `k` on its symbolic factor, with the inertia; None at a zero pivot.
+/// The values and faer's workspace come from `spare` where it keeps them.
 fn numeric_ldlt<F: Float>(
     sym: &SymbolicCholesky<usize>,
     k: SparseColMatRef<'_, usize, F>,
+    spare: &Spare,
 ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
-    numeric_ldlt_with(sym, k, parallelism(k.nrows()))
+    numeric_ldlt_with(sym, k, parallelism(k.nrows()), spare)
 }
 
 /// [`numeric_ldlt`] with the parallelism `par`.
@@ -487,27 +493,25 @@ fn numeric_ldlt_with<F: Float>(
     sym: &SymbolicCholesky<usize>,
     k: SparseColMatRef<'_, usize, F>,
     par: Par,
+    spare: &Spare,
 ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
     let n = k.nrows();
-    let mut values = Vec::new();
-    values.try_reserve_exact(sym.len_val()).map_err(|_| {
-        LinearError::Faer(format!("no memory for {} factor entries", sym.len_val()))
-    })?;
-    values.resize(sym.len_val(), F::zero());
+    let mut values = spare.values::<F>(sym.len_val())?;
     let req = sym.factorize_numeric_ldlt_scratch::<F>(par, Default::default());
-    let mut buf = MemBuffer::try_new(req)
-        .map_err(|_| LinearError::Faer("no memory for the factorisation workspace".into()))?;
-    let res = sym.factorize_numeric_ldlt(
-        &mut values,
-        k,
-        Side::Upper,
-        LdltRegularization::default(),
-        par,
-        MemStack::new(&mut buf),
-        Default::default(),
-    );
-    drop(buf);
-    if res.is_err() {
+    let res = spare.with_scratch(req, |stack| {
+        sym.factorize_numeric_ldlt(
+            &mut values,
+            k,
+            Side::Upper,
+            LdltRegularization::default(),
+            par,
+            stack,
+            Default::default(),
+        )
+        .is_err()
+    })?;
+    if res {
+        spare.keep_values(values);
         return Ok(None);
     }
     let d: Vec<f64> = match sym.raw() {
@@ -534,16 +538,27 @@ fn numeric_ldlt_with<F: Float>(
     };
     let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     if !dmax.is_finite() {
+        spare.keep_values(values);
         return Ok(None);
     }
     let eps = crate::scalar::tolerance::<F>(1e-6, 1e-13) * dmax;
     let zero = d.iter().filter(|x| x.abs() <= eps).count();
     if zero > 0 {
         // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
+        spare.keep_values(values);
         return Ok(None);
     }
     let negative = d.iter().filter(|x| **x < 0.0).count();
     Ok(Some((values, Inertia { negative, zero })))
+}
+
+impl<F: Float> Drop for Factored<'_, F> {
+    /// An L D Lᵀ's values go back to the solver for its next factorisation.
+    fn drop(&mut self) {
+        if let Factor::Ldlt(values) = &mut self.factor {
+            self.solver.spare.keep_values(std::mem::take(values));
+        }
+    }
 }
 
 impl<F: Float> Factored<'_, F> {
@@ -605,7 +620,9 @@ impl<F: Float> Factored<'_, F> {
         // K fails again and is reported, as before
         if let (Factor::Ldlt(_), true) = (&self.factor, regular) {
             let sym = &self.solver.ldlt.as_ref().expect("factored").1;
-            if let Ok(Some((values, _))) = numeric_ldlt_with(sym, self.matrix, Par::Seq) {
+            if let Ok(Some((values, _))) =
+                numeric_ldlt_with(sym, self.matrix, Par::Seq, &self.solver.spare)
+            {
                 b.copy_from_slice(&rhs);
                 let req = sym.solve_in_place_scratch::<F>(1, Par::Seq);
                 let mut buf = MemBuffer::new(req);
@@ -734,12 +751,14 @@ mod tests {
             }
             f
         }
+        drop(f);
         let f = corrupt(lin.factor(k.as_ref(), true).unwrap());
         let x = f.solve(&b).unwrap();
         let check = f.last_check().unwrap();
         assert!(check.refactored_sequentially, "{check:?}");
         assert!(check.residual < 1e-14, "{check:?}");
         assert!(f.relative_residual(&b, &x) < 1e-14);
+        drop(f);
         let f = corrupt(lin.factor_symmetric(k.as_ref()).unwrap());
         let x = f.solve(&b).unwrap();
         assert!(f.last_check().unwrap().refactored_sequentially);

@@ -119,13 +119,14 @@ impl LinearSolver {
             self.block = Block::new(k, m);
         }
         let (ordering, storage) = (self.ordering, self.storage);
+        let spare = &self.spare;
         let Some(block) = self.block.as_mut() else {
             return Ok(None);
         };
         let (a_vals, b, c) = split(k, n);
         let a = SparseColMatRef::new(block.pattern.as_ref(), &a_vals);
         let sym = super::analyse_ldlt(&mut block.ldlt, ordering, storage, a)?;
-        let Some((a_factor, a_inertia)) = numeric_ldlt(sym, a)? else {
+        let Some((a_factor, a_inertia)) = numeric_ldlt(sym, a, spare)? else {
             return Ok(None);
         };
         // W = A⁻¹B, all m columns in one solve

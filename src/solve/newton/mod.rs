@@ -486,23 +486,30 @@ fn newton_full<F: Float, S: Equilibrium<F>>(
         }
         // a step: Newton, or damped when K is singular
         let mut accepted = false;
-        // whether ev's tangent holds K + μG (damped in place) rather than K
-        let mut damped = false;
+        // whether ev's tangent no longer holds K: damped in place (K + μG), or its values given
+        // back for the line search's evaluations once the step was solved
+        let mut spent = false;
         for _attempt in 0..12 {
-            if damped {
-                // K again after a failed damped attempt: evaluations are deterministic (a fixed
+            if spent {
+                // K again after a failed attempt: evaluations are deterministic (a fixed
                 // summation order), so this is K bit for bit
                 ev = sys.evaluate(&u, lambda).map_err(SolveError::Model)?;
             }
             // K + μG over K's values, the factor only for the solve (memory)
             let solved = {
-                damped = damp_in_place(sys, &mut ev, mu, &mut metric_scale)?;
+                spent = damp_in_place(sys, &mut ev, mu, &mut metric_scale)?;
                 let factored = factor_attempt(sys, lin, &ev.tangent, &ev);
                 if factored.is_ok() {
                     factorizations += 1;
                 }
                 factored.and_then(|f| solve_step(&f, &ev.residual))
             };
+            if solved.is_ok() {
+                // the line search reads ev's residual alone: its K's values go to the trial
+                // evaluations (one vector of values alive beside the next factor, not two)
+                ev.tangent.release_values();
+                spent = true;
+            }
             let du = match solved {
                 Ok((du, residual)) => {
                     linear_residuals.push(residual);
