@@ -168,18 +168,18 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
         ],
     ));
     let ordering_series = |y: &str| -> Vec<Series> {
+        // the orderings with rows (none yet while `--example scale` writes a size at a time)
         [Ordering::Amd, Ordering::Metis, Ordering::Natural]
             .iter()
-            .map(|o| {
+            .filter_map(|o| {
                 let name = o.name();
-                Series::new(
-                    name,
-                    t.points("dofs", y, |r| {
-                        method("factor_only")(r) && t.text(r, "ordering") == Some(name)
-                    }),
-                    Style::LineMarkers,
-                )
-                .of_groups(["factor_only", name])
+                let points = t.points("dofs", y, |r| {
+                    method("factor_only")(r) && t.text(r, "ordering") == Some(name)
+                });
+                (!points.is_empty()).then(|| {
+                    Series::new(name, points, Style::LineMarkers)
+                        .of_groups(["factor_only", name])
+                })
             })
             .collect()
     };
