@@ -177,8 +177,7 @@ pub fn scale_charts(t: &Table) -> Vec<Chart> {
                     method("factor_only")(r) && t.text(r, "ordering") == Some(name)
                 });
                 (!points.is_empty()).then(|| {
-                    Series::new(name, points, Style::LineMarkers)
-                        .of_groups(["factor_only", name])
+                    Series::new(name, points, Style::LineMarkers).of_groups(["factor_only", name])
                 })
             })
             .collect()

@@ -261,46 +261,16 @@ pub(crate) fn threshold<F: Float>(ev: &Evaluation<F>, lambda: F, tolerance: f64)
     (10.0 * ev.roundoff).clamp(tol, 1e3 * tol)
 }
 
-/// The matrix of a damped attempt, K + μ s G (s = max diag K / max diag G, fixed on first
-/// use); None for μ = 0 (K itself).
-pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
-    sys: &S,
+/// The metric G of a damped attempt and the factor μ s by which it is added to K (s = max diag
+/// K / max diag G, fixed on first use); None for μ = 0 (K itself).
+fn damping<'s, F: Float, S: Equilibrium<F>>(
+    sys: &'s S,
     ev: &Evaluation<F>,
     mu: f64,
     metric_scale: &mut Option<f64>,
-) -> Result<Option<Tangent<F>>, SolveError<S::Error>> {
-    if mu > 0.0 {
-        let g = sys
-            .metric()
-            .ok_or(SolveError::Linear(super::linear::LinearError::Singular {
-                n: sys.n(),
-            }))?;
-        let s = *metric_scale
-            .get_or_insert_with(|| diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE));
-        add_scaled(&ev.tangent, g, F::of(mu * s))
-            .map(Some)
-            .ok_or_else(|| {
-                SolveError::Linear(super::linear::LinearError::Faer(
-                    "the damping metric has entries outside the tangent's pattern".into(),
-                ))
-            })
-    } else {
-        Ok(None)
-    }
-}
-
-/// The matrix of a damped attempt written over the evaluation's K: K + μ s G (s as in
-/// [`damped_matrix`]); false for μ = 0 (K untouched). Saves the copy of K's values that
-/// [`damped_matrix`] makes (170 MB at 1 M dofs, alive beside the factor); the caller restores K
-/// by evaluating again. The symmetry flag is fixed on K first (G is symmetric).
-pub(super) fn damp_in_place<F: Float, S: Equilibrium<F>>(
-    sys: &S,
-    ev: &mut Evaluation<F>,
-    mu: f64,
-    metric_scale: &mut Option<f64>,
-) -> Result<bool, SolveError<S::Error>> {
+) -> Result<Option<(&'s Tangent<F>, F)>, SolveError<S::Error>> {
     if mu <= 0.0 {
-        return Ok(false);
+        return Ok(None);
     }
     let g = sys
         .metric()
@@ -309,13 +279,50 @@ pub(super) fn damp_in_place<F: Float, S: Equilibrium<F>>(
         }))?;
     let s = *metric_scale
         .get_or_insert_with(|| diag_max(&ev.tangent) / diag_max(g).max(f64::MIN_POSITIVE));
+    Ok(Some((g, F::of(mu * s))))
+}
+
+/// A metric G with entries outside K's pattern.
+fn metric_outside<E: std::error::Error>() -> SolveError<E> {
+    SolveError::Linear(super::linear::LinearError::Faer(
+        "the damping metric has entries outside the tangent's pattern".into(),
+    ))
+}
+
+/// The matrix of a damped attempt, K + μ s G (see [`damping`]), a copy of K's values; None for
+/// μ = 0 (K itself).
+pub(super) fn damped_matrix<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    ev: &Evaluation<F>,
+    mu: f64,
+    metric_scale: &mut Option<f64>,
+) -> Result<Option<Tangent<F>>, SolveError<S::Error>> {
+    match damping(sys, ev, mu, metric_scale)? {
+        Some((g, scale)) => add_scaled(&ev.tangent, g, scale)
+            .map(Some)
+            .ok_or_else(metric_outside),
+        None => Ok(None),
+    }
+}
+
+/// The matrix of a damped attempt written over the evaluation's K: K + μ s G (see [`damping`]);
+/// false for μ = 0 (K untouched). Saves the copy of K's values that [`damped_matrix`] makes
+/// (170 MB at 1 M dofs, alive beside the factor); the caller restores K by evaluating again.
+/// The symmetry flag is fixed on K first (G is symmetric).
+pub(super) fn damp_in_place<F: Float, S: Equilibrium<F>>(
+    sys: &S,
+    ev: &mut Evaluation<F>,
+    mu: f64,
+    metric_scale: &mut Option<f64>,
+) -> Result<bool, SolveError<S::Error>> {
+    let Some((g, scale)) = damping(sys, ev, mu, metric_scale)? else {
+        return Ok(false);
+    };
     ev.is_symmetric();
-    if add_scaled_into(&mut ev.tangent, g, F::of(mu * s)) {
+    if add_scaled_into(&mut ev.tangent, g, scale) {
         Ok(true)
     } else {
-        Err(SolveError::Linear(super::linear::LinearError::Faer(
-            "the damping metric has entries outside the tangent's pattern".into(),
-        )))
+        Err(metric_outside())
     }
 }
 
