@@ -124,7 +124,8 @@ pub struct Assembler<'m, F: Float, E: Element<F, M, N>, M, const N: usize> {
     /// Rotated nodal frames: global dof pairs (a, b) whose unknowns are ũ_a = c u_a + s u_b,
     /// ũ_b = −s u_a + c u_b (so a constraint on ũ_b is a skew symmetry plane).
     rotations: Vec<(usize, usize, F, F)>,
-    /// The same pairs per element, as local indices.
+    /// The same pairs per element, as local indices (empty without rotated frames: see
+    /// [`Self::element_rotation`]).
     element_rotations: Vec<Vec<(usize, usize, F, F)>>,
     /// First history record of each element (and the total at the end).
     history_offsets: Vec<usize>,
@@ -314,9 +315,11 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             .iter()
             .map(|&(a, b, beta)| (a, b, beta.cos(), beta.sin()))
             .collect();
+        // none at all without rotated frames (not an empty list per element: 16 MB at 1 M dofs)
         let element_rotations = model
             .connectivity
             .iter()
+            .take(if rotations.is_empty() { 0 } else { usize::MAX })
             .map(|conn| {
                 rotations
                     .iter()
@@ -371,7 +374,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             let xe = SVector::<F, N>::from_fn(|i, _| x0[conn[i]]);
             match e.metric_hessian(&xe) {
                 Some(mut g) => {
-                    this.rotate_block(&this.element_rotations[idx], None, Some(&mut g));
+                    this.rotate_block(this.element_rotation(idx), None, Some(&mut g));
                     let pos = &this.scatter[idx * N * N..(idx + 1) * N * N];
                     for (p, v) in pos.iter().zip(g.as_slice()) {
                         if *p != NONE {
@@ -458,6 +461,11 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
                 + self.transpose.len()
                 + self.colors.iter().map(Vec::len).sum::<usize>())
             + metric
+    }
+
+    /// The rotated pairs of element `idx`, as its local indices.
+    fn element_rotation(&self, idx: usize) -> &[(usize, usize, F, F)] {
+        self.element_rotations.get(idx).map_or(&[], Vec::as_slice)
     }
 
     /// Element vector f ↦ T f and matrix K ↦ T K Tᵀ for the rotated pairs (T orthogonal).
@@ -644,7 +652,7 @@ impl<'m, F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'m, F
             } else {
                 SVector::zeros()
             };
-            let rot = &self.element_rotations[idx];
+            let rot = self.element_rotation(idx);
             self.rotate_block(rot, Some(&mut f), None);
             self.rotate_block(rot, Some(&mut q), None);
             for a in 0..N {
@@ -863,7 +871,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             PressureTangent::Symmetrised => l = (l + l.transpose()) * F::HALF,
             PressureTangent::None => l = SMatrix::zeros(),
         }
-        let rot = &self.element_rotations[idx];
+        let rot = self.element_rotation(idx);
         self.rotate_block(rot, Some(&mut f), Some(&mut k));
         self.rotate_block(rot, Some(&mut q), Some(&mut l));
         Ok((w, f, k, q, l))
@@ -1115,7 +1123,7 @@ impl<F: Float, M: Sync, E: Element<F, M, N>, const N: usize> Assembler<'_, F, E,
             } else {
                 SVector::zeros()
             };
-            let rot = &self.element_rotations[idx];
+            let rot = self.element_rotation(idx);
             self.rotate_block(rot, Some(&mut f), None);
             self.rotate_block(rot, Some(&mut q), None);
             for a in 0..N {

@@ -237,4 +237,32 @@ mod tests {
         let other = SymbolicSparseColMat::new_checked(2, 2, vec![0, 1, 2], None, vec![0, 1]);
         assert!(!a.same_pattern(other.as_ref()));
     }
+
+    #[test]
+    fn a_dropped_tangent_gives_its_values_back_cleared() {
+        let pattern: Pattern = Arc::new(SymbolicSparseColMat::new_checked(
+            2,
+            2,
+            vec![0, 2, 4],
+            None,
+            vec![0, 1, 0, 1],
+        ));
+        let recycler = Arc::new(Recycler::<f64>::default());
+        let mut values = recycler.zeros(4);
+        values.copy_from_slice(&[1.0, 2.0, 3.0, 4.0]);
+        let at = values.as_ptr();
+        let t = Tangent::recycled(pattern.clone(), values, recycler.clone());
+        assert_eq!(t.val(), &[1.0, 2.0, 3.0, 4.0]);
+        drop(t);
+        // the same vector again, zeroed
+        let again = recycler.zeros(4);
+        assert_eq!(again.as_ptr(), at);
+        assert_eq!(again, vec![0.0; 4]);
+        // released values go back too, and a tangent that gave its values away keeps none
+        let mut t = Tangent::recycled(pattern, again, recycler.clone());
+        t.release_values();
+        assert!(t.val().is_empty());
+        let third = recycler.zeros(4);
+        assert_eq!(third.as_ptr(), at);
+    }
 }
