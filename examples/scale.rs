@@ -5,16 +5,19 @@
 //! (written after each size, then with the orderings at the end).
 //!
 //! `cargo run --release --example scale [-- --max-dofs N] [--ordering auto|amd|metis|natural]
-//! [--repeats R] [--vtk] [--cells N]` (`--cells N`: that size alone, no files written)
+//! [--subdomains auto|one] [--repeats R] [--vtk] [--cells N]` (`--cells N`: that size alone, no
+//! files written; `--subdomains one`: every tangent factored whole, not by the two parts below
+//! its top separator from 50 000 dofs)
 use dualfem::app::figures::scale::{write_membrane_vtu, write_scale};
 use dualfem::report::progress::Progress;
 use dualfem::scenes::scale::{compare_orderings, free_dofs, measure, Params};
-use dualfem::solve::linear::Ordering;
+use dualfem::solve::linear::{Ordering, Subdomains};
 use std::path::Path;
 
 fn main() {
     let mut max_dofs = 1_010_000usize;
     let mut ordering = Ordering::Auto;
+    let mut subdomains = Subdomains::Auto;
     let mut repeats = 3usize;
     let mut vtk = false;
     let mut only: Option<usize> = None;
@@ -30,6 +33,12 @@ fn main() {
                     "metis" => Ordering::Metis,
                     "amd" => Ordering::Amd,
                     _ => Ordering::Auto,
+                }
+            }
+            "--subdomains" => {
+                subdomains = match value().as_str() {
+                    "one" => Subdomains::One,
+                    _ => Subdomains::Auto,
                 }
             }
             "--vtk" => vtk = true,
@@ -71,7 +80,9 @@ fn main() {
     let mut points = Vec::new();
     let mut small = Vec::new();
     for &cells in &sizes {
-        let (q, u) = match measure(&p, cells, ordering, repeats, &mut |m| bar.message(m)) {
+        let (q, u) = match measure(&p, cells, ordering, subdomains, repeats, &mut |m| {
+            bar.message(m)
+        }) {
             Ok(r) => r,
             Err(e) => {
                 eprintln!("{cells} × {cells} cells: {e}");

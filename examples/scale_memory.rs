@@ -4,9 +4,9 @@
 //! large blocks at that moment, grouped by the first frames of this crate (and faer's) that made
 //! them. The heap is counted by a wrapper around the system allocator, not by the OS.
 //!
-//! `cargo run --release --example scale_memory [-- --cells N]`
+//! `cargo run --release --example scale_memory [-- --cells N] [--subdomains auto|one]`
 use dualfem::scenes::scale::{build, Params};
-use dualfem::solve::linear::{LinearSolver, Ordering};
+use dualfem::solve::linear::{LinearSolver, Ordering, Subdomains};
 use dualfem::solve::{newton, Equilibrium, NewtonOptions};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::backtrace::Backtrace;
@@ -130,10 +130,16 @@ fn site(bt: &Backtrace) -> String {
 
 fn main() {
     let mut cells = 400usize;
+    let mut subdomains = Subdomains::Auto;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--cells" => cells = args.next().and_then(|v| v.parse().ok()).unwrap_or(cells),
+            "--subdomains" => {
+                if args.next().as_deref() == Some("one") {
+                    subdomains = Subdomains::One;
+                }
+            }
             other => {
                 eprintln!("unknown argument {other}");
                 std::process::exit(2);
@@ -144,7 +150,7 @@ fn main() {
     let (mesh, problem) = build::<f64>(&Params::issue9(), cells).expect("the scale model");
     let built = LIVE.load(Atomic::Relaxed);
     let n = problem.n();
-    let mut lin = LinearSolver::with_ordering(Ordering::Auto);
+    let mut lin = LinearSolver::with_ordering(Ordering::Auto).with_subdomains(subdomains);
     let rep = newton(
         &problem,
         &mut lin,

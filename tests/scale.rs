@@ -11,7 +11,7 @@ use dualfem::mesh::Mesh;
 use dualfem::model::{Element, Model, Problem, XYZ};
 use dualfem::report::vtk::{read_vtu, write_vtu, Field, TriangleMesh, VtkError};
 use dualfem::scenes::scale::{self, free_dofs, Params, ScaleError};
-use dualfem::solve::linear::{LinearError, LinearSolver, Ordering, Storage};
+use dualfem::solve::linear::{LinearError, LinearSolver, Ordering, Storage, Subdomains};
 use dualfem::solve::{newton, AsSparse, Equilibrium, NewtonOptions};
 use nalgebra::{DMatrix, SVector};
 
@@ -530,7 +530,7 @@ fn the_scale_table_keeps_its_columns_and_draws_every_series_from_its_rows() {
     use dualfem::app::figures::scale::{scale_charts, scale_table};
     use dualfem::scenes::scale::{compare_orderings, measure};
     let p = Params::issue9();
-    let (q, u) = measure(&p, 10, Ordering::Auto, 1, &mut |_| {}).unwrap();
+    let (q, u) = measure(&p, 10, Ordering::Auto, Subdomains::Auto, 1, &mut |_| {}).unwrap();
     assert_eq!(q.ordering, Ordering::Amd);
     assert!(q.linear_residual < 1e-12, "{}", q.linear_residual);
     assert!(q.time_to_solution_s() > q.newton_s && q.newton_s > 0.0);

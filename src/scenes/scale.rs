@@ -10,7 +10,7 @@ use crate::membrane::Tri3;
 use crate::mesh::Mesh;
 use crate::model::{Dof, Model, Problem};
 use crate::scalar::Float;
-use crate::solve::linear::{LinearSolver, Ordering};
+use crate::solve::linear::{Factorization, LinearSolver, Ordering, Subdomains};
 use crate::solve::{newton, Equilibrium, NewtonOptions};
 use nalgebra::SVector;
 use rayon::prelude::*;
@@ -134,6 +134,9 @@ pub struct ScalePoint {
     pub factor_nnz: usize,
     /// The fill-reducing ordering the factorisations used ([`Ordering::Auto`] resolved).
     pub ordering: Ordering,
+    /// The timed factorisation: L D Lᵀ of the whole matrix, or by the two parts below the top
+    /// separator ([`Subdomains`]).
+    pub factorization: Factorization,
     /// Newton iterations from the flat start to convergence.
     pub iterations: usize,
     /// Wall time of building the mesh and the problem (sets, supports, pattern).
@@ -183,7 +186,7 @@ pub struct OrderingPoint {
     pub factor_nnz: usize,
     /// Symbolic analysis (the ordering included), s.
     pub analyse_s: f64,
-    /// Numeric factorisation, s; None where it was skipped as too large.
+    /// Numeric factorisation (of the whole matrix), s; None where it was skipped as too large.
     pub factor_s: Option<f64>,
 }
 
@@ -246,6 +249,7 @@ pub fn measure(
     p: &Params,
     cells: usize,
     ordering: Ordering,
+    subdomains: Subdomains,
     repeats: usize,
     progress: &mut dyn FnMut(String),
 ) -> Result<(ScalePoint, Vec<f64>), ScaleError> {
@@ -255,7 +259,7 @@ pub fn measure(
     let build_s = t.elapsed().as_secs_f64();
     let n = problem.n();
     progress(format!("{n} dofs: Newton"));
-    let mut lin = LinearSolver::with_ordering(ordering);
+    let mut lin = LinearSolver::with_ordering(ordering).with_subdomains(subdomains);
     let t = Instant::now();
     let rep = newton(
         &problem,
@@ -283,7 +287,7 @@ pub fn measure(
         .and_then(|m| m.downcast_ref::<Model<f64, Tri3<f64>, Mooney<f64>, 9>>())
         .ok_or_else(|| ScaleError::Solve("the scale model is one Mooney membrane".into()))?;
     let (_, kernels_s) = best(repeats, || kernels_only(p, model, &full));
-    let mut fresh = LinearSolver::with_ordering(ordering);
+    let mut fresh = LinearSolver::with_ordering(ordering).with_subdomains(subdomains);
     let (info, analyse_s) = best(1, || fresh.analyse(ev.tangent.as_ref()));
     let info = info.map_err(solve_error)?;
     drop(fresh);
@@ -292,12 +296,14 @@ pub fn measure(
     let mut factor_s = f64::INFINITY;
     let mut solve_s = f64::INFINITY;
     let mut linear_residual = 0.0f64;
+    let mut factorization = Factorization::Ldlt;
     for _ in 0..repeats.clamp(1, 2) {
         let t = Instant::now();
         let f = lin
             .factor_bordered(ev.tangent.as_ref(), sym, ev.bordered)
             .map_err(solve_error)?;
         factor_s = factor_s.min(t.elapsed().as_secs_f64());
+        factorization = f.kind();
         let (x, s) = best(repeats, || f.solve(&minus_r));
         x.map_err(solve_error)?;
         solve_s = solve_s.min(s);
@@ -312,6 +318,7 @@ pub fn measure(
         nnz: ev.tangent.as_ref().row_idx().len(),
         factor_nnz: info.factor_nnz,
         ordering: ordering.for_size(n),
+        factorization,
         iterations,
         build_s,
         newton_s,
@@ -328,7 +335,7 @@ pub fn measure(
 }
 
 /// Symbolic analysis and numeric factorisation of the converged tangent of an n × n membrane
-/// under each ordering. Orderings whose factor would exceed `max_factor_nnz` entries
+/// under each ordering, of the whole matrix ([`Subdomains::One`]). Orderings whose factor would exceed `max_factor_nnz` entries
 /// (estimated before factoring) are analysed but not factored.
 pub fn compare_orderings(
     p: &Params,
@@ -340,7 +347,7 @@ pub fn compare_orderings(
     let ev = problem.evaluate(u, 1.0).map_err(solve_error)?;
     let mut out = Vec::new();
     for ordering in [Ordering::Amd, Ordering::Metis, Ordering::Natural] {
-        let mut lin = LinearSolver::with_ordering(ordering);
+        let mut lin = LinearSolver::with_ordering(ordering).with_subdomains(Subdomains::One);
         let t = Instant::now();
         let info = lin.analyse(ev.tangent.as_ref()).map_err(solve_error)?;
         let analyse_s = t.elapsed().as_secs_f64();

@@ -12,11 +12,11 @@ use crate::report::{write_csv, write_figure, Cell, Chart, ReportError, Series, S
 use crate::scenes::scale::{
     self, compare_orderings, measure, OrderingPoint, Params, ScaleError, ScalePoint, FELUPE,
 };
-use crate::solve::linear::Ordering;
+use crate::solve::linear::{Ordering, Subdomains};
 use std::path::Path;
 
 /// The columns of `scale.csv`: issue 9's first eight, then issue 19's.
-const COLUMNS: [&str; 16] = [
+const COLUMNS: [&str; 17] = [
     "elements",
     "dofs",
     "evaluate_s",
@@ -32,6 +32,7 @@ const COLUMNS: [&str; 16] = [
     "kernels_s",
     "analyse_s",
     "factor_nnz",
+    "factorization",
     "source",
 ];
 
@@ -63,6 +64,7 @@ pub fn scale_table(
             q.kernels_s.into(),
             q.analyse_s.into(),
             q.factor_nnz.into(),
+            q.factorization.name().into(),
             "measured by examples/scale (peak memory: VmHWM of /proc/self/status)".into(),
         ])?;
     }
@@ -83,6 +85,7 @@ pub fn scale_table(
             empty(),
             o.analyse_s.into(),
             o.factor_nnz.into(),
+            "ldlt".into(),
             "measured by examples/scale on the size's converged tangent".into(),
         ])?;
     }
@@ -99,6 +102,7 @@ pub fn scale_table(
             empty(),
             empty(),
             "peer".into(),
+            empty(),
             empty(),
             empty(),
             empty(),
@@ -252,8 +256,10 @@ pub fn paper(dir: &Path) -> Result<Vec<Comparison>, FigureError> {
     let mut orderings = Vec::new();
     let mut last = None;
     for &cells in &sizes {
-        let (q, u) =
-            measure(&p, cells, Ordering::Auto, 2, &mut |m| bar.message(m)).map_err(scene)?;
+        let (q, u) = measure(&p, cells, Ordering::Auto, Subdomains::Auto, 2, &mut |m| {
+            bar.message(m)
+        })
+        .map_err(scene)?;
         points.push(q);
         orderings.extend(compare_orderings(&p, cells, &u, 60_000_000).map_err(scene)?);
         if cells == 40 {

@@ -5,8 +5,10 @@
 //! symmetric tangent (the assembled follower-pressure stiffness is symmetric when the boundary is
 //! fixed) is factored as L D Lᵀ under a fill-reducing ordering ([`Ordering`]: AMD, or METIS's
 //! nested dissection for large systems),
-//! simplicial or supernodal as faer judges from the flop count, in parallel (rayon) for large
-//! systems. Its diagonal D gives the tangent's inertia — the number of negative pivots is the
+//! simplicial or supernodal as faer judges from the flop count, on one thread (faer's `Par`
+//! acts only inside each supernode: on two cores that cost 1.3–2.0× the time of one thread at
+//! 58 k, 234 k and 1 M dofs); from 50 000 equations it is factored as the two parts below
+//! METIS's top separator at once, each on one thread ([`Subdomains`], `split.rs`). Its diagonal D gives the tangent's inertia — the number of negative pivots is the
 //! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
 //! non-symmetric tangent, or one whose L D Lᵀ meets a zero pivot, falls back to sparse LU with
 //! partial pivoting, unless the caller asks for the symmetric factorisation only
@@ -20,6 +22,7 @@
 mod metis;
 mod schur;
 mod spare;
+mod split;
 
 use crate::scalar::Float;
 use faer::dyn_stack::{MemBuffer, MemStack};
@@ -36,8 +39,9 @@ use faer::{Conj, MatMut, Par, Side};
 use metis::metis_order;
 use spare::Spare;
 
-/// Systems with at least this many equations are factored and solved in parallel.
-const PARALLEL_MIN: usize = 20_000;
+/// From this many equations a symmetric tangent is factored as two parts at once
+/// ([`Subdomains::Auto`]; below it the parts are too small for two threads to pay).
+const SPLIT_MIN: usize = 50_000;
 
 /// Below this many equations [`Storage::Auto`] factors column by column, from it on in
 /// supernodes.
@@ -105,6 +109,19 @@ pub enum Bordering {
     Schur,
 }
 
+/// Whether a large symmetric tangent is factored as the two parts below its top separator at
+/// once (`split.rs`: tree-level parallelism on faer's public API).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Subdomains {
+    /// Two parts from 50 000 equations, where the ordering is METIS's, rayon has two threads
+    /// or more and the tangent has no border; the whole matrix otherwise or where a part or the
+    /// separator meets a zero pivot.
+    #[default]
+    Auto,
+    /// Always the whole matrix.
+    One,
+}
+
 /// Linear-algebra failures.
 #[derive(Debug, Clone, thiserror::Error)]
 pub enum LinearError {
@@ -155,11 +172,15 @@ pub enum Factorization {
     /// L D Lᵀ of the structure's block and the dense Schur complement of its border (inertia
     /// known).
     Schur,
+    /// L D Lᵀ of the two parts below the top separator and the separator's dense Schur
+    /// complement (inertia known).
+    Split,
 }
 
 enum Factor<F: Float> {
     Ldlt(Vec<F>),
     Schur(Box<schur::Schur<F>>),
+    Split(Box<split::SplitFactor<F>>),
     // boxed: faer's LU is large beside the L D Lᵀ values
     Lu(Box<Lu<usize, F>>),
 }
@@ -211,6 +232,9 @@ pub struct LinearSolver {
     lu: Option<(Key, SymbolicLu<usize>)>,
     /// The structure's block of a bordered pattern, with its own symbolic L D Lᵀ.
     block: Option<schur::Block>,
+    subdomains: Subdomains,
+    /// The two parts of the analysed pattern (None inside: it does not split).
+    split: Option<(Key, Option<split::Split>)>,
     /// The last factor's values and faer's workspace, kept for the next factorisation.
     spare: Spare,
 }
@@ -225,14 +249,6 @@ pub struct SymbolicInfo {
     pub factor_nnz: usize,
     /// Whether faer chose the supernodal (blocked) factorisation.
     pub supernodal: bool,
-}
-
-fn parallelism(n: usize) -> Par {
-    if n >= PARALLEL_MIN && rayon::current_num_threads() > 1 {
-        Par::rayon(0)
-    } else {
-        Par::Seq
-    }
 }
 
 fn key<F>(k: SparseColMatRef<'_, usize, F>) -> Key {
@@ -260,6 +276,11 @@ impl LinearSolver {
             storage,
             ..Self::default()
         }
+    }
+
+    /// The same solver with large symmetric tangents factored as `subdomains` says.
+    pub fn with_subdomains(self, subdomains: Subdomains) -> Self {
+        Self { subdomains, ..self }
     }
 
     /// The same solver with the bordered tangents factored as `bordering` says.
@@ -338,6 +359,19 @@ impl LinearSolver {
             let inertia = s.inertia;
             return Ok(Some((Factor::Schur(Box::new(s)), inertia)));
         }
+        if border == 0 {
+            if let Some(split) = self.split_of(k)? {
+                match split.factor(k)? {
+                    split::Outcome::Factored(f) => {
+                        let inertia = f.inertia;
+                        return Ok(Some((Factor::Split(f), inertia)));
+                    }
+                    // a zero pivot of K's own L D Lᵀ in the parts' order
+                    split::Outcome::Breakdown => return Ok(None),
+                    split::Outcome::Whole => {}
+                }
+            }
+        }
         Ok(self
             .try_ldlt(k)?
             .map(|(values, inertia)| (Factor::Ldlt(values), inertia)))
@@ -370,11 +404,39 @@ impl LinearSolver {
         self.try_schur(k, border)
     }
 
-    /// The symbolic L D Lᵀ analysis of `k`'s pattern (made now if not yet).
+    /// The two parts of `k`'s pattern if it is factored by them ([`Subdomains`]), analysed now
+    /// if not yet.
+    fn split_of<F: Float>(
+        &mut self,
+        k: SparseColMatRef<'_, usize, F>,
+    ) -> Result<Option<&split::Split>, LinearError> {
+        let n = k.nrows();
+        let wanted = self.subdomains == Subdomains::Auto
+            && n >= SPLIT_MIN
+            && rayon::current_num_threads() > 1
+            && self.ordering.for_size(n) == Ordering::Metis
+            && self.storage != Storage::Simplicial;
+        if !wanted {
+            return Ok(None);
+        }
+        if self.split.as_ref().map(|(key, _)| *key) != Some(key(k)) {
+            self.split = Some((key(k), split::Split::new(k.symbolic())?));
+        }
+        Ok(self.split.as_ref().and_then(|(_, s)| s.as_ref()))
+    }
+
+    /// The symbolic L D Lᵀ analysis of `k`'s pattern (made now if not yet): the two parts'
+    /// where the tangent is factored by them, the whole matrix's otherwise.
     pub fn analyse<F: Float>(
         &mut self,
         k: SparseColMatRef<'_, usize, F>,
     ) -> Result<SymbolicInfo, LinearError> {
+        if let Some(split) = self.split_of(k)? {
+            return Ok(SymbolicInfo {
+                factor_nnz: split.factor_nnz(),
+                supernodal: true,
+            });
+        }
         let sym = self.symbolic_ldlt(k)?;
         Ok(SymbolicInfo {
             factor_nnz: sym.len_val(),
@@ -485,7 +547,7 @@ fn numeric_ldlt<F: Float>(
     k: SparseColMatRef<'_, usize, F>,
     spare: &Spare,
 ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
-    numeric_ldlt_with(sym, k, parallelism(k.nrows()), spare)
+    numeric_ldlt_with(sym, k, Par::Seq, spare)
 }
 
 /// [`numeric_ldlt`] with the parallelism `par`.
@@ -495,6 +557,41 @@ fn numeric_ldlt_with<F: Float>(
     par: Par,
     spare: &Spare,
 ) -> Result<Option<(Vec<F>, Inertia)>, LinearError> {
+    let Some((values, d)) = numeric_pivots(sym, k, par, spare)? else {
+        return Ok(None);
+    };
+    match inertia_of::<F>(&d) {
+        Some(inertia) => Ok(Some((values, inertia))),
+        None => {
+            spare.keep_values(values);
+            Ok(None)
+        }
+    }
+}
+
+/// The inertia of the pivots `d`; None at a pivot that is zero to round-off (|d| ≤ 1e-13 max|d|
+/// in f64) or not finite: L D Lᵀ without pivoting is unreliable there.
+fn inertia_of<F: Float>(d: &[f64]) -> Option<Inertia> {
+    let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    if !dmax.is_finite() {
+        return None;
+    }
+    let eps = crate::scalar::tolerance::<F>(1e-6, 1e-13) * dmax;
+    if d.iter().any(|x| x.abs() <= eps) {
+        return None;
+    }
+    let negative = d.iter().filter(|x| **x < 0.0).count();
+    Some(Inertia { negative, zero: 0 })
+}
+
+/// The numeric L D Lᵀ of `k` on its symbolic factor and its pivots D in the factor's order;
+/// None where faer refuses it. The values and faer's workspace come from `spare`.
+fn numeric_pivots<F: Float>(
+    sym: &SymbolicCholesky<usize>,
+    k: SparseColMatRef<'_, usize, F>,
+    par: Par,
+    spare: &Spare,
+) -> Result<Option<(Vec<F>, Vec<f64>)>, LinearError> {
     let n = k.nrows();
     let mut values = spare.values::<F>(sym.len_val())?;
     let req = sym.factorize_numeric_ldlt_scratch::<F>(par, Default::default());
@@ -536,38 +633,54 @@ fn numeric_ldlt_with<F: Float>(
             d
         }
     };
-    let dmax = d.iter().fold(0.0f64, |m, x| m.max(x.abs()));
-    if !dmax.is_finite() {
-        spare.keep_values(values);
-        return Ok(None);
-    }
-    let eps = crate::scalar::tolerance::<F>(1e-6, 1e-13) * dmax;
-    let zero = d.iter().filter(|x| x.abs() <= eps).count();
-    if zero > 0 {
-        // L D Lᵀ without pivoting is unreliable at a (near-)zero pivot
-        spare.keep_values(values);
-        return Ok(None);
-    }
-    let negative = d.iter().filter(|x| **x < 0.0).count();
-    Ok(Some((values, Inertia { negative, zero })))
+    Ok(Some((values, d)))
 }
 
 impl<F: Float> Drop for Factored<'_, F> {
     /// An L D Lᵀ's values go back to the solver for its next factorisation.
     fn drop(&mut self) {
-        if let Factor::Ldlt(values) = &mut self.factor {
-            self.solver.spare.keep_values(std::mem::take(values));
+        let solver = self.solver;
+        match &mut self.factor {
+            Factor::Ldlt(values) => solver.spare.keep_values(std::mem::take(values)),
+            Factor::Split(f) => {
+                if let Some((_, Some(split))) = &solver.split {
+                    split.keep(f);
+                }
+            }
+            _ => {}
+        }
+    }
+}
+
+impl Factorization {
+    /// Lower-case name, as in the CSVs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Factorization::Ldlt => "ldlt",
+            Factorization::Lu => "lu",
+            Factorization::Schur => "schur",
+            Factorization::Split => "split",
         }
     }
 }
 
 impl<F: Float> Factored<'_, F> {
+    /// The solver's two parts, of a factor made by them.
+    fn split(&self) -> &split::Split {
+        self.solver
+            .split
+            .as_ref()
+            .and_then(|(_, s)| s.as_ref())
+            .expect("factored by its parts")
+    }
+
     /// Which factorisation this is.
     pub fn kind(&self) -> Factorization {
         match self.factor {
             Factor::Ldlt(_) => Factorization::Ldlt,
             Factor::Lu(_) => Factorization::Lu,
             Factor::Schur(_) => Factorization::Schur,
+            Factor::Split(_) => Factorization::Split,
         }
     }
 
@@ -598,6 +711,8 @@ impl<F: Float> Factored<'_, F> {
         let regular = self.inertia.is_some_and(|i| i.zero == 0);
         let refinements = match self.factor {
             Factor::Schur(_) => 2,
+            // the separator's dense L D Lᵀ is not pivoted
+            Factor::Split(_) => 1,
             _ => 0,
         };
         for step in 0..=refinements {
@@ -615,14 +730,23 @@ impl<F: Float> Factored<'_, F> {
                 b.iter_mut().zip(&d).for_each(|(x, dx)| *x += *dx);
             }
         }
-        // an L D Lᵀ whose solve fails its check: factored again on one thread and solved
-        // sequentially (a parallel kernel is the known way to a wrong factor); an ill-conditioned
-        // K fails again and is reported, as before
-        if let (Factor::Ldlt(_), true) = (&self.factor, regular) {
-            let sym = &self.solver.ldlt.as_ref().expect("factored").1;
-            if let Ok(Some((values, _))) =
-                numeric_ldlt_with(sym, self.matrix, Par::Seq, &self.solver.spare)
+        // an L D Lᵀ whose solve fails its check: factored again whole on one thread and solved
+        // sequentially (a wrong kernel is the known way to a wrong factor; the parts' symbolic
+        // analysis is not the whole matrix's, which is made for it); an ill-conditioned K
+        // fails again and is reported, as before
+        if regular && matches!(self.factor, Factor::Ldlt(_) | Factor::Split(_)) {
+            let mut fresh = None;
+            let sym = match (&self.factor, &self.solver.ldlt) {
+                (Factor::Ldlt(_), Some((_, sym))) => Some(sym),
+                _ => {
+                    let s = self.solver;
+                    analyse_ldlt(&mut fresh, s.ordering, s.storage, self.matrix).ok()
+                }
+            };
+            if let Some(Ok(Some((values, _)))) =
+                sym.map(|sym| numeric_ldlt_with(sym, self.matrix, Par::Seq, &self.solver.spare))
             {
+                let sym = sym.expect("factored above");
                 b.copy_from_slice(&rhs);
                 let req = sym.solve_in_place_scratch::<F>(1, Par::Seq);
                 let mut buf = MemBuffer::new(req);
@@ -632,6 +756,7 @@ impl<F: Float> Factored<'_, F> {
                     Par::Seq,
                     MemStack::new(&mut buf),
                 );
+                self.solver.spare.keep_values(values);
                 if b.iter().all(|x| x.is_finite()) {
                     let (residual, small) = self.backward_error(&rhs, b);
                     if small {
@@ -664,7 +789,7 @@ impl<F: Float> Factored<'_, F> {
         match &self.factor {
             Factor::Ldlt(values) => {
                 let sym = &self.solver.ldlt.as_ref().expect("factored").1;
-                let par = parallelism(n);
+                let par = Par::Seq;
                 let req = sym.solve_in_place_scratch::<F>(1, par);
                 let mut buf = MemBuffer::new(req);
                 LdltRef::new(sym, values).solve_in_place_with_conj(
@@ -676,6 +801,7 @@ impl<F: Float> Factored<'_, F> {
             }
             Factor::Lu(lu) => lu.solve_in_place(MatMut::from_column_major_slice_mut(b, n, 1)),
             Factor::Schur(s) => s.solve_in_place(self.solver, b),
+            Factor::Split(f) => self.split().solve_in_place(f, b),
         }
     }
 

@@ -22,13 +22,13 @@
 //! A's pivots and S's eigenvalues. Where A is singular to round-off (a balloon held at its
 //! pressure maximum, which the gas makes regular) or S has a zero eigenvalue, the caller factors
 //! the bordered matrix whole instead.
-use super::{numeric_ldlt, parallelism, Inertia, Key, LinearError, LinearSolver};
+use super::{numeric_ldlt, Inertia, Key, LinearError, LinearSolver};
 use crate::scalar::Float;
 use faer::dyn_stack::{MemBuffer, MemStack};
 use faer::linalg::solvers::{PartialPivLu, Solve};
 use faer::sparse::linalg::cholesky::{LdltRef, SymbolicCholesky};
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat};
-use faer::{Conj, Mat, MatMut, Side};
+use faer::{Conj, Mat, MatMut, Par, Side};
 
 /// The structure block's pattern, worked out once per pattern of the bordered matrix.
 pub(super) struct Block {
@@ -171,7 +171,7 @@ impl LinearSolver {
 
 /// Solve A X = R in place for the columns of `rhs`.
 fn solve_block<F: Float>(sym: &SymbolicCholesky<usize>, values: &[F], rhs: MatMut<'_, F>) {
-    let par = parallelism(sym.nrows());
+    let par = Par::Seq;
     let req = sym.solve_in_place_scratch::<F>(rhs.ncols(), par);
     let mut buf = MemBuffer::new(req);
     LdltRef::new(sym, values).solve_in_place_with_conj(Conj::No, rhs, par, MemStack::new(&mut buf));
