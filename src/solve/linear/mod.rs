@@ -8,8 +8,9 @@
 //! simplicial or supernodal as faer judges from the flop count, on one thread (faer's `Par`
 //! acts only inside each supernode: on two cores that cost 1.3–2.0× the time of one thread at
 //! 58 k, 234 k and 1 M dofs); from 50 000 equations it is factored as the two parts below
-//! METIS's top separator at once, each on one thread ([`Subdomains`], `split.rs`). Its diagonal D gives the tangent's inertia — the number of negative pivots is the
-//! number of negative eigenvalues (Sylvester), the stability indicator along a path. A
+//! METIS's top separator at once, each on one thread ([`Subdomains`], `split.rs`). Its diagonal
+//! D gives the tangent's inertia — the number of negative pivots is the number of negative
+//! eigenvalues (Sylvester), the stability indicator along a path. A
 //! non-symmetric tangent, or one whose L D Lᵀ meets a zero pivot, falls back to sparse LU with
 //! partial pivoting, unless the caller asks for the symmetric factorisation only
 //! ([`LinearSolver::factor_symmetric`]: Newton's damped start prefers K + μG to an LU of a
@@ -114,8 +115,10 @@ pub enum Bordering {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum Subdomains {
     /// Two parts from 50 000 equations, where the ordering is METIS's, rayon has two threads
-    /// or more and the tangent has no border; the whole matrix otherwise or where a part or the
-    /// separator meets a zero pivot.
+    /// or more and the tangent has no border; the whole matrix otherwise, or where a separator
+    /// row is determined by no part's interior (a singular trailing block). A zero pivot in a
+    /// part's interior or in S is one of K's L D Lᵀ in the parts' order, reported as a
+    /// breakdown as the whole matrix's would be.
     #[default]
     Auto,
     /// Always the whole matrix.
