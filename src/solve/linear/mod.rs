@@ -589,9 +589,9 @@ fn inertia_of<F: Float>(d: &[f64]) -> Option<Inertia> {
 
 /// The numeric L D Lᵀ of `k` on its symbolic factor and its pivots D in the factor's order;
 /// None where faer refuses it. The values and faer's workspace come from `spare`.
-fn numeric_pivots<F: Float>(
-    sym: &SymbolicCholesky<usize>,
-    k: SparseColMatRef<'_, usize, F>,
+fn numeric_pivots<I: faer::Index, F: Float>(
+    sym: &SymbolicCholesky<I>,
+    k: SparseColMatRef<'_, I, F>,
     par: Par,
     spare: &Spare,
 ) -> Result<Option<(Vec<F>, Vec<f64>)>, LinearError> {
@@ -618,7 +618,7 @@ fn numeric_pivots<F: Float>(
         // simplicial storage: column j of L starts with its diagonal entry, which holds d_j
         SymbolicCholeskyRaw::Simplicial(s) => {
             let col_ptr = s.col_ptr();
-            (0..n).map(|j| values[col_ptr[j]].as_f64()).collect()
+            (0..n).map(|j| values[col_ptr[j].zx()].as_f64()).collect()
         }
         // supernodal storage: supernode s is a column-major block of (pattern + width) rows
         // and `width` columns whose square top holds L's unit diagonal block with D on it
@@ -627,10 +627,11 @@ fn numeric_pivots<F: Float>(
             let val_ptr = s.col_ptr_for_val();
             let mut d = Vec::with_capacity(n);
             for sn in 0..s.n_supernodes() {
-                let width = end[sn] - begin[sn];
-                let rows = (val_ptr[sn + 1] - val_ptr[sn]) / width.max(1);
+                let width = end[sn].zx() - begin[sn].zx();
+                let base = val_ptr[sn].zx();
+                let rows = (val_ptr[sn + 1].zx() - base) / width.max(1);
                 for jj in 0..width {
-                    d.push(values[val_ptr[sn] + jj * rows + jj].as_f64());
+                    d.push(values[base + jj * rows + jj].as_f64());
                 }
             }
             d

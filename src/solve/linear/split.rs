@@ -71,13 +71,14 @@ struct Part {
     interior: usize,
     /// Index in [`Split::separator`] of each of its separator rows.
     separator: Vec<usize>,
-    /// The upper triangle of M_i in its own numbering.
-    pattern: SymbolicSparseColMat<usize>,
+    /// The upper triangle of M_i in its own numbering (32-bit indices: K's entries are fewer
+    /// than 2³², which [`Split::new`] checks).
+    pattern: SymbolicSparseColMat<u32>,
     /// Position in K's values of each entry of `pattern` ([`SEPARATOR_DIAGONAL`] on the
     /// separator's diagonal).
     source: Vec<u32>,
     /// M_i's symbolic L D Lᵀ, the separator rows last.
-    symbolic: SymbolicCholesky<usize>,
+    symbolic: SymbolicCholesky<u32>,
     /// Its factor's values and faer's workspace, kept between factorisations.
     spare: Spare,
     /// The vector of M_i's values, kept between factorisations (a fresh one of this size is
@@ -123,6 +124,9 @@ impl Split {
     /// factor; None where METIS leaves a part or the separator empty.
     pub(super) fn new(k: SymbolicSparseColMatRef<'_, usize>) -> Result<Option<Split>, LinearError> {
         let n = k.ncols();
+        if k.row_idx().len() >= u32::MAX as usize {
+            return Ok(None);
+        }
         let side = super::metis::metis_separator(k)?;
         let separator: Vec<usize> = (0..n).filter(|&i| side[i] == 2).collect();
         if separator.is_empty() || separator.len() * 4 > n {
@@ -314,7 +318,7 @@ impl Part {
         let mut source = Vec::new();
         let mut a_col_ptr = Vec::with_capacity(interior + 1);
         let mut a_rows = Vec::new();
-        col_ptr.push(0usize);
+        col_ptr.push(0u32);
         a_col_ptr.push(0usize);
         let mut column: Vec<(usize, u32)> = Vec::new();
         for (lj, &j) in global.iter().enumerate() {
@@ -338,21 +342,26 @@ impl Part {
                 a_col_ptr.push(a_rows.len());
             }
             column.sort_unstable_by_key(|e| e.0);
-            rows.extend(column.iter().map(|e| e.0));
+            // below 2³²: as many entries as K's upper triangle at most, and K's are checked
+            rows.extend(column.iter().map(|e| e.0 as u32));
             source.extend(column.iter().map(|e| e.1));
-            col_ptr.push(rows.len());
+            col_ptr.push(rows.len() as u32);
         }
         for &g in &global {
             local[g] = usize::MAX;
         }
         // A_i's rows sorted per column (local numbering is increasing in the global one)
         let a = SymbolicSparseColMat::new_checked(interior, interior, a_col_ptr, None, a_rows);
-        let mut fwd = super::metis::metis_order(a.as_ref())?;
+        let order = super::metis::metis_order(a.as_ref())?;
         drop(a);
-        fwd.extend(interior..len);
-        let mut inv = vec![0usize; len];
+        let fwd: Vec<u32> = order
+            .into_iter()
+            .chain(interior..len)
+            .map(|i| i as u32)
+            .collect();
+        let mut inv = vec![0u32; len];
         for (new, &old) in fwd.iter().enumerate() {
-            inv[old] = new;
+            inv[old as usize] = new as u32;
         }
         let pattern = SymbolicSparseColMat::new_checked(len, len, col_ptr, None, rows);
         let params = CholeskySymbolicParams {
@@ -426,26 +435,27 @@ impl Part {
         let (val_ptr, row_ptr, row_idx) =
             (sn.col_ptr_for_val(), sn.col_ptr_for_row_idx(), sn.row_idx());
         for node in (0..sn.n_supernodes()).rev() {
-            let (b, e) = (begin[node], end[node]);
+            let (b, e) = (begin[node] as usize, end[node] as usize);
             if e <= first {
                 break;
             }
             let width = e - b;
-            let pattern = &row_idx[row_ptr[node]..row_ptr[node + 1]];
+            let base = val_ptr[node] as usize;
+            let pattern = &row_idx[row_ptr[node] as usize..row_ptr[node + 1] as usize];
             let rows = width + pattern.len();
             for jj in 0..width {
                 let j = b + jj;
                 if j < first {
                     continue;
                 }
-                let col = &values[val_ptr[node] + jj * rows..val_ptr[node] + (jj + 1) * rows];
+                let col = &values[base + jj * rows..base + (jj + 1) * rows];
                 d[j - first] = col[jj];
                 l[(j - first, j - first)] = F::one();
                 for ii in jj + 1..width {
                     l[(b + ii - first, j - first)] = col[ii];
                 }
                 for (t, &r) in pattern.iter().enumerate() {
-                    l[(r - first, j - first)] = col[width + t];
+                    l[(r as usize - first, j - first)] = col[width + t];
                 }
             }
         }
