@@ -4,6 +4,12 @@
 //! separator for the two subdomains factored at once ([`metis_separator`]).
 use super::LinearError;
 use metis_sys::idx_t;
+use std::sync::Mutex;
+
+/// METIS is called by one thread at a time: its random number generator is process-wide state,
+/// and calls from two threads at once (two solvers analysing at the same time) gave orderings
+/// that differ from run to run.
+static METIS: Mutex<()> = Mutex::new(());
 
 /// The supervariable graph in METIS's CSR arrays, and the equations of each vertex.
 struct NodeGraph {
@@ -80,6 +86,7 @@ pub(super) fn metis_order(
     let mut perm = vec![0 as idx_t; g.members.len()];
     let mut iperm = vec![0 as idx_t; g.members.len()];
     let mut options = NodeGraph::options();
+    let _one_at_a_time = METIS.lock().unwrap_or_else(|e| e.into_inner());
     // SAFETY: the arrays have the lengths METIS_NodeND reads and writes (nv + 1, xadj[nv], nv,
     // NOPTIONS, nv, nv), and METIS keeps no pointer past the call
     let status = unsafe {
@@ -116,6 +123,7 @@ pub(super) fn metis_separator(
     let mut sepsize: idx_t = 0;
     let mut part = vec![0 as idx_t; g.members.len()];
     let mut options = NodeGraph::options();
+    let _one_at_a_time = METIS.lock().unwrap_or_else(|e| e.into_inner());
     // SAFETY: the arrays have the lengths METIS_ComputeVertexSeparator reads and writes (nv + 1,
     // xadj[nv], nv, NOPTIONS, nv), and METIS keeps no pointer past the call
     let status = unsafe {
